@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(wheelset VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Dynamics and circumferential wear of a railway wheelset with eccentric wheels")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WHEELSET_BUILD_TESTS "Build the test suite" ON)
+option(WHEELSET_BUILD_BENCH "Build the benchmarks" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# The physics and numerics: everything but the command-line front end.
+add_library(wheelset_core
+  src/model/parameters.cpp
+  src/model/wheel_profile.cpp
+  src/model/wheelset_model.cpp
+  src/io/units.cpp
+  src/io/scenario.cpp
+  src/io/atomic_file.cpp
+  src/io/timeseries_writer.cpp
+  src/io/summary_json.cpp
+  src/analysis/simulation.cpp
+)
+add_library(wheelset::core ALIAS wheelset_core)
+target_include_directories(wheelset_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(wheelset_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_compile_definitions(wheelset_core PUBLIC WHEELSET_VERSION="${PROJECT_VERSION}")
+
+add_executable(wheelset
+  apps/main.cpp
+  apps/progress_bar.cpp
+  apps/command_run.cpp)
+target_link_libraries(wheelset PRIVATE wheelset_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(WHEELSET_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(WHEELSET_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

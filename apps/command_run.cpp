@@ -1,0 +1,100 @@
+// `wheelset run [SCENARIO.toml] --out DIR`: one time-domain simulation.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "progress_bar.hpp"
+#include "wheelset/analysis/simulation.hpp"
+#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/io/scenario.hpp"
+#include "wheelset/io/summary_json.hpp"
+#include "wheelset/io/timeseries_writer.hpp"
+
+namespace wheelset::app {
+
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string out = "out/run";
+  bool quiet = false;
+  bool no_progress = false;
+};
+
+int run_command(const RunOptions& o) {
+  Scenario s;
+  try {
+    s = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
+    if (o.scenario.empty()) validate(s);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return exit_input_error;
+  }
+  try {
+    io::prepare_output_directory(o.out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return exit_input_error;
+  }
+  const std::string csv_path = (std::filesystem::path(o.out) / "timeseries.csv").string();
+  const std::string json_path = (std::filesystem::path(o.out) / "summary.json").string();
+  RunSummary r;
+  try {
+    io::TimeseriesWriter writer(csv_path);
+    ProgressBar bar("run", !o.no_progress && stderr_is_terminal());
+    r = simulate(
+        s, [&](double t, const State& x, const Outputs& out) { writer.write(t, x, out); },
+        [&](double f) {
+          bar.update(f, "t = " + std::to_string(f * s.duration).substr(0, 6) + " s");
+          return true;
+        });
+    bar.finish();
+    writer.commit();
+    io::write_file_atomically(json_path, io::summary_json(s, r));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    std::remove(json_path.c_str());
+    return exit_input_error;
+  }
+  if (!o.quiet) {
+    const Parameters& p = s.parameters;
+    std::printf("wheelset run: %s (v = %g m/s, e_L = %g mm, e_R = %g mm, beta = %g deg)\n", s.name.c_str(),
+                s.speed, p.e_L * 1e3, p.e_R * 1e3, p.beta * 180.0 / 3.14159265358979323846);
+    std::printf("  status        %s at t = %g s\n", to_string(r.status), r.t_end);
+    std::printf("  max |y|       %.4g mm (flange clearance %.4g mm), flange contact %.3g %% of the time\n",
+                r.max_abs_y * 1e3, p.delta * 1e3, 100.0 * r.flange_contact_fraction);
+    std::printf("  max |Y/Q|     %.4g    max |SumY| %.4g kN    wheel lift: %s\n", r.max_YQ, r.max_SumY * 1e-3,
+                r.wheel_lift ? "yes" : "no");
+    std::printf("  integrator    %s, %ld steps (%ld rejected, %ld flange events), %.3g s wall\n",
+                to_string(s.integrator.method), r.steps, r.rejected_steps, r.flange_events, r.wall_time_s);
+    std::printf("  wrote         %s (%ld rows), %s\n", csv_path.c_str(), r.samples, json_path.c_str());
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void register_run(CLI::App& app) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand(
+      "run",
+      "Simulate one scenario in time; writes DIR/timeseries.csv (SI units, one row per output\n"
+      "interval) and DIR/summary.json (results, statistics, resolved parameters).\n"
+      "Without SCENARIO the built-in default runs: v = 25 m/s, e = 0.2 mm on both wheels,\n"
+      "beta = 45 deg, y(0) = 1 mm, 5 s, Dormand-Prince 5(4). Derailment (|y| beyond\n"
+      "run.derail_limit), wheel lift and numerical blow-up are reported results (exit 0);\n"
+      "bad input exits 2 with a one-line message and writes nothing.");
+  run->add_option("scenario", opts->scenario, "Scenario file (TOML); see examples/ and docs/scenario.md")
+      ->check(CLI::ExistingFile);
+  run->add_option("--out,-o", opts->out, "Output directory (created if missing)")->capture_default_str();
+  run->add_flag("--quiet,-q", opts->quiet, "Do not print the summary");
+  run->add_flag("--no-progress", opts->no_progress, "Never show the progress bar");
+  run->callback([opts]() {
+    const int code = run_command(*opts);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace wheelset::app

@@ -1,0 +1,16 @@
+#pragma once
+// Sub-commands of the `wheelset` front end. Each registers its options on the CLI11 app
+// and runs through a callback; they only parse, call the library and report.
+
+#include <CLI/CLI.hpp>
+
+namespace wheelset::app {
+
+void register_run(CLI::App& app);
+
+// Exit codes shared by the commands.
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_input_error = 2;   // bad scenario, option or file
+inline constexpr int exit_interrupted = 130;
+
+}  // namespace wheelset::app

@@ -1,0 +1,28 @@
+// `wheelset`: command-line front end of the wheelset library.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "wheelset: dynamics, stability and circumferential wear of a railway wheelset whose wheels\n"
+      "carry gravity point eccentricities (GPE), on straight track. Model: docs/model.md."};
+  app.set_version_flag("--version", std::string("wheelset ") + WHEELSET_VERSION);
+  app.require_subcommand(1);
+  wheelset::app::register_run(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command's own failure; it already printed why
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : wheelset::app::exit_input_error;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return wheelset::app::exit_input_error;
+  }
+  return 0;
+}

@@ -1,0 +1,43 @@
+#pragma once
+// One time-domain run of a scenario (`wheelset run`): integrates, monitors the safety
+// quantities at every step, and hands uniformly spaced samples to a sink as it goes.
+// Derailment, wheel lift and numerical blow-up are results, reported in RunSummary.
+
+#include <functional>
+#include <string>
+
+#include "wheelset/integrate/system.hpp"
+#include "wheelset/io/scenario.hpp"
+#include "wheelset/model/equations_of_motion.hpp"
+
+namespace wheelset {
+
+enum class RunStatus { Completed, Derailed, BlowUp, StepUnderflow, Interrupted };
+const char* to_string(RunStatus s) noexcept;
+
+struct RunSummary {
+  RunStatus status = RunStatus::Completed;
+  double t_end = 0.0;              // time reached [s]
+  double status_time = 0.0;        // time of derailment / blow-up / interruption [s]
+  double max_abs_y = 0.0;          // [m]
+  double flange_contact_fraction = 0.0;  // share of simulated time with |y| > delta [-]
+  double max_YQ = 0.0;             // max |Y/Q| over both wheels [-]
+  double max_SumY = 0.0;           // max |SumY| [N]
+  bool wheel_lift = false;
+  double wheel_lift_time = -1.0;   // first time a wheel lifted [s] (-1: never)
+  bool derailed = false;
+  long steps = 0, rejected_steps = 0, flange_events = 0, rhs_evaluations = 0;
+  long samples = 0;                // rows handed to the sink
+  double wall_time_s = 0.0;
+  State final_state = State::Zero();
+};
+
+// Receives output samples at t = k * output_interval (and the final time of a run that
+// stopped early). Only finite values are ever passed.
+using SampleSink = std::function<void(double t, const State& x, const Outputs& o)>;
+// Called now and then with the simulated fraction done; return false to interrupt.
+using ProgressFn = std::function<bool(double fraction)>;
+
+RunSummary simulate(const Scenario& scenario, const SampleSink& sink, const ProgressFn& progress = {});
+
+}  // namespace wheelset

@@ -1,0 +1,107 @@
+#pragma once
+// Embedded Dormand-Prince 5(4) Runge-Kutta pair (Dormand & Prince 1980; coefficients as
+// in Hairer, Norsett & Wanner, Solving ODE I, section II.5) with its FSAL property and the
+// fourth-order continuous extension (dense output) of Hairer's DOPRI5. The stepper only
+// takes trial steps; error control and event location live in adaptive.hpp.
+
+#include <cmath>
+
+#include "wheelset/integrate/system.hpp"
+
+namespace wheelset::integrate {
+
+template <class Vec>
+class DormandPrince54 {
+ public:
+  static constexpr int order = 5;
+  static constexpr int error_order = 4;
+  static constexpr int stages = 6;  // new evaluations per step (FSAL)
+
+  // Evaluates the first stage at (x, t); needed at the start and after the right-hand
+  // side changed (a switching event).
+  template <System<Vec> Sys>
+  void init(Sys& sys, const Vec& x, double t) {
+    sys(x, k1_, t);
+  }
+
+  // Trial step from (x0, t0) with step h: writes the 5th-order solution to x1 and the
+  // difference to the embedded 4th-order solution to err. Uses k1 from init()/accept().
+  template <System<Vec> Sys>
+  void try_step(Sys& sys, const Vec& x0, double t0, double h, Vec& x1, Vec& err) {
+    constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+    constexpr double a21 = 1.0 / 5;
+    constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+    constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+    constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+                     a54 = -212.0 / 729;
+    constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
+                     a64 = 49.0 / 176, a65 = -5103.0 / 18656;
+    constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192,
+                     b5 = -2187.0 / 6784, b6 = 11.0 / 84;
+    constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
+                     e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+    tmp_ = x0 + h * a21 * k1_;
+    sys(tmp_, k2_, t0 + c2 * h);
+    tmp_ = x0 + h * (a31 * k1_ + a32 * k2_);
+    sys(tmp_, k3_, t0 + c3 * h);
+    tmp_ = x0 + h * (a41 * k1_ + a42 * k2_ + a43 * k3_);
+    sys(tmp_, k4_, t0 + c4 * h);
+    tmp_ = x0 + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
+    sys(tmp_, k5_, t0 + c5 * h);
+    tmp_ = x0 + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
+    sys(tmp_, k6_, t0 + h);
+    x1 = x0 + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
+    sys(x1, k7_, t0 + h);
+    err = h * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
+    x0_ = x0;
+    x1_ = x1;
+    t0_ = t0;
+    h_ = h;
+    dense_ready_ = false;
+  }
+
+  // Makes the dense output of the last trial step available (called by the driver for
+  // event location, and by accept()).
+  void prepare_dense() {
+    if (dense_ready_) return;
+    constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
+                     d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
+                     d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
+    r1_ = x0_;
+    r2_ = x1_ - x0_;
+    r3_ = h_ * k1_ - r2_;
+    r4_ = r2_ - h_ * k7_ - r3_;
+    r5_ = h_ * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
+    dense_ready_ = true;
+  }
+
+  // Accepts the last trial step: keeps its dense output and reuses its last stage as
+  // the first stage of the next step (FSAL).
+  void accept() {
+    prepare_dense();
+    k1_ = k7_;
+  }
+
+  // State at time t within the last trial/accepted step (prepare_dense() first).
+  void dense(double t, Vec& out) const {
+    const double s = (t - t0_) / h_;
+    const double s1 = 1.0 - s;
+    out = r1_ + s * (r2_ + s1 * (r3_ + s * (r4_ + s1 * r5_)));
+  }
+
+  double t_begin() const noexcept { return t0_; }
+  double t_end() const noexcept { return t0_ + h_; }
+  double step_size() const noexcept { return h_; }
+  const Vec& state_begin() const noexcept { return x0_; }
+  const Vec& state_end() const noexcept { return x1_; }
+  const Vec& derivative_begin() const noexcept { return k1_; }
+
+ private:
+  Vec k1_, k2_, k3_, k4_, k5_, k6_, k7_, tmp_;
+  Vec x0_, x1_;
+  Vec r1_, r2_, r3_, r4_, r5_;
+  double t0_ = 0.0, h_ = 0.0;
+  bool dense_ready_ = false;
+};
+
+}  // namespace wheelset::integrate

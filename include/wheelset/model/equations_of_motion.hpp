@@ -1,0 +1,197 @@
+#pragma once
+// Forces and equations of motion of the eccentric wheelset (MODEL.md sections 3-7).
+// Everything here is inline, fixed-size and allocation-free: it is the hot path.
+// This header knows nothing about integrators; WheelsetSystem is a plain callable
+// rhs(x, dxdt, t) plus the switching functions of the flange law.
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "wheelset/contact/creep_force.hpp"
+#include "wheelset/contact/flange_force.hpp"
+#include "wheelset/model/state.hpp"
+#include "wheelset/model/unbalance.hpp"
+#include "wheelset/model/wheelset_model.hpp"
+
+namespace wheelset {
+
+// Contact quantities of one wheel at one instant.
+struct WheelContact {
+  double r = 0;     // rolling radius at the contact point [m]
+  double xi_x = 0;  // longitudinal creepage [-]
+  double xi_y = 0;  // lateral creepage [-]
+  double N = 0;     // normal load [N] (<= 0: lifted)
+  double Fx = 0;    // longitudinal creep force [N]
+  double Fy = 0;    // lateral creep force [N]
+  double u = 0;     // normalised creepage of the creep law [-]
+  double Fcx = 0;   // longitudinal unbalance force [N]
+};
+
+// All forces at one instant: the workspace shared by the right-hand side and the
+// derived outputs, so that both use one code path.
+struct Forces {
+  WheelContact wheel[2];
+  double F_flange = 0;  // flange force F_T on the wheelset [N]
+  FlangeBranch branch = FlangeBranch::Free;
+};
+
+// Wheel-fixed angle of the material point in contact, sigma_c = (-Omega t) mod 2*pi [rad].
+inline double contact_angle(const Model& m, double t) noexcept {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  const double s = -m.Omega * t;
+  return s - two_pi * std::floor(s / two_pi);
+}
+
+// Evaluates every force at state x and time t [s] with the flange law on `branch`.
+inline void evaluate_forces(const Model& m, const State& x, double t, FlangeBranch branch,
+                            Forces& f) noexcept {
+  const Parameters& p = m.p;
+  const double theta = m.Omega * t;
+  const double s_th = std::sin(theta), c_th = std::cos(theta);
+  // mass angles: vartheta_L = theta, vartheta_R = theta + beta (angle addition, no 2nd sincos)
+  const double sin_v[2] = {s_th, s_th * m.cos_beta + c_th * m.sin_beta};
+  const double cos_v[2] = {c_th, c_th * m.cos_beta - s_th * m.sin_beta};
+
+  const double y = x[Y];
+  const double xi_x_common = x[XDOT] * m.inv_v;
+  const double yaw_term = p.b0 * x[PSIDOT] * m.inv_v;
+  const double xi_y = x[YDOT] * m.inv_v - x[PSI];
+  double sigma_c = 0.0;
+  if (!m.round_wheels) sigma_c = contact_angle(m, t);
+
+  for (int j = 0; j < 2; ++j) {
+    WheelContact& w = f.wheel[j];
+    const double s = wheel_sign[j];
+    const double R = m.round_wheels ? m.rbar : m.profile[j].radius_at(sigma_c);
+    w.r = R + s * p.lambda * y;
+    w.xi_x = xi_x_common - s * yaw_term + (m.rbar - w.r) * m.inv_rbar;
+    w.xi_y = xi_y;
+    const UnbalanceForce ub = unbalance_force(m.F_c[j], sin_v[j], cos_v[j]);
+    w.Fcx = ub.Fcx;
+    w.N = p.N0 + ub.dN;
+    const CreepForce cf = creep_force(m.creep, w.xi_x, w.xi_y, w.N);
+    w.Fx = cf.Fx;
+    w.Fy = cf.Fy;
+    w.u = cf.u;
+  }
+  f.branch = branch;
+  f.F_flange = flange_force(y, p.k0, p.delta, branch);
+}
+
+// Accelerations from the forces (MODEL.md section 7): returns {xddot, yddot, psiddot}.
+struct Accelerations {
+  double xddot, yddot, psiddot;  // [m/s^2], [m/s^2], [rad/s^2]
+};
+
+inline Accelerations accelerations(const Model& m, const State& x, const Forces& f) noexcept {
+  const WheelContact& L = f.wheel[LEFT];
+  const WheelContact& R = f.wheel[RIGHT];
+  const double Fcx_sum = L.Fcx + R.Fcx;
+  Accelerations a;
+  a.xddot = (-m.two_s_x * x[X] - m.two_k_x * x[XDOT] + L.Fx + R.Fx + Fcx_sum) * m.inv_m;
+  a.psiddot = (-m.yaw_stiffness * x[PSI] - m.yaw_damping * x[PSIDOT] +
+               m.p.b0 * (R.Fx - L.Fx) + m.p.b0 * (R.Fcx - L.Fcx)) *
+              m.inv_I;
+  a.yddot = (-m.two_s_y * x[Y] - m.two_k_y * x[YDOT] + L.Fy + R.Fy + f.F_flange +
+             std::sin(x[PSI]) * Fcx_sum) *
+            m.inv_m;
+  return a;
+}
+
+// Right-hand side dx/dt = f(x, t) on a given flange branch.
+inline void rhs(const Model& m, const State& x, double t, FlangeBranch branch, State& dxdt) noexcept {
+  Forces f;
+  evaluate_forces(m, x, t, branch, f);
+  const Accelerations a = accelerations(m, x, f);
+  dxdt[X] = x[XDOT];
+  dxdt[Y] = x[YDOT];
+  dxdt[PSI] = x[PSIDOT];
+  dxdt[XDOT] = a.xddot;
+  dxdt[YDOT] = a.yddot;
+  dxdt[PSIDOT] = a.psiddot;
+}
+
+// Derived outputs of MODEL.md sections 7 and 8 at one instant (SI units).
+struct Outputs {
+  double N[2], Fx[2], Fy[2];  // normal loads, creep forces [N]
+  double xi_x[2], xi_y[2];    // creepages [-]
+  double F_flange;            // flange force [N]
+  double Y[2];                // guiding force per wheel [N]
+  double YQ[2];               // derailment quotient Y/Q (0 while the wheel is lifted) [-]
+  double SumY;                // track-shifting force Y_L + Y_R [N]
+  double P[2];                // frictional power per wheel [W]
+  double yddot;               // lateral acceleration [m/s^2]
+  bool lifted[2];             // N <= 0
+};
+
+inline Outputs evaluate_outputs(const Model& m, const State& x, double t,
+                                FlangeBranch branch) noexcept {
+  Forces f;
+  evaluate_forces(m, x, t, branch, f);
+  const Accelerations a = accelerations(m, x, f);
+  Outputs o;
+  for (int j = 0; j < 2; ++j) {
+    const WheelContact& w = f.wheel[j];
+    o.N[j] = w.N;
+    o.Fx[j] = w.Fx;
+    o.Fy[j] = w.Fy;
+    o.xi_x[j] = w.xi_x;
+    o.xi_y[j] = w.xi_y;
+    o.Y[j] = w.Fy;
+    o.P[j] = -m.v * (w.Fx * w.xi_x + w.Fy * w.xi_y);
+    o.lifted[j] = !(w.N > 0.0);
+  }
+  o.F_flange = f.F_flange;
+  // the flange force acts through the flanging wheel (L for y > delta, R for y < -delta)
+  if (branch == FlangeBranch::Left) o.Y[LEFT] += f.F_flange;
+  if (branch == FlangeBranch::Right) o.Y[RIGHT] += f.F_flange;
+  for (int j = 0; j < 2; ++j) o.YQ[j] = o.lifted[j] ? 0.0 : o.Y[j] / o.N[j];
+  o.SumY = o.Y[LEFT] + o.Y[RIGHT];
+  o.yddot = a.yddot;
+  return o;
+}
+
+inline Outputs evaluate_outputs(const Model& m, const State& x, double t) noexcept {
+  return evaluate_outputs(m, x, t, flange_branch(x[Y], m.p.delta));
+}
+
+// The wheelset as a dynamical system for the integrators.
+// Plain use: sys(x, dxdt, t), with the flange branch chosen from y (MODEL.md section 6).
+// Switched use (an event-locating integrator): the two switching functions
+// g0 = y - delta and g1 = y + delta define the flange regions; set_region() locks the
+// branch to the region given by their signs, so that within a step the right-hand side
+// is the smooth extension of one branch.
+class WheelsetSystem {
+ public:
+  using state_type = State;
+  static constexpr int n_switching = 2;
+
+  explicit WheelsetSystem(const Model& model) noexcept : m_(&model) {}
+
+  void operator()(const State& x, State& dxdt, double t) const noexcept {
+    const FlangeBranch br = locked_ ? branch_ : flange_branch(x[Y], m_->p.delta);
+    rhs(*m_, x, t, br, dxdt);
+  }
+
+  std::array<double, n_switching> switching_functions(const State& x, double /*t*/) const noexcept {
+    return {x[Y] - m_->p.delta, x[Y] + m_->p.delta};
+  }
+  // signs[i] is the side (+1 or -1) of switching function i that the motion is on.
+  void set_region(const std::array<int, n_switching>& signs) noexcept {
+    locked_ = true;
+    branch_ = signs[0] > 0 ? FlangeBranch::Left
+                           : (signs[1] < 0 ? FlangeBranch::Right : FlangeBranch::Free);
+  }
+  void unlock() noexcept { locked_ = false; }
+  bool locked() const noexcept { return locked_; }
+  FlangeBranch branch() const noexcept { return branch_; }
+  const Model& model() const noexcept { return *m_; }
+
+ private:
+  const Model* m_;
+  bool locked_ = false;
+  FlangeBranch branch_ = FlangeBranch::Free;
+};
+
+}  // namespace wheelset

@@ -1,0 +1,22 @@
+#pragma once
+// Rotating unbalance of an eccentric wheel (MODEL.md section 5, paper eq. 9 corrected).
+// A wheel whose gravity point sits e [m] off the axle, spinning at Omega [rad/s], carries
+// a centrifugal force of magnitude F_c = m_w * e * Omega^2 [N] that turns with it.
+
+namespace wheelset {
+
+struct UnbalanceForce {
+  double Fcx;  // longitudinal component on the wheelset [N]
+  double dN;   // change of the normal load [N] (positive: mass pointing down)
+};
+
+// F_c: magnitude [N]; sin/cos of the mass angle vartheta = theta + sigma_e [-].
+inline UnbalanceForce unbalance_force(double F_c, double sin_vartheta, double cos_vartheta) noexcept {
+  return {-F_c * sin_vartheta, F_c * cos_vartheta};
+}
+
+inline double unbalance_magnitude(double m_w, double e, double Omega) noexcept {
+  return m_w * e * Omega * Omega;
+}
+
+}  // namespace wheelset

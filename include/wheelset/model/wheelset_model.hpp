@@ -1,0 +1,47 @@
+#pragma once
+// The constant description of one simulated wheelset: parameters, speed, wheel radius
+// profiles, and the constants derived from them, folded once so that the right-hand
+// side does no repeated arithmetic. Built by make_model(); never changed during a run
+// (the wear loop builds a new Model after each wear step).
+
+#include "wheelset/contact/creep_force.hpp"
+#include "wheelset/model/parameters.hpp"
+#include "wheelset/model/wheel_profile.hpp"
+
+namespace wheelset {
+
+enum Wheel : int { LEFT = 0, RIGHT = 1 };
+inline constexpr double wheel_sign[2] = {+1.0, -1.0};  // s_L, s_R (MODEL.md section 1)
+
+struct Model {
+  Parameters p;
+  double v = 0.0;  // forward speed [m/s]
+  WheelProfile profile[2] = {WheelProfile(0.4572, 60), WheelProfile(0.4572, 60)};
+
+  // derived constants
+  double m = 0.0;           // wheelset mass 2*m_w [kg]
+  double inv_m = 0.0;       // [1/kg]
+  double inv_I = 0.0;       // [1/(kg m^2)]
+  double inv_v = 0.0;       // [s/m]
+  double rbar = 0.0;        // reference rolling radius [m]
+  double inv_rbar = 0.0;    // [1/m]
+  double Omega = 0.0;       // wheel spin rate v/rbar [rad/s]
+  double F_c[2] = {0, 0};   // unbalance force magnitudes [N]
+  double cos_beta = 1.0, sin_beta = 0.0;
+  double two_s_x = 0, two_k_x = 0, two_s_y = 0, two_k_y = 0;  // [N/m], [N s/m]
+  double yaw_stiffness = 0.0;  // 2 s_x d^2 [N m/rad]
+  double yaw_damping = 0.0;    // 2 k_x d^2 [N m s/rad]
+  CreepConstants creep{};
+  bool round_wheels = true;
+};
+
+// Builds a model for new (round, radius r0) wheels. Throws std::invalid_argument on a
+// non-physical parameter or speed.
+Model make_model(const Parameters& p, double speed);
+// Builds a model with given wheel profiles (both with p.n_seg segments).
+Model make_model(const Parameters& p, double speed, WheelProfile left, WheelProfile right);
+
+// Rotation period of the wheels 2*pi/Omega [s].
+double rotation_period(const Model& m);
+
+}  // namespace wheelset

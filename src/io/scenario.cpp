@@ -1,0 +1,303 @@
+#include "wheelset/io/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "wheelset/io/units.hpp"
+
+namespace wheelset {
+
+const char* to_string(Method m) noexcept {
+  switch (m) {
+    case Method::Euler: return "euler";
+    case Method::RK4: return "rk4";
+    case Method::DormandPrince: return "dopri5";
+  }
+  return "?";
+}
+
+Scenario default_scenario() {
+  Scenario s;
+  s.name = "paper-fig8-default";
+  s.description = "v = 25 m/s, e = 0.2 mm on both wheels, beta = 45 deg, 1 mm initial offset";
+  s.parameters.e_L = 0.2e-3;
+  s.parameters.e_R = 0.2e-3;
+  s.parameters.beta = 45.0 * 3.14159265358979323846 / 180.0;
+  s.initial[Y] = 1e-3;
+  return s;
+}
+
+namespace {
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string suggestion(std::string_view key, const std::vector<std::string>& known) {
+  std::string best;
+  std::size_t best_d = 1000;
+  for (const auto& k : known) {
+    const std::size_t d = edit_distance(key, k);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  if (best_d <= std::max<std::size_t>(2, key.size() / 3)) return " (did you mean '" + best + "'?)";
+  return {};
+}
+
+// One key a section accepts, and how to store its value.
+struct Field {
+  std::string name;
+  enum Type { Quantity, Integer, Boolean, String } type;
+  std::string kind;  // quantity kind for units::parse_as
+  std::function<void(Scenario&, double)> set_number;
+  std::function<void(Scenario&, const std::string&)> set_string;
+  std::function<std::string(double)> check;  // empty string when admissible
+};
+
+std::string positive(double v) { return v > 0.0 ? std::string() : "must be > 0"; }
+std::string finite(double) { return {}; }
+
+struct Section {
+  std::string name;
+  std::vector<Field> fields;
+};
+
+std::vector<Section> schema() {
+  std::vector<Section> sections;
+
+  Section meta{"scenario", {}};
+  meta.fields.push_back({"name", Field::String, "", {}, [](Scenario& s, const std::string& v) { s.name = v; }, {}});
+  meta.fields.push_back({"description", Field::String, "", {},
+                         [](Scenario& s, const std::string& v) { s.description = v; }, {}});
+  sections.push_back(meta);
+
+  Section params{"parameters", {}};
+  for (const ParameterInfo& info : parameter_table()) {
+    const std::string name(info.name);
+    Field f{name, info.field == nullptr ? Field::Integer : Field::Quantity, std::string(info.dimension),
+            [name](Scenario& s, double v) { set_parameter(s.parameters, name, v); }, {},
+            [&info](double v) { return check_parameter(info, v); }};
+    params.fields.push_back(f);
+  }
+  sections.push_back(params);
+
+  Section initial{"initial", {}};
+  const char* kinds[state_size] = {"length", "length", "angle", "speed", "speed", "angular_velocity"};
+  for (int i = 0; i < state_size; ++i)
+    initial.fields.push_back({std::string(state_names[i]), Field::Quantity, kinds[i],
+                              [i](Scenario& s, double v) { s.initial[i] = v; }, {}, finite});
+  sections.push_back(initial);
+
+  Section run{"run", {}};
+  run.fields.push_back({"speed", Field::Quantity, "speed", [](Scenario& s, double v) { s.speed = v; }, {}, positive});
+  run.fields.push_back({"duration", Field::Quantity, "time", [](Scenario& s, double v) { s.duration = v; }, {}, positive});
+  run.fields.push_back({"derail_limit", Field::Quantity, "length",
+                        [](Scenario& s, double v) { s.derail_limit = v; }, {}, positive});
+  sections.push_back(run);
+
+  Section integ{"integrator", {}};
+  integ.fields.push_back({"method", Field::String, "", {},
+                          [](Scenario& s, const std::string& v) {
+                            if (v == "euler") s.integrator.method = Method::Euler;
+                            else if (v == "rk4") s.integrator.method = Method::RK4;
+                            else if (v == "dopri5") s.integrator.method = Method::DormandPrince;
+                            else throw std::invalid_argument("must be one of \"euler\", \"rk4\", \"dopri5\" (got \"" + v + "\")");
+                          },
+                          {}});
+  integ.fields.push_back({"dt", Field::Quantity, "time",
+                          [](Scenario& s, double v) { s.integrator.dt = v; s.integrator.dt_given = true; }, {}, positive});
+  integ.fields.push_back({"rtol", Field::Quantity, "dimensionless",
+                          [](Scenario& s, double v) { s.integrator.rtol = v; }, {},
+                          [](double v) -> std::string {
+                            // below ~100 machine epsilons the error estimate is round-off
+                            if (!(v >= 1e-13)) return "must be >= 1e-13 (double precision cannot meet a tighter relative tolerance)";
+                            if (!(v < 1.0)) return "must be < 1";
+                            return {};
+                          }});
+  integ.fields.push_back({"atol", Field::Quantity, "dimensionless",
+                          [](Scenario& s, double v) { s.integrator.atol = v; }, {},
+                          [](double v) -> std::string {
+                            if (!(v > 0.0)) return "must be > 0";
+                            if (!(v >= 1e-20)) return "must be >= 1e-20";
+                            return {};
+                          }});
+  integ.fields.push_back({"max_step", Field::Quantity, "time",
+                          [](Scenario& s, double v) { s.integrator.max_step = v; }, {}, positive});
+  integ.fields.push_back({"adaptive", Field::Boolean, "", [](Scenario& s, double v) { s.integrator.adaptive = v != 0.0; }, {}, {}});
+  integ.fields.push_back({"locate_events", Field::Boolean, "",
+                          [](Scenario& s, double v) { s.integrator.locate_events = v != 0.0; }, {}, {}});
+  sections.push_back(integ);
+
+  Section out{"output", {}};
+  out.fields.push_back({"interval", Field::Quantity, "time",
+                        [](Scenario& s, double v) { s.output_interval = v; }, {}, positive});
+  sections.push_back(out);
+  return sections;
+}
+
+std::string where(const std::string& source, const toml::source_region& r) {
+  std::string w = source;
+  if (r.begin.line > 0) {
+    w.push_back(':');
+    w.append(std::to_string(r.begin.line));
+  }
+  return w;
+}
+
+std::string describe(const toml::node& n) {
+  if (n.is_string()) return "\"" + n.as_string()->get() + "\"";
+  if (n.is_integer()) return std::to_string(n.as_integer()->get());
+  if (n.is_floating_point()) {
+    std::ostringstream o;
+    o << n.as_floating_point()->get();
+    return o.str();
+  }
+  if (n.is_boolean()) return n.as_boolean()->get() ? "true" : "false";
+  if (n.is_table()) return "a table";
+  if (n.is_array()) return "an array";
+  return "a date/time";
+}
+
+}  // namespace
+
+void validate(const Scenario& s) {
+  const std::string& src = s.source;
+  auto fail = [&](const std::string& key, const std::string& why) {
+    throw ScenarioError(src + ": " + key + ": " + why);
+  };
+  try {
+    validate(s.parameters);
+  } catch (const std::invalid_argument& e) {
+    fail("parameters", e.what());
+  }
+  if (!(std::isfinite(s.speed) && s.speed > 0.0)) fail("run.speed", "must be > 0");
+  if (!(std::isfinite(s.duration) && s.duration > 0.0)) fail("run.duration", "must be > 0");
+  if (!(s.derail_limit > s.parameters.delta))
+    fail("run.derail_limit", "must be larger than the flange clearance parameters.delta");
+  for (int i = 0; i < state_size; ++i)
+    if (!std::isfinite(s.initial[i])) fail("initial." + std::string(state_names[i]), "must be finite");
+  if (std::abs(s.initial[Y]) >= s.derail_limit) fail("initial.y", "must be inside run.derail_limit");
+  const auto& in = s.integrator;
+  if (in.method != Method::DormandPrince || !in.adaptive) {
+    if (!(in.dt > 0.0) || in.dt > s.duration) fail("integrator.dt", "must be > 0 and <= run.duration");
+    const double ratio = s.output_interval / in.dt;
+    if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio)
+      fail("output.interval", "must be a whole multiple of integrator.dt for a fixed-step method");
+  }
+  if (s.duration / s.output_interval > 1e9) fail("output.interval", "gives more than 1e9 output rows");
+  if (in.method == Method::DormandPrince && in.adaptive && s.duration / in.max_step > 1e10)
+    fail("integrator.max_step", "allows more than 1e10 steps");
+  if (in.method != Method::DormandPrince && s.duration / in.dt > 1e11)
+    fail("integrator.dt", "needs more than 1e11 steps");
+}
+
+Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    std::string msg(e.description());
+    throw ScenarioError(where(source, e.source()) + ": malformed TOML: " + msg);
+  }
+  Scenario s;  // defaults of MODEL.md and of the run
+  s.source = source;
+  const std::vector<Section> sections = schema();
+  std::vector<std::string> section_names;
+  for (const auto& sec : sections) section_names.push_back(sec.name);
+
+  for (auto&& [key, node] : root) {
+    const std::string k(key.str());
+    auto sec = std::find_if(sections.begin(), sections.end(), [&](const Section& x) { return x.name == k; });
+    if (sec == sections.end())
+      throw ScenarioError(where(source, node.source()) + ": unknown section '" + k + "'" +
+                          suggestion(k, section_names));
+    const toml::table* tbl = node.as_table();
+    if (tbl == nullptr)
+      throw ScenarioError(where(source, node.source()) + ": '" + k + "' must be a table ([" + k + "])");
+    std::vector<std::string> field_names;
+    for (const auto& f : sec->fields) field_names.push_back(f.name);
+    for (auto&& [fkey, value] : *tbl) {
+      const std::string fk(fkey.str());
+      const std::string full = k + "." + fk;
+      const std::string at = where(source, value.source());
+      auto field = std::find_if(sec->fields.begin(), sec->fields.end(),
+                                [&](const Field& f) { return f.name == fk; });
+      if (field == sec->fields.end())
+        throw ScenarioError(at + ": unknown key '" + full + "'" + suggestion(fk, field_names));
+      auto bad_type = [&](const std::string& want) {
+        throw ScenarioError(at + ": " + full + ": expected " + want + ", got " + describe(value));
+      };
+      try {
+        switch (field->type) {
+          case Field::String:
+            if (!value.is_string()) bad_type("a string");
+            field->set_string(s, value.as_string()->get());
+            break;
+          case Field::Boolean:
+            if (!value.is_boolean()) bad_type("true or false");
+            field->set_number(s, value.as_boolean()->get() ? 1.0 : 0.0);
+            break;
+          case Field::Integer: {
+            if (!value.is_integer()) bad_type("a whole number");
+            const double v = static_cast<double>(value.as_integer()->get());
+            if (field->check) {
+              const std::string why = field->check(v);
+              if (!why.empty()) throw std::invalid_argument(why + " (got " + describe(value) + ")");
+            }
+            field->set_number(s, v);
+            break;
+          }
+          case Field::Quantity: {
+            double v = 0.0;
+            if (value.is_integer()) v = static_cast<double>(value.as_integer()->get());
+            else if (value.is_floating_point()) v = value.as_floating_point()->get();
+            else if (value.is_string()) v = units::parse_as(value.as_string()->get(), field->kind);
+            else bad_type("a number (SI) or a quantity string such as \"0.2 mm\"");
+            if (!std::isfinite(v)) throw std::invalid_argument("must be a finite number (got " + describe(value) + ")");
+            if (field->check) {
+              const std::string why = field->check(v);
+              if (!why.empty()) throw std::invalid_argument(why + " (got " + describe(value) + ")");
+            }
+            field->set_number(s, v);
+            break;
+          }
+        }
+      } catch (const std::invalid_argument& e) {
+        throw ScenarioError(at + ": " + full + ": " + e.what());
+      }
+    }
+  }
+  validate(s);
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path + ": cannot open scenario file");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw ScenarioError(path + ": cannot read scenario file");
+  return parse_scenario(buf.str(), path);
+}
+
+}  // namespace wheelset

@@ -1,0 +1,51 @@
+#include "wheelset/model/wheelset_model.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "wheelset/model/unbalance.hpp"
+
+namespace wheelset {
+
+Model make_model(const Parameters& p, double speed) {
+  validate(p);
+  return make_model(p, speed, WheelProfile(p.r0, p.n_seg), WheelProfile(p.r0, p.n_seg));
+}
+
+Model make_model(const Parameters& p, double speed, WheelProfile left, WheelProfile right) {
+  validate(p);
+  if (!std::isfinite(speed) || !(speed > 0.0))
+    throw std::invalid_argument("speed must be finite and > 0");
+  Model m;
+  m.p = p;
+  m.v = speed;
+  m.profile[LEFT] = std::move(left);
+  m.profile[RIGHT] = std::move(right);
+  m.m = 2.0 * p.m_w;
+  m.inv_m = 1.0 / m.m;
+  m.inv_I = 1.0 / p.I;
+  m.inv_v = 1.0 / speed;
+  // MODEL.md section 1: rbar is the mean of both wheels' mean radii (r0 when new).
+  m.rbar = 0.5 * (m.profile[LEFT].mean_radius() + m.profile[RIGHT].mean_radius());
+  m.inv_rbar = 1.0 / m.rbar;
+  m.Omega = speed / m.rbar;
+  m.F_c[LEFT] = unbalance_magnitude(p.m_w, p.e_L, m.Omega);
+  m.F_c[RIGHT] = unbalance_magnitude(p.m_w, p.e_R, m.Omega);
+  m.cos_beta = std::cos(p.beta);
+  m.sin_beta = std::sin(p.beta);
+  m.two_s_x = 2.0 * p.s_x;
+  m.two_k_x = 2.0 * p.k_x;
+  m.two_s_y = 2.0 * p.s_y;
+  m.two_k_y = 2.0 * p.k_y;
+  m.yaw_stiffness = 2.0 * p.s_x * p.d * p.d;
+  m.yaw_damping = 2.0 * p.k_x * p.d * p.d;
+  m.creep = make_creep_constants(p.G, p.a, p.b, p.h1, p.h2, p.mu);
+  m.round_wheels = m.profile[LEFT].is_round() && m.profile[RIGHT].is_round() &&
+                   m.profile[LEFT].mean_radius() == m.profile[RIGHT].mean_radius();
+  return m;
+}
+
+double rotation_period(const Model& m) { return 2.0 * std::numbers::pi / m.Omega; }
+
+}  // namespace wheelset
