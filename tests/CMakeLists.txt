@@ -1,1 +1,37 @@
-# tests added below
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per concern; each test case is registered with CTest.
+function(wheelset_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE wheelset_core GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    WHEELSET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    WHEELSET_BINARY="$<TARGET_FILE:wheelset>")
+  add_dependencies(${name} wheelset)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# --- engine (issue: dynamics engine) ---
+wheelset_add_gtest(test_contact unit/test_creep_force.cpp unit/test_flange_force.cpp unit/test_unbalance.cpp)
+wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_profile.cpp)
+wheelset_add_gtest(test_integrate unit/test_integrators.cpp)
+wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
+# --- wear: add below ---
+# --- stability: add below ---
+
+# Independent SciPy reference (tests/reference): its own self-test, then the C++ tool
+# against it on three scenarios, to 1e-6 relative (see tests/reference/README.md).
+set(WHEELSET_PYTHON /usr/bin/python3 CACHE FILEPATH "Debian's python3 with numpy and scipy")
+add_test(NAME reference.selftest
+         COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/selftest_ref.py)
+foreach(case ref_flange_contact ref_gpe_beta ref_large_gpe_high_speed)
+  add_test(NAME reference.compare.${case}
+           COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/compare_run.py
+                   --wheelset $<TARGET_FILE:wheelset>
+                   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/${case}.toml
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/reference/${case}
+                   --rtol 1e-6)
+  set_tests_properties(reference.compare.${case} PROPERTIES TIMEOUT 600)
+endforeach()

@@ -87,13 +87,15 @@ struct Accelerations {
 inline Accelerations accelerations(const Model& m, const State& x, const Forces& f) noexcept {
   const WheelContact& L = f.wheel[LEFT];
   const WheelContact& R = f.wheel[RIGHT];
+  // left/right pairs are summed first so that mirroring the state mirrors the result
+  // bit for bit (floating-point addition is commutative but not associative)
   const double Fcx_sum = L.Fcx + R.Fcx;
   Accelerations a;
-  a.xddot = (-m.two_s_x * x[X] - m.two_k_x * x[XDOT] + L.Fx + R.Fx + Fcx_sum) * m.inv_m;
+  a.xddot = (-m.two_s_x * x[X] - m.two_k_x * x[XDOT] + (L.Fx + R.Fx) + Fcx_sum) * m.inv_m;
   a.psiddot = (-m.yaw_stiffness * x[PSI] - m.yaw_damping * x[PSIDOT] +
                m.p.b0 * (R.Fx - L.Fx) + m.p.b0 * (R.Fcx - L.Fcx)) *
               m.inv_I;
-  a.yddot = (-m.two_s_y * x[Y] - m.two_k_y * x[YDOT] + L.Fy + R.Fy + f.F_flange +
+  a.yddot = (-m.two_s_y * x[Y] - m.two_k_y * x[YDOT] + (L.Fy + R.Fy) + f.F_flange +
              std::sin(x[PSI]) * Fcx_sum) *
             m.inv_m;
   return a;
