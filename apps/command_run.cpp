@@ -86,8 +86,7 @@ void register_run(CLI::App& app) {
       "beta = 45 deg, y(0) = 1 mm, 5 s, Dormand-Prince 5(4). Derailment (|y| beyond\n"
       "run.derail_limit), wheel lift and numerical blow-up are reported results (exit 0);\n"
       "bad input exits 2 with a one-line message and writes nothing.");
-  run->add_option("scenario", opts->scenario, "Scenario file (TOML); see examples/ and docs/scenario.md")
-      ->check(CLI::ExistingFile);
+  run->add_option("scenario", opts->scenario, "Scenario file (TOML); see examples/ and docs/scenario.md");
   run->add_option("--out,-o", opts->out, "Output directory (created if missing)")->capture_default_str();
   run->add_flag("--quiet,-q", opts->quiet, "Do not print the summary");
   run->add_flag("--no-progress", opts->no_progress, "Never show the progress bar");

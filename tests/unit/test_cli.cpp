@@ -1,0 +1,158 @@
+// The `wheelset run` front end, driven as a user would: exit codes, messages, files.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(WHEELSET_BINARY) + " " + args + " 2>&1";
+  Result r{-1, {}};
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) r.output += buf;
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("wheelset_cli_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path write(const fs::path& dir, const std::string& text) {
+  const fs::path f = dir / "scenario.toml";
+  std::ofstream(f) << text;
+  return f;
+}
+
+std::string read(const fs::path& f) {
+  std::ifstream in(f);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool empty_dir(const fs::path& d) { return !fs::exists(d) || fs::is_empty(d); }
+
+}  // namespace
+
+TEST(Cli, HelpDocumentsTheOptions) {
+  const Result top = run("--help");
+  EXPECT_EQ(top.code, 0);
+  EXPECT_NE(top.output.find("run"), std::string::npos);
+  const Result r = run("run --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* opt : {"--out", "--quiet", "--no-progress", "scenario"})
+    EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
+  const Result v = run("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_NE(v.output.find("wheelset"), std::string::npos);
+}
+
+TEST(Cli, DefaultRunWritesTheDocumentedFiles) {
+  const fs::path d = scratch("default");
+  const Result r = run("run --out " + (d / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string csv = read(d / "out" / "timeseries.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header.rfind("t,x,y,psi,xdot,ydot,psidot,N_L,N_R,Fx_L,Fx_R,Fy_L,Fy_R,F_flange,YQ_L,YQ_R,SumY,P_L,P_R,yddot", 0), 0u)
+      << header;
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  const std::string json = read(d / "out" / "summary.json");
+  for (const char* key : {"\"max_abs_y\"", "\"flange_contact_fraction\"", "\"max_YQ\"", "\"max_SumY\"",
+                          "\"wheel_lift\"", "\"derailed\"", "\"steps\"", "\"wall_time_s\"", "\"parameters\"",
+                          "\"m_w\"", "\"n_seg\"", "\"speed\"", "\"initial_state\""})
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  // no temporary files left behind
+  for (const auto& e : fs::directory_iterator(d / "out"))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(Cli, DerailmentIsAReportedResult) {
+  const fs::path d = scratch("derail");
+  const fs::path f = write(d, R"(
+[run]
+speed = "30 m/s"
+duration = "1 s"
+derail_limit = "10 mm"
+[initial]
+y = "8 mm"
+ydot = "1.5 m/s"
+)");
+  const Result r = run("run " + f.string() + " --out " + (d / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string json = read(d / "out" / "summary.json");
+  EXPECT_NE(json.find("\"derailed\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"status\": \"derailed\""), std::string::npos);
+  const std::string csv = read(d / "out" / "timeseries.csv");
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_EQ(csv.find("inf"), std::string::npos);
+}
+
+struct BadCase {
+  const char* name;
+  const char* toml;
+  const char* expected;  // must appear in the message
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CliBadInput, ExitsNonZeroNamesTheProblemAndWritesNothing) {
+  const BadCase& c = GetParam();
+  const fs::path d = scratch(c.name);
+  const fs::path f = write(d, c.toml);
+  const fs::path out = d / "out";
+  const Result r = run("run " + f.string() + " --out " + out.string());
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find(c.expected), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("scenario.toml"), std::string::npos) << r.output;
+  // exactly one line of message
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_TRUE(empty_dir(out)) << "output written despite the error";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadInput,
+    ::testing::Values(BadCase{"unknown_key", "[parameters]\nmass = 3\n", "parameters.mass"},
+                      BadCase{"wrong_type", "[run]\nspeed = true\n", "run.speed"},
+                      BadCase{"negative_mass", "[parameters]\nm_w = \"-511 kg\"\n", "parameters.m_w"},
+                      BadCase{"zero_speed", "[run]\nspeed = 0\n", "run.speed"},
+                      BadCase{"nan", "[parameters]\nk0 = nan\n", "parameters.k0"},
+                      BadCase{"malformed", "[run\nspeed = 3\n", "malformed TOML"},
+                      BadCase{"wrong_unit", "[parameters]\ndelta = \"9.1 kg\"\n", "parameters.delta"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, MissingScenarioFileIsNamed) {
+  const fs::path d = scratch("missing");
+  const Result r = run("run " + (d / "nope.toml").string() + " --out " + (d / "out").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("nope.toml"), std::string::npos) << r.output;
+  EXPECT_TRUE(empty_dir(d / "out"));
+}
+
+TEST(Cli, UnwritableOutputIsReported) {
+  const fs::path d = scratch("unwritable");
+  std::ofstream(d / "file") << "x";
+  const Result r = run("run --out " + (d / "file" / "sub").string());
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.output.find("file"), std::string::npos) << r.output;
+}
