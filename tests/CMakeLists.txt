@@ -15,7 +15,7 @@ endfunction()
 
 # --- engine (issue: dynamics engine) ---
 wheelset_add_gtest(test_contact unit/test_creep_force.cpp unit/test_flange_force.cpp unit/test_unbalance.cpp)
-wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_profile.cpp)
+wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_profile.cpp unit/test_wheel_angle.cpp)
 wheelset_add_gtest(test_integrate unit/test_integrators.cpp)
 wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
 wheelset_add_gtest(test_cli unit/test_cli.cpp)

@@ -71,6 +71,10 @@ constexpr int switching_count() {
   else return 1;
 }
 
+// e^(-1/5) for the step-size controller, via log2/exp2 (cheaper than pow; the factor is
+// a heuristic, and this is still accurate to a few ulp).
+inline double inverse_fifth_root(double e) { return std::exp2(-0.2 * std::log2(e)); }
+
 inline int sign_of(double g) { return g > 0.0 ? 1 : (g < 0.0 ? -1 : 0); }
 
 }  // namespace detail
@@ -150,12 +154,12 @@ Statistics integrate_adaptive(DormandPrince54<Vec>& dp, Sys& sys, Vec& x, double
       const double e = detail::error_norm(err, x, x1, opt.rtol, opt.atol);
       if (!(e <= 1.0)) {  // also catches NaN
         ++st.rejected;
-        factor = std::isfinite(e) ? std::max(opt.fac_min, opt.safety * std::pow(e, -0.2)) : opt.fac_min;
+        factor = std::isfinite(e) ? std::max(opt.fac_min, opt.safety * detail::inverse_fifth_root(e)) : opt.fac_min;
         h *= factor;
         fac_max = 1.0;  // no growth right after a rejection
         continue;
       }
-      factor = e == 0.0 ? fac_max : std::clamp(opt.safety * std::pow(e, -0.2), opt.fac_min, fac_max);
+      factor = e == 0.0 ? fac_max : std::clamp(opt.safety * detail::inverse_fifth_root(e), opt.fac_min, fac_max);
       fac_max = opt.fac_max;
     } else if (!x1.allFinite()) {
       st.stop = Stop::NonFinite;
@@ -165,14 +169,16 @@ Statistics integrate_adaptive(DormandPrince54<Vec>& dp, Sys& sys, Vec& x, double
     bool crossed = false;
     if constexpr (switched) {
       if (events) {
-        // earliest sign change of any switching function within the step
-        dp.prepare_dense();
+        // earliest sign change of any switching function within the step; the midpoint
+        // (to catch a short excursion that enters and leaves within one step) comes from
+        // the cubic Hermite interpolant of the end values and slopes, which is cheap and
+        // O(h^4) accurate: good enough to detect, the root itself is then located on the
+        // full dense output
         double theta_first = 2.0;
         int which = -1;
         bool at_start = false;
         const auto g_begin = sys.switching_functions(x, t);
-        Vec xm;
-        dp.dense(t + 0.5 * h, xm);
+        const Vec xm = 0.5 * (x + x1) + (0.125 * h) * (dp.derivative_begin() - dp.derivative_end());
         const auto g_mid = sys.switching_functions(xm, t + 0.5 * h);
         const auto g_end = sys.switching_functions(x1, t + h);
         for (int i = 0; i < Sys::n_switching; ++i) {

@@ -58,32 +58,36 @@ class DormandPrince54 {
     t0_ = t0;
     h_ = h;
     dense_ready_ = false;
+    accepted_ = false;
   }
 
-  // Makes the dense output of the last trial step available (called by the driver for
-  // event location, and by accept()).
-  void prepare_dense() {
+  // Makes the dense output of the last trial/accepted step available. Called on demand
+  // (event location, dense()), so a run that never samples between steps pays nothing.
+  void prepare_dense() const {
     if (dense_ready_) return;
+    const Vec& k1 = accepted_ ? k1_prev_ : k1_;
     constexpr double d1 = -12715105075.0 / 11282082432.0, d3 = 87487479700.0 / 32700410799.0,
                      d4 = -10690763975.0 / 1880347072.0, d5 = 701980252875.0 / 199316789632.0,
                      d6 = -1453857185.0 / 822651844.0, d7 = 69997945.0 / 29380423.0;
     r1_ = x0_;
     r2_ = x1_ - x0_;
-    r3_ = h_ * k1_ - r2_;
+    r3_ = h_ * k1 - r2_;
     r4_ = r2_ - h_ * k7_ - r3_;
-    r5_ = h_ * (d1 * k1_ + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
+    r5_ = h_ * (d1 * k1 + d3 * k3_ + d4 * k4_ + d5 * k5_ + d6 * k6_ + d7 * k7_);
     dense_ready_ = true;
   }
 
-  // Accepts the last trial step: keeps its dense output and reuses its last stage as
-  // the first stage of the next step (FSAL).
+  // Accepts the last trial step: keeps what its dense output needs and reuses its last
+  // stage as the first stage of the next step (FSAL).
   void accept() {
-    prepare_dense();
+    if (!dense_ready_) k1_prev_ = k1_;
+    accepted_ = true;
     k1_ = k7_;
   }
 
-  // State at time t within the last trial/accepted step (prepare_dense() first).
+  // State at time t within the last trial/accepted step.
   void dense(double t, Vec& out) const {
+    prepare_dense();
     const double s = (t - t0_) / h_;
     const double s1 = 1.0 - s;
     out = r1_ + s * (r2_ + s1 * (r3_ + s * (r4_ + s1 * r5_)));
@@ -94,14 +98,18 @@ class DormandPrince54 {
   double step_size() const noexcept { return h_; }
   const Vec& state_begin() const noexcept { return x0_; }
   const Vec& state_end() const noexcept { return x1_; }
+  // Slopes at the start and end of the last trial step (before accept()).
   const Vec& derivative_begin() const noexcept { return k1_; }
+  const Vec& derivative_end() const noexcept { return k7_; }
 
  private:
   Vec k1_, k2_, k3_, k4_, k5_, k6_, k7_, tmp_;
+  Vec k1_prev_;  // first stage of the accepted step (k1_ already holds the next one)
   Vec x0_, x1_;
-  Vec r1_, r2_, r3_, r4_, r5_;
+  mutable Vec r1_, r2_, r3_, r4_, r5_;
   double t0_ = 0.0, h_ = 0.0;
-  bool dense_ready_ = false;
+  mutable bool dense_ready_ = false;
+  bool accepted_ = false;
 };
 
 }  // namespace wheelset::integrate

@@ -12,6 +12,7 @@
 #include "wheelset/contact/flange_force.hpp"
 #include "wheelset/model/state.hpp"
 #include "wheelset/model/unbalance.hpp"
+#include "wheelset/model/wheel_angle.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset {
@@ -43,12 +44,11 @@ inline double contact_angle(const Model& m, double t) noexcept {
   return s - two_pi * std::floor(s / two_pi);
 }
 
-// Evaluates every force at state x and time t [s] with the flange law on `branch`.
-inline void evaluate_forces(const Model& m, const State& x, double t, FlangeBranch branch,
-                            Forces& f) noexcept {
+// Evaluates every force at state x and time t [s] with the flange law on `branch`;
+// s_th, c_th are sin and cos of the wheel angle Omega*t.
+inline void evaluate_forces(const Model& m, const State& x, double t, double s_th, double c_th,
+                            FlangeBranch branch, Forces& f) noexcept {
   const Parameters& p = m.p;
-  const double theta = m.Omega * t;
-  const double s_th = std::sin(theta), c_th = std::cos(theta);
   // mass angles: vartheta_L = theta, vartheta_R = theta + beta (angle addition, no 2nd sincos)
   const double sin_v[2] = {s_th, s_th * m.cos_beta + c_th * m.sin_beta};
   const double cos_v[2] = {c_th, c_th * m.cos_beta - s_th * m.sin_beta};
@@ -79,10 +79,26 @@ inline void evaluate_forces(const Model& m, const State& x, double t, FlangeBran
   f.F_flange = flange_force(y, p.k0, p.delta, branch);
 }
 
+inline void evaluate_forces(const Model& m, const State& x, double t, FlangeBranch branch,
+                            Forces& f) noexcept {
+  const double theta = m.Omega * t;
+  evaluate_forces(m, x, t, std::sin(theta), std::cos(theta), branch, f);
+}
+
 // Accelerations from the forces (MODEL.md section 7): returns {xddot, yddot, psiddot}.
 struct Accelerations {
   double xddot, yddot, psiddot;  // [m/s^2], [m/s^2], [rad/s^2]
 };
+
+// sin(psi) for the yaw angle: yaw stays far below 0.01 rad in practice, where the
+// 5th-order Taylor polynomial is exact to round-off (next term psi^7/5040 < 2e-18).
+inline double sin_yaw(double psi) noexcept {
+  if (std::abs(psi) < 0.01) {
+    const double p2 = psi * psi;
+    return psi * (1.0 + p2 * (-1.0 / 6.0 + p2 * (1.0 / 120.0)));
+  }
+  return std::sin(psi);
+}
 
 inline Accelerations accelerations(const Model& m, const State& x, const Forces& f) noexcept {
   const WheelContact& L = f.wheel[LEFT];
@@ -96,15 +112,13 @@ inline Accelerations accelerations(const Model& m, const State& x, const Forces&
                m.p.b0 * (R.Fx - L.Fx) + m.p.b0 * (R.Fcx - L.Fcx)) *
               m.inv_I;
   a.yddot = (-m.two_s_y * x[Y] - m.two_k_y * x[YDOT] + (L.Fy + R.Fy) + f.F_flange +
-             std::sin(x[PSI]) * Fcx_sum) *
+             sin_yaw(x[PSI]) * Fcx_sum) *
             m.inv_m;
   return a;
 }
 
-// Right-hand side dx/dt = f(x, t) on a given flange branch.
-inline void rhs(const Model& m, const State& x, double t, FlangeBranch branch, State& dxdt) noexcept {
-  Forces f;
-  evaluate_forces(m, x, t, branch, f);
+// Right-hand side dx/dt = f(x, t) from evaluated forces.
+inline void rhs_from_forces(const Model& m, const State& x, const Forces& f, State& dxdt) noexcept {
   const Accelerations a = accelerations(m, x, f);
   dxdt[X] = x[XDOT];
   dxdt[Y] = x[YDOT];
@@ -112,6 +126,13 @@ inline void rhs(const Model& m, const State& x, double t, FlangeBranch branch, S
   dxdt[XDOT] = a.xddot;
   dxdt[YDOT] = a.yddot;
   dxdt[PSIDOT] = a.psiddot;
+}
+
+// Right-hand side dx/dt = f(x, t) on a given flange branch.
+inline void rhs(const Model& m, const State& x, double t, FlangeBranch branch, State& dxdt) noexcept {
+  Forces f;
+  evaluate_forces(m, x, t, branch, f);
+  rhs_from_forces(m, x, f, dxdt);
 }
 
 // Derived outputs of MODEL.md sections 7 and 8 at one instant (SI units).
@@ -169,11 +190,15 @@ class WheelsetSystem {
   using state_type = State;
   static constexpr int n_switching = 2;
 
-  explicit WheelsetSystem(const Model& model) noexcept : m_(&model) {}
+  explicit WheelsetSystem(const Model& model) noexcept : m_(&model), angle_(model.Omega) {}
 
   void operator()(const State& x, State& dxdt, double t) const noexcept {
     const FlangeBranch br = locked_ ? branch_ : flange_branch(x[Y], m_->p.delta);
-    rhs(*m_, x, t, br, dxdt);
+    double s, c;
+    angle_.sincos(t, s, c);
+    Forces f;
+    evaluate_forces(*m_, x, t, s, c, br, f);
+    rhs_from_forces(*m_, x, f, dxdt);
   }
 
   std::array<double, n_switching> switching_functions(const State& x, double /*t*/) const noexcept {
@@ -192,6 +217,7 @@ class WheelsetSystem {
 
  private:
   const Model* m_;
+  mutable WheelAngle angle_;  // workspace: cached sin/cos of the wheel angle grid
   bool locked_ = false;
   FlangeBranch branch_ = FlangeBranch::Free;
 };

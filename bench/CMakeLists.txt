@@ -1,0 +1,15 @@
+# Benchmarks (issue: speed). Built with -DWHEELSET_BUILD_BENCH=ON; run by bench/compare
+# and bench/run-micro. They measure, they do not assert: targets are judged from their
+# output (docs/performance.md), never by timed unit tests.
+find_package(benchmark REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only Boost.Odeint, for the side-by-side comparison
+
+add_executable(bench_micro micro.cpp)
+target_link_libraries(bench_micro PRIVATE wheelset_core benchmark::benchmark benchmark::benchmark_main)
+
+add_executable(bench_compare compare.cpp floor_rk4.cpp)
+target_link_libraries(bench_compare PRIVATE wheelset_core Boost::headers)
+
+# --- wear (issue: circumferential wear): the paper's wear case per 1,000 km; bench/wear_bench
+add_executable(bench_wear wear_bench.cpp)
+target_link_libraries(bench_wear PRIVATE wheelset_core benchmark::benchmark benchmark::benchmark_main)

@@ -1,0 +1,109 @@
+// Micro benchmarks of the hot path: one right-hand side, one step of each integrator,
+// and a macro run (10 s at 100 m/s).
+#include <benchmark/benchmark.h>
+
+#include "wheelset/analysis/simulation.hpp"
+#include "wheelset/integrate/adaptive.hpp"
+#include "wheelset/integrate/euler.hpp"
+#include "wheelset/integrate/rk4.hpp"
+#include "wheelset/model/equations_of_motion.hpp"
+
+using namespace wheelset;
+
+namespace {
+Model paper_model(double v = 25.0) {
+  Parameters p;
+  p.e_L = p.e_R = 0.2e-3;
+  p.beta = 0.785;
+  return make_model(p, v);
+}
+Model worn_model() {
+  Parameters p;
+  p.e_L = p.e_R = 0.2e-3;
+  std::vector<double> r(60);
+  for (int k = 0; k < 60; ++k) r[k] = 0.4572 + 1e-5 * std::cos(2 * 2 * M_PI * (k + 0.5) / 60);
+  return make_model(p, 25.0, WheelProfile(r), WheelProfile(r));
+}
+State start() {
+  State x = State::Zero();
+  x[Y] = 1e-3;
+  x[YDOT] = 1e-3;
+  return x;
+}
+}  // namespace
+
+static void BM_rhs(benchmark::State& st) {
+  const Model m = paper_model();
+  WheelsetSystem sys(m);
+  State x = start(), d;
+  double t = 0;
+  for (auto _ : st) {
+    sys(x, d, t);
+    t += 1e-5;
+    benchmark::DoNotOptimize(d);
+  }
+}
+BENCHMARK(BM_rhs);
+
+static void BM_rhs_worn_profile(benchmark::State& st) {
+  const Model m = worn_model();
+  WheelsetSystem sys(m);
+  State x = start(), d;
+  double t = 0;
+  for (auto _ : st) {
+    sys(x, d, t);
+    t += 1e-5;
+    benchmark::DoNotOptimize(d);
+  }
+}
+BENCHMARK(BM_rhs_worn_profile);
+
+template <class Stepper>
+static void BM_fixed_step(benchmark::State& st) {
+  const Model m = paper_model();
+  WheelsetSystem sys(m);
+  Stepper stepper;
+  State x = start();
+  double t = 0;
+  for (auto _ : st) {
+    stepper.do_step(sys, x, t, 1e-4);
+    t += 1e-4;
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_fixed_step<integrate::Euler<State>>)->Name("BM_euler_step");
+BENCHMARK(BM_fixed_step<integrate::RungeKutta4<State>>)->Name("BM_rk4_step");
+
+static void BM_dopri_trial_step(benchmark::State& st) {
+  const Model m = paper_model();
+  WheelsetSystem sys(m);
+  integrate::DormandPrince54<State> dp;
+  State x = start(), x1, err;
+  double t = 0;
+  dp.init(sys, x, t);
+  for (auto _ : st) {
+    dp.try_step(sys, x, t, 2e-4, x1, err);
+    dp.accept();
+    x = x1;
+    t += 2e-4;
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_dopri_trial_step);
+
+// Macro: 10 s simulated at 100 m/s with the default adaptive integrator, no output.
+static void BM_run_10s_at_100ms(benchmark::State& st) {
+  Scenario s;
+  s.speed = 100.0;
+  s.duration = 10.0;
+  s.initial[Y] = 5e-3;
+  s.parameters.e_L = s.parameters.e_R = 0.2e-3;
+  long steps = 0;
+  for (auto _ : st) {
+    const RunSummary r = simulate(s, {});
+    steps = r.steps;
+    benchmark::DoNotOptimize(r);
+  }
+  st.counters["steps"] = double(steps);
+}
+BENCHMARK(BM_run_10s_at_100ms)->Unit(benchmark::kMillisecond);

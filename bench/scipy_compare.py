@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""SciPy rows of bench/compare: solve_ivp (RK45, DOP853) on the independent Python
+reference model (tests/reference/wheelset_ref.py), tuned to the same measured accuracy
+as the C++ rows. Reads the JSON written by bench_compare (reference state, scale,
+target), prints one JSON row per method on stdout."""
+import json
+import os
+import sys
+import time
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "tests", "reference"))
+import wheelset_ref as ref  # noqa: E402
+
+
+def main():
+    cfg = json.load(open(sys.argv[1]))
+    p = ref.Params()
+    p.e_L = cfg["parameters"]["e_L"]
+    p.e_R = cfg["parameters"]["e_R"]
+    p.beta = cfg["parameters"]["beta"]
+    v = cfg["speed"]
+    if hasattr(p, "v"):
+        p.v = v
+    x0 = np.array(cfg["initial"])
+    xref = np.array(cfg["reference"])
+    scale = np.array(cfg["scale"])
+    t_end = cfg["t_end"]
+    target = cfg["target"]
+    branch = ref.flange_branch(p, x0[1])
+
+    def fun(t, s):
+        return ref.rhs(t, s, p, branch)
+
+    def run(method, rtol):
+        sol = solve_ivp(fun, (0.0, t_end), x0, method=method, rtol=rtol, atol=1e-4 * rtol)
+        return sol
+
+    for method in ("RK45", "DOP853"):
+        found = None
+        rtol = 1e-3
+        while rtol > 1e-13:
+            sol = run(method, rtol)
+            err = float(np.max(np.abs(sol.y[:, -1] - xref) / scale))
+            if sol.success and err <= target:
+                found = (rtol, sol, err)
+                break
+            rtol /= 2.0
+        if found is None:
+            print(json.dumps({"method": "scipy " + method, "setting": "target not reached",
+                              "steps": 0, "error": -1, "wall_s": -1}))
+            continue
+        rtol, sol, err = found
+        best = 1e300
+        for _ in range(3):
+            t0 = time.perf_counter()
+            run(method, rtol)
+            best = min(best, time.perf_counter() - t0)
+        print(json.dumps({"method": "scipy solve_ivp " + method, "setting": "rtol=%.3g" % rtol,
+                          "steps": int(len(sol.t) - 1), "error": err, "wall_s": best}))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,51 @@
+#pragma once
+// sin and cos of the wheel angle theta = Omega * t [rad], cheaply and reproducibly.
+//
+// theta is split as theta = a_k + d with a_k = k * (2*pi/16) on a fixed grid and
+// |d| <= pi/16; sin/cos(a_k) come from the library once per grid cell (cached), and
+// sin/cos(d) from Taylor polynomials that are exact to round-off for |d| < 0.2.
+// The result depends only on t, never on the order of calls, so runs stay bitwise
+// reproducible (resume, thread counts); it differs from std::sin(Omega*t) by a few ulp.
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace wheelset {
+
+class WheelAngle {
+ public:
+  explicit WheelAngle(double Omega = 0.0) noexcept : Omega_(Omega) {}
+
+  void sincos(double t, double& s, double& c) noexcept {
+    constexpr double cell = 2.0 * std::numbers::pi / 16.0;
+    constexpr double inv_cell = 16.0 / (2.0 * std::numbers::pi);
+    const double theta = Omega_ * t;
+    // nearest grid index; a cast instead of nearbyint() keeps it inline (|theta| < 2^62)
+    const double q = theta * inv_cell;
+    const double kf = static_cast<double>(static_cast<long long>(q + (q >= 0.0 ? 0.5 : -0.5)));
+    if (kf != k_) {
+      k_ = kf;
+      a_ = kf * cell;
+      sa_ = std::sin(a_);
+      ca_ = std::cos(a_);
+    }
+    const double d = theta - a_;  // exact (Sterbenz) for |theta| >= cell/2
+    const double d2 = d * d;
+    // |d| <= pi/16 + round-off: the first omitted terms are d^13/13! < 2e-19 and
+    // d^14/14! < 2e-21, below one ulp of 1
+    const double sd =
+        d * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800))))));
+    const double cd =
+        1.0 + d2 * (-0.5 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 + d2 * (1.0 / 479001600))))));
+    s = sa_ * cd + ca_ * sd;
+    c = ca_ * cd - sa_ * sd;
+  }
+
+ private:
+  double Omega_;
+  double k_ = std::numeric_limits<double>::quiet_NaN();  // NaN: nothing cached yet
+  double a_ = 0.0, sa_ = 0.0, ca_ = 1.0;
+};
+
+}  // namespace wheelset
