@@ -44,6 +44,7 @@ target_compile_definitions(wheelset_core PUBLIC WHEELSET_VERSION="${PROJECT_VERS
 add_executable(wheelset
   apps/main.cpp
   apps/progress_bar.cpp
+  apps/interrupt.cpp
   apps/command_run.cpp)
 target_link_libraries(wheelset PRIVATE wheelset_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 
@@ -54,3 +55,38 @@ endif()
 if(WHEELSET_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# --- version and packaging (issue: robustness and packaging) ---
+# git revision at configure time, shown by `wheelset --version`
+set(WHEELSET_GIT_REVISION "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" OUTPUT_VARIABLE _rev
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rc)
+  if(_rc EQUAL 0 AND _rev)
+    set(WHEELSET_GIT_REVISION "${_rev}")
+  endif()
+endif()
+target_compile_definitions(wheelset PRIVATE WHEELSET_GIT_REVISION="${WHEELSET_GIT_REVISION}")
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+find_package(Threads REQUIRED)
+target_link_libraries(wheelset_core PUBLIC Threads::Threads)
+set_target_properties(wheelset_core PROPERTIES EXPORT_NAME core OUTPUT_NAME wheelset)
+install(TARGETS wheelset_core EXPORT wheelsetTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/wheelset DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS wheelset RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES docs/wheelset.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(EXPORT wheelsetTargets NAMESPACE wheelset:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wheelset)
+configure_package_config_file(cmake/wheelsetConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/wheelsetConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wheelset)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/wheelsetConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/wheelsetConfig.cmake" "${PROJECT_BINARY_DIR}/wheelsetConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/wheelset)

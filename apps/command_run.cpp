@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "progress_bar.hpp"
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/io/atomic_file.hpp"
@@ -41,6 +42,7 @@ int run_command(const RunOptions& o) {
   const std::string csv_path = (std::filesystem::path(o.out) / "timeseries.csv").string();
   const std::string json_path = (std::filesystem::path(o.out) / "summary.json").string();
   RunSummary r;
+  install_interrupt_handler();
   try {
     io::TimeseriesWriter writer(csv_path);
     ProgressBar bar("run", !o.no_progress && stderr_is_terminal());
@@ -48,7 +50,7 @@ int run_command(const RunOptions& o) {
         s, [&](double t, const State& x, const Outputs& out) { writer.write(t, x, out); },
         [&](double f) {
           bar.update(f, "t = " + std::to_string(f * s.duration).substr(0, 6) + " s");
-          return true;
+          return !interrupted();
         });
     bar.finish();
     writer.commit();
@@ -70,6 +72,11 @@ int run_command(const RunOptions& o) {
     std::printf("  integrator    %s, %ld steps (%ld rejected, %ld flange events), %.3g s wall\n",
                 to_string(s.integrator.method), r.steps, r.rejected_steps, r.flange_events, r.wall_time_s);
     std::printf("  wrote         %s (%ld rows), %s\n", csv_path.c_str(), r.samples, json_path.c_str());
+  }
+  if (r.status == RunStatus::Interrupted) {
+    std::fprintf(stderr, "wheelset: interrupted at t = %g s of %g s; kept %ld complete rows in %s\n", r.status_time,
+                 s.duration, r.samples, o.out.c_str());
+    return exit_interrupted;
   }
   return exit_ok;
 }

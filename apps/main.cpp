@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "wheelset: dynamics, stability and circumferential wear of a railway wheelset whose wheels\n"
       "carry gravity point eccentricities (GPE), on straight track. Model: docs/model.md."};
-  app.set_version_flag("--version", std::string("wheelset ") + WHEELSET_VERSION);
+  app.set_version_flag("--version", std::string("wheelset ") + WHEELSET_VERSION + " (git " + WHEELSET_GIT_REVISION + ")");
   app.require_subcommand(1);
   wheelset::app::register_run(app);
   try {

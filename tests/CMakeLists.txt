@@ -36,3 +36,8 @@ foreach(case ref_flange_contact ref_gpe_beta ref_large_gpe_high_speed)
                    --rtol 1e-6)
   set_tests_properties(reference.compare.${case} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# --- packaging: install into a temporary prefix, build a find_package consumer ---
+add_test(NAME install.find_package
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-install.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install.find_package PROPERTIES TIMEOUT 300)
