@@ -12,6 +12,7 @@ endif()
 
 option(WHEELSET_BUILD_TESTS "Build the test suite" ON)
 option(WHEELSET_BUILD_BENCH "Build the benchmarks" OFF)
+option(WHEELSET_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
@@ -54,6 +55,9 @@ if(WHEELSET_BUILD_TESTS)
 endif()
 if(WHEELSET_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(WHEELSET_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # --- version and packaging (issue: robustness and packaging) ---

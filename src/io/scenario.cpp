@@ -236,7 +236,8 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
       throw ScenarioError(where(source, node.source()) + ": '" + k + "' must be a table ([" + k + "])");
     std::vector<std::string> field_names;
     for (const auto& f : sec->fields) field_names.push_back(f.name);
-    for (auto&& [fkey, value] : *tbl) {
+    for (auto&& [fkey, value_binding] : *tbl) {
+      const toml::node& value = value_binding;  // named reference: lambdas may capture it (clang 14)
       const std::string fk(fkey.str());
       const std::string full = k + "." + fk;
       const std::string at = where(source, value.source());

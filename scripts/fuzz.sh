@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang (ASan + UBSan, the library instrumented too) in
+# ${FUZZ_BUILD_DIR:-build-fuzz} and runs each for ${FUZZ_SECONDS:-60} s, seeded from
+# examples/ and tests/. Exits non-zero on any crash, leak, sanitizer report or timeout.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
+seconds=${FUZZ_SECONDS:-60}
+san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$san" -DWHEELSET_BUILD_TESTS=OFF \
+      -DWHEELSET_BUILD_FUZZ=ON >/dev/null
+cmake --build "$build" --target fuzz_targets
+status=0
+for target in $(cat "$build/tests/fuzz/targets.txt"); do
+  corpus=$(mktemp -d)
+  seeds="$root/tests/fuzz/seeds/$target"
+  [ -d "$seeds" ] && cp "$seeds"/* "$corpus"/ 2>/dev/null || true
+  case $target in
+    fuzz_scenario) cp "$root"/examples/*.toml "$root"/tests/scenarios/*.toml "$corpus"/ ;;
+  esac
+  echo "fuzz: $target for ${seconds} s ($(ls "$corpus" | wc -l) seeds)"
+  if ! "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+       -print_final_stats=1 "$corpus" > "$build/$target.log" 2>&1; then
+    echo "fuzz: $target FAILED"; tail -40 "$build/$target.log"; status=1
+  else
+    grep -E "stat::number_of_executed_units|Done" "$build/$target.log" | tr '\n' ' '; echo
+  fi
+  rm -rf "$corpus"
+done
+exit $status

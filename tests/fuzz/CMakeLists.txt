@@ -1,0 +1,13 @@
+# libFuzzer targets (clang only): configure with -DCMAKE_CXX_COMPILER=clang++
+# -DWHEELSET_BUILD_FUZZ=ON; scripts/fuzz.sh builds and runs them for a bounded time.
+set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+set(fuzz_targets fuzz_scenario)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/targets.txt" "${fuzz_targets}")
+add_custom_target(fuzz_targets)
+foreach(target ${fuzz_targets})
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE wheelset_core)
+  target_compile_options(${target} PRIVATE ${fuzz_flags})
+  target_link_options(${target} PRIVATE ${fuzz_flags})
+  add_dependencies(fuzz_targets ${target})
+endforeach()

@@ -1,0 +1,18 @@
+// libFuzzer target: the scenario reader must refuse any bad text with a ScenarioError
+// (a one-line message), never crash, hang or throw anything else.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+#include "wheelset/io/scenario.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  try {
+    const wheelset::Scenario s = wheelset::parse_scenario(text, "fuzz.toml");
+    wheelset::validate(s);  // an accepted scenario must also pass its own validation
+  } catch (const wheelset::ScenarioError&) {
+  }
+  return 0;
+}
