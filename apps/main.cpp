@@ -17,9 +17,16 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
     return e.get_exit_code();  // a command's own failure; it already printed why
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : wheelset::app::exit_input_error;
+    // one line, like every other input error
+    std::fprintf(stderr, "wheelset: error: %s (see --help)\n", e.what());
+    return wheelset::app::exit_input_error;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return wheelset::app::exit_input_error;

@@ -41,3 +41,28 @@ endforeach()
 add_test(NAME install.find_package
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-install.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install.find_package PROPERTIES TIMEOUT 300)
+
+# --- bad-input corpus (tests/bad_inputs): one CTest test per case ---
+file(GLOB bad_input_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/*.toml)
+foreach(case ${bad_input_cases})
+  get_filename_component(case_name ${case} NAME_WE)
+  add_test(NAME bad_input.${case_name}
+           COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/check_bad_input.py
+                   --wheelset $<TARGET_FILE:wheelset> ${case}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs)
+endforeach()
+set(bad_cli_cases
+  "missing_file|run {dir}/nope.toml --out {out}|nope.toml"
+  "directory_as_scenario|run {dir} --out {out}|not a regular file"
+  "output_cannot_be_created|run --out /proc/1/wheelset-out|/proc/1/wheelset-out"
+  "unknown_option|run --bogus|--bogus"
+  "no_subcommand||subcommand is required")
+foreach(entry ${bad_cli_cases})
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 case_name)
+  list(GET parts 1 case_args)
+  list(GET parts 2 case_expect)
+  add_test(NAME bad_input.cli.${case_name}
+           COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/check_bad_input.py
+                   --wheelset $<TARGET_FILE:wheelset> "--args=${case_args}" "--expect=${case_expect}")
+endforeach()
