@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <csignal>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -155,4 +156,69 @@ TEST(Cli, UnwritableOutputIsReported) {
   const Result r = run("run --out " + (d / "file" / "sub").string());
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.output.find("file"), std::string::npos) << r.output;
+}
+
+TEST(Cli, NumericalBlowUpIsAReportedResultWithoutNaN) {
+  // Explicit Euler with h = 50 ms on the lateral spring-mass (omega = sqrt(2 s_y / m) =
+  // 84 rad/s, omega*h = 4.2): each step multiplies the amplitude by about 4, so the state
+  // overflows to inf/NaN within a few hundred steps. The derailment limit is set out of the
+  // way so that the blow-up itself is what gets detected.
+  const fs::path d = scratch("blowup");
+  const fs::path f = write(d, R"(
+[run]
+speed = "25 m/s"
+duration = "100 s"
+derail_limit = "1.7e308 m"
+[initial]
+y = "1 mm"
+[integrator]
+method = "euler"
+dt = "50 ms"
+[output]
+interval = "50 ms"
+)");
+  const Result r = run("run " + f.string() + " --out " + (d / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string json = read(d / "out" / "summary.json");
+  EXPECT_NE(json.find("\"status\": \"blow_up\""), std::string::npos) << json;
+  const std::string csv = read(d / "out" / "timeseries.csv");
+  for (const char* bad : {"nan", "inf", "NaN", "Inf"}) EXPECT_EQ(csv.find(bad), std::string::npos) << bad;
+  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 1);
+}
+
+TEST(Cli, SigintStopsCleanlyAndKeepsCompleteRows) {
+  const fs::path d = scratch("sigint");
+  const fs::path f = write(d, "[run]\nduration = \"100000 s\"\n[initial]\ny = \"1 mm\"\n");
+  const fs::path out = d / "out";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string o = out.string(), s = f.string();
+    std::freopen("/dev/null", "w", stdout);
+    execl(WHEELSET_BINARY, WHEELSET_BINARY, "run", s.c_str(), "--out", o.c_str(), "--quiet", (char*)nullptr);
+    _exit(127);
+  }
+  ::usleep(700 * 1000);
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string json = read(out / "summary.json");
+  EXPECT_NE(json.find("\"status\": \"interrupted\""), std::string::npos);
+  const std::string csv = read(out / "timeseries.csv");
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back(), '\n');
+  // every row complete: as many commas as the header
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const auto commas = std::count(line.begin(), line.end(), ',');
+  long rows = 0;
+  while (std::getline(in, line)) {
+    ASSERT_EQ(std::count(line.begin(), line.end(), ','), commas) << "row " << rows;
+    ++rows;
+  }
+  EXPECT_GT(rows, 10);
+  for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos);
 }
