@@ -108,45 +108,30 @@ int main(int argc, char** argv) {
   auto error_of = [&](const State& x) { return (x - ref).cwiseQuotient(scale).cwiseAbs().maxCoeff(); };
 
   std::vector<Row> rows;
-  // Fixed-step methods: shrink h by 1.25 until the error meets the target.
-  auto tune_fixed = [&](const std::string& name, const std::function<State(double, long&)>& run) {
-    for (double h = 2e-3; h > 1e-7; h /= 1.25) {
+  // Walk a method's settings from loose to tight until its error meets the target, then
+  // time that setting. Fixed-step methods shrink h by 1.25; adaptive ones halve rtol
+  // (atol = 1e-4 rtol, in SI units of the state).
+  auto tune = [&](const std::string& name, bool fixed, const std::function<State(double, long&)>& run) {
+    const double first = fixed ? 2e-3 : 1e-3, last = fixed ? 1e-7 : 1e-14, shrink = fixed ? 1.25 : 2.0;
+    for (double setting = first; setting > last; setting /= shrink) {
       long steps = 0;
-      const State x = run(h, steps);
-      const double e = error_of(x);
-      if (e <= target) {
-        const double w = seconds_per_run([&] {
-          long s2 = 0;
-          volatile double sink = run(h, s2)[Y];
-          (void)sink;
-        });
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "h=%.3g s", h);
-        rows.push_back({name, buf, steps, e, w});
-        return;
-      }
+      const double e = error_of(run(setting, steps));
+      if (e > target) continue;
+      const double w = seconds_per_run([&] {
+        long s2 = 0;
+        volatile double sink = run(setting, s2)[Y];
+        (void)sink;
+      });
+      char buf[64];
+      std::snprintf(buf, sizeof buf, fixed ? "h=%.3g s" : "rtol=%.3g", setting);
+      rows.push_back({name, buf, steps, e, w});
+      return;
     }
     rows.push_back({name, "target not reached", 0, NAN, NAN});
   };
-  // Adaptive methods: tighten rtol by 2 (atol = 1e-4 rtol, in SI units of the state).
+  auto tune_fixed = [&](const std::string& name, const std::function<State(double, long&)>& run) { tune(name, true, run); };
   auto tune_adaptive = [&](const std::string& name, const std::function<State(double, long&)>& run) {
-    for (double tol = 1e-3; tol > 1e-14; tol /= 2.0) {
-      long steps = 0;
-      const State x = run(tol, steps);
-      const double e = error_of(x);
-      if (e <= target) {
-        const double w = seconds_per_run([&] {
-          long s2 = 0;
-          volatile double sink = run(tol, s2)[Y];
-          (void)sink;
-        });
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "rtol=%.3g", tol);
-        rows.push_back({name, buf, steps, e, w});
-        return;
-      }
-    }
-    rows.push_back({name, "target not reached", 0, NAN, NAN});
+    tune(name, false, run);
   };
 
   tune_fixed("wheelset rk4", [&](double h, long& steps) {

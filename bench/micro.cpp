@@ -32,8 +32,9 @@ State start() {
 }
 }  // namespace
 
+template <Model (*make)()>
 static void BM_rhs(benchmark::State& st) {
-  const Model m = paper_model();
+  const Model m = make();
   WheelsetSystem sys(m);
   State x = start(), d;
   double t = 0;
@@ -43,20 +44,9 @@ static void BM_rhs(benchmark::State& st) {
     benchmark::DoNotOptimize(d);
   }
 }
-BENCHMARK(BM_rhs);
-
-static void BM_rhs_worn_profile(benchmark::State& st) {
-  const Model m = worn_model();
-  WheelsetSystem sys(m);
-  State x = start(), d;
-  double t = 0;
-  for (auto _ : st) {
-    sys(x, d, t);
-    t += 1e-5;
-    benchmark::DoNotOptimize(d);
-  }
-}
-BENCHMARK(BM_rhs_worn_profile);
+Model round_paper_model() { return paper_model(); }
+BENCHMARK(BM_rhs<round_paper_model>)->Name("BM_rhs");
+BENCHMARK(BM_rhs<worn_model>)->Name("BM_rhs_worn_profile");
 
 template <class Stepper>
 static void BM_fixed_step(benchmark::State& st) {
