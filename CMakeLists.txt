@@ -60,6 +60,17 @@ if(WHEELSET_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# --- wear (issue: circumferential wear; MODEL.md section 8) ---
+target_sources(wheelset_core PRIVATE
+  src/wear/segment_work.cpp
+  src/wear/profile_analysis.cpp
+  src/wear/initial_profile.cpp
+  src/wear/wear_loop.cpp
+  src/wear/checkpoint.cpp
+  src/wear/wear_run.cpp
+)
+target_sources(wheelset PRIVATE apps/command_wear.cpp)
+
 # --- version and packaging (issue: robustness and packaging) ---
 # git revision at configure time, shown by `wheelset --version`
 set(WHEELSET_GIT_REVISION "unknown")

@@ -7,6 +7,7 @@
 namespace wheelset::app {
 
 void register_run(CLI::App& app);
+void register_wear(CLI::App& app);
 
 // Exit codes shared by the commands.
 inline constexpr int exit_ok = 0;

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("wheelset ") + WHEELSET_VERSION + " (git " + WHEELSET_GIT_REVISION + ")");
   app.require_subcommand(1);
   wheelset::app::register_run(app);
+  wheelset::app::register_wear(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

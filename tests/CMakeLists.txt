@@ -20,6 +20,19 @@ wheelset_add_gtest(test_integrate unit/test_integrators.cpp)
 wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
 wheelset_add_gtest(test_cli unit/test_cli.cpp)
 # --- wear: add below ---
+wheelset_add_gtest(test_wear unit/test_wear_profile.cpp unit/test_wear_work.cpp unit/test_wear_loop.cpp)
+wheelset_add_gtest(test_wear_resume unit/test_wear_resume.cpp)
+# SciPy reference of the wear issue: frictional work of one steady revolution (Fig. 8
+# case, round wheels), and two wear steps from out-of-round wheels, to 1e-6 relative.
+foreach(case frictional_work wear_loop)
+  add_test(NAME reference.wear_${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/wear_ref.py
+                   --wheelset $<TARGET_FILE:wheelset>
+                   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/wear/ref_${case}.toml
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/reference/wear_${case}
+                   --rtol 1e-6)
+  set_tests_properties(reference.wear_${case} PROPERTIES TIMEOUT 600)
+endforeach()
 # --- stability: add below ---
 
 # Independent SciPy reference (tests/reference): its own self-test, then the C++ tool

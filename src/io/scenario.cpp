@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "wheelset/io/units.hpp"
+#include "wheelset/wear/initial_profile.hpp"
 
 namespace wheelset {
 
@@ -153,6 +154,55 @@ std::vector<Section> schema() {
   out.fields.push_back({"interval", Field::Quantity, "time",
                         [](Scenario& s, double v) { s.output_interval = v; }, {}, positive});
   sections.push_back(out);
+
+  // --- wear (issue: circumferential wear; docs/wear.md). k_w, rho, c, n_seg are read
+  // from [parameters] only; this section holds the settings of the wear loop.
+  Section wear{"wear", {}};
+  auto at_least = [](int lo) {
+    return [lo](double v) { return v >= lo ? std::string() : "must be >= " + std::to_string(lo); };
+  };
+  auto non_negative = [](double v) { return v >= 0.0 ? std::string() : "must be >= 0"; };
+  wear.fields.push_back({"distance", Field::Quantity, "distance",
+                         [](Scenario& s, double v) { s.wear.distance = v; }, {}, positive});
+  wear.fields.push_back({"max_depth_per_step", Field::Quantity, "length",
+                         [](Scenario& s, double v) { s.wear.max_depth = v; }, {}, positive});
+  wear.fields.push_back({"n_rev", Field::Integer, "count",
+                         [](Scenario& s, double v) { s.wear.n_rev = static_cast<int>(v); }, {}, at_least(1)});
+  wear.fields.push_back({"settle_revolutions", Field::Integer, "count",
+                         [](Scenario& s, double v) { s.wear.settle_revolutions = static_cast<int>(v); }, {},
+                         at_least(0)});
+  wear.fields.push_back({"resettle_revolutions", Field::Integer, "count",
+                         [](Scenario& s, double v) { s.wear.resettle_revolutions = static_cast<int>(v); }, {},
+                         at_least(0)});
+  wear.fields.push_back({"output_interval", Field::Quantity, "distance",
+                         [](Scenario& s, double v) { s.wear.output_interval = v; }, {}, non_negative});
+  wear.fields.push_back({"gpe_angle", Field::Quantity, "angle",
+                         [](Scenario& s, double v) { s.wear.gpe_angle = v; }, {}, finite});
+  const char* side[2] = {"L", "R"};
+  for (int j = 0; j < 2; ++j) {
+    wear.fields.push_back({std::string("radius_offset_") + side[j], Field::Quantity, "length",
+                           [j](Scenario& s, double v) { s.wear.radius_offset[j] = v; }, {}, finite});
+    wear.fields.push_back({std::string("harmonics_") + side[j], Field::String, "", {},
+                           [j](Scenario& s, const std::string& v) { s.wear.harmonics[j] = wear::parse_harmonics(v); }, {}});
+    wear.fields.push_back({std::string("profile_") + side[j], Field::String, "", {},
+                           [j](Scenario& s, const std::string& v) {
+                             if (v.empty()) throw std::invalid_argument("must name a CSV file");
+                             s.wear.measured_profile[j] = v;
+                           },
+                           {}});
+  }
+  // the wear constants are parameters (MODEL.md section 2): one place only, with a pointer
+  for (const char* name : {"k_w", "rho", "c", "n_seg"}) {
+    const std::string key(name);
+    const std::string kind(key == "k_w" ? "wear_coefficient" : key == "rho" ? "density" : key == "c" ? "length" : "count");
+    wear.fields.push_back({key, key == "n_seg" ? Field::Integer : Field::Quantity, kind,
+                           [key](Scenario&, double) {
+                             throw std::invalid_argument("is a model parameter: set it as " + key +
+                                                         " in [parameters] (docs/wear.md)");
+                           },
+                           {}, {}});
+  }
+  sections.push_back(wear);
   return sections;
 }
 
@@ -210,6 +260,25 @@ void validate(const Scenario& s) {
     fail("integrator.max_step", "allows more than 1e10 steps");
   if (in.method != Method::DormandPrince && s.duration / in.dt > 1e11)
     fail("integrator.dt", "needs more than 1e11 steps");
+  // --- wear (docs/wear.md); checks that need the wear run itself (n_seg >= 17 for the
+  // harmonic orders 1-8, files) are made by validate_for_wear().
+  const WearSettings& w = s.wear;
+  if (w.output_interval > w.distance) fail("wear.output_interval", "must not exceed wear.distance");
+  if (w.output_interval > 0.0 && w.distance / w.output_interval > 1e6)
+    fail("wear.output_interval", "gives more than 1e6 profile snapshots");
+  if (!(w.max_depth < 0.01 * s.parameters.r0)) fail("wear.max_depth_per_step", "must be < 1 % of parameters.r0");
+  for (int j = 0; j < 2; ++j) {
+    const std::string side = j == 0 ? "L" : "R";
+    double total = std::abs(w.radius_offset[j]);
+    for (const ProfileHarmonic& h : w.harmonics[j]) {
+      if (2 * h.order >= s.parameters.n_seg)
+        fail("wear.harmonics_" + side, "order " + std::to_string(h.order) +
+                                           " needs more than parameters.n_seg / 2 segments");
+      total += std::abs(h.amplitude);
+    }
+    if (!(total < 0.1 * s.parameters.r0))
+      fail("wear.harmonics_" + side, "initial radius deviations must stay below 10 % of parameters.r0");
+  }
 }
 
 Scenario parse_scenario(std::string_view toml_text, const std::string& source) {

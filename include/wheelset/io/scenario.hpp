@@ -8,6 +8,7 @@
 //   [integrator] method = "euler" | "rk4" | "dopri5", dt, rtol, atol, max_step,
 //                adaptive, locate_events
 //   [output]     interval
+//   [wear]       settings of `wheelset wear` (WearSettings below; docs/wear.md)
 //
 // Values are SI numbers or strings with a unit ("0.2 mm", "45 deg", "90 km/h").
 // Anything unknown, mistyped or non-physical is refused with a ScenarioError whose
@@ -16,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/model/state.hpp"
@@ -37,6 +39,29 @@ struct IntegratorSettings {
   bool locate_events = true;  // dopri5: locate flange contact switches as events
 };
 
+// --- wear (issue: circumferential wear; MODEL.md section 8; docs/wear.md) ---
+// One harmonic of an initial radius deviation: amplitude * cos(order * sigma - phase).
+struct ProfileHarmonic {
+  int order = 1;           // harmonic order n >= 1 [-]
+  double amplitude = 0.0;  // [m]
+  double phase = 0.0;      // [rad]; the first maximum sits at sigma = phase / order
+};
+
+// The [wear] section: settings of the wear-dynamics loop of `wheelset wear`. The wear
+// material constants k_w, rho, c and n_seg are parameters and live in [parameters].
+struct WearSettings {
+  double distance = 1000e3;        // requested running distance [m]
+  double max_depth = 1e-6;         // largest radius loss of any segment per wear step [m]
+  int n_rev = 5;                   // revolutions averaged per wear step [-]
+  int settle_revolutions = 60;     // revolutions before averaging, first wear step [-]
+  int resettle_revolutions = 10;   // the same for later steps (state carried over) [-]
+  double output_interval = 0.0;    // distance between profile snapshots [m]; 0: distance/10
+  double gpe_angle = 0.0;          // wheel-fixed angle of the left GPE (right: + beta) [rad]
+  double radius_offset[2] = {0.0, 0.0};  // uniform initial radius change from r0, L/R [m]
+  std::vector<ProfileHarmonic> harmonics[2];  // initial out-of-roundness, L/R
+  std::string measured_profile[2];  // CSV of (angle, radius deviation), L/R ("" none)
+};
+
 struct Scenario {
   std::string source = "<built-in default>";  // file the scenario came from
   std::string name = "default";
@@ -48,6 +73,7 @@ struct Scenario {
   State initial = State::Zero();
   IntegratorSettings integrator;
   double output_interval = 1e-3;  // time between rows of timeseries.csv [s]
+  WearSettings wear;              // [wear] (only `wheelset wear` uses it)
 };
 
 class ScenarioError : public std::runtime_error {

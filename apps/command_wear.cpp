@@ -1,0 +1,111 @@
+// `wheelset wear SCENARIO.toml --out DIR` / `wheelset wear --resume DIR`: the
+// wear-dynamics loop of MODEL.md section 8 (docs/wear.md).
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "progress_bar.hpp"
+#include "wheelset/io/scenario.hpp"
+#include "wheelset/wear/profile_analysis.hpp"
+#include "wheelset/wear/wear_run.hpp"
+
+namespace wheelset::app {
+
+namespace {
+
+struct WearOptions {
+  std::string scenario;
+  std::string out;
+  std::string resume;
+  bool quiet = false;
+  bool no_progress = false;
+};
+
+int wear_command(const WearOptions& o) {
+  if (o.resume.empty() == o.scenario.empty()) {
+    std::fprintf(stderr, "wheelset: error: wear: give either SCENARIO (with --out DIR) or --resume DIR\n");
+    return exit_input_error;
+  }
+  if (!o.resume.empty() && !o.out.empty() && o.out != o.resume) {
+    std::fprintf(stderr, "wheelset: error: wear: --resume continues in its own directory; drop --out\n");
+    return exit_input_error;
+  }
+  wear::WearRunOptions ro;
+  ro.resume = !o.resume.empty();
+  ro.scenario = o.scenario;
+  ro.out_dir = ro.resume ? o.resume : (o.out.empty() ? std::string("out/wear") : o.out);
+  ProgressBar bar("wear", !o.no_progress && !o.quiet && stderr_is_terminal());
+  const auto wall0 = std::chrono::steady_clock::now();
+  double d_start = -1.0;
+  ro.progress = [&](double d, double total) {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (d_start < 0.0) d_start = d;
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "%.0f / %.0f km, %.0f km/s", d / 1000.0, total / 1000.0,
+                  el > 0.0 ? (d - d_start) / 1000.0 / el : 0.0);
+    bar.update(d / total, detail);
+    return true;
+  };
+  wear::WearRunReport r;
+  try {
+    r = wear::run_wear(ro);
+  } catch (const std::exception& e) {
+    bar.finish();
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return exit_input_error;
+  }
+  bar.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (!o.quiet) {
+    const wear::WearState& st = r.state;
+    std::printf("wheelset wear: %s%s\n", r.scenario_name.c_str(),
+                r.resumed_from_step >= 0 ? (" (resumed after step " + std::to_string(r.resumed_from_step) + ")").c_str()
+                                         : "");
+    std::printf("  status        %s, %.6g km in %ld wear steps (%.6g revolutions)\n", wear::to_string(r.status),
+                st.distance / 1000.0, st.step, st.revolutions);
+    const char* side[2] = {"L", "R"};
+    for (int j = 0; j < 2; ++j) {
+      const wear::ProfileStats a = wear::analyse_profile(st.radius[static_cast<std::size_t>(j)]);
+      std::printf("  wheel %s       worn %.4g g, mean radius %.7g m, OOR %.4g um, H1..H4 %.3g %.3g %.3g %.3g um\n",
+                  side[j], st.worn_mass[j] * 1e3, a.mean, a.oor_pp * 1e6, a.amplitude[1] * 1e6,
+                  a.amplitude[2] * 1e6, a.amplitude[3] * 1e6, a.amplitude[4] * 1e6);
+    }
+    std::printf("  integrator    %ld steps, %ld rhs evaluations over %ld simulated revolutions; %.3g s wall",
+                st.stats.steps, st.stats.rhs_evaluations, st.stats.revolutions, wall);
+    if (st.distance > 0.0 && r.steps_this_session > 0) std::printf(" this session");
+    std::printf("\n  wrote         %s/{wear_history.csv, profiles.csv, profile_snapshots.csv, frictional_work.csv, summary.json}\n",
+                ro.out_dir.c_str());
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void register_wear(CLI::App& app) {
+  auto opts = std::make_shared<WearOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "wear",
+      "Circumferential wear of both wheels and its feedback on the dynamics (MODEL.md section 8):\n"
+      "simulate with frozen radius profiles, average the frictional work per segment over\n"
+      "[wear] n_rev revolutions, wear the profiles by an adaptive step (largest depth per step\n"
+      "[wear] max_depth_per_step), repeat to [wear] distance. Writes DIR/wear_history.csv,\n"
+      "profiles.csv, profile_snapshots.csv, frictional_work.csv and summary.json; every wear step\n"
+      "is checkpointed atomically in DIR/checkpoint, so a killed run continues with --resume DIR\n"
+      "and ends with the same files bit for bit. See docs/wear.md.");
+  cmd->add_option("scenario", opts->scenario, "Scenario file (TOML) with a [wear] section; see examples/wear_*.toml")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", opts->out, "Output directory (created if missing; default out/wear)");
+  cmd->add_option("--resume", opts->resume,
+                  "Continue the run checkpointed in this output directory (no SCENARIO; the copy kept there is used)")
+      ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success (no summary, no progress bar)");
+  cmd->add_flag("--no-progress", opts->no_progress, "Never show the progress bar (distance, rate, time left)");
+  cmd->callback([opts]() {
+    const int code = wear_command(*opts);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace wheelset::app

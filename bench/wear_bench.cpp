@@ -1,0 +1,41 @@
+// Wear-loop benchmark (wear issue, "Performance"): the paper's case (v = 25 m/s,
+// e_L = e_R = 0.4 mm, beta = 180 deg, examples/wear_paper_v25_e04_beta180.toml settings)
+// worn over a given distance through the library, without file output. Reports the
+// wall time per 1,000 km. Peak memory of the full command is measured by bench/wear_bench.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "wheelset/io/scenario.hpp"
+#include "wheelset/wear/wear_loop.hpp"
+
+namespace {
+
+wheelset::Scenario paper_case(double km) {
+  const std::string text = std::string(
+                               "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
+                               "[run]\nspeed = \"25 m/s\"\n[integrator]\nmethod = \"dopri5\"\nrtol = 1e-9\n"
+                               "atol = 1e-13\n[wear]\nmax_depth_per_step = \"1 um\"\nn_rev = 5\n"
+                               "settle_revolutions = 60\nresettle_revolutions = 10\ndistance = \"") +
+                           std::to_string(km) + " km\"\noutput_interval = \"" + std::to_string(km) + " km\"\n";
+  return wheelset::parse_scenario(text, "bench");
+}
+
+void BM_WearPaperCase(benchmark::State& state) {
+  const double km = static_cast<double>(state.range(0));
+  const wheelset::Scenario s = paper_case(km);
+  long steps = 0;
+  for (auto _ : state) {
+    wheelset::wear::WearState st = wheelset::wear::initial_wear_state(s);
+    while (!wheelset::wear::wear_finished(s, st)) wheelset::wear::wear_step(s, st);
+    steps = st.step;
+    benchmark::DoNotOptimize(st.radius[0].data());
+  }
+  state.counters["wear_steps"] = static_cast<double>(steps);
+  state.counters["s_per_1000km"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * km / 1000.0,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_WearPaperCase)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -1,0 +1,30 @@
+#pragma once
+// Checkpoint of a wear run: everything needed to continue after any wear step so that
+// the resumed run is bit for bit the uninterrupted one. Every double is written as a
+// C99 hexadecimal float (%a), which round-trips exactly. The file is plain text
+// ("key value ..." lines) and is always replaced atomically (write, fsync, rename).
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "wheelset/wear/wear_loop.hpp"
+
+namespace wheelset::wear {
+
+struct CheckpointMeta {
+  std::string source;              // the scenario file as the user named it
+  std::uint64_t scenario_hash = 0; // FNV-1a of the scenario text (copied next to the checkpoint)
+  long history_bytes = 0;          // valid length of the appended history rows
+  long snapshot_bytes = 0;         // valid length of the appended profile snapshots
+  bool finished = false;           // all result files were written
+};
+
+std::uint64_t fnv1a(std::string_view text) noexcept;
+
+std::string checkpoint_text(const WearState& st, const CheckpointMeta& meta);
+
+// Reads a checkpoint; throws std::runtime_error("<where>: corrupt checkpoint: ...").
+void parse_checkpoint(std::string_view text, const std::string& where, WearState& st, CheckpointMeta& meta);
+
+}  // namespace wheelset::wear

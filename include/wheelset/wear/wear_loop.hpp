@@ -1,0 +1,57 @@
+#pragma once
+// The wear-dynamics loop of MODEL.md section 8 (paper eqs. 20-23), one wear step at a
+// time: simulate with frozen radius profiles (settle, then average the frictional work
+// over n_rev revolutions), turn the work into a radius decrement per revolution
+//   dr_j,k = k_w * Wbar_j,k / (rho * T),   T = r0 * alpha * c,   alpha = 2*pi/n_seg,
+// choose the number of revolutions N of the step so that no segment loses more than
+// max_depth (and so that the step ends exactly on the next profile snapshot and on the
+// requested distance), and remove N * dr from the profiles; rbar follows through the
+// next make_model(). Everything a step needs is in WearState, so that a run can stop
+// after any step and continue bit for bit (wear/checkpoint.hpp).
+
+#include <array>
+#include <vector>
+
+#include "wheelset/io/scenario.hpp"
+#include "wheelset/model/state.hpp"
+#include "wheelset/wear/segment_work.hpp"
+
+namespace wheelset::wear {
+
+struct WearState {
+  long step = 0;              // wear steps done
+  double distance = 0.0;      // distance run [m]
+  double revolutions = 0.0;   // wheel revolutions run (real: the last step is partial) [-]
+  std::array<std::vector<double>, 2> radius;          // segment radii, physical frame [m]
+  std::array<std::vector<double>, 2> initial_radius;  // at distance 0 [m]
+  State x = State::Zero();    // dynamic state at the end of the last simulation (engine frame)
+  double worn_mass[2] = {0.0, 0.0};  // total worn mass per wheel [kg]
+  double work[2] = {0.0, 0.0};       // total frictional work per wheel [J]
+  std::array<std::vector<double>, 2> first_work, last_work;  // Wbar of the first / last step [J/rev]
+  double first_work_distance = 0.0, last_work_distance = 0.0;  // distance at which they were simulated [m]
+  double last_step_revolutions = 0.0;  // N of the last step [-]
+  double last_max_dr = 0.0;            // largest dr of the last step [m/rev]
+  long snapshots = 0;                  // profile snapshots taken (the k-th at k * interval)
+  SimulationStatus status = SimulationStatus::Ok;
+  SegmentWorkStatistics stats;         // summed over all steps
+};
+
+// Fresh state from the scenario (initial profiles, initial dynamic state).
+WearState initial_wear_state(const Scenario& s);
+
+// Distance between profile snapshots [m] (wear.output_interval, or distance/10).
+double snapshot_interval(const Scenario& s);
+// Distance of snapshot k [m] (the last one is exactly wear.distance).
+double snapshot_distance(const Scenario& s, long k);
+
+bool wear_finished(const Scenario& s, const WearState& st);
+
+struct WearStepResult {
+  bool on_snapshot = false;  // the step ended on snapshot distance (st.snapshots is advanced)
+};
+
+// One wear step (requires !wear_finished). On a failed simulation (derailment, blow-up)
+// the profiles are left unchanged and st.status says why.
+WearStepResult wear_step(const Scenario& s, WearState& st);
+
+}  // namespace wheelset::wear

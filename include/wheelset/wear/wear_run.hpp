@@ -1,0 +1,49 @@
+#pragma once
+// A whole `wheelset wear` run in an output directory, with checkpoint and resume.
+//
+// DIR/checkpoint/ holds the run while it goes: scenario.toml (a copy of the scenario),
+// state.txt (the checkpoint, replaced atomically after every wear step), history.part
+// and snapshots.part (rows appended and fsync'ed before the checkpoint that counts them;
+// on resume they are cut back to the counted length, so rows of a step that was killed
+// before its checkpoint are recomputed, identically). The result files
+//   wear_history.csv, profiles.csv, profile_snapshots.csv, frictional_work.csv, summary.json
+// are written atomically at the end from the checkpoint alone, so a resumed run's
+// results equal an uninterrupted run's bit for bit (summary.json therefore holds no wall
+// time). See docs/wear.md for the columns.
+
+#include <functional>
+#include <string>
+
+#include "wheelset/wear/wear_loop.hpp"
+
+namespace wheelset::wear {
+
+struct WearRunOptions {
+  std::string scenario;  // scenario file (fresh run)
+  std::string out_dir;   // output directory
+  bool resume = false;   // continue the run in out_dir (scenario is taken from there)
+  // Called after every wear step with (distance done [m], requested distance [m]);
+  // returning false stops the run cleanly after that step's checkpoint.
+  std::function<bool(double, double)> progress;
+};
+
+struct WearRunReport {
+  std::string scenario_name;
+  SimulationStatus status = SimulationStatus::Ok;
+  bool complete = false;        // reached the requested distance and wrote the results
+  bool interrupted = false;     // stopped by the progress callback
+  long resumed_from_step = -1;  // -1: fresh run
+  long steps = 0;
+  long steps_this_session = 0;
+  double distance = 0.0;        // [m]
+  WearState state;              // final state
+};
+
+// Throws ScenarioError (bad scenario, resume of a directory without a checkpoint) or
+// std::runtime_error (I/O) with a one-line message.
+WearRunReport run_wear(const WearRunOptions& options);
+
+// Result-file headers (exposed for the tests and docs).
+const std::string& wear_history_header();
+
+}  // namespace wheelset::wear

@@ -1,0 +1,108 @@
+#include "wheelset/wear/wear_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "wheelset/model/wheelset_model.hpp"
+#include "wheelset/wear/initial_profile.hpp"
+
+namespace wheelset::wear {
+
+WearState initial_wear_state(const Scenario& s) {
+  WearState st;
+  st.radius = initial_radii(s);
+  st.initial_radius = st.radius;
+  st.x = s.initial;
+  return st;
+}
+
+double snapshot_interval(const Scenario& s) {
+  return s.wear.output_interval > 0.0 ? s.wear.output_interval : s.wear.distance / 10.0;
+}
+
+double snapshot_distance(const Scenario& s, long k) {
+  const double d = static_cast<double>(k) * snapshot_interval(s);
+  // the last snapshot is the end of the run (also when the interval does not divide it)
+  return d >= s.wear.distance * (1.0 - 1e-12) ? s.wear.distance : d;
+}
+
+bool wear_finished(const Scenario& s, const WearState& st) {
+  return st.distance >= s.wear.distance || st.status != SimulationStatus::Ok;
+}
+
+WearStepResult wear_step(const Scenario& s, WearState& st) {
+  const Parameters& p = s.parameters;
+  const int n = p.n_seg;
+  const int g = gpe_shift_segments(s);
+  // engine frame: left GPE at sigma = 0, profile turned by g segments (segment_work.hpp)
+  std::vector<double> engine[2];
+  for (int j = 0; j < 2; ++j) {
+    engine[j].resize(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k)
+      engine[j][static_cast<std::size_t>(k)] = st.radius[static_cast<std::size_t>(j)][static_cast<std::size_t>((k + g) % n)];
+  }
+  const Model model = make_model(p, s.speed, WheelProfile(std::move(engine[LEFT])), WheelProfile(std::move(engine[RIGHT])));
+
+  SegmentWorkRequest rq;
+  rq.settle = st.step == 0 ? s.wear.settle_revolutions : s.wear.resettle_revolutions;
+  rq.n_rev = s.wear.n_rev;
+  rq.gpe_shift = g;
+  rq.derail_limit = s.derail_limit;
+  std::vector<double> Wbar[2];
+  State x = st.x;
+  const SimulationStatus status = simulate_segment_work(model, s.integrator, rq, x, Wbar, st.stats);
+  WearStepResult res;
+  if (status != SimulationStatus::Ok) {
+    st.status = status;
+    return res;
+  }
+
+  // radius decrement per revolution (MODEL.md section 8; T with the nominal r0)
+  const double alpha = 2.0 * std::numbers::pi / n;
+  const double T = p.r0 * alpha * p.c;
+  const double dr_per_J = p.k_w / (p.rho * T);
+  double max_W = 0.0;
+  for (int j = 0; j < 2; ++j)
+    for (double w : Wbar[j]) max_W = std::max(max_W, w);
+  const double max_dr = dr_per_J * max_W;
+
+  // revolutions of the step: adaptive, clipped to the next snapshot (and the end)
+  const double per_rev = 2.0 * std::numbers::pi * model.rbar;  // distance per revolution [m]
+  const double mark = snapshot_distance(s, st.snapshots + 1);
+  const double N_mark = (mark - st.distance) / per_rev;
+  double N = max_dr > 0.0 ? s.wear.max_depth / max_dr : std::numeric_limits<double>::infinity();
+  if (N >= N_mark * (1.0 - 1e-12)) {
+    N = N_mark;
+    res.on_snapshot = true;
+  }
+
+  for (int j = 0; j < 2; ++j) {
+    auto& r = st.radius[static_cast<std::size_t>(j)];
+    double sumW = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double w = Wbar[j][static_cast<std::size_t>(k)];
+      r[static_cast<std::size_t>(k)] -= N * (dr_per_J * w);
+      sumW += w;
+    }
+    st.work[j] += N * sumW;
+    st.worn_mass[j] += p.k_w * (N * sumW);
+  }
+  st.x = x;
+  if (st.step == 0) {
+    st.first_work = {Wbar[LEFT], Wbar[RIGHT]};
+    st.first_work_distance = st.distance;
+  }
+  st.last_work = {Wbar[LEFT], Wbar[RIGHT]};
+  st.last_work_distance = st.distance;
+  st.last_step_revolutions = N;
+  st.last_max_dr = max_dr;
+  st.revolutions += N;
+  st.distance = res.on_snapshot ? mark : st.distance + N * per_rev;
+  if (res.on_snapshot) ++st.snapshots;
+  ++st.step;
+  return res;
+}
+
+}  // namespace wheelset::wear
