@@ -18,6 +18,7 @@ for target in $(cat "$build/tests/fuzz/targets.txt"); do
   [ -d "$seeds" ] && cp "$seeds"/* "$corpus"/ 2>/dev/null || true
   case $target in
     fuzz_scenario) cp "$root"/examples/*.toml "$root"/tests/scenarios/*.toml "$corpus"/ ;;
+    fuzz_profile_csv) cp "$root"/examples/*.csv "$corpus"/ ;;
   esac
   echo "fuzz: $target for ${seconds} s ($(ls "$corpus" | wc -l) seeds)"
   if ! "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \

@@ -69,7 +69,9 @@ set(bad_cli_cases
   "directory_as_scenario|run {dir} --out {out}|not a regular file"
   "output_cannot_be_created|run --out /proc/1/wheelset-out|/proc/1/wheelset-out"
   "unknown_option|run --bogus|--bogus"
-  "no_subcommand||subcommand is required")
+  "no_subcommand||subcommand is required"
+  "wear_resume_without_checkpoint|wear --resume {dir}|no wear checkpoint"
+  "wear_resume_missing_directory|wear --resume {dir}/nothing-here|nothing-here")
 foreach(entry ${bad_cli_cases})
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 case_name)
