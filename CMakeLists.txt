@@ -60,6 +60,27 @@ if(WHEELSET_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# --- stability and nonlinear dynamics (issue: stability; MODEL.md section 10) ---
+target_sources(wheelset_core PRIVATE
+  src/analysis/linear_stability.cpp
+  src/analysis/variational.cpp
+  src/analysis/floquet.cpp
+  src/analysis/shooting.cpp
+  src/analysis/psd.cpp
+  src/analysis/poincare.cpp
+  src/analysis/attractor.cpp
+  src/analysis/continuation.cpp
+  src/analysis/speed_ramp.cpp
+  src/analysis/stability_map.cpp
+  src/analysis/bifurcation.cpp
+  src/analysis/lyapunov.cpp
+)
+target_sources(wheelset PRIVATE
+  apps/command_stability.cpp
+  apps/command_bifurcation.cpp
+  apps/command_map.cpp
+  apps/command_analyze.cpp)
+
 # --- wear (issue: circumferential wear; MODEL.md section 8) ---
 target_sources(wheelset_core PRIVATE
   src/wear/segment_work.cpp

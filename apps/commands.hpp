@@ -8,6 +8,10 @@ namespace wheelset::app {
 
 void register_run(CLI::App& app);
 void register_wear(CLI::App& app);
+void register_stability(CLI::App& app);
+void register_bifurcation(CLI::App& app);
+void register_map(CLI::App& app);
+void register_analyze(CLI::App& app);
 
 // Exit codes shared by the commands.
 inline constexpr int exit_ok = 0;

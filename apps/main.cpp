@@ -14,6 +14,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   wheelset::app::register_run(app);
   wheelset::app::register_wear(app);
+  wheelset::app::register_stability(app);
+  wheelset::app::register_bifurcation(app);
+  wheelset::app::register_map(app);
+  wheelset::app::register_analyze(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

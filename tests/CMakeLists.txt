@@ -34,6 +34,9 @@ foreach(case frictional_work wear_loop)
   set_tests_properties(reference.wear_${case} PROPERTIES TIMEOUT 600)
 endforeach()
 # --- stability: add below ---
+wheelset_add_gtest(test_stability unit/test_stability_jacobian.cpp unit/test_stability_linear.cpp
+  unit/test_stability_floquet.cpp unit/test_stability_nonlinear.cpp unit/test_stability_lyapunov.cpp)
+wheelset_add_gtest(test_psd unit/test_psd.cpp)
 
 # Independent SciPy reference (tests/reference): its own self-test, then the C++ tool
 # against it on three scenarios, to 1e-6 relative (see tests/reference/README.md).

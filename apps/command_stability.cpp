@@ -1,0 +1,311 @@
+// `wheelset stability SCENARIO --speeds A:B:n`: linear stability of the centred wheelset
+// (root locus, v_cr, hunting frequency, critical mode), the forced response's Floquet
+// multipliers and v_cr(e) when the scenario has a GPE, optionally the nonlinear critical
+// speed v_lim by continuation and by a speed ramp, and parameter studies.
+// MODEL.md section 10; docs/stability.md.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "progress_bar.hpp"
+#include "stability_cli.hpp"
+#include "wheelset/analysis/continuation.hpp"
+#include "wheelset/analysis/linear_stability.hpp"
+#include "wheelset/analysis/shooting.hpp"
+#include "wheelset/analysis/speed_ramp.hpp"
+#include "wheelset/io/atomic_file.hpp"
+
+namespace wheelset::app {
+
+namespace {
+
+struct StabilityOptions {
+  std::string scenario;
+  std::string out = "out/stability";
+  std::string speeds = "5:300:60";
+  double vcr_min = 1.0, vcr_max = 1000.0;  // v_cr search range [m/s]
+  double tol = 1e-3;                        // v_cr bisection tolerance [m/s]
+  bool nonlinear = false;
+  std::string param;                        // NAME=A:B:n
+  bool quiet = false, no_progress = false;
+};
+
+using json = nlohmann::ordered_json;
+
+json complex_json(std::complex<double> z) { return json::array({z.real(), z.imag()}); }
+
+json mode_json(const Eigenmode& m) {
+  json j;
+  j["eigenvalue"] = complex_json(m.lambda);
+  j["frequency_hz"] = m.frequency_hz;
+  j["damping_ratio"] = m.damping_ratio;
+  json shape;
+  for (int i = 0; i < state_size; ++i)
+    shape[std::string(state_names[i])] = {{"amplitude", std::abs(m.shape[i])},
+                                          {"phase_deg", std::arg(m.shape[i]) * 180.0 / std::numbers::pi}};
+  j["shape_relative_to_y"] = shape;
+  return j;
+}
+
+json floquet_json(const FloquetMultipliers& f) {
+  json mu = json::array();
+  for (const auto& z : f.mu) mu.push_back(complex_json(z));
+  return {{"multipliers", mu}, {"max_modulus", f.max_modulus}, {"stable", f.stable()}};
+}
+
+// Continuation from the Hopf point and ramp-down: v_lim two ways.
+struct Nonlinear {
+  ContinuationResult cont;
+  RampResult ramp;
+};
+
+Nonlinear nonlinear_speed(const Parameters& p, const LinearCriticalSpeed& lin, double v_top) {
+  Nonlinear n;
+  ContinuationOptions co;
+  co.v_max = v_top;
+  n.cont = continue_hunting_cycle(p, lin, co);
+  RampOptions ro;
+  ro.tol = 0.02;
+  n.ramp = ramp_down(without_eccentricity(p), lin.v_cr + 5.0, ro);
+  return n;
+}
+
+std::string branch_csv(const ContinuationResult& c) {
+  std::string s = "index,speed,period,amplitude,arclength,stable,max_multiplier,bifurcation,newton_iterations";
+  for (int k = 0; k < state_size; ++k) s += mu_header(k);
+  for (int k = 0; k < state_size; ++k) (s += ",x0_") += state_names[k];
+  s += "\n";
+  for (std::size_t i = 0; i < c.branch.size(); ++i) {
+    const BranchPoint& b = c.branch[i];
+    s += std::to_string(i) + cf(b.speed) + cf(b.period) + cf(b.amplitude) + "," +
+         fmt(b.arclength) + "," + (b.stable ? "1" : "0") + cf(b.floquet.max_modulus) + "," +
+         (b.bifurcation.empty() ? "none" : b.bifurcation) + "," + std::to_string(b.newton_iterations);
+    for (const auto& z : b.floquet.mu) s += cf(z.real()) + cf(z.imag());
+    for (int k = 0; k < state_size; ++k) s += cf(b.x0[k]);
+    s += "\n";
+  }
+  return s;
+}
+
+json nonlinear_json(const Nonlinear& n) {
+  json j;
+  const ContinuationResult& c = n.cont;
+  json events = json::array();
+  for (const auto& e : c.events)
+    events.push_back({{"type", e.type}, {"speed", e.speed}, {"amplitude", e.amplitude}, {"after_point", e.index}});
+  j["continuation"] = {{"ok", c.ok},
+                       {"message", c.message},
+                       {"hopf_speed", c.v_hopf},
+                       {"criticality", c.criticality},
+                       {"points", c.branch.size()},
+                       {"fold_found", c.fold_found},
+                       {"v_fold", c.fold_found ? json(c.v_fold) : json(nullptr)},
+                       {"fold_amplitude", c.fold_found ? json(c.fold_amplitude) : json(nullptr)},
+                       {"v_lim", c.v_lim},
+                       {"events", events}};
+  json pts = json::array();
+  for (const auto& q : n.ramp.points)
+    pts.push_back({{"speed", q.speed}, {"max_abs_y", q.amplitude}, {"limit_amplitude", q.limit_amplitude},
+                   {"persists", q.persists}});
+  j["ramp"] = {{"found", n.ramp.found},
+               {"message", n.ramp.message},
+               {"v_lim", n.ramp.found ? json(n.ramp.v_lim) : json(nullptr)},
+               {"v_persist", n.ramp.v_persist},
+               {"v_died", n.ramp.v_died},
+               {"points", pts}};
+  j["v_lim_continuation"] = c.v_lim;
+  j["v_lim_ramp"] = n.ramp.found ? json(n.ramp.v_lim) : json(nullptr);
+  j["hopf"] = c.criticality;
+  return j;
+}
+
+int stability_command(const StabilityOptions& o) {
+  Scenario s;
+  std::vector<double> speeds;
+  std::string param_name;
+  std::vector<double> param_values;
+  try {
+    s = load_scenario(o.scenario);
+    speeds = parse_count_range(o.speeds, "speed", "--speeds");
+    require_positive(speeds, "--speeds");
+    if (!(o.vcr_min > 0.0) || !(o.vcr_max > o.vcr_min))
+      throw std::invalid_argument("--vcr-range: need 0 < min < max");
+    if (!(o.tol > 0.0)) throw std::invalid_argument("--tol: must be > 0");
+    if (!o.param.empty()) {
+      const auto eq = o.param.find('=');
+      if (eq == std::string::npos) throw std::invalid_argument("--param: expected NAME=A:B:n");
+      param_name = o.param.substr(0, eq);
+      bool known = false;
+      for (const auto& info : parameter_table())
+        if (info.name == param_name) {
+          known = true;
+          param_values = parse_count_range(o.param.substr(eq + 1), std::string(info.dimension).c_str(), "--param");
+          for (double v : param_values) {
+            const std::string why = check_parameter(info, v);
+            if (!why.empty()) throw std::invalid_argument("--param: " + param_name + " = " + fmt(v) + ": " + why);
+          }
+        }
+      if (!known) throw std::invalid_argument("--param: unknown parameter '" + param_name + "'");
+    }
+    io::prepare_output_directory(o.out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return exit_input_error;
+  }
+  const Parameters& p = s.parameters;
+  const auto dir = std::filesystem::path(o.out);
+  try {
+    // 1. root locus and v_cr (e = 0)
+    const auto locus = root_locus(p, speeds);
+    std::string eig = "speed,mode,re,im,frequency_hz,damping_ratio\n";
+    for (const auto& pt : locus)
+      for (int k = 0; k < state_size; ++k) {
+        const Eigenmode& m = pt.modes[k];
+        eig += fmt(pt.speed) + "," + std::to_string(k) + cf(m.lambda.real()) + cf(m.lambda.imag()) +
+               cf(m.frequency_hz) + cf(m.damping_ratio) + "\n";
+      }
+    const LinearCriticalSpeed lin = linear_critical_speed(p, o.vcr_min, o.vcr_max, 400, o.tol);
+    json j;
+    j["wheelset_version"] = WHEELSET_VERSION;
+    j["scenario"] = {{"source", s.source}, {"name", s.name}};
+    j["linear"] = {{"found", lin.found},
+                   {"search_range", {o.vcr_min, o.vcr_max}},
+                   {"tolerance", o.tol},
+                   {"unstable_at_range_start", lin.unstable_at_v_lo}};
+    j["v_cr"] = lin.found ? json(lin.v_cr) : json(nullptr);
+    j["hunting_frequency_hz"] = lin.found ? json(lin.frequency_hz) : json(nullptr);
+    if (lin.found) {
+      j["linear"]["dRe_dv"] = lin.dRe_dv;
+      j["linear"]["critical_mode"] = mode_json(lin.mode);
+    }
+    // 2. forced response (e != 0): Floquet multipliers over the speeds and v_cr(e)
+    std::string floq;
+    const bool forced = p.e_L != 0.0 || p.e_R != 0.0;
+    if (forced) {
+      ShootingOptions so;
+      const double tol_f = std::max(o.tol, 0.01);
+      const ForcedCriticalSpeed fc = forced_critical_speed(p, speeds.front(), speeds.back(),
+                                                           static_cast<int>(speeds.size()), tol_f, so);
+      floq = "speed,converged,max_modulus,flange_events";
+      for (int k = 0; k < state_size; ++k) floq += mu_header(k);
+      floq += "\n";
+      for (const auto& sp : fc.scan) {
+        floq += fmt(sp.speed) + "," + (sp.converged ? "1" : "0") + cf(sp.max_modulus) + "," +
+                std::to_string(sp.orbit.flange_events);
+        for (const auto& z : sp.orbit.floquet.mu) floq += cf(z.real()) + cf(z.imag());
+        floq += "\n";
+      }
+      j["forced"] = {{"e_L", p.e_L},
+                     {"e_R", p.e_R},
+                     {"beta", p.beta},
+                     {"found", fc.found},
+                     {"unstable_at_range_start", fc.unstable_at_v_lo},
+                     {"search_range", {speeds.front(), speeds.back()}},
+                     {"tolerance", tol_f},
+                     {"v_cr", fc.found ? json(fc.v_cr) : json(nullptr)}};
+      if (fc.found) j["forced"]["floquet_at_v_cr"] = floquet_json(fc.at_v_cr.floquet);
+    }
+    // 3. nonlinear critical speed (e = 0)
+    Nonlinear nl;
+    if (o.nonlinear && lin.found) {
+      nl = nonlinear_speed(p, lin, std::max(speeds.back(), lin.v_cr + 50.0));
+      j["nonlinear"] = nonlinear_json(nl);
+    }
+    // 7. parameter study
+    std::string study;
+    if (!param_values.empty()) {
+      study = param_name + ",v_cr,hunting_frequency_hz" + (o.nonlinear ? ",v_lim_continuation,criticality,v_lim_ramp" : "") + "\n";
+      ProgressBar bar("stability --param", !o.no_progress && stderr_is_terminal());
+      for (std::size_t i = 0; i < param_values.size(); ++i) {
+        Parameters q = p;
+        set_parameter(q, param_name, param_values[i]);
+        const LinearCriticalSpeed lq = linear_critical_speed(q, o.vcr_min, o.vcr_max, 400, o.tol);
+        study += fmt(param_values[i]) + "," + (lq.found ? fmt(lq.v_cr) : std::string("none")) + "," +
+                 (lq.found ? fmt(lq.frequency_hz) : std::string("none"));
+        if (o.nonlinear) {
+          if (lq.found) {
+            const Nonlinear nq = nonlinear_speed(q, lq, lq.v_cr + 50.0);
+            study += cf(nq.cont.v_lim) + "," + nq.cont.criticality + "," +
+                     (nq.ramp.found ? fmt(nq.ramp.v_lim) : std::string("none"));
+          } else {
+            study += ",none,none,none";
+          }
+        }
+        study += "\n";
+        bar.update(double(i + 1) / double(param_values.size()), param_name + " = " + fmt(param_values[i]));
+      }
+      bar.finish();
+      j["parameter_study"] = {{"parameter", param_name}, {"values", param_values.size()}, {"file", "param_study.csv"}};
+    }
+    j["speeds"] = {{"from", speeds.front()}, {"to", speeds.back()}, {"count", speeds.size()}};
+    json par;
+    for (const ParameterInfo& info : parameter_table()) par[std::string(info.name)] = get_parameter(p, info.name);
+    j["parameters"] = par;
+    j["units"] = "SI (m, s, kg, N, rad); eigenvalues [1/s]";
+    // write everything at the end, each file atomically
+    io::write_file_atomically((dir / "eigen.csv").string(), eig);
+    if (forced) io::write_file_atomically((dir / "floquet.csv").string(), floq);
+    if (o.nonlinear && lin.found) io::write_file_atomically((dir / "branch.csv").string(), branch_csv(nl.cont));
+    if (!study.empty()) io::write_file_atomically((dir / "param_study.csv").string(), study);
+    io::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
+    if (!o.quiet) {
+      std::printf("wheelset stability: %s\n", s.name.c_str());
+      if (lin.found)
+        std::printf("  linear critical speed v_cr = %.4f m/s (%.2f km/h), hunting frequency %.4f Hz\n", lin.v_cr,
+                    lin.v_cr * 3.6, lin.frequency_hz);
+      else
+        std::printf("  no linear critical speed in [%g, %g] m/s\n", o.vcr_min, o.vcr_max);
+      if (j.contains("forced") && j["forced"]["found"].get<bool>())
+        std::printf("  forced response (e_L = %g mm, e_R = %g mm): v_cr(e) = %.3f m/s\n", p.e_L * 1e3, p.e_R * 1e3,
+                    j["forced"]["v_cr"].get<double>());
+      if (o.nonlinear && lin.found) {
+        std::printf("  Hopf bifurcation: %s; v_lim by continuation %.4f m/s", nl.cont.criticality.c_str(), nl.cont.v_lim);
+        if (nl.ramp.found) std::printf(", by ramp-down %.4f m/s", nl.ramp.v_lim);
+        std::printf("\n");
+      }
+      std::printf("  wrote %s\n", (dir / "summary.json").string().c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return exit_input_error;
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void register_stability(CLI::App& app) {
+  auto o = std::make_shared<StabilityOptions>();
+  CLI::App* c = app.add_subcommand(
+      "stability",
+      "Linear and nonlinear stability (MODEL.md section 10, docs/stability.md). Writes DIR/eigen.csv\n"
+      "(root locus of the centred wheelset with e = 0: speed, mode, re, im, frequency_hz,\n"
+      "damping_ratio) and DIR/summary.json (v_cr, hunting_frequency_hz, critical mode). With a GPE\n"
+      "in the scenario also DIR/floquet.csv and v_cr(e) of the forced response; with --nonlinear\n"
+      "the nonlinear critical speed by continuation (DIR/branch.csv) and by ramp-down; with\n"
+      "--param NAME=A:B:n a parameter study (DIR/param_study.csv).");
+  c->add_option("scenario", o->scenario, "Scenario file (TOML): parameters and integrator settings")
+      ->required()
+      ->check(CLI::ExistingFile);
+  c->add_option("--speeds", o->speeds, "Root-locus speeds A:B:n (m/s, or with a unit)")->capture_default_str();
+  c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
+  c->add_option("--vcr-min", o->vcr_min, "Lower end of the v_cr search [m/s]")->capture_default_str();
+  c->add_option("--vcr-max", o->vcr_max, "Upper end of the v_cr search [m/s]")->capture_default_str();
+  c->add_option("--tol", o->tol, "v_cr bisection tolerance [m/s]")->capture_default_str();
+  c->add_flag("--nonlinear", o->nonlinear, "Also compute v_lim (continuation and ramp-down, e = 0)");
+  c->add_option("--param", o->param, "Parameter study NAME=A:B:n, e.g. s_y=1e5:4e6:20");
+  c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
+  c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
+  c->callback([o]() {
+    const int code = stability_command(*o);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace wheelset::app

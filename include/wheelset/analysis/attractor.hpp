@@ -1,0 +1,68 @@
+#pragma once
+// Where the motion from a given state ends up: integrates for a settling time, then
+// records over an observation window the safety quantities (MODEL.md section 7), the
+// flange-contact fraction and the Poincare section points (MODEL.md section 10, on the
+// integrator's dense output), and classifies the motion as decaying / forced periodic or
+// self-excited (hunting). The building block of the speed ramp, the bifurcation sweep and
+// the stability map.
+
+#include <vector>
+
+#include "wheelset/analysis/poincare.hpp"
+#include "wheelset/analysis/variational.hpp"
+#include "wheelset/model/wheelset_model.hpp"
+
+namespace wheelset {
+
+struct AttractorOptions {
+  FlowOptions flow{1e-8, 1e-12, 2e-3};  // rtol, atol [SI], max step [s]
+  double settle = 2.0;          // time before the observation window [s]
+  double window = 1.0;          // observation window [s]
+  double derail_limit = 0.030;  // |y| [m] at which the run stops as derailed
+  std::size_t max_points = 20000;  // cap on recorded section points of each kind
+  // Hunting criterion (docs/stability.md). The motion is self-excited if
+  //  (a) the spread of y between consecutive stroboscopic points in the second half of the
+  //      window exceeds hunting_spread [m] (a forced periodic response has none) and the
+  //      max |y| of the second half is at least decay_ratio times that of the first half
+  //      (not a decaying transient), or
+  //  (b) the spread is growing: above growth_floor [m] and more than growth_ratio times
+  //      its first-half value (an unstable equilibrium or forced response being left).
+  // Over half of a 1 s window, ratios of 1.1 and 0.95 resolve growth rates above 0.19 /s
+  // and decay rates above 0.10 /s: speeds more than ~1.2 m/s above or ~0.6 m/s below v_cr
+  // for the MODEL.md defaults (dRe/dv = 0.16 /s per m/s). Closer to v_cr the motion is too
+  // slow to classify in the window (critical slowing down); a longer window narrows the band.
+  double hunting_spread = 0.1e-3;
+  double decay_ratio = 0.95;
+  double growth_floor = 1e-8;
+  double growth_ratio = 1.1;
+};
+
+struct AttractorResult {
+  State end_state = State::Zero();
+  double t_end = 0.0;              // time reached [s]
+  bool derailed = false;           // |y| exceeded derail_limit
+  bool blow_up = false;            // non-finite state or integrator failure
+  // over the observation window:
+  double max_abs_y = 0.0;          // [m]
+  double flange_fraction = 0.0;    // share of the window with |y| > delta [-]
+  double max_YQ = 0.0;             // max |Y/Q| over both wheels [-]
+  double max_SumY = 0.0;           // max |SumY| [N]
+  bool wheel_lift = false;
+  double spread_early = 0.0, spread_late = 0.0;  // stroboscopic spread of y, window halves [m]
+  double max_abs_y_early = 0.0, max_abs_y_late = 0.0;  // max |y| in the window halves [m]
+  bool hunting = false;            // self-excited oscillation present (or growing)
+  std::vector<SectionPoint> strobe;  // t = k T in the window
+  std::vector<SectionPoint> plane;   // ydot = 0, y > 0 in the window
+};
+
+// Runs from x0 at t = 0 (the forcing phase theta(0) = 0).
+AttractorResult run_attractor(const Model& m, const State& x0, const AttractorOptions& o);
+
+// The initial conditions of the stability map (MODEL.md section 10): "rest" is the
+// centred state with a 1 micrometre lateral offset, so that an unstable equilibrium of the
+// e = 0 wheelset does leave; the "hunting state" is a lateral offset of y0 [m] (default: the
+// flange clearance delta), from which a large hunting cycle is reached where one exists.
+State rest_state();
+State hunting_state(const Parameters& p, double y0 = -1.0);
+
+}  // namespace wheelset

@@ -1,0 +1,69 @@
+#pragma once
+// Stability map over (speed, GPE) at a fixed phase angle beta (MODEL.md section 10). Each
+// grid point is run from two initial conditions, rest and a hunting state
+// (analysis/attractor.hpp), and classified:
+//   "stable"        from rest: decaying / forced periodic response without flange contact
+//   "forced_flange" from rest: forced response with flange contact
+//   "bistable"      from rest a forced response, from the hunting state hunting
+//   "hunting"       hunting from rest
+//   "derailed"      the motion from rest left the track (|y| > derail_limit) or blew up
+// plus the safety flags Y/Q > 0.8, SumY > 10 kN + 2 N0/3 and wheel lift (over both runs).
+// Grid points are independent: they run on a pool of threads taking indices from an atomic
+// counter, each writing only its own result slot, so the map is identical for any thread
+// count. From the map, the GPE limit per speed answers the paper's question: the largest
+// GPE with no instability, no flange contact and no safety flag.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "wheelset/analysis/attractor.hpp"
+
+namespace wheelset {
+
+struct MapOptions {
+  std::vector<double> speeds;   // [m/s]
+  std::vector<double> gpes;     // e_L = e_R = gpe [m]
+  double beta = 0.0;            // [rad]
+  AttractorOptions attractor;   // settle, window, tolerances, hunting criterion
+  double hunting_y0 = -1.0;     // lateral offset of the hunting initial state [m] (-1: delta)
+  int threads = 1;
+};
+
+struct MapPoint {
+  double speed = 0.0, gpe = 0.0, beta = 0.0;
+  std::string cls;              // class, see above
+  // from rest
+  double max_abs_y = 0.0, flange_fraction = 0.0, max_YQ = 0.0, max_SumY = 0.0;
+  bool lift = false;
+  // from the hunting state
+  double h_max_abs_y = 0.0, h_flange_fraction = 0.0, h_max_YQ = 0.0, h_max_SumY = 0.0;
+  bool h_lift = false, h_hunting = false;
+  // safety flags over both runs
+  bool flag_YQ = false, flag_SumY = false, flag_lift = false;
+  bool admissible = false;      // stable, no flange contact, no flag (also from the hunting state)
+};
+
+// Safety limits of MODEL.md section 10.
+inline constexpr double yq_limit = 0.8;
+double sumy_limit(const Parameters& p);  // 10 kN + 2 N0/3 [N]
+
+// One grid point.
+MapPoint classify_point(const Parameters& p, double speed, double gpe, const MapOptions& o);
+
+// The whole grid, speed-major (index = i_speed * n_gpe + i_gpe). progress (may be empty) is
+// called from the worker threads with (done, total); it must be thread-safe.
+std::vector<MapPoint> stability_map(const Parameters& p, const MapOptions& o,
+                                    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+struct GpeLimit {
+  double speed = 0.0;       // [m/s]
+  bool any = false;         // the smallest GPE of the grid is admissible
+  double gpe_limit = 0.0;   // largest GPE such that it and all smaller ones are admissible [m]
+  double next_gpe = 0.0;    // first inadmissible GPE above it [m] (0 if none)
+  std::string limited_by;   // class or flag of next_gpe ("YQ", "SumY", "lift", ...), "grid_end" if none
+};
+
+std::vector<GpeLimit> gpe_limits(const std::vector<MapPoint>& map, const MapOptions& o);
+
+}  // namespace wheelset

@@ -1,0 +1,192 @@
+#pragma once
+// Analytic Jacobian of the right-hand side of MODEL.md sections 3-7 with respect to the
+// six states, at any state and time and on any flange branch, and its derivative with
+// respect to the speed v. One code path serves the eigenvalues at the centred equilibrium
+// (MODEL.md section 10, v_cr), the variational equations of shooting and Floquet analysis,
+// and the Lyapunov exponents. Inline, fixed-size, allocation-free: it runs inside the
+// integrator's stages. Like the rest of model/, it knows nothing about integrators.
+//
+// Differentiated pieces (see docs/stability.md for the formulas):
+//   creepages  xi_x,j = xdot/v - s_j b0 psidot/v + (rbar - R_j - s_j lambda y)/rbar,
+//              xi_y   = ydot/v - psi                                      (MODEL.md 3)
+//   creep law  F = -G pi a b g(u) (xi_x/h1, xi_y/h2), g = 1 - u/3 + u^2/27 below
+//              saturation, F = -mu N q/|q| at u >= 3, zero on a lifted wheel (MODEL.md 4)
+//   flange     dF_T/dy = -k0 on a contact branch, 0 on the free one          (MODEL.md 6)
+//   unbalance  d(sin(psi) * (F_cx,L + F_cx,R))/dpsi = cos(psi) * (F_cx,L + F_cx,R) (MODEL.md 7)
+
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "wheelset/model/equations_of_motion.hpp"
+
+namespace wheelset {
+
+using StateMatrix = Eigen::Matrix<double, state_size, state_size>;
+
+// Derivatives of the creep force (Fx, Fy) of one wheel [N] with respect to its creepages
+// (xi_x, xi_y) [-] and to its normal load N [N].
+struct CreepDerivative {
+  double dFx_dxix = 0, dFx_dxiy = 0, dFy_dxix = 0, dFy_dxiy = 0;  // [N]
+  double dFx_dN = 0, dFy_dN = 0;                                    // [-]
+};
+
+inline CreepDerivative creep_force_derivative(const CreepConstants& c, double xi_x, double xi_y,
+                                              double N) noexcept {
+  CreepDerivative d;
+  if (!(N > 0.0)) return d;  // lifted wheel: no creep force, no derivative
+  const double qx = xi_x * c.inv_h1;
+  const double qy = xi_y * c.inv_h2;
+  const double xi_R = std::sqrt(qx * qx + qy * qy);
+  const double muN = c.mu * N;
+  const double u = c.Gpiab * xi_R / muN;
+  double axx, axy, ayy;  // dF/dq, with q = (xi_x/h1, xi_y/h2) [N]
+  if (u < 3.0) {
+    const double C = c.Gpiab;
+    const double g = 1.0 + u * (-1.0 / 3.0 + u * (1.0 / 27.0));
+    const double gp = -1.0 / 3.0 + u * (2.0 / 27.0);  // dg/du
+    if (xi_R > 0.0) {
+      // F = -C g(u) q, du/dq = (C/muN) q/xi_R
+      const double w = gp * C / (muN * xi_R);
+      axx = -C * (g + w * qx * qx);
+      axy = -C * w * qx * qy;
+      ayy = -C * (g + w * qy * qy);
+    } else {
+      // limit at zero creepage (the law is C1 there): -C times the identity
+      axx = ayy = -C;
+      axy = 0.0;
+    }
+    // du/dN = -u/N, so dF/dN = C g'(u) u q / N
+    const double dN = C * gp * u / N;
+    d.dFx_dN = dN * qx;
+    d.dFy_dN = dN * qy;
+  } else {
+    // saturated: F = -mu N q / xi_R (xi_R > 0 since u >= 3)
+    const double k = muN / (xi_R * xi_R * xi_R);
+    axx = -k * qy * qy;
+    axy = k * qx * qy;
+    ayy = -k * qx * qx;
+    d.dFx_dN = -c.mu * qx / xi_R;
+    d.dFy_dN = -c.mu * qy / xi_R;
+  }
+  d.dFx_dxix = axx * c.inv_h1;
+  d.dFx_dxiy = axy * c.inv_h2;
+  d.dFy_dxix = axy * c.inv_h1;
+  d.dFy_dxiy = ayy * c.inv_h2;
+  return d;
+}
+
+// Right-hand side f(x, t) [state units / s] and its Jacobian J = df/dx [1/s and mixed
+// SI units, row = derivative of f_i] at state x and time t [s] on the flange branch
+// `branch` (off its own region: the smooth extension of that branch, as in rhs()).
+inline void rhs_and_jacobian(const Model& m, const State& x, double t, FlangeBranch branch,
+                             State& dxdt, StateMatrix& J) noexcept {
+  Forces f;
+  evaluate_forces(m, x, t, branch, f);
+  const Accelerations a = accelerations(m, x, f);
+  dxdt[X] = x[XDOT];
+  dxdt[Y] = x[YDOT];
+  dxdt[PSI] = x[PSIDOT];
+  dxdt[XDOT] = a.xddot;
+  dxdt[YDOT] = a.yddot;
+  dxdt[PSIDOT] = a.psiddot;
+
+  const Parameters& p = m.p;
+  J.setZero();
+  J(X, XDOT) = 1.0;
+  J(Y, YDOT) = 1.0;
+  J(PSI, PSIDOT) = 1.0;
+  // sums over the wheels of the creep force gradients, as rows over the states
+  Eigen::Matrix<double, 1, state_size> dFx_sum = Eigen::Matrix<double, 1, state_size>::Zero();
+  Eigen::Matrix<double, 1, state_size> dFx_diff = dFx_sum;  // d(F_x,R - F_x,L)
+  Eigen::Matrix<double, 1, state_size> dFy_sum = dFx_sum;
+  for (int j = 0; j < 2; ++j) {
+    const WheelContact& w = f.wheel[j];
+    const double s = wheel_sign[j];
+    const CreepDerivative cd = creep_force_derivative(m.creep, w.xi_x, w.xi_y, w.N);
+    // creepage gradients (MODEL.md 3): xi_x depends on xdot, psidot, y; xi_y on ydot, psi
+    const double dxix_dxdot = m.inv_v;
+    const double dxix_dpsidot = -s * p.b0 * m.inv_v;
+    const double dxix_dy = -s * p.lambda * m.inv_rbar;
+    const double dxiy_dydot = m.inv_v;
+    const double dxiy_dpsi = -1.0;
+    Eigen::Matrix<double, 1, state_size> gx = Eigen::Matrix<double, 1, state_size>::Zero();
+    Eigen::Matrix<double, 1, state_size> gy = gx;
+    gx[XDOT] = cd.dFx_dxix * dxix_dxdot;
+    gx[PSIDOT] = cd.dFx_dxix * dxix_dpsidot;
+    gx[Y] = cd.dFx_dxix * dxix_dy;
+    gx[YDOT] = cd.dFx_dxiy * dxiy_dydot;
+    gx[PSI] = cd.dFx_dxiy * dxiy_dpsi;
+    gy[XDOT] = cd.dFy_dxix * dxix_dxdot;
+    gy[PSIDOT] = cd.dFy_dxix * dxix_dpsidot;
+    gy[Y] = cd.dFy_dxix * dxix_dy;
+    gy[YDOT] = cd.dFy_dxiy * dxiy_dydot;
+    gy[PSI] = cd.dFy_dxiy * dxiy_dpsi;
+    dFx_sum += gx;
+    dFx_diff += (j == RIGHT ? 1.0 : -1.0) * gx;
+    dFy_sum += gy;
+  }
+  J.row(XDOT) = dFx_sum * m.inv_m;
+  J(XDOT, X) -= m.two_s_x * m.inv_m;
+  J(XDOT, XDOT) -= m.two_k_x * m.inv_m;
+
+  J.row(PSIDOT) = (p.b0 * m.inv_I) * dFx_diff;
+  J(PSIDOT, PSI) -= m.yaw_stiffness * m.inv_I;
+  J(PSIDOT, PSIDOT) -= m.yaw_damping * m.inv_I;
+
+  J.row(YDOT) = dFy_sum * m.inv_m;
+  J(YDOT, Y) -= m.two_s_y * m.inv_m;
+  J(YDOT, YDOT) -= m.two_k_y * m.inv_m;
+  if (branch != FlangeBranch::Free) J(YDOT, Y) -= p.k0 * m.inv_m;
+  J(YDOT, PSI) += std::cos(x[PSI]) * (f.wheel[LEFT].Fcx + f.wheel[RIGHT].Fcx) * m.inv_m;
+}
+
+inline void rhs_jacobian(const Model& m, const State& x, double t, FlangeBranch branch,
+                         StateMatrix& J) noexcept {
+  State dxdt;
+  rhs_and_jacobian(m, x, t, branch, dxdt, J);
+}
+
+// The Jacobian on the branch given by y (MODEL.md section 6).
+inline StateMatrix rhs_jacobian(const Model& m, const State& x, double t) noexcept {
+  StateMatrix J;
+  rhs_jacobian(m, x, t, flange_branch(x[Y], m.p.delta), J);
+  return J;
+}
+
+// Partial derivative of f(x, t) with respect to the speed v [state units / (s m/s)] at fixed
+// state and time, for round wheels (the only wheels a scenario describes): v enters through
+// 1/v in the creepages, through Omega = v/rbar in the mass angle theta = Omega t, and through
+// F_c = m_w e Omega^2 in the unbalance force (MODEL.md 3, 5). On a worn wheel the radius
+// term R_j(sigma_c(t)) also depends on v; that term is not included (documented limit).
+inline State rhs_speed_derivative(const Model& m, const State& x, double t,
+                                  FlangeBranch branch) noexcept {
+  Forces f;
+  evaluate_forces(m, x, t, branch, f);
+  const Parameters& p = m.p;
+  const double theta = m.Omega * t;
+  const double s_th = std::sin(theta), c_th = std::cos(theta);
+  const double sin_v[2] = {s_th, s_th * m.cos_beta + c_th * m.sin_beta};
+  const double cos_v[2] = {c_th, c_th * m.cos_beta - s_th * m.sin_beta};
+  const double dtheta_dv = t * m.inv_rbar;
+  double dFx[2], dFy[2], dFcx[2];
+  for (int j = 0; j < 2; ++j) {
+    const WheelContact& w = f.wheel[j];
+    const double s = wheel_sign[j];
+    const CreepDerivative cd = creep_force_derivative(m.creep, w.xi_x, w.xi_y, w.N);
+    const double dxix = -(x[XDOT] - s * p.b0 * x[PSIDOT]) * m.inv_v * m.inv_v;
+    const double dxiy = -x[YDOT] * m.inv_v * m.inv_v;
+    const double dFc = 2.0 * m.F_c[j] * m.inv_v;  // F_c ~ v^2
+    const double dN = dFc * cos_v[j] - m.F_c[j] * sin_v[j] * dtheta_dv;
+    dFcx[j] = -dFc * sin_v[j] - m.F_c[j] * cos_v[j] * dtheta_dv;
+    dFx[j] = cd.dFx_dxix * dxix + cd.dFx_dxiy * dxiy + cd.dFx_dN * dN;
+    dFy[j] = cd.dFy_dxix * dxix + cd.dFy_dxiy * dxiy + cd.dFy_dN * dN;
+  }
+  State d = State::Zero();
+  d[XDOT] = (dFx[LEFT] + dFx[RIGHT] + dFcx[LEFT] + dFcx[RIGHT]) * m.inv_m;
+  d[PSIDOT] = p.b0 * (dFx[RIGHT] - dFx[LEFT] + dFcx[RIGHT] - dFcx[LEFT]) * m.inv_I;
+  d[YDOT] = (dFy[LEFT] + dFy[RIGHT] + std::sin(x[PSI]) * (dFcx[LEFT] + dFcx[RIGHT])) * m.inv_m;
+  return d;
+}
+
+}  // namespace wheelset

@@ -1,0 +1,128 @@
+#include "wheelset/analysis/linear_stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Eigenvalues>
+
+#include "wheelset/model/wheelset_model.hpp"
+
+namespace wheelset {
+
+Parameters without_eccentricity(Parameters p) {
+  p.e_L = 0.0;
+  p.e_R = 0.0;
+  return p;
+}
+
+StateMatrix equilibrium_jacobian(const Parameters& p, double v) {
+  const Model m = make_model(without_eccentricity(p), v);
+  StateMatrix J;
+  rhs_jacobian(m, State::Zero(), 0.0, FlangeBranch::Free, J);
+  return J;
+}
+
+namespace {
+
+Eigenmode make_mode(std::complex<double> lambda, ComplexState shape) {
+  Eigenmode e;
+  e.lambda = lambda;
+  const double mod = std::abs(lambda);
+  e.damping_ratio = mod > 0.0 ? -lambda.real() / mod : 1.0;
+  e.frequency_hz = std::abs(lambda.imag()) / (2.0 * std::numbers::pi);
+  // scale: y component real and 1, unless y is negligible in this mode
+  int k = Y;
+  const double ymod = std::abs(shape[Y]);
+  if (!(ymod > 1e-8 * shape.cwiseAbs().maxCoeff())) shape.cwiseAbs().maxCoeff(&k);
+  shape /= shape[k];
+  e.shape = shape;
+  return e;
+}
+
+}  // namespace
+
+std::array<Eigenmode, state_size> eigenmodes(const StateMatrix& J) {
+  Eigen::EigenSolver<StateMatrix> es(J, true);
+  std::array<Eigenmode, state_size> out;
+  for (int i = 0; i < state_size; ++i) out[i] = make_mode(es.eigenvalues()[i], es.eigenvectors().col(i));
+  std::sort(out.begin(), out.end(), [](const Eigenmode& a, const Eigenmode& b) {
+    if (a.lambda.real() != b.lambda.real()) return a.lambda.real() > b.lambda.real();
+    return a.lambda.imag() > b.lambda.imag();
+  });
+  return out;
+}
+
+double max_real_part(const Parameters& p, double v) {
+  const StateMatrix J = equilibrium_jacobian(p, v);
+  return Eigen::EigenSolver<StateMatrix>(J, false).eigenvalues().real().maxCoeff();
+}
+
+std::vector<RootLocusPoint> root_locus(const Parameters& p, const std::vector<double>& speeds) {
+  std::vector<RootLocusPoint> out;
+  out.reserve(speeds.size());
+  for (double v : speeds) {
+    RootLocusPoint pt;
+    pt.speed = v;
+    const auto modes = eigenmodes(equilibrium_jacobian(p, v));
+    if (out.empty()) {
+      pt.modes = modes;
+    } else {
+      // greedy nearest matching to the previous speed's ordering
+      const auto& prev = out.back().modes;
+      std::array<bool, state_size> used{};
+      for (int k = 0; k < state_size; ++k) {
+        int best = -1;
+        double dmin = 0.0;
+        for (int i = 0; i < state_size; ++i) {
+          if (used[i]) continue;
+          const double d = std::abs(modes[i].lambda - prev[k].lambda);
+          if (best < 0 || d < dmin) {
+            best = i;
+            dmin = d;
+          }
+        }
+        used[best] = true;
+        pt.modes[k] = modes[best];
+      }
+    }
+    out.push_back(pt);
+  }
+  return out;
+}
+
+LinearCriticalSpeed linear_critical_speed(const Parameters& p, double v_lo, double v_hi, int n_scan, double tol) {
+  LinearCriticalSpeed r;
+  n_scan = std::max(n_scan, 2);
+  double v_prev = v_lo;
+  double g_prev = max_real_part(p, v_lo);
+  if (g_prev > 0.0) {
+    r.unstable_at_v_lo = true;
+    return r;
+  }
+  for (int i = 1; i < n_scan; ++i) {
+    const double v = v_lo + (v_hi - v_lo) * i / (n_scan - 1);
+    const double g = max_real_part(p, v);
+    if (g > 0.0) {
+      double a = v_prev, b = v;  // g(a) <= 0 < g(b)
+      while (b - a > tol) {
+        const double c = 0.5 * (a + b);
+        if (max_real_part(p, c) > 0.0) b = c;
+        else a = c;
+      }
+      r.found = true;
+      r.v_cr = 0.5 * (a + b);
+      r.mode = eigenmodes(equilibrium_jacobian(p, r.v_cr))[0];
+      if (r.mode.lambda.imag() < 0.0) r.mode.lambda = std::conj(r.mode.lambda);
+      r.frequency_hz = r.mode.frequency_hz;
+      const double h = std::max(1e-4, 1e-6 * r.v_cr);
+      r.dRe_dv = (max_real_part(p, r.v_cr + h) - max_real_part(p, r.v_cr - h)) / (2.0 * h);
+      return r;
+    }
+    v_prev = v;
+    g_prev = g;
+  }
+  return r;
+}
+
+}  // namespace wheelset

@@ -1,0 +1,112 @@
+#include "wheelset/analysis/speed_ramp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "wheelset/model/wheelset_model.hpp"
+
+namespace wheelset {
+
+double limit_amplitude_estimate(const std::vector<SectionPoint>& maxima) {
+  const std::size_t n = maxima.size();
+  if (n < 3) return 0.0;
+  double lo = maxima[0].x[Y], hi = lo, mean = 0.0;
+  for (const auto& q : maxima) {
+    lo = std::min(lo, q.x[Y]);
+    hi = std::max(hi, q.x[Y]);
+    mean += q.x[Y];
+  }
+  mean /= double(n);
+  if (!(lo > 0.0)) return 0.0;
+  // rates between successive maxima, regressed on the amplitude: r = alpha + beta A
+  double sa = 0, sr = 0, saa = 0, sar = 0;
+  const double m = double(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    // the mean rate over an interval belongs to the interval's mean amplitude (second order)
+    const double A = 0.5 * (maxima[k].x[Y] + maxima[k + 1].x[Y]);
+    const double rate = std::log(maxima[k + 1].x[Y] / maxima[k].x[Y]) / (maxima[k + 1].t - maxima[k].t);
+    sa += A;
+    sr += rate;
+    saa += A * A;
+    sar += A * rate;
+  }
+  const double r_mean = sr / m;
+  const double den = m * saa - sa * sa;
+  if (hi - lo <= 1e-3 * mean || !(den > 0.0)) {
+    if (std::abs(r_mean) <= 1e-3) return mean;
+    return r_mean > 0.0 ? hi : 0.0;
+  }
+  const double beta = (m * sar - sa * sr) / den;
+  const double alpha = (sr - beta * sa) / m;
+  if (!(beta < 0.0)) return r_mean > 0.0 ? hi : 0.0;  // no saturating trend visible
+  return std::max(-alpha / beta, 0.0);
+}
+
+RampResult ramp_down(const Parameters& p, double v_start, const RampOptions& o) {
+  RampResult r;
+  const bool forced = p.e_L != 0.0 || p.e_R != 0.0;
+  auto persists = [&](const AttractorResult& res, double A_lim) {
+    return !res.derailed && !res.blow_up && A_lim >= o.min_amplitude && (!forced || res.hunting);
+  };
+  AttractorOptions first = o.attractor;
+  first.settle = o.start_settle;
+  const AttractorResult a0 = run_attractor(make_model(p, v_start), hunting_state(p, o.y0), first);
+  const double A0 = limit_amplitude_estimate(a0.plane);
+  r.points.push_back({v_start, a0.max_abs_y, A0, persists(a0, A0)});
+  if (a0.derailed || a0.blow_up) {
+    r.message = "derailed or blew up at the start speed";
+    return r;
+  }
+  if (!r.points.back().persists) {
+    r.message = "no hunting at the start speed";
+    return r;
+  }
+  State x = a0.end_state;
+  double A = A0;
+  double v_hi = v_start;  // persisting
+  double v_lo = -1.0;     // died
+  auto try_speed = [&](double v, AttractorResult& res) {
+    res = run_attractor(make_model(p, v), x, o.attractor);
+    const double Al = limit_amplitude_estimate(res.plane);
+    const bool ok = persists(res, Al);
+    r.points.push_back({v, res.max_abs_y, Al, ok});
+    return ok;
+  };
+  for (double v = v_start - o.coarse_step; v >= o.v_floor; v -= o.coarse_step) {
+    AttractorResult res;
+    if (try_speed(v, res)) {
+      v_hi = v;
+      x = res.end_state;
+      A = r.points.back().limit_amplitude;
+    } else {
+      v_lo = v;
+      break;
+    }
+  }
+  if (v_lo < 0.0) {
+    r.message = "hunting persisted down to v_floor";
+    r.v_persist = v_hi;
+    return r;
+  }
+  // bisection, always continuing from the state at the lowest persisting speed
+  while (v_hi - v_lo > o.tol) {
+    const double v = 0.5 * (v_hi + v_lo);
+    AttractorResult res;
+    if (try_speed(v, res)) {
+      v_hi = v;
+      x = res.end_state;
+      A = r.points.back().limit_amplitude;
+    } else {
+      v_lo = v;
+    }
+  }
+  r.found = true;
+  r.v_persist = v_hi;
+  r.v_died = v_lo;
+  r.v_lim = 0.5 * (v_hi + v_lo);
+  r.amplitude_at_v_persist = A;
+  r.message = "hunting died";
+  return r;
+}
+
+}  // namespace wheelset

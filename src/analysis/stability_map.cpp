@@ -1,0 +1,97 @@
+#include "wheelset/analysis/stability_map.hpp"
+
+#include <atomic>
+#include <thread>
+
+#include "wheelset/model/wheelset_model.hpp"
+
+namespace wheelset {
+
+double sumy_limit(const Parameters& p) { return 10e3 + 2.0 * p.N0 / 3.0; }
+
+MapPoint classify_point(const Parameters& p0, double speed, double gpe, const MapOptions& o) {
+  Parameters p = p0;
+  p.e_L = gpe;
+  p.e_R = gpe;
+  p.beta = o.beta;
+  const Model m = make_model(p, speed);
+  const AttractorResult rest = run_attractor(m, rest_state(), o.attractor);
+  const AttractorResult hunt = run_attractor(m, hunting_state(p, o.hunting_y0), o.attractor);
+  MapPoint q;
+  q.speed = speed;
+  q.gpe = gpe;
+  q.beta = o.beta;
+  q.max_abs_y = rest.max_abs_y;
+  q.flange_fraction = rest.flange_fraction;
+  q.max_YQ = rest.max_YQ;
+  q.max_SumY = rest.max_SumY;
+  q.lift = rest.wheel_lift;
+  q.h_max_abs_y = hunt.max_abs_y;
+  q.h_flange_fraction = hunt.flange_fraction;
+  q.h_max_YQ = hunt.max_YQ;
+  q.h_max_SumY = hunt.max_SumY;
+  q.h_lift = hunt.wheel_lift;
+  q.h_hunting = hunt.hunting;
+  if (rest.derailed || rest.blow_up) q.cls = "derailed";
+  else if (rest.hunting) q.cls = "hunting";
+  else if (hunt.hunting || hunt.derailed || hunt.blow_up) q.cls = "bistable";
+  else if (rest.flange_fraction > 0.0) q.cls = "forced_flange";
+  else q.cls = "stable";
+  const double sl = sumy_limit(p);
+  q.flag_YQ = rest.max_YQ > yq_limit || hunt.max_YQ > yq_limit;
+  q.flag_SumY = rest.max_SumY > sl || hunt.max_SumY > sl;
+  q.flag_lift = rest.wheel_lift || hunt.wheel_lift;
+  q.admissible = q.cls == "stable" && !q.flag_YQ && !q.flag_SumY && !q.flag_lift && hunt.flange_fraction == 0.0;
+  return q;
+}
+
+std::vector<MapPoint> stability_map(const Parameters& p, const MapOptions& o,
+                                    const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::size_t ng = o.gpes.size(), total = o.speeds.size() * ng;
+  std::vector<MapPoint> out(total);
+  std::atomic<std::size_t> next{0}, done{0};
+  auto worker = [&]() {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= total) return;
+      out[i] = classify_point(p, o.speeds[i / ng], o.gpes[i % ng], o);
+      const std::size_t d = done.fetch_add(1) + 1;
+      if (progress) progress(d, total);
+    }
+  };
+  const int nt = std::max(1, std::min<int>(o.threads, static_cast<int>(std::max<std::size_t>(total, 1))));
+  std::vector<std::thread> pool;
+  for (int k = 1; k < nt; ++k) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  return out;
+}
+
+std::vector<GpeLimit> gpe_limits(const std::vector<MapPoint>& map, const MapOptions& o) {
+  const std::size_t ng = o.gpes.size();
+  std::vector<GpeLimit> out;
+  for (std::size_t i = 0; i < o.speeds.size(); ++i) {
+    GpeLimit g;
+    g.speed = o.speeds[i];
+    g.limited_by = "grid_end";
+    for (std::size_t j = 0; j < ng; ++j) {
+      const MapPoint& q = map[i * ng + j];
+      if (q.admissible) {
+        g.any = true;
+        g.gpe_limit = q.gpe;
+        continue;
+      }
+      g.next_gpe = q.gpe;
+      if (q.cls != "stable") g.limited_by = q.cls;
+      else if (q.flag_YQ) g.limited_by = "YQ";
+      else if (q.flag_SumY) g.limited_by = "SumY";
+      else if (q.flag_lift) g.limited_by = "lift";
+      else g.limited_by = "flange_from_hunting_state";
+      break;
+    }
+    out.push_back(g);
+  }
+  return out;
+}
+
+}  // namespace wheelset
