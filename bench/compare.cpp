@@ -109,10 +109,10 @@ int main(int argc, char** argv) {
 
   std::vector<Row> rows;
   // Walk a method's settings from loose to tight until its error meets the target, then
-  // time that setting. Fixed-step methods shrink h by 1.25; adaptive ones halve rtol
+  // time that setting. Fixed-step methods shrink h by 1.25, adaptive ones rtol by 1.25
   // (atol = 1e-4 rtol, in SI units of the state).
   auto tune = [&](const std::string& name, bool fixed, const std::function<State(double, long&)>& run) {
-    const double first = fixed ? 2e-3 : 1e-3, last = fixed ? 1e-7 : 1e-14, shrink = fixed ? 1.25 : 2.0;
+    const double first = fixed ? 2e-3 : 1e-3, last = fixed ? 1e-7 : 1e-14, shrink = 1.25;
     for (double setting = first; setting > last; setting /= shrink) {
       long steps = 0;
       const double e = error_of(run(setting, steps));

@@ -48,7 +48,7 @@ def main():
             if sol.success and err <= target:
                 found = (rtol, sol, err)
                 break
-            rtol /= 2.0
+            rtol /= 1.25
         if found is None:
             print(json.dumps({"method": "scipy " + method, "setting": "target not reached",
                               "steps": 0, "error": -1, "wall_s": -1}))
