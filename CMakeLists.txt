@@ -92,6 +92,15 @@ target_sources(wheelset_core PRIVATE
 )
 target_sources(wheelset PRIVATE apps/command_wear.cpp)
 
+# --- figures and the paper's study (issue: figures; docs/figures.md) ---
+target_sources(wheelset_core PRIVATE
+  src/io/figure.cpp
+  src/io/plot_dir.cpp
+  src/io/report_html.cpp
+  src/analysis/paper_study.cpp
+)
+target_sources(wheelset PRIVATE apps/command_plot.cpp apps/command_paper.cpp)
+
 # --- version and packaging (issue: robustness and packaging) ---
 # git revision at configure time, shown by `wheelset --version`
 set(WHEELSET_GIT_REVISION "unknown")

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "plot_after.hpp"  // --plot (issue: figures)
 #include "interrupt.hpp"
 #include "progress_bar.hpp"
 #include "wheelset/analysis/simulation.hpp"
@@ -22,6 +23,7 @@ struct RunOptions {
   std::string out = "out/run";
   bool quiet = false;
   bool no_progress = false;
+  bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
 int run_command(const RunOptions& o) {
@@ -97,8 +99,11 @@ void register_run(CLI::App& app) {
   run->add_option("--out,-o", opts->out, "Output directory (created if missing)")->capture_default_str();
   run->add_flag("--quiet,-q", opts->quiet, "Do not print the summary");
   run->add_flag("--no-progress", opts->no_progress, "Never show the progress bar");
+  add_plot_flag(run, opts->plot);  // --plot (issue: figures; docs/figures.md)
   run->callback([opts]() {
-    const int code = run_command(*opts);
+    int code = opts->plot ? plot_preflight() : 0;  // --plot: no gnuplot, no run (issue: figures)
+    if (code == 0) code = run_command(*opts);
+    if (code == 0 && opts->plot) code = plot_after(opts->out, opts->quiet);  // --plot (issue: figures)
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }

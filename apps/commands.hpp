@@ -12,6 +12,8 @@ void register_stability(CLI::App& app);
 void register_bifurcation(CLI::App& app);
 void register_map(CLI::App& app);
 void register_analyze(CLI::App& app);
+void register_plot(CLI::App& app);
+void register_paper(CLI::App& app);
 
 // Exit codes shared by the commands.
 inline constexpr int exit_ok = 0;

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   wheelset::app::register_bifurcation(app);
   wheelset::app::register_map(app);
   wheelset::app::register_analyze(app);
+  wheelset::app::register_plot(app);
+  wheelset::app::register_paper(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

@@ -84,3 +84,24 @@ foreach(entry ${bad_cli_cases})
            COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/check_bad_input.py
                    --wheelset $<TARGET_FILE:wheelset> "--args=${case_args}" "--expect=${case_expect}")
 endforeach()
+
+# --- figures ---
+# Figure writer, `wheelset plot`, `wheelset paper` and its report (docs/figures.md).
+wheelset_add_gtest(test_figures unit/test_figures.cpp)
+foreach(check render replot missing-gnuplot)
+  add_test(NAME figures.${check}
+           COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figures.py
+                   --wheelset $<TARGET_FILE:wheelset> --workdir ${CMAKE_CURRENT_BINARY_DIR}/figures ${check})
+  set_tests_properties(figures.${check} PROPERTIES TIMEOUT 300)
+endforeach()
+add_test(NAME report.paper_quick
+         COMMAND $<TARGET_FILE:wheelset> paper --quick --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/paper_quick)
+set_tests_properties(report.paper_quick PROPERTIES FIXTURES_SETUP paper_quick TIMEOUT 600)
+add_test(NAME report.html
+         COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/check_report.py
+                 --dir ${CMAKE_CURRENT_BINARY_DIR}/paper_quick)
+add_test(NAME report.chromium
+         COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/report/check_chromium.py
+                 --dir ${CMAKE_CURRENT_BINARY_DIR}/paper_quick --workdir ${CMAKE_CURRENT_BINARY_DIR}/report_chromium)
+set_tests_properties(report.html PROPERTIES FIXTURES_REQUIRED paper_quick TIMEOUT 300)
+set_tests_properties(report.chromium PROPERTIES FIXTURES_REQUIRED paper_quick TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -1,0 +1,75 @@
+#pragma once
+// `wheelset plot DIR` and `--plot`: recognises the result files of every command in a
+// directory (and, optionally, its subdirectories) and renders each figure it can, from
+// the saved data alone (no simulation is run). docs/figures.md lists what is drawn from
+// which file:
+//   run          timeseries.csv + summary.json     time_series, phase_portrait, poincare, psd
+//   analyze      analysis.json + psd.csv, ...      psd, phase_portrait, poincare
+//   stability    eigen.csv [floquet.csv, branch.csv]  root_locus, max_real_part, floquet, branch
+//   bifurcation  bifurcation.csv + poincare.csv [branch.csv]  bifurcation
+//   map          map.csv + gpe_limit.csv           stability_map
+//   wear         frictional_work.csv, profiles.csv, wear_history.csv
+//                                                  work_bars, work_polar, egg, harmonics, wear_load
+// Figures of a result directory R go to R/figures/: for each figure <name>.csv (its data,
+// in the units of its axes), <name>.gp, <name>.png, <name>.svg, and R/figures/figures.json,
+// the manifest (kind, name, title, caption, files) that the HTML report reads.
+// A figure that was composed from several results (the paper's comparisons) is kept in
+// the manifest as "composite"; re-plotting re-runs its saved script on its saved data.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "wheelset/io/figure.hpp"
+
+namespace wheelset::io {
+
+struct PlottedFigure {
+  std::string kind, name, title, caption;
+  std::string dir;                 // the figures directory it is in
+  std::vector<std::string> data;   // its data CSVs (file names in dir)
+  bool composite = false;          // drawn from several results; re-rendered from its script
+};
+
+struct PlotOptions {
+  RenderOptions render;
+  bool recursive = true;  // also subdirectories (not figures/ or checkpoint/)
+  // Called before each figure with its path stem (may be empty).
+  std::function<void(const std::string&)> on_figure;
+};
+
+struct PlotResult {
+  std::vector<std::string> result_dirs;  // directories in which results were recognised
+  std::vector<PlottedFigure> figures;    // rendered
+  std::vector<std::string> errors;       // one line each (figure not drawn, and why)
+  std::vector<std::string> notes;        // figures left out because the data hold nothing to draw
+};
+
+// Renders every figure of the results in dir. Throws FigureError only if gnuplot is
+// missing or dir is not a directory; a figure that cannot be drawn is listed in errors.
+PlotResult plot_directory(const std::string& dir, const PlotOptions& o = {});
+
+// Renders a figure whose data CSVs are already in fig_dir and records it in the manifest
+// of fig_dir (replacing an entry of the same name). Throws FigureError.
+PlottedFigure render_and_record(const Figure& f, const std::vector<std::string>& data, const std::string& fig_dir,
+                                bool composite, const RenderOptions& o = {});
+
+// The manifest of a figures directory (empty if there is none).
+std::vector<PlottedFigure> read_manifest(const std::string& fig_dir);
+void write_manifest(const std::string& fig_dir, const std::vector<PlottedFigure>& figures);
+
+// Bifurcation diagram pieces, shared with the paper's comparison figure: the data tables
+// <prefix>_extrema.csv, <prefix>_sections.csv [, <prefix>_branch.csv] of the bifurcation
+// result in result_dir, and the series that draw them (sweep up / down, sections, branch).
+std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, const std::string& prefix,
+                                                bool& with_branch);
+void add_bifurcation_series(FigurePanel& panel, const std::string& prefix, const std::string& legend_suffix,
+                            bool with_branch);
+
+// A dashed vertical line at speed x with a label (gnuplot settings line).
+std::string vertical_marker(double x, const std::string& label);
+
+// "v = 25 m/s, e_L = e_R = 0.2 mm, beta = 45 deg" (speed [m/s], e [m], beta [rad]).
+std::string scenario_label(double speed, double e_L, double e_R, double beta);
+
+}  // namespace wheelset::io

@@ -1,0 +1,183 @@
+// The gnuplot figure writer (io/figure.hpp) and the directory plotter (io/plot_dir.hpp):
+// script content, data files, rendering through a real gnuplot child process, and the
+// failure modes (gnuplot missing, gnuplot error, gnuplot hanging). docs/figures.md.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "wheelset/io/figure.hpp"
+#include "wheelset/io/plot_dir.hpp"
+
+namespace fs = std::filesystem;
+using namespace wheelset::io;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("wheelset-test-figures-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+// A sine over one period: data file and a one-panel line figure of it.
+Figure sine_figure(const fs::path& dir) {
+  FigureData d{"sine.csv", {"test data"}, {"t_s", "y_mm"}, {}};
+  for (int i = 0; i <= 100; ++i) d.rows.push_back({i * 0.01, std::sin(2 * std::numbers::pi * i * 0.01)});
+  write_figure_data(dir.string(), d);
+  Figure f{"sine", "time_series", "test: v = 25 m/s", "a sine", {}, 640, 480};
+  FigurePanel p;
+  p.x = {"time t [s]"};
+  p.y = {"y [mm]"};
+  p.series.push_back({"sine.csv", "\"t_s\":\"y_mm\"", "lines lw 2", "sine"});
+  f.panels.push_back(p);
+  return f;
+}
+
+}  // namespace
+
+TEST(FigureScript, RendersBothTerminalsWithLabelsAndTitle) {
+  const fs::path dir = fresh_dir("script");
+  const std::string s = gnuplot_script(sine_figure(dir));
+  for (const char* needle : {"set terminal pngcairo size 640,480", "set terminal svg size 640,480",
+                             "set output \"sine.png\"", "set output \"sine.svg\"", "set xlabel \"time t [s]\"",
+                             "set ylabel \"y [mm]\"", "test: v = 25 m/s", "plot \"sine.csv\" using \"t_s\":\"y_mm\"",
+                             "set datafile separator \",\""})
+    EXPECT_NE(s.find(needle), std::string::npos) << needle << "\n" << s;
+}
+
+TEST(FigureScript, MultiplotForSeveralPanelsAndPolarSettings) {
+  Figure f{"m", "egg", "two", "", {}, 800, 800};
+  FigurePanel a, b;
+  a.polar = true;
+  a.series.push_back({"", "1", "lines", "circle"});
+  b.series.push_back({"", "x", "lines", ""});
+  f.panels = {a, b};
+  const std::string s = gnuplot_script(f);
+  EXPECT_NE(s.find("set multiplot layout 2,1"), std::string::npos);
+  EXPECT_NE(s.find("set polar"), std::string::npos);
+  // every panel resets what another may have set, so a polar panel does not leak
+  EXPECT_NE(s.find("unset polar", s.find("set polar")), std::string::npos);
+  EXPECT_NE(s.find("notitle"), std::string::npos);
+}
+
+TEST(FigureScript, QuotesForGnuplotStrings) {
+  EXPECT_EQ(gnuplot_quote("a\"b\\c\nd"), "\"a\\\"b\\\\c\\nd\"");
+}
+
+TEST(FigureData, WritesCommentsHeaderAndNaNForNonFinite) {
+  const fs::path dir = fresh_dir("data");
+  write_figure_data(dir.string(), {"d.csv", {"unit: mm"}, {"a", "b"},
+                                   {{1.5, std::numeric_limits<double>::quiet_NaN()},
+                                    {-0.0, std::numeric_limits<double>::infinity()}}});
+  EXPECT_EQ(read(dir / "d.csv"), "# unit: mm\na,b\n1.5,NaN\n0,NaN\n");
+  EXPECT_THROW(write_figure_data(dir.string(), {"e.csv", {}, {"a", "b"}, {{1.0}}}), std::invalid_argument);
+}
+
+TEST(FigureRender, WritesScriptPngAndSvg) {
+  const fs::path dir = fresh_dir("render");
+  const RenderedFigure r = render_figure(sine_figure(dir), dir.string());
+  const std::string png = read(r.png), svg = read(r.svg);
+  ASSERT_GT(png.size(), 2000u);  // a 640x480 line plot with text; an empty PNG is ~200 bytes
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("time t [s]"), std::string::npos);  // the axis label is text in the SVG
+  EXPECT_EQ(read(r.script), gnuplot_script(sine_figure(dir)));
+}
+
+TEST(FigureRender, RerunsAnEditedScript) {
+  const fs::path dir = fresh_dir("rerun");
+  const RenderedFigure r = render_figure(sine_figure(dir), dir.string());
+  std::string s = read(r.script);
+  const std::string from = "test: v = 25 m/s", to = "restyled by a user";
+  s.replace(s.find(from), from.size(), to);
+  std::ofstream(r.script) << s;
+  run_gnuplot_script(dir.string(), "sine");
+  EXPECT_NE(read(r.svg).find(to), std::string::npos);
+}
+
+TEST(FigureRender, GnuplotErrorIsReportedAndLeavesNoImage) {
+  const fs::path dir = fresh_dir("error");
+  Figure f = sine_figure(dir);
+  f.panels[0].series[0].using_spec = "\"t_s\":\"no_such_column\"";
+  try {
+    render_figure(f, dir.string());
+    FAIL() << "expected a FigureError";
+  } catch (const FigureError& e) {
+    EXPECT_NE(std::string(e.what()).find("gnuplot failed"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "sine.png"));
+  EXPECT_FALSE(fs::exists(dir / "sine.svg"));
+}
+
+TEST(FigureRender, HangingGnuplotIsKilledAfterTheTimeout) {
+  const fs::path dir = fresh_dir("timeout");
+  Figure f = sine_figure(dir);
+  f.panels[0].settings.push_back("pause 30");
+  RenderOptions o;
+  o.timeout_s = 0.5;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    render_figure(f, dir.string(), o);
+    FAIL() << "expected a FigureError";
+  } catch (const FigureError& e) {
+    EXPECT_NE(std::string(e.what()).find("did not finish within"), std::string::npos) << e.what();
+  }
+  // 0.5 s timeout plus the 5 ms polling and the kill; far below the 30 s pause
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
+}
+
+TEST(FigureRender, MissingGnuplotIsOneClearError) {
+  const fs::path dir = fresh_dir("missing");
+  RenderOptions o;
+  o.gnuplot = "/nonexistent/gnuplot";
+  try {
+    render_figure(sine_figure(dir), dir.string(), o);
+    FAIL() << "expected a FigureError";
+  } catch (const FigureError& e) {
+    EXPECT_NE(std::string(e.what()).find("gnuplot-nox"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "sine.gp"));  // nothing is written before gnuplot is found
+}
+
+TEST(PlotDirectory, RecordsFiguresInTheManifest) {
+  const fs::path dir = fresh_dir("manifest");
+  Figure f = sine_figure(dir);
+  render_and_record(f, {"sine.csv"}, dir.string(), false);
+  f.caption = "updated";
+  render_and_record(f, {"sine.csv"}, dir.string(), false);
+  const auto m = read_manifest(dir.string());
+  ASSERT_EQ(m.size(), 1u);  // the same name replaces its entry
+  EXPECT_EQ(m[0].caption, "updated");
+  EXPECT_EQ(m[0].kind, "time_series");
+  ASSERT_EQ(m[0].data.size(), 1u);
+}
+
+TEST(PlotDirectory, NothingToPlotAndNotADirectory) {
+  const fs::path dir = fresh_dir("empty");
+  EXPECT_TRUE(plot_directory(dir.string()).result_dirs.empty());
+  EXPECT_THROW(plot_directory((dir / "nope").string()), FigureError);
+}
+
+TEST(PlotDirectory, ScenarioLabelStatesSpeedGpeAndPhase) {
+  EXPECT_EQ(scenario_label(25.0, 0.2e-3, 0.2e-3, std::numbers::pi / 4), "v = 25 m/s, e_L = e_R = 0.2 mm, beta = 45 deg");
+  EXPECT_EQ(scenario_label(25.0, 0.0, 0.0, 0.0), "v = 25 m/s, e_L = e_R = 0 mm");
+  EXPECT_EQ(scenario_label(std::numeric_limits<double>::quiet_NaN(), 0.4e-3, 0.1e-3, std::numbers::pi),
+            "e_L = 0.4 mm, e_R = 0.1 mm, beta = 180 deg");
+}
