@@ -135,6 +135,12 @@ inline void rhs(const Model& m, const State& x, double t, FlangeBranch branch, S
   rhs_from_forces(m, x, f, dxdt);
 }
 
+// Frictional power of one wheel, P_j = -v (F_x,j xi_x,j + F_y,j xi_y,j) >= 0 [W]
+// (MODEL.md section 8).
+inline double frictional_power(const Model& m, const WheelContact& w) noexcept {
+  return -m.v * (w.Fx * w.xi_x + w.Fy * w.xi_y);
+}
+
 // Derived outputs of MODEL.md sections 7 and 8 at one instant (SI units).
 struct Outputs {
   double N[2], Fx[2], Fy[2];  // normal loads, creep forces [N]
@@ -162,7 +168,7 @@ inline Outputs evaluate_outputs(const Model& m, const State& x, double t,
     o.xi_x[j] = w.xi_x;
     o.xi_y[j] = w.xi_y;
     o.Y[j] = w.Fy;
-    o.P[j] = -m.v * (w.Fx * w.xi_x + w.Fy * w.xi_y);
+    o.P[j] = frictional_power(m, w);
     o.lifted[j] = !(w.N > 0.0);
   }
   o.F_flange = f.F_flange;

@@ -83,13 +83,7 @@ inline void rhs_and_jacobian(const Model& m, const State& x, double t, FlangeBra
                              State& dxdt, StateMatrix& J) noexcept {
   Forces f;
   evaluate_forces(m, x, t, branch, f);
-  const Accelerations a = accelerations(m, x, f);
-  dxdt[X] = x[XDOT];
-  dxdt[Y] = x[YDOT];
-  dxdt[PSI] = x[PSIDOT];
-  dxdt[XDOT] = a.xddot;
-  dxdt[YDOT] = a.yddot;
-  dxdt[PSIDOT] = a.psiddot;
+  rhs_from_forces(m, x, f, dxdt);
 
   const Parameters& p = m.p;
   J.setZero();

@@ -32,17 +32,10 @@ class FrictionalWorkSystem {
     const FlangeBranch br = locked_ ? branch_ : flange_branch(x[Y], m_->p.delta);
     Forces f;
     evaluate_forces(*m_, x, t, br, f);
-    const Accelerations a = accelerations(*m_, x, f);
-    dzdt[X] = x[XDOT];
-    dzdt[Y] = x[YDOT];
-    dzdt[PSI] = x[PSIDOT];
-    dzdt[XDOT] = a.xddot;
-    dzdt[YDOT] = a.yddot;
-    dzdt[PSIDOT] = a.psiddot;
-    for (int j = 0; j < 2; ++j) {
-      const WheelContact& w = f.wheel[j];
-      dzdt[state_size + j] = -m_->v * (w.Fx * w.xi_x + w.Fy * w.xi_y);  // P_j [W]
-    }
+    State dxdt;
+    rhs_from_forces(*m_, x, f, dxdt);
+    dzdt.template head<state_size>() = dxdt;
+    for (int j = 0; j < 2; ++j) dzdt[state_size + j] = frictional_power(*m_, f.wheel[j]);  // P_j [W]
   }
 
   std::array<double, n_switching> switching_functions(const WorkState& z, double /*t*/) const noexcept {
