@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "plot_after.hpp"
 #include "stability_cli.hpp"
 #include "wheelset/analysis/lyapunov.hpp"
 #include "wheelset/analysis/poincare.hpp"
@@ -34,6 +35,7 @@ struct AnalyzeOptions {
   bool lyapunov = false;
   double lyap_duration = 50.0;
   bool quiet = false;
+  bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
 struct Table {
@@ -229,8 +231,11 @@ void register_analyze(CLI::App& app) {
   c->add_flag("--lyapunov", o->lyapunov, "Also compute the Lyapunov exponents");
   c->add_option("--lyap-duration", o->lyap_duration, "Averaging time of the exponents [s]")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
+  add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
   c->callback([o]() {
-    const int code = analyze_command(*o);
+    int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
+    if (code == 0) code = analyze_command(*o);
+    if (code == 0 && o->plot) code = plot_after((o->out.empty() ? (std::filesystem::path(o->dir) / "analysis").string() : o->out), o->quiet);
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "wheelset/analysis/bifurcation.hpp"
@@ -30,6 +31,7 @@ struct BifurcationOptions {
   double y0 = -1.0;
   bool no_branch = false;
   bool quiet = false, no_progress = false;
+  bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
 int bifurcation_command(const BifurcationOptions& o) {
@@ -150,8 +152,11 @@ void register_bifurcation(CLI::App& app) {
   c->add_flag("--no-branch", o->no_branch, "Skip the continuation branch");
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
+  add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
   c->callback([o]() {
-    const int code = bifurcation_command(*o);
+    int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
+    if (code == 0) code = bifurcation_command(*o);
+    if (code == 0 && o->plot) code = plot_after(o->out, o->quiet);
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "wheelset/analysis/stability_map.hpp"
@@ -29,6 +30,7 @@ struct MapCliOptions {
   double settle = 3.0, window = 2.0;  // [s]
   double y0 = -1.0;
   bool quiet = false, no_progress = false;
+  bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
 const char* b01(bool b) { return b ? "1" : "0"; }
@@ -138,8 +140,11 @@ void register_map(CLI::App& app) {
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
+  add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
   c->callback([o]() {
-    const int code = map_command(*o);
+    int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
+    if (code == 0) code = map_command(*o);
+    if (code == 0 && o->plot) code = plot_after(o->out, o->quiet);
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "wheelset/analysis/continuation.hpp"
@@ -34,6 +35,7 @@ struct StabilityOptions {
   bool nonlinear = false;
   std::string param;                        // NAME=A:B:n
   bool quiet = false, no_progress = false;
+  bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
 using json = nlohmann::ordered_json;
@@ -302,8 +304,11 @@ void register_stability(CLI::App& app) {
   c->add_option("--param", o->param, "Parameter study NAME=A:B:n, e.g. s_y=1e5:4e6:20");
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
+  add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
   c->callback([o]() {
-    const int code = stability_command(*o);
+    int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
+    if (code == 0) code = stability_command(*o);
+    if (code == 0 && o->plot) code = plot_after(o->out, o->quiet);
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "wheelset/io/scenario.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
@@ -21,6 +22,7 @@ struct WearOptions {
   std::string resume;
   bool quiet = false;
   bool no_progress = false;
+  bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
 int wear_command(const WearOptions& o) {
@@ -102,8 +104,11 @@ void register_wear(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success (no summary, no progress bar)");
   cmd->add_flag("--no-progress", opts->no_progress, "Never show the progress bar (distance, rate, time left)");
+  add_plot_flag(cmd, opts->plot);  // --plot (issue: figures; docs/figures.md)
   cmd->callback([opts]() {
-    const int code = wear_command(*opts);
+    int code = opts->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
+    if (code == 0) code = wear_command(*opts);
+    if (code == 0 && opts->plot) code = plot_after((opts->resume.empty() ? (opts->out.empty() ? std::string("out/wear") : opts->out) : opts->resume), opts->quiet);
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }

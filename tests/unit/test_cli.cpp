@@ -222,3 +222,17 @@ TEST(Cli, SigintStopsCleanlyAndKeepsCompleteRows) {
   EXPECT_GT(rows, 10);
   for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos);
 }
+
+TEST(Cli, PlotFlagOnAnalysisCommandsWritesFigures) {
+  // --plot exists on every command that writes results (docs/figures.md); a small map is
+  // the cheapest of them. Needs gnuplot, which scripts/install-deps.sh installs.
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  const fs::path d = scratch("plotflag");
+  const Result r = run("map " + std::string(WHEELSET_SOURCE_DIR) +
+                       "/examples/stability_gpe_map.toml --speeds 20:240:2 --gpe 0:1e-3:2 --no-progress --quiet --plot --out " +
+                       (d / "out").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(d / "out" / "map.csv"));
+  EXPECT_TRUE(fs::exists(d / "out" / "figures" / "stability_map.png"));
+  EXPECT_TRUE(fs::exists(d / "out" / "figures" / "stability_map.svg"));
+}
