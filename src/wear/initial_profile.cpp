@@ -137,6 +137,10 @@ MeasuredProfile read_measured_profile(const std::string& path) {
       if (cols[i].empty() || end != cols[i].c_str() + cols[i].size() || !std::isfinite(v[i]))
         fail("'" + cols[i] + "' is not a finite number");
     }
+    // a measured wheel has angles within a few turns and deviations far below a metre;
+    // anything beyond is a broken file, and would overflow the resampling
+    if (std::abs(v[0] * angle_unit) > 100.0 * two_pi) fail("angle beyond 100 turns");
+    if (std::abs(v[1] * dev_unit) > 0.1) fail("radius deviation beyond 0.1 m");
     double a = v[0] * angle_unit;
     a -= two_pi * std::floor(a / two_pi);
     if (a >= two_pi) a = 0.0;
