@@ -21,32 +21,87 @@ find_package(nlohmann_json 3.10 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-# The physics and numerics: everything but the command-line front end.
-add_library(wheelset_core
-  src/model/parameters.cpp
-  src/model/wheel_profile.cpp
-  src/model/wheelset_model.cpp
-  src/io/units.cpp
-  src/io/scenario.cpp
-  src/io/atomic_file.cpp
-  src/io/timeseries_writer.cpp
-  src/io/summary_json.cpp
-  src/analysis/simulation.cpp
-)
-add_library(wheelset::core ALIAS wheelset_core)
-target_include_directories(wheelset_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(wheelset_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
-target_compile_definitions(wheelset_core PUBLIC WHEELSET_VERSION="${PROJECT_VERSION}")
+find_package(Threads REQUIRED)
 
+# The library is a stack of layers (docs/architecture.md). Each layer is a target that
+# links only the layers below it, and cmake/LayerCheck.cmake refuses, at configure time,
+# any #include that runs from a layer to one above it.
+include(cmake/LayerCheck.cmake)
+set(WHEELSET_LAYERS model integrate analysis wear config input results figures study)
+wheelset_check_layers("${WHEELSET_LAYERS}" "${PROJECT_SOURCE_DIR}")
+
+function(wheelset_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  if(L_SOURCES)
+    add_library(wheelset_${name} STATIC ${L_SOURCES})
+    target_link_libraries(wheelset_${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+    target_include_directories(wheelset_${name} PUBLIC
+      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+      $<INSTALL_INTERFACE:include>)
+    target_compile_definitions(wheelset_${name} PUBLIC WHEELSET_VERSION="${PROJECT_VERSION}")
+  else()
+    add_library(wheelset_${name} INTERFACE)
+    target_link_libraries(wheelset_${name} INTERFACE ${L_PUBLIC})
+    target_include_directories(wheelset_${name} INTERFACE
+      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+      $<INSTALL_INTERFACE:include>)
+  endif()
+  set_target_properties(wheelset_${name} PROPERTIES EXPORT_NAME ${name})
+  add_library(wheelset::${name} ALIAS wheelset_${name})
+endfunction()
+
+# parameters, profiles, contact mechanics, equations of motion, Jacobian
+wheelset_layer(model
+  SOURCES src/model/parameters.cpp src/model/wheel_profile.cpp src/model/wheelset_model.cpp
+  PUBLIC Eigen3::Eigen)
+# steppers, error control, dense output, event location; know nothing of the model
+wheelset_layer(integrate PUBLIC Eigen3::Eigen)
+# time-domain runs, linear and nonlinear stability, signal analysis
+wheelset_layer(analysis
+  SOURCES
+    src/analysis/simulation.cpp src/analysis/linear_stability.cpp src/analysis/variational.cpp
+    src/analysis/floquet.cpp src/analysis/shooting.cpp src/analysis/psd.cpp
+    src/analysis/poincare.cpp src/analysis/attractor.cpp src/analysis/continuation.cpp
+    src/analysis/speed_ramp.cpp src/analysis/stability_map.cpp src/analysis/bifurcation.cpp
+    src/analysis/lyapunov.cpp
+  PUBLIC wheelset_model wheelset_integrate Threads::Threads)
+# frictional work per segment, worn profiles, the wear-dynamics loop
+wheelset_layer(wear
+  SOURCES src/wear/segment_work.cpp src/wear/profile_analysis.cpp src/wear/initial_profile.cpp
+          src/wear/wear_loop.cpp
+  PUBLIC wheelset_analysis)
+# the scenario and settings types, defaults, validation (no file format)
+wheelset_layer(config SOURCES src/config/scenario.cpp PUBLIC wheelset_wear)
+# scenario files (TOML), unit strings, measured profiles into config
+wheelset_layer(input
+  SOURCES src/input/units.cpp src/input/scenario_file.cpp src/input/profile_text.cpp
+  PUBLIC wheelset_config PRIVATE tomlplusplus::tomlplusplus)
+# every result file: writers, readers, checkpoints
+wheelset_layer(results
+  SOURCES src/results/atomic_file.cpp src/results/timeseries_writer.cpp
+          src/results/summary_json.cpp src/results/wear_checkpoint.cpp
+  PUBLIC wheelset_input PRIVATE nlohmann_json::nlohmann_json)
+# gnuplot figures and the HTML report, from result files
+wheelset_layer(figures
+  SOURCES src/figures/figure.cpp src/figures/plot_dir.cpp src/figures/report_html.cpp
+  PUBLIC wheelset_results PRIVATE nlohmann_json::nlohmann_json)
+# jobs that write result directories: the wear run with checkpoints, the paper's study
+wheelset_layer(study
+  SOURCES src/study/wear_run.cpp src/study/paper_study.cpp
+  PUBLIC wheelset_figures PRIVATE nlohmann_json::nlohmann_json)
+
+# The whole library, for front ends, tests and find_package(wheelset) consumers.
+add_library(wheelset_core INTERFACE)
+target_link_libraries(wheelset_core INTERFACE wheelset_study)
+set_target_properties(wheelset_core PROPERTIES EXPORT_NAME core)
+add_library(wheelset::core ALIAS wheelset_core)
+
+# The command line: one front end over the library.
 add_executable(wheelset
-  apps/main.cpp
-  apps/progress_bar.cpp
-  apps/interrupt.cpp
-  apps/command_run.cpp)
+  apps/main.cpp apps/progress_bar.cpp apps/interrupt.cpp
+  apps/command_run.cpp apps/command_wear.cpp
+  apps/command_stability.cpp apps/command_bifurcation.cpp apps/command_map.cpp
+  apps/command_analyze.cpp apps/command_plot.cpp apps/command_paper.cpp)
 target_link_libraries(wheelset PRIVATE wheelset_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 if(WHEELSET_BUILD_TESTS)
@@ -60,48 +115,7 @@ if(WHEELSET_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# --- stability and nonlinear dynamics (issue: stability; MODEL.md section 10) ---
-target_sources(wheelset_core PRIVATE
-  src/analysis/linear_stability.cpp
-  src/analysis/variational.cpp
-  src/analysis/floquet.cpp
-  src/analysis/shooting.cpp
-  src/analysis/psd.cpp
-  src/analysis/poincare.cpp
-  src/analysis/attractor.cpp
-  src/analysis/continuation.cpp
-  src/analysis/speed_ramp.cpp
-  src/analysis/stability_map.cpp
-  src/analysis/bifurcation.cpp
-  src/analysis/lyapunov.cpp
-)
-target_sources(wheelset PRIVATE
-  apps/command_stability.cpp
-  apps/command_bifurcation.cpp
-  apps/command_map.cpp
-  apps/command_analyze.cpp)
-
-# --- wear (issue: circumferential wear; MODEL.md section 8) ---
-target_sources(wheelset_core PRIVATE
-  src/wear/segment_work.cpp
-  src/wear/profile_analysis.cpp
-  src/wear/initial_profile.cpp
-  src/wear/wear_loop.cpp
-  src/wear/checkpoint.cpp
-  src/wear/wear_run.cpp
-)
-target_sources(wheelset PRIVATE apps/command_wear.cpp)
-
-# --- figures and the paper's study (issue: figures; docs/figures.md) ---
-target_sources(wheelset_core PRIVATE
-  src/io/figure.cpp
-  src/io/plot_dir.cpp
-  src/io/report_html.cpp
-  src/analysis/paper_study.cpp
-)
-target_sources(wheelset PRIVATE apps/command_plot.cpp apps/command_paper.cpp)
-
-# --- version and packaging (issue: robustness and packaging) ---
+# Version and packaging.
 # git revision at configure time, shown by `wheelset --version`
 set(WHEELSET_GIT_REVISION "unknown")
 find_package(Git QUIET)
@@ -117,10 +131,9 @@ target_compile_definitions(wheelset PRIVATE WHEELSET_GIT_REVISION="${WHEELSET_GI
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-find_package(Threads REQUIRED)
-target_link_libraries(wheelset_core PUBLIC Threads::Threads)
-set_target_properties(wheelset_core PROPERTIES EXPORT_NAME core OUTPUT_NAME wheelset)
-install(TARGETS wheelset_core EXPORT wheelsetTargets
+install(TARGETS wheelset_core wheelset_model wheelset_integrate wheelset_analysis wheelset_wear
+                wheelset_config wheelset_input wheelset_results wheelset_figures wheelset_study
+        EXPORT wheelsetTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

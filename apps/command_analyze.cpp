@@ -19,7 +19,7 @@
 #include "wheelset/analysis/lyapunov.hpp"
 #include "wheelset/analysis/poincare.hpp"
 #include "wheelset/analysis/psd.hpp"
-#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/results/atomic_file.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset::app {

@@ -15,8 +15,9 @@
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "wheelset/analysis/bifurcation.hpp"
+#include "wheelset/input/scenario_file.hpp"
 #include "wheelset/analysis/continuation.hpp"
-#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/results/atomic_file.hpp"
 
 namespace wheelset::app {
 

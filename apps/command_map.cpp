@@ -15,7 +15,8 @@
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "wheelset/analysis/stability_map.hpp"
-#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/input/scenario_file.hpp"
+#include "wheelset/results/atomic_file.hpp"
 
 namespace wheelset::app {
 

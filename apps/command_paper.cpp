@@ -8,7 +8,7 @@
 
 #include "commands.hpp"
 #include "progress_bar.hpp"
-#include "wheelset/analysis/paper_study.hpp"
+#include "wheelset/study/paper_study.hpp"
 
 namespace wheelset::app {
 

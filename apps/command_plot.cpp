@@ -8,8 +8,8 @@
 
 #include "commands.hpp"
 #include "plot_after.hpp"
-#include "wheelset/io/plot_dir.hpp"
-#include "wheelset/io/report_html.hpp"
+#include "wheelset/figures/plot_dir.hpp"
+#include "wheelset/figures/report_html.hpp"
 
 namespace wheelset::app {
 

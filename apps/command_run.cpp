@@ -9,10 +9,10 @@
 #include "interrupt.hpp"
 #include "progress_bar.hpp"
 #include "wheelset/analysis/simulation.hpp"
-#include "wheelset/io/atomic_file.hpp"
-#include "wheelset/io/scenario.hpp"
-#include "wheelset/io/summary_json.hpp"
-#include "wheelset/io/timeseries_writer.hpp"
+#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/input/scenario_file.hpp"
+#include "wheelset/results/summary_json.hpp"
+#include "wheelset/results/timeseries_writer.hpp"
 
 namespace wheelset::app {
 

@@ -17,10 +17,11 @@
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "wheelset/analysis/continuation.hpp"
+#include "wheelset/input/scenario_file.hpp"
 #include "wheelset/analysis/linear_stability.hpp"
 #include "wheelset/analysis/shooting.hpp"
 #include "wheelset/analysis/speed_ramp.hpp"
-#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/results/atomic_file.hpp"
 
 namespace wheelset::app {
 

@@ -8,9 +8,9 @@
 #include "commands.hpp"
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/config/scenario.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
-#include "wheelset/wear/wear_run.hpp"
+#include "wheelset/study/wear_run.hpp"
 
 namespace wheelset::app {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "wheelset/io/scenario.hpp"
-#include "wheelset/io/units.hpp"
+#include "wheelset/config/scenario.hpp"
+#include "wheelset/input/units.hpp"
 
 namespace wheelset::app {
 

@@ -25,6 +25,7 @@
 #include "wheelset/integrate/fixed_step.hpp"
 #include "wheelset/integrate/rk4.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
+#include "wheelset/config/scenario.hpp"
 
 using namespace wheelset;
 namespace odeint = boost::numeric::odeint;

@@ -7,6 +7,7 @@
 #include "wheelset/integrate/euler.hpp"
 #include "wheelset/integrate/rk4.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
+#include "wheelset/config/scenario.hpp"
 
 using namespace wheelset;
 

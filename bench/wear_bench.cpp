@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/input/scenario_file.hpp"
 #include "wheelset/wear/wear_loop.hpp"
 
 namespace {

@@ -105,3 +105,8 @@ add_test(NAME report.chromium
                  --dir ${CMAKE_CURRENT_BINARY_DIR}/paper_quick --workdir ${CMAKE_CURRENT_BINARY_DIR}/report_chromium)
 set_tests_properties(report.html PROPERTIES FIXTURES_REQUIRED paper_quick TIMEOUT 300)
 set_tests_properties(report.chromium PROPERTIES FIXTURES_REQUIRED paper_quick TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# --- architecture: no #include runs from a layer to one above it (docs/architecture.md) ---
+add_test(NAME architecture.layers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layer_rule.sh
+                 ${PROJECT_SOURCE_DIR} "${WHEELSET_LAYERS}")

@@ -34,7 +34,7 @@ bool all_finite(const Outputs& o) {
 // Safety monitoring at every step end, and sampling for the sink.
 class Monitor {
  public:
-  Monitor(const Model& m, const Scenario& s, const SampleSink& sink, const ProgressFn& progress, RunSummary& r)
+  Monitor(const Model& m, const RunSpec& s, const SampleSink& sink, const ProgressFn& progress, RunSummary& r)
       : m_(m), s_(s), sink_(sink), progress_(progress), r_(r) {}
 
   // Processes the state at a step end; returns false to stop the run.
@@ -99,7 +99,7 @@ class Monitor {
 
  private:
   const Model& m_;
-  const Scenario& s_;
+  const RunSpec& s_;
   const SampleSink& sink_;
   const ProgressFn& progress_;
   RunSummary& r_;
@@ -114,7 +114,7 @@ class Monitor {
 };
 
 template <class Stepper>
-integrate::Statistics run_fixed(const Model& model, const Scenario& s, Monitor& mon, State& x) {
+integrate::Statistics run_fixed(const Model& model, const RunSpec& s, Monitor& mon, State& x) {
   Stepper stepper;
   WheelsetSystem sys(model);
   const double dt = s.integrator.dt;
@@ -131,7 +131,7 @@ integrate::Statistics run_fixed(const Model& model, const Scenario& s, Monitor& 
   });
 }
 
-integrate::Statistics run_dopri(const Model& model, const Scenario& s, Monitor& mon, State& x) {
+integrate::Statistics run_dopri(const Model& model, const RunSpec& s, Monitor& mon, State& x) {
   integrate::DormandPrince54<State> dp;
   WheelsetSystem sys(model);
   integrate::AdaptiveOptions opt;
@@ -158,7 +158,7 @@ integrate::Statistics run_dopri(const Model& model, const Scenario& s, Monitor& 
 
 }  // namespace
 
-RunSummary simulate(const Scenario& s, const SampleSink& sink, const ProgressFn& progress) {
+RunSummary simulate(const RunSpec& s, const SampleSink& sink, const ProgressFn& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunSummary r;
   const Model model = make_model(s.parameters, s.speed);

@@ -10,32 +10,32 @@
 
 namespace wheelset::wear {
 
-WearState initial_wear_state(const Scenario& s) {
+WearState initial_wear_state(const WearSpec& s) {
   WearState st;
-  st.radius = initial_radii(s);
+  st.radius = initial_radii(s.parameters, s.wear);
   st.initial_radius = st.radius;
   st.x = s.initial;
   return st;
 }
 
-double snapshot_interval(const Scenario& s) {
+double snapshot_interval(const WearSpec& s) {
   return s.wear.output_interval > 0.0 ? s.wear.output_interval : s.wear.distance / 10.0;
 }
 
-double snapshot_distance(const Scenario& s, long k) {
+double snapshot_distance(const WearSpec& s, long k) {
   const double d = static_cast<double>(k) * snapshot_interval(s);
   // the last snapshot is the end of the run (also when the interval does not divide it)
   return d >= s.wear.distance * (1.0 - 1e-12) ? s.wear.distance : d;
 }
 
-bool wear_finished(const Scenario& s, const WearState& st) {
+bool wear_finished(const WearSpec& s, const WearState& st) {
   return st.distance >= s.wear.distance || st.status != SimulationStatus::Ok;
 }
 
-WearStepResult wear_step(const Scenario& s, WearState& st) {
+WearStepResult wear_step(const WearSpec& s, WearState& st) {
   const Parameters& p = s.parameters;
   const int n = p.n_seg;
-  const int g = gpe_shift_segments(s);
+  const int g = gpe_shift_segments(n, s.wear.gpe_angle);
   // engine frame: left GPE at sigma = 0, profile turned by g segments (segment_work.hpp)
   std::vector<double> engine[2];
   for (int j = 0; j < 2; ++j) {

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "wheelset/input/profile_text.hpp"
 #include "wheelset/wear/initial_profile.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -22,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   try {
-    const wheelset::wear::MeasuredProfile p = wheelset::wear::read_measured_profile(path);
+    const wheelset::MeasuredProfile p = wheelset::input::read_measured_profile(path);
     for (int n : {17, 60}) {
       for (double r : wheelset::wear::resample_onto_segments(p, n))
         if (!std::isfinite(r)) std::abort();  // an accepted profile must give finite radii

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "wheelset/contact/creep_force.hpp"
+#include "wheelset/model/contact/creep_force.hpp"
 #include "wheelset/model/parameters.hpp"
 
 using namespace wheelset;

@@ -14,8 +14,8 @@
 
 #include <unistd.h>
 
-#include "wheelset/io/figure.hpp"
-#include "wheelset/io/plot_dir.hpp"
+#include "wheelset/figures/figure.hpp"
+#include "wheelset/figures/plot_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace wheelset::io;

@@ -1,7 +1,7 @@
 // Flange contact law (MODEL.md section 6).
 #include <gtest/gtest.h>
 
-#include "wheelset/contact/flange_force.hpp"
+#include "wheelset/model/contact/flange_force.hpp"
 #include "wheelset/model/parameters.hpp"
 
 using namespace wheelset;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/input/scenario_file.hpp"
 
 using namespace wheelset;
 

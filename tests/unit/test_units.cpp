@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "wheelset/io/units.hpp"
+#include "wheelset/input/units.hpp"
 
 using namespace wheelset::units;
 

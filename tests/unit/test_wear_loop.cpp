@@ -9,7 +9,7 @@
 #include <numbers>
 #include <string>
 
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/input/scenario_file.hpp"
 #include "wheelset/wear/initial_profile.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
 #include "wheelset/wear/wear_loop.hpp"
@@ -91,7 +91,7 @@ TEST(WearLoop, TurningTheGpesTurnsTheWearPattern) {
       "atol = 1e-13\n[wear]\ndistance = \"3000 km\"\n";
   const Scenario a = parse_scenario(common + "harmonics_L = \"3: 20 um, 10 deg\"\n", "a.toml");
   const Scenario b = parse_scenario(common + "harmonics_L = \"3: 20 um, 136 deg\"\ngpe_angle = \"42 deg\"\n", "b.toml");
-  ASSERT_EQ(gpe_shift_segments(b), 7);
+  ASSERT_EQ(gpe_shift_segments(b.parameters.n_seg, b.wear.gpe_angle), 7);
   const WearState A = run(a), B = run(b);
   const int n = a.parameters.n_seg;
   for (int j = 0; j < 2; ++j) {

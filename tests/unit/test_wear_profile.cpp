@@ -10,12 +10,15 @@
 
 #include <unistd.h>
 
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/input/profile_text.hpp"
+#include "wheelset/input/scenario_file.hpp"
 #include "wheelset/wear/initial_profile.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
 
 using namespace wheelset;
 using namespace wheelset::wear;
+using wheelset::input::parse_harmonics;
+using wheelset::input::read_measured_profile;
 
 namespace {
 
@@ -73,7 +76,7 @@ TEST(WearProfile, ScenarioHarmonicsGiveTheSameHarmonics) {
       "[parameters]\nr0 = \"460 mm\"\n[wear]\nharmonics_L = \"1: 10 um, 20 deg; 2: 30 um, -40 deg\"\n"
       "harmonics_R = \"5: 3 um, 90 deg\"\nradius_offset_R = \"-0.2 mm\"\n",
       "inline.toml");
-  const auto r = initial_radii(s);
+  const auto r = initial_radii(s.parameters, s.wear);
   const ProfileStats L = analyse_profile(r[0]), R = analyse_profile(r[1]);
   // exact DFT: round-off only (see above)
   EXPECT_NEAR(L.amplitude[1], 10e-6, 1e-15);
@@ -127,7 +130,7 @@ TEST(WearProfile, MeasuredCsvIsReadBackWithItsHarmonics) {
 
   // and through the scenario, relative to the scenario file's directory
   const Scenario sc = parse_scenario("[wear]\nprofile_R = \"measured.csv\"\n", (dir / "scen.toml").string());
-  const auto radii = initial_radii(sc);
+  const auto radii = initial_radii(sc.parameters, sc.wear);
   EXPECT_NEAR(analyse_profile(radii[1]).amplitude[2], 30e-6, 1e-8);
   EXPECT_EQ(analyse_profile(radii[0]).oor_pp, 0.0);
   std::filesystem::remove_all(dir);
@@ -161,7 +164,7 @@ TEST(WearScenario, WearSectionKeysAndChecks) {
   EXPECT_EQ(s.wear.settle_revolutions, 7);
   EXPECT_EQ(s.wear.resettle_revolutions, 1);
   EXPECT_DOUBLE_EQ(s.wear.output_interval, 5e5);
-  EXPECT_EQ(gpe_shift_segments(s), 5);
+  EXPECT_EQ(gpe_shift_segments(s.parameters.n_seg, s.wear.gpe_angle), 5);
   EXPECT_NO_THROW(validate_for_wear(s));
   EXPECT_THROW(parse_scenario("[wear]\nn_rev = 0\n", "w.toml"), ScenarioError);
   EXPECT_THROW(parse_scenario("[wear]\ndistanse = \"1 km\"\n", "w.toml"), ScenarioError);

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/config/scenario.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
 #include "wheelset/wear/frictional_work_system.hpp"
 #include "wheelset/wear/segment_work.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "wheelset/integrate/system.hpp"
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/analysis/run_spec.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
 
 namespace wheelset {
@@ -38,6 +38,6 @@ using SampleSink = std::function<void(double t, const State& x, const Outputs& o
 // Called now and then with the simulated fraction done; return false to interrupt.
 using ProgressFn = std::function<bool(double fraction)>;
 
-RunSummary simulate(const Scenario& scenario, const SampleSink& sink, const ProgressFn& progress = {});
+RunSummary simulate(const RunSpec& run, const SampleSink& sink, const ProgressFn& progress = {});
 
 }  // namespace wheelset

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "wheelset/contact/creep_force.hpp"
-#include "wheelset/contact/flange_force.hpp"
+#include "wheelset/model/contact/creep_force.hpp"
+#include "wheelset/model/contact/flange_force.hpp"
 #include "wheelset/model/state.hpp"
 #include "wheelset/model/unbalance.hpp"
 #include "wheelset/model/wheel_angle.hpp"

@@ -4,7 +4,7 @@
 // side does no repeated arithmetic. Built by make_model(); never changed during a run
 // (the wear loop builds a new Model after each wear step).
 
-#include "wheelset/contact/creep_force.hpp"
+#include "wheelset/model/contact/creep_force.hpp"
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/model/wheel_profile.hpp"
 

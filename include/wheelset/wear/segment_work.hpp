@@ -17,7 +17,8 @@
 #include <vector>
 
 #include "wheelset/integrate/system.hpp"
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/integrate/settings.hpp"
+#include "wheelset/model/state.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset::wear {

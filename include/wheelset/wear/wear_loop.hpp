@@ -12,7 +12,7 @@
 #include <array>
 #include <vector>
 
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/wear/wear_settings.hpp"
 #include "wheelset/model/state.hpp"
 #include "wheelset/wear/segment_work.hpp"
 
@@ -37,14 +37,14 @@ struct WearState {
 };
 
 // Fresh state from the scenario (initial profiles, initial dynamic state).
-WearState initial_wear_state(const Scenario& s);
+WearState initial_wear_state(const WearSpec& s);
 
 // Distance between profile snapshots [m] (wear.output_interval, or distance/10).
-double snapshot_interval(const Scenario& s);
+double snapshot_interval(const WearSpec& s);
 // Distance of snapshot k [m] (the last one is exactly wear.distance).
-double snapshot_distance(const Scenario& s, long k);
+double snapshot_distance(const WearSpec& s, long k);
 
-bool wear_finished(const Scenario& s, const WearState& st);
+bool wear_finished(const WearSpec& s, const WearState& st);
 
 struct WearStepResult {
   bool on_snapshot = false;  // the step ended on snapshot distance (st.snapshots is advanced)
@@ -52,6 +52,6 @@ struct WearStepResult {
 
 // One wear step (requires !wear_finished). On a failed simulation (derailment, blow-up)
 // the profiles are left unchanged and st.status says why.
-WearStepResult wear_step(const Scenario& s, WearState& st);
+WearStepResult wear_step(const WearSpec& s, WearState& st);
 
 }  // namespace wheelset::wear

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include <wheelset/analysis/simulation.hpp>
+#include <wheelset/config/scenario.hpp>
 
 int main() {
   wheelset::Scenario s = wheelset::default_scenario();

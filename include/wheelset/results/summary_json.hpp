@@ -5,7 +5,7 @@
 #include <string>
 
 #include "wheelset/analysis/simulation.hpp"
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/config/scenario.hpp"
 
 namespace wheelset::io {
 

@@ -1,4 +1,4 @@
-#include "wheelset/io/plot_dir.hpp"
+#include "wheelset/figures/plot_dir.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 
 #include "wheelset/analysis/poincare.hpp"
 #include "wheelset/analysis/psd.hpp"
-#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/results/atomic_file.hpp"
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 

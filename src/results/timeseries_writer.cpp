@@ -1,4 +1,4 @@
-#include "wheelset/io/timeseries_writer.hpp"
+#include "wheelset/results/timeseries_writer.hpp"
 
 #include <charconv>
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/results/atomic_file.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
 
 namespace wheelset::io {

@@ -1,4 +1,4 @@
-#include "wheelset/analysis/paper_study.hpp"
+#include "wheelset/study/paper_study.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -22,13 +22,14 @@
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/analysis/speed_ramp.hpp"
 #include "wheelset/analysis/stability_map.hpp"
-#include "wheelset/io/atomic_file.hpp"
-#include "wheelset/io/plot_dir.hpp"
-#include "wheelset/io/report_html.hpp"
-#include "wheelset/io/summary_json.hpp"
-#include "wheelset/io/timeseries_writer.hpp"
+#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/figures/plot_dir.hpp"
+#include "wheelset/figures/report_html.hpp"
+#include "wheelset/results/summary_json.hpp"
+#include "wheelset/results/timeseries_writer.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
-#include "wheelset/wear/wear_run.hpp"
+#include "wheelset/study/wear_run.hpp"
+#include "wheelset/config/scenario.hpp"
 
 namespace wheelset {
 

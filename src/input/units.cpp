@@ -1,4 +1,4 @@
-#include "wheelset/io/units.hpp"
+#include "wheelset/input/units.hpp"
 
 #include <cctype>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "wheelset/io/scenario.hpp"
+#include "wheelset/input/scenario_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,30 +10,10 @@
 
 #include <toml++/toml.h>
 
-#include "wheelset/io/units.hpp"
-#include "wheelset/wear/initial_profile.hpp"
+#include "wheelset/input/units.hpp"
+#include "wheelset/input/profile_text.hpp"
 
 namespace wheelset {
-
-const char* to_string(Method m) noexcept {
-  switch (m) {
-    case Method::Euler: return "euler";
-    case Method::RK4: return "rk4";
-    case Method::DormandPrince: return "dopri5";
-  }
-  return "?";
-}
-
-Scenario default_scenario() {
-  Scenario s;
-  s.name = "paper-fig8-default";
-  s.description = "v = 25 m/s, e = 0.2 mm on both wheels, beta = 45 deg, 1 mm initial offset";
-  s.parameters.e_L = 0.2e-3;
-  s.parameters.e_R = 0.2e-3;
-  s.parameters.beta = 45.0 * 3.14159265358979323846 / 180.0;
-  s.initial[Y] = 1e-3;
-  return s;
-}
 
 namespace {
 
@@ -120,10 +100,7 @@ std::vector<Section> schema() {
   Section integ{"integrator", {}};
   integ.fields.push_back({"method", Field::String, "", {},
                           [](Scenario& s, const std::string& v) {
-                            if (v == "euler") s.integrator.method = Method::Euler;
-                            else if (v == "rk4") s.integrator.method = Method::RK4;
-                            else if (v == "dopri5") s.integrator.method = Method::DormandPrince;
-                            else throw std::invalid_argument("must be one of \"euler\", \"rk4\", \"dopri5\" (got \"" + v + "\")");
+                            if (!parse_method(v, s.integrator.method)) throw std::invalid_argument("must be one of \"euler\", \"rk4\", \"dopri5\" (got \"" + v + "\")");
                           },
                           {}});
   integ.fields.push_back({"dt", Field::Quantity, "time",
@@ -183,7 +160,7 @@ std::vector<Section> schema() {
     wear.fields.push_back({std::string("radius_offset_") + side[j], Field::Quantity, "length",
                            [j](Scenario& s, double v) { s.wear.radius_offset[j] = v; }, {}, finite});
     wear.fields.push_back({std::string("harmonics_") + side[j], Field::String, "", {},
-                           [j](Scenario& s, const std::string& v) { s.wear.harmonics[j] = wear::parse_harmonics(v); }, {}});
+                           [j](Scenario& s, const std::string& v) { s.wear.harmonics[j] = input::parse_harmonics(v); }, {}});
     wear.fields.push_back({std::string("profile_") + side[j], Field::String, "", {},
                            [j](Scenario& s, const std::string& v) {
                              if (v.empty()) throw std::invalid_argument("must name a CSV file");
@@ -229,57 +206,23 @@ std::string describe(const toml::node& n) {
   return "a date/time";
 }
 
-}  // namespace
-
-void validate(const Scenario& s) {
-  const std::string& src = s.source;
-  auto fail = [&](const std::string& key, const std::string& why) {
-    throw ScenarioError(src + ": " + key + ": " + why);
-  };
-  try {
-    validate(s.parameters);
-  } catch (const std::invalid_argument& e) {
-    fail("parameters", e.what());
-  }
-  if (!(std::isfinite(s.speed) && s.speed > 0.0)) fail("run.speed", "must be > 0");
-  if (!(std::isfinite(s.duration) && s.duration > 0.0)) fail("run.duration", "must be > 0");
-  if (!(s.derail_limit > s.parameters.delta))
-    fail("run.derail_limit", "must be larger than the flange clearance parameters.delta");
-  for (int i = 0; i < state_size; ++i)
-    if (!std::isfinite(s.initial[i])) fail("initial." + std::string(state_names[i]), "must be finite");
-  if (std::abs(s.initial[Y]) >= s.derail_limit) fail("initial.y", "must be inside run.derail_limit");
-  const auto& in = s.integrator;
-  if (in.method != Method::DormandPrince || !in.adaptive) {
-    if (!(in.dt > 0.0) || in.dt > s.duration) fail("integrator.dt", "must be > 0 and <= run.duration");
-    const double ratio = s.output_interval / in.dt;
-    if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio)
-      fail("output.interval", "must be a whole multiple of integrator.dt for a fixed-step method");
-  }
-  if (s.duration / s.output_interval > 1e9) fail("output.interval", "gives more than 1e9 output rows");
-  if (in.method == Method::DormandPrince && in.adaptive && s.duration / in.max_step > 1e10)
-    fail("integrator.max_step", "allows more than 1e10 steps");
-  if (in.method != Method::DormandPrince && s.duration / in.dt > 1e11)
-    fail("integrator.dt", "needs more than 1e11 steps");
-  // --- wear (docs/wear.md); checks that need the wear run itself (n_seg >= 17 for the
-  // harmonic orders 1-8, files) are made by validate_for_wear().
-  const WearSettings& w = s.wear;
-  if (w.output_interval > w.distance) fail("wear.output_interval", "must not exceed wear.distance");
-  if (w.output_interval > 0.0 && w.distance / w.output_interval > 1e6)
-    fail("wear.output_interval", "gives more than 1e6 profile snapshots");
-  if (!(w.max_depth < 0.01 * s.parameters.r0)) fail("wear.max_depth_per_step", "must be < 1 % of parameters.r0");
+// A measured profile's path is relative to the scenario file's directory.
+void read_measured_profiles(Scenario& s) {
+  const char* side[2] = {"L", "R"};
   for (int j = 0; j < 2; ++j) {
-    const std::string side = j == 0 ? "L" : "R";
-    double total = std::abs(w.radius_offset[j]);
-    for (const ProfileHarmonic& h : w.harmonics[j]) {
-      if (2 * h.order >= s.parameters.n_seg)
-        fail("wear.harmonics_" + side, "order " + std::to_string(h.order) +
-                                           " needs more than parameters.n_seg / 2 segments");
-      total += std::abs(h.amplitude);
+    const std::string& file = s.wear.measured_profile[j];
+    if (file.empty()) continue;
+    std::filesystem::path path(file);
+    if (!path.is_absolute()) path = std::filesystem::path(s.source).parent_path() / path;
+    try {
+      s.wear.measured[j] = input::read_measured_profile(path.string());
+    } catch (const std::exception& e) {
+      throw ScenarioError(s.source + ": wear.profile_" + side[j] + ": " + e.what());
     }
-    if (!(total < 0.1 * s.parameters.r0))
-      fail("wear.harmonics_" + side, "initial radius deviations must stay below 10 % of parameters.r0");
   }
 }
+
+}  // namespace
 
 Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
   toml::table root;
@@ -358,6 +301,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
       }
     }
   }
+  read_measured_profiles(s);
   validate(s);
   return s;
 }

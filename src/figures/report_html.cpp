@@ -1,4 +1,4 @@
-#include "wheelset/io/report_html.hpp"
+#include "wheelset/figures/report_html.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "wheelset/io/atomic_file.hpp"
-#include "wheelset/io/plot_dir.hpp"
+#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/figures/plot_dir.hpp"
 #include "wheelset/model/parameters.hpp"
 
 namespace wheelset::io {

@@ -1,4 +1,5 @@
-#include "wheelset/wear/wear_run.hpp"
+#include "wheelset/study/wear_run.hpp"
+#include "wheelset/input/scenario_file.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -15,8 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "wheelset/io/atomic_file.hpp"
-#include "wheelset/wear/checkpoint.hpp"
+#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/wear_checkpoint.hpp"
 #include "wheelset/wear/initial_profile.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
 

@@ -1,4 +1,4 @@
-#include "wheelset/wear/checkpoint.hpp"
+#include "wheelset/results/wear_checkpoint.hpp"
 
 #include <cinttypes>
 #include <cstdio>

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "wheelset/io/figure.hpp"
+#include "wheelset/figures/figure.hpp"
 
 namespace wheelset::io {
 

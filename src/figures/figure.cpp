@@ -1,4 +1,4 @@
-#include "wheelset/io/figure.hpp"
+#include "wheelset/figures/figure.hpp"
 
 #include <cerrno>
 #include <chrono>
@@ -18,7 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/results/atomic_file.hpp"
 
 extern char** environ;
 

@@ -1,4 +1,5 @@
-#include "wheelset/io/summary_json.hpp"
+#include "wheelset/results/summary_json.hpp"
+#include "wheelset/config/scenario.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,4 +1,4 @@
-#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/results/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstring>

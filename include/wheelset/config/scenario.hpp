@@ -1,0 +1,42 @@
+#pragma once
+// A scenario: everything one job needs, as validated values in SI units. It knows no file
+// format (the input layer reads TOML into it, docs/scenario.md):
+//
+//   name, description       what the scenario is
+//   parameters, speed, ...  the run (RunSpec: analysis/run_spec.hpp)
+//   wear                    settings of the wear loop (WearSpec: wear/wear_settings.hpp)
+//
+// validate() checks the rules between fields; a value that breaks one is refused with a
+// ScenarioError whose message names the source and the key.
+
+#include <stdexcept>
+#include <string>
+
+#include "wheelset/wear/wear_settings.hpp"
+
+namespace wheelset {
+
+struct Scenario : WearSpec {
+  std::string source = "<built-in default>";  // where the scenario came from (file path)
+  std::string name = "default";
+  std::string description;
+};
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The built-in scenario of `wheelset run` without a file: the paper's Fig. 8 case
+// (v = 25 m/s, e = 0.2 mm on both wheels, beta = 45 deg) started 1 mm off centre.
+Scenario default_scenario();
+
+// Checks the rules between fields (also applied by the readers); throws ScenarioError.
+void validate(const Scenario& s);
+
+// The checks only a wear run needs (n_seg >= 17 to resolve the harmonic orders 1..8,
+// gpe_angle a whole number of segments, initial radii within 10 % of r0). Throws
+// ScenarioError.
+void validate_for_wear(const Scenario& s);
+
+}  // namespace wheelset

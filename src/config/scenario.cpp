@@ -1,0 +1,89 @@
+#include "wheelset/config/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "wheelset/wear/initial_profile.hpp"
+#include "wheelset/wear/profile_analysis.hpp"
+
+namespace wheelset {
+
+Scenario default_scenario() {
+  Scenario s;
+  s.name = "paper-fig8-default";
+  s.description = "v = 25 m/s, e = 0.2 mm on both wheels, beta = 45 deg, 1 mm initial offset";
+  s.parameters.e_L = 0.2e-3;
+  s.parameters.e_R = 0.2e-3;
+  s.parameters.beta = 45.0 * std::numbers::pi / 180.0;
+  s.initial[Y] = 1e-3;
+  return s;
+}
+
+void validate(const Scenario& s) {
+  const std::string& src = s.source;
+  auto fail = [&](const std::string& key, const std::string& why) {
+    throw ScenarioError(src + ": " + key + ": " + why);
+  };
+  try {
+    validate(s.parameters);
+  } catch (const std::invalid_argument& e) {
+    fail("parameters", e.what());
+  }
+  if (!(std::isfinite(s.speed) && s.speed > 0.0)) fail("run.speed", "must be > 0");
+  if (!(std::isfinite(s.duration) && s.duration > 0.0)) fail("run.duration", "must be > 0");
+  if (!(s.derail_limit > s.parameters.delta))
+    fail("run.derail_limit", "must be larger than the flange clearance parameters.delta");
+  for (int i = 0; i < state_size; ++i)
+    if (!std::isfinite(s.initial[i])) fail("initial." + std::string(state_names[i]), "must be finite");
+  if (std::abs(s.initial[Y]) >= s.derail_limit) fail("initial.y", "must be inside run.derail_limit");
+  const auto& in = s.integrator;
+  if (in.method != Method::DormandPrince || !in.adaptive) {
+    if (!(in.dt > 0.0) || in.dt > s.duration) fail("integrator.dt", "must be > 0 and <= run.duration");
+    const double ratio = s.output_interval / in.dt;
+    if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio)
+      fail("output.interval", "must be a whole multiple of integrator.dt for a fixed-step method");
+  }
+  if (s.duration / s.output_interval > 1e9) fail("output.interval", "gives more than 1e9 output rows");
+  if (in.method == Method::DormandPrince && in.adaptive && s.duration / in.max_step > 1e10)
+    fail("integrator.max_step", "allows more than 1e10 steps");
+  if (in.method != Method::DormandPrince && s.duration / in.dt > 1e11)
+    fail("integrator.dt", "needs more than 1e11 steps");
+  // --- wear (docs/wear.md); checks that need the wear run itself (n_seg >= 17 for the
+  // harmonic orders 1-8, files) are made by validate_for_wear().
+  const WearSettings& w = s.wear;
+  if (w.output_interval > w.distance) fail("wear.output_interval", "must not exceed wear.distance");
+  if (w.output_interval > 0.0 && w.distance / w.output_interval > 1e6)
+    fail("wear.output_interval", "gives more than 1e6 profile snapshots");
+  if (!(w.max_depth < 0.01 * s.parameters.r0)) fail("wear.max_depth_per_step", "must be < 1 % of parameters.r0");
+  for (int j = 0; j < 2; ++j) {
+    const std::string side = j == 0 ? "L" : "R";
+    double total = std::abs(w.radius_offset[j]);
+    for (const ProfileHarmonic& h : w.harmonics[j]) {
+      if (2 * h.order >= s.parameters.n_seg)
+        fail("wear.harmonics_" + side, "order " + std::to_string(h.order) +
+                                           " needs more than parameters.n_seg / 2 segments");
+      total += std::abs(h.amplitude);
+    }
+    if (!(total < 0.1 * s.parameters.r0))
+      fail("wear.harmonics_" + side, "initial radius deviations must stay below 10 % of parameters.r0");
+  }
+}
+
+void validate_for_wear(const Scenario& s) {
+  const int n = s.parameters.n_seg;
+  if (n < 2 * wear::harmonic_orders + 1)
+    throw ScenarioError(s.source + ": parameters.n_seg: must be >= 17 for a wear run (harmonic orders 1-8)");
+  const double q = s.wear.gpe_angle / (2.0 * std::numbers::pi / n);
+  if (std::abs(q - std::round(q)) > 1e-9 * std::max(1.0, std::abs(q)))
+    throw ScenarioError(s.source + ": wear.gpe_angle: must be a whole number of segments (360 deg / n_seg)");
+  const auto radii = wear::initial_radii(s.parameters, s.wear);
+  const char* side[2] = {"L", "R"};
+  for (int j = 0; j < 2; ++j)
+    for (double v : radii[static_cast<std::size_t>(j)])
+      if (!(std::isfinite(v) && std::abs(v - s.parameters.r0) < 0.1 * s.parameters.r0))
+        throw ScenarioError(s.source + ": wear: the initial radius of wheel " + side[j] +
+                            " leaves 10 % of parameters.r0");
+}
+
+}  // namespace wheelset
