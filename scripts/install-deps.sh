@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   clang libclang-rt-14-dev
   libeigen3-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libkissfft-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
   libboost-dev
   python3 python3-numpy python3-scipy
   gnuplot-nox
