@@ -16,7 +16,7 @@ endfunction()
 # --- engine (issue: dynamics engine) ---
 wheelset_add_gtest(test_contact unit/test_creep_force.cpp unit/test_flange_force.cpp unit/test_unbalance.cpp)
 wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_profile.cpp unit/test_wheel_angle.cpp)
-wheelset_add_gtest(test_integrate unit/test_integrators.cpp)
+wheelset_add_gtest(test_integrate unit/test_integrators.cpp unit/test_dispatch.cpp)
 wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
 wheelset_add_gtest(test_cli unit/test_cli.cpp)
 # --- wear: add below ---
@@ -37,6 +37,7 @@ endforeach()
 wheelset_add_gtest(test_stability unit/test_stability_jacobian.cpp unit/test_stability_linear.cpp
   unit/test_stability_floquet.cpp unit/test_stability_nonlinear.cpp unit/test_stability_lyapunov.cpp)
 wheelset_add_gtest(test_psd unit/test_psd.cpp)
+wheelset_add_gtest(test_safety_envelope unit/test_safety_envelope.cpp)
 
 # Independent SciPy reference (tests/reference): its own self-test, then the C++ tool
 # against it on three scenarios, to 1e-6 relative (see tests/reference/README.md).

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "wheelset/integrate/adaptive.hpp"
+#include "wheelset/analysis/safety_envelope.hpp"
+#include "wheelset/integrate/dispatch.hpp"
 
 namespace wheelset {
 
@@ -23,16 +24,13 @@ AttractorResult run_attractor(const Model& m, const State& x0, const AttractorOp
   AttractorResult r;
   const double T = rotation_period(m);
   const double tw0 = o.settle, t_end = o.settle + o.window;
-  const double delta = m.p.delta;
   WheelsetSystem sys(m);
-  integrate::DormandPrince54<State> dp;
+  SafetyEnvelopeAccumulator envelope(m.p.delta);
   State x = x0;
-  double contact_time = 0.0;
   double next_strobe = std::ceil(tw0 / T - 1e-12) * T;
   double k_strobe = std::ceil(tw0 / T - 1e-12);
   State xs;
-  const auto st = integrate::integrate_adaptive(
-      dp, sys, x, 0.0, t_end, adaptive_options(o.flow), [&](const integrate::DormandPrince54<State>& step) {
+  const auto st = integrate::integrate_with(o.flow, sys, x, 0.0, t_end, [&](const auto& step) {
         const double t0 = step.t_begin(), t1 = step.t_end();
         const State& x1 = step.state_end();
         if (std::abs(x1[Y]) > o.derail_limit) {
@@ -45,20 +43,17 @@ AttractorResult run_attractor(const Model& m, const State& x0, const AttractorOp
         const double a = std::max(t0, tw0);
         // each step lies on one flange branch (the integrator locates the switches), so the
         // midpoint tells whether the whole step is in contact
-        if (std::abs(xs[Y]) > delta) contact_time += t1 - a;
+        envelope.add_step_on_branch(a, t1, xs[Y]);
         const double t_half = tw0 + 0.5 * o.window;
         if (tm >= tw0) {
-          r.max_abs_y = std::max(r.max_abs_y, std::abs(xs[Y]));
+          envelope.add_displacement(xs[Y]);
           double& half_mid = tm < t_half ? r.max_abs_y_early : r.max_abs_y_late;
           half_mid = std::max(half_mid, std::abs(xs[Y]));
         }
-        r.max_abs_y = std::max(r.max_abs_y, std::abs(x1[Y]));
+        envelope.add_displacement(x1[Y]);
         double& half_end = t1 < t_half ? r.max_abs_y_early : r.max_abs_y_late;
         half_end = std::max(half_end, std::abs(x1[Y]));
-        const Outputs out = evaluate_outputs(m, x1, t1);
-        r.max_YQ = std::max({r.max_YQ, std::abs(out.YQ[0]), std::abs(out.YQ[1])});
-        r.max_SumY = std::max(r.max_SumY, std::abs(out.SumY));
-        if (out.lifted[0] || out.lifted[1]) r.wheel_lift = true;
+        envelope.add_outputs(t1, evaluate_outputs(m, x1, t1));
         while (next_strobe <= t1 + 1e-12 * T) {
           if (next_strobe >= t0 && r.strobe.size() < o.max_points) {
             State xk;
@@ -76,7 +71,7 @@ AttractorResult run_attractor(const Model& m, const State& x0, const AttractorOp
             step.dense(t, z);
             return z[YDOT];
           };
-          const double tc = integrate::detail::bracketed_root(g, t0, xb[YDOT], t1, x1[YDOT], 1e-13 * (t1 - t0) + 1e-15);
+          const double tc = integrate::bracketed_root(g, t0, xb[YDOT], t1, x1[YDOT], 1e-13 * (t1 - t0) + 1e-15);
           State z;
           step.dense(tc, z);
           if (z[Y] > 0.0 && tc >= tw0) r.plane.push_back({tc, z});
@@ -87,7 +82,12 @@ AttractorResult run_attractor(const Model& m, const State& x0, const AttractorOp
   r.t_end = st.t;
   if (!r.derailed && (st.stop != integrate::Stop::Completed || !x.allFinite())) r.blow_up = true;
   if (!x.allFinite()) r.end_state = x0;
-  r.flange_fraction = o.window > 0.0 ? std::clamp(contact_time / o.window, 0.0, 1.0) : 0.0;
+  const SafetyEnvelope& e = envelope.envelope();
+  r.max_abs_y = e.max_abs_y;
+  r.max_YQ = e.max_YQ;
+  r.max_SumY = e.max_SumY;
+  r.wheel_lift = e.wheel_lift;
+  r.flange_fraction = std::clamp(e.flange_fraction(o.window), 0.0, 1.0);
   const std::size_t n = r.strobe.size();
   r.spread_early = section_spread_y(r.strobe, 0, n / 2 + 1);
   r.spread_late = section_spread_y(r.strobe, n / 2, n);

@@ -12,15 +12,13 @@ LyapunovResult lyapunov_exponents(const Model& m, const State& x0, const Lyapuno
   State x = x0;
   if (o.transient > 0.0 && !flow(m, x, 0.0, o.transient, o.flow)) return r;
   VariationalSystem sys(m, false);
-  integrate::DormandPrince54<VariationalState> dp;
-  const auto opt = adaptive_options(o.flow);
   VariationalState z = VariationalSystem::initial(x);
   Eigen::Array<double, state_size, 1> sum = Eigen::Array<double, state_size, 1>::Zero();
   const int n = std::max(1, static_cast<int>(std::lround(o.duration / o.renorm_interval)));
   const double tau = o.duration / n;
   double t = o.transient;
   for (int k = 0; k < n; ++k) {
-    const auto st = integrate::integrate_adaptive(dp, sys, z, t, t + tau, opt, [](const auto&) { return true; });
+    const auto st = integrate::integrate_with(o.flow, sys, z, t, t + tau);
     if (st.stop != integrate::Stop::Completed || !z.allFinite()) return r;
     t += tau;
     const StateMatrix Phi = VariationalSystem::phi(z);

@@ -3,10 +3,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "wheelset/integrate/adaptive.hpp"
-#include "wheelset/integrate/euler.hpp"
-#include "wheelset/integrate/fixed_step.hpp"
-#include "wheelset/integrate/rk4.hpp"
+#include "wheelset/analysis/safety_envelope.hpp"
+#include "wheelset/integrate/dispatch.hpp"
 
 namespace wheelset {
 
@@ -35,15 +33,11 @@ bool all_finite(const Outputs& o) {
 class Monitor {
  public:
   Monitor(const Model& m, const RunSpec& s, const SampleSink& sink, const ProgressFn& progress, RunSummary& r)
-      : m_(m), s_(s), sink_(sink), progress_(progress), r_(r) {}
+      : m_(m), s_(s), sink_(sink), progress_(progress), r_(r), envelope_(m.p.delta) {}
 
   // Processes the state at a step end; returns false to stop the run.
   bool step_end(double t_prev, double t, const State& x) {
-    const double ay = std::abs(x[Y]);
-    r_.max_abs_y = std::max(r_.max_abs_y, ay);
-    const bool contact = ay > m_.p.delta;
-    contact_time_ += 0.5 * (t - t_prev) * (double(contact) + double(prev_contact_));
-    prev_contact_ = contact;
+    envelope_.add_step_end(t_prev, t, x[Y]);
     const Outputs o = evaluate_outputs(m_, x, t);
     if (!x.allFinite() || !all_finite(o)) {
       r_.status = RunStatus::BlowUp;
@@ -52,14 +46,9 @@ class Monitor {
     }
     last_good_ = x;
     last_good_t_ = t;
-    r_.max_YQ = std::max({r_.max_YQ, std::abs(o.YQ[0]), std::abs(o.YQ[1])});
-    r_.max_SumY = std::max(r_.max_SumY, std::abs(o.SumY));
-    if ((o.lifted[0] || o.lifted[1]) && !r_.wheel_lift) {
-      r_.wheel_lift = true;
-      r_.wheel_lift_time = t;
-    }
+    envelope_.add_outputs(t, o);
     r_.t_end = t;
-    if (ay > s_.derail_limit) {
+    if (std::abs(x[Y]) > s_.derail_limit) {
       r_.status = RunStatus::Derailed;
       r_.derailed = true;
       r_.status_time = t;
@@ -91,7 +80,7 @@ class Monitor {
     if (r_.samples > 0 && t <= last_written_t_) return;
     sample(t, x);
   }
-  double contact_time() const { return contact_time_; }
+  const SafetyEnvelope& envelope() const { return envelope_.envelope(); }
   const State& last_good() const { return last_good_; }
   double last_good_time() const { return last_good_t_; }
   void set_start(const State& x) { last_good_ = x; }
@@ -103,8 +92,7 @@ class Monitor {
   const SampleSink& sink_;
   const ProgressFn& progress_;
   RunSummary& r_;
-  double contact_time_ = 0.0;
-  bool prev_contact_ = false;
+  SafetyEnvelopeAccumulator envelope_;
   long next_sample_ = 0;
   long last_sample_ = 0;
   long calls_ = 0;
@@ -113,47 +101,30 @@ class Monitor {
   double last_good_t_ = 0.0;
 };
 
-template <class Stepper>
-integrate::Statistics run_fixed(const Model& model, const RunSpec& s, Monitor& mon, State& x) {
-  Stepper stepper;
+// Integrates with the scenario's method; the monitor sees every step end and samples the
+// output grid (fixed steps: every n-th step; dopri5: on the dense output).
+integrate::Statistics run(const Model& model, const RunSpec& s, Monitor& mon, State& x) {
   WheelsetSystem sys(model);
-  const double dt = s.integrator.dt;
-  const long every = std::max(1L, std::lround(s.output_interval / dt));
+  const long every = std::max(1L, std::lround(s.output_interval / s.integrator.dt));
   long i = 0;
-  double t_prev = 0.0;
-  return integrate::integrate_fixed(stepper, sys, x, 0.0, s.duration, dt, [&](double t, const State& xs) {
-    const bool first = (i == 0 && t == 0.0);
-    if (!first && !mon.step_end(t_prev, t, xs)) return false;
-    t_prev = t;
-    if (i % every == 0 && mon.samples_left()) mon.sample(t, xs);
-    ++i;
-    return true;
-  });
-}
-
-integrate::Statistics run_dopri(const Model& model, const RunSpec& s, Monitor& mon, State& x) {
-  integrate::DormandPrince54<State> dp;
-  WheelsetSystem sys(model);
-  integrate::AdaptiveOptions opt;
-  opt.rtol = s.integrator.rtol;
-  opt.atol = s.integrator.atol;
-  opt.h_max = s.integrator.max_step;
-  opt.adaptive = s.integrator.adaptive;
-  opt.locate_events = s.integrator.locate_events;
-  opt.h_initial = (s.integrator.dt_given || !s.integrator.adaptive) ? s.integrator.dt : 0.0;
-  mon.sample(0.0, x);
   State xs;
-  return integrate::integrate_adaptive(dp, sys, x, 0.0, s.duration, opt,
-                                       [&](const integrate::DormandPrince54<State>& step) {
-                                         const double t1 = step.t_end();
-                                         while (mon.samples_left() && mon.next_sample_time() <= t1) {
-                                           const double ts = mon.next_sample_time();
-                                           if (ts == t1) xs = step.state_end();
-                                           else step.dense(ts, xs);
-                                           mon.sample(ts, xs);
-                                         }
-                                         return mon.step_end(step.t_begin(), t1, step.state_end());
-                                       });
+  mon.sample(0.0, x);
+  return integrate::integrate_with(s.integrator, sys, x, 0.0, s.duration, [&](const auto& step) {
+    const double t1 = step.t_end();
+    if constexpr (integrate::has_dense_output<decltype(step)>) {
+      while (mon.samples_left() && mon.next_sample_time() <= t1) {
+        const double ts = mon.next_sample_time();
+        if (ts == t1) xs = step.state_end();
+        else step.dense(ts, xs);
+        mon.sample(ts, xs);
+      }
+      return mon.step_end(step.t_begin(), t1, step.state_end());
+    } else {
+      if (!mon.step_end(step.t_begin(), t1, step.state_end())) return false;
+      if (++i % every == 0 && mon.samples_left()) mon.sample(t1, step.state_end());
+      return true;
+    }
+  });
 }
 
 }  // namespace
@@ -167,12 +138,7 @@ RunSummary simulate(const RunSpec& s, const SampleSink& sink, const ProgressFn& 
   mon.set_last_sample(static_cast<long>(std::floor(s.duration / s.output_interval * (1.0 + 1e-12))));
   State x = s.initial;
   mon.set_start(x);
-  integrate::Statistics st;
-  switch (s.integrator.method) {
-    case Method::Euler: st = run_fixed<integrate::Euler<State>>(model, s, mon, x); break;
-    case Method::RK4: st = run_fixed<integrate::RungeKutta4<State>>(model, s, mon, x); break;
-    case Method::DormandPrince: st = run_dopri(model, s, mon, x); break;
-  }
+  const integrate::Statistics st = run(model, s, mon, x);
   r.steps = st.accepted;
   r.rejected_steps = st.rejected;
   r.flange_events = st.events;
@@ -193,7 +159,13 @@ RunSummary simulate(const RunSpec& s, const SampleSink& sink, const ProgressFn& 
   if (r.status == RunStatus::Completed) r.t_end = s.duration;
   if (r.status != RunStatus::Completed) mon.final_sample(mon.last_good_time(), mon.last_good());
   r.final_state = mon.last_good();
-  r.flange_contact_fraction = r.t_end > 0.0 ? mon.contact_time() / r.t_end : 0.0;
+  const SafetyEnvelope& e = mon.envelope();
+  r.max_abs_y = e.max_abs_y;
+  r.flange_contact_fraction = e.flange_fraction(r.t_end);
+  r.max_YQ = e.max_YQ;
+  r.max_SumY = e.max_SumY;
+  r.wheel_lift = e.wheel_lift;
+  r.wheel_lift_time = e.wheel_lift_time;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
 }

@@ -2,23 +2,12 @@
 
 namespace wheelset {
 
-integrate::AdaptiveOptions adaptive_options(const FlowOptions& o) {
-  integrate::AdaptiveOptions a;
-  a.rtol = o.rtol;
-  a.atol = o.atol;
-  a.h_max = o.max_step;
-  a.locate_events = true;
-  return a;
-}
-
 FlowSensitivity flow_with_sensitivity(const Model& m, const State& x0, double t0, double duration,
-                                      const FlowOptions& o, bool with_speed) {
+                                      const IntegratorSettings& o, bool with_speed) {
   FlowSensitivity r;
   VariationalSystem sys(m, with_speed);
   VariationalState z = VariationalSystem::initial(x0);
-  integrate::DormandPrince54<VariationalState> dp;
-  r.stats = integrate::integrate_adaptive(dp, sys, z, t0, t0 + duration, adaptive_options(o),
-                                          [](const auto&) { return true; });
+  r.stats = integrate::integrate_with(o, sys, z, t0, t0 + duration);
   r.x = VariationalSystem::state(z);
   r.Phi = VariationalSystem::phi(z);
   r.dx_dv = VariationalSystem::speed_sensitivity(z);
@@ -26,11 +15,9 @@ FlowSensitivity flow_with_sensitivity(const Model& m, const State& x0, double t0
   return r;
 }
 
-bool flow(const Model& m, State& x, double t0, double duration, const FlowOptions& o) {
+bool flow(const Model& m, State& x, double t0, double duration, const IntegratorSettings& o) {
   WheelsetSystem sys(m);
-  integrate::DormandPrince54<State> dp;
-  const auto st = integrate::integrate_adaptive(dp, sys, x, t0, t0 + duration, adaptive_options(o),
-                                                [](const auto&) { return true; });
+  const auto st = integrate::integrate_with(o, sys, x, t0, t0 + duration);
   return st.stop == integrate::Stop::Completed && x.allFinite();
 }
 

@@ -31,6 +31,7 @@ const std::vector<ParameterInfo>& parameter_table() {
       {"e_L", "length", B::NonNegative, "gravity point eccentricity, left wheel", &P::e_L},
       {"e_R", "length", B::NonNegative, "gravity point eccentricity, right wheel", &P::e_R},
       {"beta", "angle", B::Finite, "phase of the right eccentricity relative to the left", &P::beta},
+      {"sigma_L", "angle", B::Finite, "wheel-fixed angle of the left eccentric mass", &P::sigma_L},
       {"rho", "density", B::Positive, "density of steel", &P::rho},
       {"k_w", "wear_coefficient", B::Positive, "worn mass per frictional work", &P::k_w},
       {"c", "length", B::Positive, "width of the worn band", &P::c},

@@ -33,22 +33,15 @@ bool wear_finished(const WearSpec& s, const WearState& st) {
 }
 
 WearStepResult wear_step(const WearSpec& s, WearState& st) {
-  const Parameters& p = s.parameters;
+  // [wear] gpe_angle is the wheel-fixed angle of the left mass, added to sigma_L
+  Parameters p = s.parameters;
+  p.sigma_L += s.wear.gpe_angle;
   const int n = p.n_seg;
-  const int g = gpe_shift_segments(n, s.wear.gpe_angle);
-  // engine frame: left GPE at sigma = 0, profile turned by g segments (segment_work.hpp)
-  std::vector<double> engine[2];
-  for (int j = 0; j < 2; ++j) {
-    engine[j].resize(static_cast<std::size_t>(n));
-    for (int k = 0; k < n; ++k)
-      engine[j][static_cast<std::size_t>(k)] = st.radius[static_cast<std::size_t>(j)][static_cast<std::size_t>((k + g) % n)];
-  }
-  const Model model = make_model(p, s.speed, WheelProfile(std::move(engine[LEFT])), WheelProfile(std::move(engine[RIGHT])));
+  const Model model = make_model(p, s.speed, WheelProfile(st.radius[LEFT]), WheelProfile(st.radius[RIGHT]));
 
   SegmentWorkRequest rq;
   rq.settle = st.step == 0 ? s.wear.settle_revolutions : s.wear.resettle_revolutions;
   rq.n_rev = s.wear.n_rev;
-  rq.gpe_shift = g;
   rq.derail_limit = s.derail_limit;
   std::vector<double> Wbar[2];
   State x = st.x;
@@ -59,7 +52,7 @@ WearStepResult wear_step(const WearSpec& s, WearState& st) {
     return res;
   }
 
-  // radius decrement per revolution (MODEL.md section 8; T with the nominal r0)
+  // radius decrement per revolution (docs/model.md §8; T with the nominal r0)
   const double alpha = 2.0 * std::numbers::pi / n;
   const double T = p.r0 * alpha * p.c;
   const double dr_per_J = p.k_w / (p.rho * T);

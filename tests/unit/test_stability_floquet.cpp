@@ -73,7 +73,7 @@ TEST(StabilityFloquet, CentredMonodromyEqualsMatrixExponential) {
   const double v = 150.0;
   const Parameters p;
   const Model m = make_model(p, v);
-  const FlowSensitivity fs = flow_with_sensitivity(m, State::Zero(), 0.0, rotation_period(m), FlowOptions{});
+  const FlowSensitivity fs = flow_with_sensitivity(m, State::Zero(), 0.0, rotation_period(m), flow_settings);
   ASSERT_TRUE(fs.ok);
   const auto modes = eigenmodes(equilibrium_jacobian(p, v));
   EXPECT_LT(multiplier_distance(floquet_multipliers(fs.Phi), modes, rotation_period(m)), 1e-8);
@@ -88,7 +88,7 @@ TEST(StabilityFloquet, SensitivitiesMatchFiniteDifferencesOfTheFlow) {
   const Model m = make_model(p, v);
   State x0;
   x0 << 0.0, 9.5e-3, 1e-3, 0.0, 0.05, 0.0;  // starts in flange contact
-  FlowOptions o;
+  IntegratorSettings o = flow_settings;
   o.rtol = 1e-12;
   o.atol = 1e-15;
   const FlowSensitivity fs = flow_with_sensitivity(m, x0, 0.0, T, o);

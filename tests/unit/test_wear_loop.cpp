@@ -80,10 +80,10 @@ TEST(WearLoop, TurningTheGpesTurnsTheWearPattern) {
   // Both GPEs turned by m = 7 segments (42 deg), with an initial order-3 out-of-roundness
   // turned along (phase + 3 * 42 deg), beta = 45 deg so that nothing is symmetric. The
   // worn profile must be the unturned one shifted by 7 segments. The two runs differ
-  // numerically: the engine clock starts 7 T_seg later, so every wear step starts its
-  // resettling from a different phase of the previous orbit. What is left of that
+  // numerically: the masses sit 7 segments further on at t = 0 (sigma_L), so every wear
+  // step starts its resettling from a different phase of the previous orbit. What is left of that
   // transient after the 10 resettle revolutions (the slowest mode, longitudinal, decays
-  // at ~3.8 1/s: factor ~0.013) is measured ~2e-7 of the wear depth (~1e-5 with 2
+  // at ~3.8 1/s: factor ~0.013) is measured ~4e-7 to 6e-7 of the wear depth (~1e-5 with 2
   // revolutions); integration error (rtol 1e-9) is far below. Bound 1e-5 of the depth.
   // A wrong turn direction of the profile changes the feedback and fails by ~1e-1.
   const std::string common =
@@ -109,6 +109,20 @@ TEST(WearLoop, TurningTheGpesTurnsTheWearPattern) {
   // and the pattern is not trivially uniform: it really turned
   const ProfileStats sa = analyse_profile(A.radius[1]);
   EXPECT_GT(sa.oor_pp, 0.1e-6);
+}
+
+TEST(WearLoop, GpeAngleIsTheLeftMassPhaseParameter) {
+  // [wear] gpe_angle maps onto the model parameter sigma_L: the same run, bit for bit.
+  const std::string common =
+      "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.3 mm\"\nbeta = \"45 deg\"\n%s[wear]\ndistance = \"300 km\"\n"
+      "harmonics_L = \"3: 20 um, 10 deg\"\n%s";
+  char a[512], b[512];
+  std::snprintf(a, sizeof a, common.c_str(), "", "gpe_angle = \"42 deg\"\n");
+  std::snprintf(b, sizeof b, common.c_str(), "sigma_L = \"42 deg\"\n", "");
+  const WearState A = run(parse_scenario(a, "a.toml")), B = run(parse_scenario(b, "b.toml"));
+  ASSERT_GT(A.step, 0);
+  EXPECT_EQ(A.radius[0], B.radius[0]);
+  EXPECT_EQ(A.radius[1], B.radius[1]);
 }
 
 TEST(WearLoop, HalvingTheWearStepChangesTheOorByLessThanTwoPercent) {

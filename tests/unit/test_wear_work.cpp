@@ -61,10 +61,11 @@ TEST(SegmentBookkeeping, IntervalsMatchTheEngineContactAngle) {
 }
 
 TEST(FrictionalWorkSystem, PowerMatchesTheEngineOutputsAndMotionIsUnchanged) {
-  // The augmented system must reproduce WheelsetSystem in its first six components (to
-  // a few ulp: WheelsetSystem may evaluate sin/cos of the wheel angle by its own cached
-  // polynomial, this one by std::sin/cos, as evaluate_outputs does; bound 1e-12
-  // relative) and the engine's P_j output (same code path: exactly) in the last two.
+  // The augmented system wraps WheelsetSystem: its first six components are that
+  // system's right-hand side, bit for bit. The powers come from the same forces, so they
+  // match the engine's P_j output to a few ulp (WheelsetSystem evaluates sin/cos of the
+  // wheel angle by its cached polynomial, evaluate_outputs by std::sin/cos; bound 1e-12
+  // relative).
   const Model m = make_model(paper_case(), 25.0);
   FrictionalWorkSystem sys(m);
   WheelsetSystem ref(m);
@@ -75,10 +76,10 @@ TEST(FrictionalWorkSystem, PowerMatchesTheEngineOutputsAndMotionIsUnchanged) {
   for (double t : {0.0, 0.013, 0.1}) {
     sys(z, dz, t);
     ref(x, dx, t);
-    for (int i = 0; i < 6; ++i) EXPECT_NEAR(dz[i], dx[i], 1e-12 * std::abs(dx[i])) << "component " << i;
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(dz[i], dx[i]) << "component " << i;
     const Outputs o = evaluate_outputs(m, x, t);
-    EXPECT_EQ(dz[W_L], o.P[LEFT]);
-    EXPECT_EQ(dz[W_R], o.P[RIGHT]);
+    EXPECT_NEAR(dz[W_L], o.P[LEFT], 1e-12 * std::abs(o.P[LEFT]));
+    EXPECT_NEAR(dz[W_R], o.P[RIGHT], 1e-12 * std::abs(o.P[RIGHT]));
     EXPECT_GE(dz[W_L], 0.0);
     EXPECT_GE(dz[W_R], 0.0);
   }

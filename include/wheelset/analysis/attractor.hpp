@@ -15,7 +15,7 @@
 namespace wheelset {
 
 struct AttractorOptions {
-  FlowOptions flow{1e-8, 1e-12, 2e-3};  // rtol, atol [SI], max step [s]
+  IntegratorSettings flow = dopri5_settings(1e-8, 1e-12, 2e-3);  // rtol, atol [SI], max step [s]
   double settle = 2.0;          // time before the observation window [s]
   double window = 1.0;          // observation window [s]
   double derail_limit = 0.030;  // |y| [m] at which the run stops as derailed

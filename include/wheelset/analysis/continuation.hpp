@@ -22,7 +22,7 @@
 namespace wheelset {
 
 struct ContinuationOptions {
-  FlowOptions flow{1e-10, 1e-13, 2e-3};
+  IntegratorSettings flow = flow_settings;
   double amplitude0 = 0.05e-3;  // y amplitude of the first cycle [m]
   double ds = 0.05;             // first arclength step, scaled units (docs/stability.md)
   double ds_min = 1e-4, ds_max = 0.25;

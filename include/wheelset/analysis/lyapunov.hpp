@@ -14,7 +14,7 @@
 namespace wheelset {
 
 struct LyapunovOptions {
-  FlowOptions flow{1e-9, 1e-13, 2e-3};
+  IntegratorSettings flow = dopri5_settings(1e-9, 1e-13, 2e-3);
   double transient = 2.0;          // time skipped before averaging [s]
   // Averaging time [s]. A neutral (zero) exponent converges like ln(max|f|/min|f|)/t, a few
   // units over t: 50 s keeps it below zero_tol for the hunting cycles of this model.

@@ -14,7 +14,7 @@
 namespace wheelset {
 
 struct ShootingOptions {
-  FlowOptions flow;
+  IntegratorSettings flow = flow_settings;
   int max_iterations = 25;
   double tol_abs = 1e-13;     // converged when |P(x0) - x0|_inf <= tol_abs + tol_rel |x0|_inf [SI]
   double tol_rel = 1e-9;

@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "wheelset/integrate/adaptive.hpp"
+#include "wheelset/integrate/dispatch.hpp"
 #include "wheelset/model/jacobian.hpp"
 
 namespace wheelset {
@@ -82,20 +82,14 @@ struct FlowSensitivity {
   bool ok = false;                      // completed with finite values
 };
 
-// Integration settings of the stability analyses (tighter than a plain run: Newton and
-// Floquet analysis need the flow map to near machine accuracy).
-struct FlowOptions {
-  double rtol = 1e-10;      // relative tolerance [-]
-  double atol = 1e-13;      // absolute tolerance [SI units of each component]
-  double max_step = 2e-3;   // largest step [s]
-};
-
-integrate::AdaptiveOptions adaptive_options(const FlowOptions& o);
+// Integration settings of the stability analyses: dopri5, tighter than a plain run
+// (Newton and Floquet analysis need the flow map to near machine accuracy).
+inline constexpr IntegratorSettings flow_settings = dopri5_settings(1e-10, 1e-13, 2e-3);
 
 // Motion and sensitivities from (x0, t0) over `duration` [s].
 FlowSensitivity flow_with_sensitivity(const Model& m, const State& x0, double t0, double duration,
-                                      const FlowOptions& o, bool with_speed = true);
+                                      const IntegratorSettings& o, bool with_speed = true);
 // Motion only; returns false on a blow-up (x then holds the last state).
-bool flow(const Model& m, State& x, double t0, double duration, const FlowOptions& o);
+bool flow(const Model& m, State& x, double t0, double duration, const IntegratorSettings& o);
 
 }  // namespace wheelset

@@ -39,4 +39,14 @@ struct IntegratorSettings {
   bool locate_events = true;  // dopri5: locate flange contact switches as events
 };
 
+// dopri5 with the given tolerances [-], [SI units per state component] and largest step [s].
+constexpr IntegratorSettings dopri5_settings(double rtol, double atol, double max_step) noexcept {
+  IntegratorSettings s;
+  s.method = Method::DormandPrince;
+  s.rtol = rtol;
+  s.atol = atol;
+  s.max_step = max_step;
+  return s;
+}
+
 }  // namespace wheelset

@@ -44,14 +44,37 @@ inline double contact_angle(const Model& m, double t) noexcept {
   return s - two_pi * std::floor(s / two_pi);
 }
 
+// Sines and cosines of the mass angles vartheta_j of both wheels (docs/model.md §5),
+// from those of the left one: vartheta_R = vartheta_L + beta by angle addition.
+struct MassAngles {
+  double sin_v[2], cos_v[2];
+};
+
+inline MassAngles mass_angles(const Model& m, double sin_vL, double cos_vL) noexcept {
+  return {{sin_vL, sin_vL * m.cos_beta + cos_vL * m.sin_beta}, {cos_vL, cos_vL * m.cos_beta - sin_vL * m.sin_beta}};
+}
+
+// Left mass angle vartheta_L = Omega t + sigma_L [rad] at time t [s].
+inline double left_mass_angle(const Model& m, double t) noexcept { return m.Omega * t + m.p.sigma_L; }
+
+// Normal load of a wheel with unbalance force ub [N] (docs/model.md §5).
+inline double normal_load(const Model& m, const UnbalanceForce& ub) noexcept { return m.p.N0 + ub.dN; }
+
+// Normal loads of both wheels at time t [s]: they depend on time only [N].
+inline std::array<double, 2> normal_loads(const Model& m, double t) noexcept {
+  const double v = left_mass_angle(m, t);
+  const MassAngles a = mass_angles(m, std::sin(v), std::cos(v));
+  std::array<double, 2> N;
+  for (int j = 0; j < 2; ++j) N[j] = normal_load(m, unbalance_force(m.F_c[j], a.sin_v[j], a.cos_v[j]));
+  return N;
+}
+
 // Evaluates every force at state x and time t [s] with the flange law on `branch`;
-// s_th, c_th are sin and cos of the wheel angle Omega*t.
+// s_th, c_th are sin and cos of the left mass angle vartheta_L = Omega t + sigma_L.
 inline void evaluate_forces(const Model& m, const State& x, double t, double s_th, double c_th,
                             FlangeBranch branch, Forces& f) noexcept {
   const Parameters& p = m.p;
-  // mass angles: vartheta_L = theta, vartheta_R = theta + beta (angle addition, no 2nd sincos)
-  const double sin_v[2] = {s_th, s_th * m.cos_beta + c_th * m.sin_beta};
-  const double cos_v[2] = {c_th, c_th * m.cos_beta - s_th * m.sin_beta};
+  const MassAngles ma = mass_angles(m, s_th, c_th);
 
   const double y = x[Y];
   const double xi_x_common = x[XDOT] * m.inv_v;
@@ -67,9 +90,9 @@ inline void evaluate_forces(const Model& m, const State& x, double t, double s_t
     w.r = R + s * p.lambda * y;
     w.xi_x = xi_x_common - s * yaw_term + (m.rbar - w.r) * m.inv_rbar;
     w.xi_y = xi_y;
-    const UnbalanceForce ub = unbalance_force(m.F_c[j], sin_v[j], cos_v[j]);
+    const UnbalanceForce ub = unbalance_force(m.F_c[j], ma.sin_v[j], ma.cos_v[j]);
     w.Fcx = ub.Fcx;
-    w.N = p.N0 + ub.dN;
+    w.N = normal_load(m, ub);
     const CreepForce cf = creep_force(m.creep, w.xi_x, w.xi_y, w.N);
     w.Fx = cf.Fx;
     w.Fy = cf.Fy;
@@ -81,8 +104,8 @@ inline void evaluate_forces(const Model& m, const State& x, double t, double s_t
 
 inline void evaluate_forces(const Model& m, const State& x, double t, FlangeBranch branch,
                             Forces& f) noexcept {
-  const double theta = m.Omega * t;
-  evaluate_forces(m, x, t, std::sin(theta), std::cos(theta), branch, f);
+  const double v = left_mass_angle(m, t);
+  evaluate_forces(m, x, t, std::sin(v), std::cos(v), branch, f);
 }
 
 // Accelerations from the forces (MODEL.md section 7): returns {xddot, yddot, psiddot}.
@@ -196,13 +219,21 @@ class WheelsetSystem {
   using state_type = State;
   static constexpr int n_switching = 2;
 
-  explicit WheelsetSystem(const Model& model) noexcept : m_(&model), angle_(model.Omega) {}
+  explicit WheelsetSystem(const Model& model) noexcept : m_(&model), angle_(model.Omega, model.p.sigma_L) {}
 
   void operator()(const State& x, State& dxdt, double t) const noexcept {
+    Forces f;
+    rhs(x, dxdt, t, f);
+  }
+
+  // The right-hand side together with the forces it came from (for systems that wrap
+  // this one and integrate quantities of the forces, such as the frictional work).
+  // Always inlined: the caller's Forces is then a local whose unused fields (and their
+  // zero initialisation) the compiler drops, as in a plain rhs call.
+  [[gnu::always_inline]] inline void rhs(const State& x, State& dxdt, double t, Forces& f) const noexcept {
     const FlangeBranch br = locked_ ? branch_ : flange_branch(x[Y], m_->p.delta);
     double s, c;
     angle_.sincos(t, s, c);
-    Forces f;
     evaluate_forces(*m_, x, t, s, c, br, f);
     rhs_from_forces(*m_, x, f, dxdt);
   }

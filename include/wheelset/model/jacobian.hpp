@@ -158,10 +158,10 @@ inline State rhs_speed_derivative(const Model& m, const State& x, double t,
   Forces f;
   evaluate_forces(m, x, t, branch, f);
   const Parameters& p = m.p;
-  const double theta = m.Omega * t;
-  const double s_th = std::sin(theta), c_th = std::cos(theta);
-  const double sin_v[2] = {s_th, s_th * m.cos_beta + c_th * m.sin_beta};
-  const double cos_v[2] = {c_th, c_th * m.cos_beta - s_th * m.sin_beta};
+  const double vartheta = left_mass_angle(m, t);
+  const MassAngles ma = mass_angles(m, std::sin(vartheta), std::cos(vartheta));
+  const double* sin_v = ma.sin_v;
+  const double* cos_v = ma.cos_v;
   const double dtheta_dv = t * m.inv_rbar;
   double dFx[2], dFy[2], dFcx[2];
   for (int j = 0; j < 2; ++j) {

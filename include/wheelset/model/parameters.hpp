@@ -32,6 +32,7 @@ struct Parameters {
   double e_L = 0.0;          // gravity point eccentricity of the left wheel [m]
   double e_R = 0.0;          // gravity point eccentricity of the right wheel [m]
   double beta = 0.0;         // phase of the right eccentric mass relative to the left [rad]
+  double sigma_L = 0.0;      // wheel-fixed angle of the left eccentric mass [rad]; the right one sits at sigma_L + beta
   double rho = 7850.0;       // density of steel [kg/m^3]
   double k_w = 5.3e-9;       // wear coefficient: worn mass per frictional work [kg/J]
   double c = 13.156e-3;      // width of the worn band [m]

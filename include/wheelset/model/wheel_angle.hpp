@@ -1,5 +1,5 @@
 #pragma once
-// sin and cos of the wheel angle theta = Omega * t [rad], cheaply and reproducibly.
+// sin and cos of a wheel angle theta = Omega * t + phase [rad], cheaply and reproducibly.
 //
 // theta is split as theta = a_k + d with a_k = k * (2*pi/16) on a fixed grid and
 // |d| <= pi/16; sin/cos(a_k) come from the library once per grid cell (cached), and
@@ -15,12 +15,12 @@ namespace wheelset {
 
 class WheelAngle {
  public:
-  explicit WheelAngle(double Omega = 0.0) noexcept : Omega_(Omega) {}
+  explicit WheelAngle(double Omega = 0.0, double phase = 0.0) noexcept : Omega_(Omega), phase_(phase) {}
 
   void sincos(double t, double& s, double& c) noexcept {
     constexpr double cell = 2.0 * std::numbers::pi / 16.0;
     constexpr double inv_cell = 16.0 / (2.0 * std::numbers::pi);
-    const double theta = Omega_ * t;
+    const double theta = Omega_ * t + phase_;
     // nearest grid index; a cast instead of nearbyint() keeps it inline (|theta| < 2^62)
     const double q = theta * inv_cell;
     const double kf = static_cast<double>(static_cast<long long>(q + (q >= 0.0 ? 0.5 : -0.5)));
@@ -43,7 +43,8 @@ class WheelAngle {
   }
 
  private:
-  double Omega_;
+  double Omega_;  // [rad/s]
+  double phase_;  // [rad]
   double k_ = std::numeric_limits<double>::quiet_NaN();  // NaN: nothing cached yet
   double a_ = 0.0, sa_ = 0.0, ca_ = 1.0;
 };

@@ -1,7 +1,7 @@
 #pragma once
-// Frictional work per wear segment per revolution (MODEL.md section 8, paper eqs. 20-22).
+// Frictional work per wear segment per revolution (docs/model.md §8, paper eqs. 20-22).
 //
-// Segment timing (MODEL.md section 1): the material point in contact is
+// Segment timing (docs/model.md §1): the material point in contact is
 // sigma_c(t) = (-Omega t) mod 2*pi, so with T_seg = T_rev / n_seg the contact sweeps one
 // segment per T_seg, in descending order: during [i, i+1) * T_seg (i = 0, 1, ...) it is
 // in segment k = n_seg - 1 - (i mod n_seg) (t = 0 is the start boundary of segment 0,
@@ -9,10 +9,8 @@
 // t_i = i * T_seg, so no step straddles two segments and the work of each segment is the
 // quadrature component at the end of its own piece (reset to 0 at its start).
 //
-// GPE orientation: the engine puts the left eccentric mass at sigma = 0. A mass at
-// sigma = gpe_shift * alpha (a whole number of segments) is simulated in a wheel frame
-// turned with it: the engine sees the profile rotated by gpe_shift segments and starts
-// its clock at gpe_shift * T_seg; the work is mapped back to the physical segments.
+// GPE orientation: the left eccentric mass sits at the wheel-fixed angle sigma_L, a
+// parameter of the model (docs/model.md §5); the wear loop sets it from [wear] gpe_angle.
 
 #include <vector>
 
@@ -36,15 +34,13 @@ struct SegmentWorkStatistics {
 struct SegmentWorkRequest {
   int settle = 0;         // revolutions simulated before averaging [-]
   int n_rev = 1;          // revolutions averaged [-]
-  int gpe_shift = 0;      // left GPE at gpe_shift segments (0 .. n_seg-1) [-]
   double derail_limit = 0.03;  // |y| that stops the simulation [m]
 };
 
-// Simulates settle + n_rev revolutions of `model` (profiles given in the engine frame,
-// i.e. already rotated by gpe_shift; see above) from the dynamic state x, which is
+// Simulates settle + n_rev revolutions of `model` from the dynamic state x, which is
 // replaced by the state at the end (an integer number of revolutions later, so the
 // rotation phase is where it started). Writes the mean frictional work per revolution
-// of every physical segment, Wbar[j][k] [J], for wheel j = LEFT, RIGHT (vectors of n_seg,
+// of every segment, Wbar[j][k] [J], for wheel j = LEFT, RIGHT (vectors of n_seg,
 // allocated by the caller; the function allocates nothing). Statistics are added to st.
 SimulationStatus simulate_segment_work(const Model& model, const IntegratorSettings& integrator,
                                        const SegmentWorkRequest& request, State& x,

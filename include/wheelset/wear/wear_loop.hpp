@@ -24,7 +24,7 @@ struct WearState {
   double revolutions = 0.0;   // wheel revolutions run (real: the last step is partial) [-]
   std::array<std::vector<double>, 2> radius;          // segment radii, physical frame [m]
   std::array<std::vector<double>, 2> initial_radius;  // at distance 0 [m]
-  State x = State::Zero();    // dynamic state at the end of the last simulation (engine frame)
+  State x = State::Zero();    // dynamic state at the end of the last simulation
   double worn_mass[2] = {0.0, 0.0};  // total worn mass per wheel [kg]
   double work[2] = {0.0, 0.0};       // total frictional work per wheel [J]
   std::array<std::vector<double>, 2> first_work, last_work;  // Wbar of the first / last step [J/rev]

@@ -1,0 +1,78 @@
+#pragma once
+// The safety envelope of a stretch of motion (docs/model.md §7): largest lateral
+// displacement, time in flange contact, largest derailment quotient Y/Q and track-shifting
+// force SumY, and the first wheel lift. One accumulator, fed from the model's outputs at
+// every accepted step, serves the time-domain run, the attractor classification of the
+// maps and the wear simulation.
+
+#include <algorithm>
+#include <cmath>
+
+#include "wheelset/model/equations_of_motion.hpp"
+
+namespace wheelset {
+
+struct SafetyEnvelope {
+  double max_abs_y = 0.0;         // [m]
+  double flange_time = 0.0;       // time with |y| > delta [s]
+  double max_YQ = 0.0;            // max |Y/Q| over both wheels [-]
+  double max_SumY = 0.0;          // max |SumY| [N]
+  bool wheel_lift = false;        // a wheel's normal load reached 0
+  double wheel_lift_time = -1.0;  // first time a wheel lifted [s] (-1: never)
+
+  // Share of `duration` [s] spent in flange contact [-].
+  double flange_fraction(double duration) const noexcept { return duration > 0.0 ? flange_time / duration : 0.0; }
+};
+
+class SafetyEnvelopeAccumulator {
+ public:
+  // delta: flange clearance [m]; `start` continues an envelope (a run split into calls).
+  explicit SafetyEnvelopeAccumulator(double delta, const SafetyEnvelope& start = {}) noexcept
+      : delta_(delta), e_(start) {}
+
+  // Lateral displacement y [m] at one instant.
+  void add_displacement(double y) noexcept { e_.max_abs_y = std::max(e_.max_abs_y, std::abs(y)); }
+
+  // The step (t0, t1] [s] ending at lateral displacement y1 [m]: max |y| and the contact
+  // time by the trapezoidal rule on the contact indicator at the step ends (a fixed step
+  // may straddle the flange kink, so neither end alone decides).
+  void add_step_end(double t0, double t1, double y1) noexcept {
+    const double ay = std::abs(y1);
+    e_.max_abs_y = std::max(e_.max_abs_y, ay);
+    const bool contact = ay > delta_;
+    e_.flange_time += 0.5 * (t1 - t0) * (double(contact) + double(prev_contact_));
+    prev_contact_ = contact;
+  }
+
+  // Contact time of a step (t0, t1] [s] that lies on one flange branch (the event-locating
+  // integrator splits steps at the switches), judged by y_mid [m] inside it.
+  void add_step_on_branch(double t0, double t1, double y_mid) noexcept {
+    if (std::abs(y_mid) > delta_) e_.flange_time += t1 - t0;
+  }
+
+  // Derailment quotient, track-shifting force and wheel lift from the outputs at time t [s].
+  void add_outputs(double t, const Outputs& o) noexcept {
+    e_.max_YQ = std::max({e_.max_YQ, std::abs(o.YQ[0]), std::abs(o.YQ[1])});
+    e_.max_SumY = std::max(e_.max_SumY, std::abs(o.SumY));
+    add_lift(t, o.lifted[0] || o.lifted[1]);
+  }
+
+  // Wheel lift alone, from the normal loads N [N] at time t [s] (what needs no forces).
+  void add_normal_loads(double t, const std::array<double, 2>& N) noexcept { add_lift(t, !(N[0] > 0.0) || !(N[1] > 0.0)); }
+
+  const SafetyEnvelope& envelope() const noexcept { return e_; }
+
+ private:
+  void add_lift(double t, bool lifted) noexcept {
+    if (lifted && !e_.wheel_lift) {
+      e_.wheel_lift = true;
+      e_.wheel_lift_time = t;
+    }
+  }
+
+  double delta_;
+  SafetyEnvelope e_;
+  bool prev_contact_ = false;
+};
+
+}  // namespace wheelset
