@@ -6,6 +6,7 @@
 // maps and the wear simulation.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "wheelset/model/equations_of_motion.hpp"
