@@ -176,3 +176,30 @@ TEST(EquationsOfMotion, DerivedOutputsAreConsistent) {
   rhs(m, x, 0.37, FlangeBranch::Left, dxdt);
   EXPECT_DOUBLE_EQ(o.yddot, dxdt[YDOT]);
 }
+
+TEST(EquationsOfMotion, LeftMassPhaseIsATimeShiftOfTheUnbalance) {
+  // sigma_L turns both masses on the wheel (docs/model.md §5): on round wheels, where the
+  // contact angle plays no part, the right-hand side with sigma_L at time t equals the one
+  // with sigma_L = 0 at t + sigma_L / Omega (to round-off of the shifted angle), and the
+  // wheelset system's cached sin/cos agree with std::sin/cos to a few ulp.
+  Parameters p;
+  p.e_L = 0.4e-3;
+  p.e_R = 0.3e-3;
+  p.beta = 0.8;
+  const Model m0 = make_model(p, 30.0);
+  p.sigma_L = 1.3;
+  const Model ms = make_model(p, 30.0);
+  State x;
+  x << 1e-4, 2e-3, -1e-4, 1e-3, -2e-3, 5e-3;
+  WheelsetSystem sys(ms);
+  for (double t : {0.0, 0.011, 0.3}) {
+    State a, b, c;
+    rhs(ms, x, t, FlangeBranch::Free, a);
+    rhs(m0, x, t + 1.3 / m0.Omega, FlangeBranch::Free, b);
+    sys(x, c, t);
+    for (int i = 0; i < state_size; ++i) {
+      EXPECT_NEAR(a[i], b[i], 1e-9 * (std::abs(a[i]) + 1.0)) << "component " << i << " t " << t;
+      EXPECT_NEAR(a[i], c[i], 1e-12 * (std::abs(a[i]) + 1.0)) << "component " << i << " t " << t;
+    }
+  }
+}
