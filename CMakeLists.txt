@@ -78,9 +78,12 @@ wheelset_layer(input
   PUBLIC wheelset_config PRIVATE tomlplusplus::tomlplusplus)
 # every result file: writers, readers, checkpoints
 wheelset_layer(results
-  SOURCES src/results/atomic_file.cpp src/results/timeseries_writer.cpp
-          src/results/summary_json.cpp src/results/wear_checkpoint.cpp
-  PUBLIC wheelset_input PRIVATE nlohmann_json::nlohmann_json)
+  SOURCES src/results/atomic_file.cpp src/results/number_format.cpp src/results/csv.cpp
+          src/results/json_file.cpp src/results/parameters_json.cpp src/results/timeseries_csv.cpp
+          src/results/summary_json.cpp src/results/wear_checkpoint.cpp src/results/wear_csv.cpp
+          src/results/map_csv.cpp src/results/branch_csv.cpp src/results/bifurcation_csv.cpp src/results/poincare_csv.cpp
+          src/results/eigen_csv.cpp src/results/floquet_csv.cpp src/results/parameter_study_csv.cpp src/results/analysis_csv.cpp
+  PUBLIC wheelset_input nlohmann_json::nlohmann_json)
 # gnuplot figures and the HTML report, from result files
 wheelset_layer(figures
   SOURCES src/figures/figure.cpp src/figures/plot_dir.cpp src/figures/report_html.cpp

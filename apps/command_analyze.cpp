@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -19,7 +18,12 @@
 #include "wheelset/analysis/lyapunov.hpp"
 #include "wheelset/analysis/poincare.hpp"
 #include "wheelset/analysis/psd.hpp"
+#include "wheelset/results/analysis_csv.hpp"
 #include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/parameters_json.hpp"
+#include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/results/timeseries_csv.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset::app {
@@ -38,82 +42,31 @@ struct AnalyzeOptions {
   bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> cols;
-  int index(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return static_cast<int>(i);
-    return -1;
-  }
-};
-
-Table read_csv(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::invalid_argument(path + ": cannot open");
-  Table t;
-  std::string line;
-  if (!std::getline(f, line)) throw std::invalid_argument(path + ": empty file");
-  {
-    std::stringstream ss(line);
-    std::string h;
-    while (std::getline(ss, h, ',')) t.header.push_back(h);
-  }
-  t.cols.assign(t.header.size(), {});
-  long row = 1;
-  while (std::getline(f, line)) {
-    ++row;
-    if (line.empty()) continue;
-    std::stringstream ss(line);
-    std::string cell;
-    std::size_t k = 0;
-    while (std::getline(ss, cell, ',')) {
-      if (k >= t.cols.size()) throw std::invalid_argument(path + ": line " + std::to_string(row) + ": too many fields");
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str()) throw std::invalid_argument(path + ": line " + std::to_string(row) + ": not a number");
-      t.cols[k++].push_back(v);
-    }
-    if (k != t.cols.size()) throw std::invalid_argument(path + ": line " + std::to_string(row) + ": too few fields");
-  }
-  return t;
-}
-
 int analyze_command(const AnalyzeOptions& o) {
   namespace fs = std::filesystem;
   const fs::path dir(o.dir);
   const std::string out = o.out.empty() ? (dir / "analysis").string() : o.out;
-  Table tab;
+  io::TimeseriesTable tab;
   nlohmann::json summary;
   Parameters p;
   double speed = 0.0;
   State x_final = State::Zero();
   std::vector<std::string> columns;
   try {
-    tab = read_csv((dir / "timeseries.csv").string());
-    {
-      std::ifstream f(dir / "summary.json");
-      if (!f) throw std::invalid_argument((dir / "summary.json").string() + ": cannot open");
-      summary = nlohmann::json::parse(f);
-    }
-    const auto& par = summary.at("parameters");
-    for (const ParameterInfo& info : parameter_table())
-      if (par.contains(std::string(info.name))) set_parameter(p, info.name, par.at(std::string(info.name)).get<double>());
+    tab = io::read_timeseries_csv((dir / "timeseries.csv").string());
+    summary = io::read_json_file((dir / "summary.json").string());
+    p = io::parameters_from_json(summary.at("parameters"));
     validate(p);
     speed = summary.at("speed").get<double>();
     for (int k = 0; k < state_size; ++k) {
       const auto& v = summary.at("final_state").at(std::string(state_names[k]));
       x_final[k] = v.is_null() ? 0.0 : v.get<double>();
     }
-    if (tab.index("t") < 0) throw std::invalid_argument("timeseries.csv: no column 't'");
-    for (int k = 0; k < state_size; ++k)
-      if (tab.index(std::string(state_names[k])) < 0)
-        throw std::invalid_argument("timeseries.csv: no column '" + std::string(state_names[k]) + "'");
     std::stringstream ss(o.columns);
     std::string c;
     while (std::getline(ss, c, ','))
       if (!c.empty()) {
-        if (tab.index(c) < 0) throw std::invalid_argument("--columns: timeseries.csv has no column '" + c + "'");
+        if (!tab.has(c)) throw std::invalid_argument("--columns: timeseries.csv has no column '" + c + "'");
         columns.push_back(c);
       }
     if (o.nperseg < 8) throw std::invalid_argument("--nperseg: must be >= 8");
@@ -123,7 +76,7 @@ int analyze_command(const AnalyzeOptions& o) {
     return exit_input_error;
   }
   try {
-    const auto& tcol = tab.cols[tab.index("t")];
+    const auto& tcol = tab.column("t");
     std::size_t i0 = 0;
     while (i0 < tcol.size() && tcol[i0] < o.from) ++i0;
     const std::size_t n = tcol.size() - i0;
@@ -144,58 +97,41 @@ int analyze_command(const AnalyzeOptions& o) {
     j["sampling_frequency_hz"] = wo.fs;
     std::vector<Spectrum> spectra;
     for (const auto& c : columns) {
-      const auto& col = tab.cols[tab.index(c)];
+      const auto& col = tab.column(c);
       spectra.push_back(welch_psd(std::vector<double>(col.begin() + static_cast<long>(i0), col.end()), wo));
       j["psd"][c] = {{"peak_frequency_hz", peak_frequency(spectra.back())}, {"segments", spectra.back().segments}};
     }
-    std::string psd = "frequency_hz";
-    for (const auto& c : columns) (psd += ",psd_") += c;
-    psd += "\n";
-    for (std::size_t b = 0; !spectra.empty() && b < spectra[0].frequency.size(); ++b) {
-      psd += fmt(spectra[0].frequency[b]);
-      for (const auto& sp : spectra) psd += cf(sp.density[b]);
-      psd += "\n";
-    }
+    io::PsdTable psd;
+    if (!spectra.empty()) psd.frequency_hz = spectra[0].frequency;
+    for (std::size_t c = 0; c < columns.size(); ++c) psd.density.emplace_back("psd_" + columns[c], spectra[c].density);
     // Poincare section and phase portrait
     std::vector<double> tt(tcol.begin() + static_cast<long>(i0), tcol.end());
     std::vector<State> xs(n);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < state_size; ++k) xs[i][k] = tab.cols[tab.index(std::string(state_names[k]))][i0 + i];
+    for (int k = 0; k < state_size; ++k) {
+      const std::vector<double>& v = tab.column(state_names[k]);
+      for (std::size_t i = 0; i < n; ++i) xs[i][k] = v[i0 + i];
+    }
     const bool forced = p.e_L != 0.0 || p.e_R != 0.0;
     const Model m = make_model(p, speed);
     const auto sec = forced ? stroboscopic_section(tt, xs, rotation_period(m), o.from) : plane_section(tt, xs, o.from);
-    std::string pc = "section,t";
-    for (int k = 0; k < state_size; ++k) (pc += ',') += state_names[k];
-    pc += "\n";
-    for (const auto& q : sec) {
-      pc += std::string(forced ? "stroboscopic" : "ydot0") + cf(q.t);
-      for (int k = 0; k < state_size; ++k) pc += cf(q.x[k]);
-      pc += "\n";
-    }
     j["poincare"] = {{"section", forced ? "stroboscopic at the rotation period" : "ydot = 0, y > 0"},
                      {"points", sec.size()},
                      {"spread_y", section_spread_y(sec)}};
-    std::string ph = "t,y,ydot,psi,psidot,x,xdot\n";
-    for (std::size_t i = 0; i < n; ++i)
-      ph += fmt(tt[i]) + cf(xs[i][Y]) + cf(xs[i][YDOT]) + cf(xs[i][PSI]) + "," +
-            fmt(xs[i][PSIDOT]) + cf(xs[i][X]) + cf(xs[i][XDOT]) + "\n";
-    std::string ly;
+    LyapunovResult lr;
     if (o.lyapunov) {
       LyapunovOptions lo;
       lo.duration = o.lyap_duration;
       lo.transient = 0.0;  // the run's final state is already on its attractor
-      const LyapunovResult lr = lyapunov_exponents(m, x_final, lo, forced);
+      lr = lyapunov_exponents(m, x_final, lo, forced);
       j["lyapunov"] = {{"ok", lr.ok}, {"spectrum", lr.spectrum}, {"largest", lr.largest}, {"motion", lr.motion},
                        {"duration", lo.duration}, {"zero_tol", lo.zero_tol}};
-      ly = "t,largest_exponent\n";
-      for (const auto& [t, l] : lr.history) ly += fmt(t) + cf(l) + "\n";
     }
     const fs::path od(out);
-    io::write_file_atomically((od / "psd.csv").string(), psd);
-    io::write_file_atomically((od / "poincare.csv").string(), pc);
-    io::write_file_atomically((od / "phase_portrait.csv").string(), ph);
-    if (!ly.empty()) io::write_file_atomically((od / "lyapunov.csv").string(), ly);
-    io::write_file_atomically((od / "analysis.json").string(), j.dump(2) + "\n");
+    io::write_psd_csv((od / "psd.csv").string(), psd);
+    io::write_run_sections_csv((od / "poincare.csv").string(), {io::section_kind(forced), sec});
+    io::write_phase_portrait_csv((od / "phase_portrait.csv").string(), {tt, xs});
+    if (o.lyapunov) io::write_lyapunov_csv((od / "lyapunov.csv").string(), lr.history);
+    io::write_json_file((od / "analysis.json").string(), j);
     if (!o.quiet) {
       std::printf("wheelset analyze: %s (%zu samples from t = %g s)\n", o.dir.c_str(), n, o.from);
       for (std::size_t c = 0; c < columns.size(); ++c)

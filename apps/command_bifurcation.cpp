@@ -18,6 +18,10 @@
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/analysis/continuation.hpp"
 #include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/bifurcation_csv.hpp"
+#include "wheelset/results/branch_csv.hpp"
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/poincare_csv.hpp"
 
 namespace wheelset::app {
 
@@ -76,55 +80,32 @@ int bifurcation_command(const BifurcationOptions& o) {
       all.insert(all.end(), down.begin(), down.end());
     }
     bar.finish();
-    std::string diag =
-        "direction,speed,max_abs_y,flange_fraction,hunting,section_points,max_YQ,max_SumY,lift,derailed\n";
-    std::string sec = "direction,speed,section,t";
-    for (int k = 0; k < state_size; ++k) (sec += ',') += state_names[k];
-    sec += "\n";
-    for (const SweepPoint& sp : all) {
-      const AttractorResult& a = sp.attractor;
-      const char* d = sp.down ? "down" : "up";
-      const auto& pts = sp.section(forced);
-      diag += std::string(d) + cf(sp.speed) + cf(a.max_abs_y) + cf(a.flange_fraction) + "," +
-              (a.hunting ? "1" : "0") + "," + std::to_string(pts.size()) + cf(a.max_YQ) + "," +
-              fmt(a.max_SumY) + "," + (a.wheel_lift ? "1" : "0") + "," + (a.derailed ? "1" : "0") + "\n";
-      for (const SectionPoint& q : pts) {
-        sec += std::string(d) + cf(sp.speed) + "," + (forced ? "stroboscopic" : "ydot0") + cf(q.t);
-        for (int k = 0; k < state_size; ++k) sec += cf(q.x[k]);
-        sec += "\n";
-      }
-    }
     nlohmann::ordered_json j;
     j["wheelset_version"] = WHEELSET_VERSION;
     j["scenario"] = {{"source", s.source}, {"name", s.name}};
     j["section"] = forced ? "stroboscopic at the rotation period" : "ydot = 0, y > 0";
     j["settle"] = o.settle;
     j["window"] = o.window;
-    std::string branch;
+    ContinuationResult c;
+    bool branch = false;  // continued (a file, even if the branch has no point)
     if (!forced && !o.no_branch) {
       const LinearCriticalSpeed lin = linear_critical_speed(p, 1.0, std::max(1000.0, speeds.back()), 400, 1e-4);
       if (lin.found) {
         ContinuationOptions co;
         co.v_max = std::max(speeds.back(), lin.v_cr + 10.0);
-        const ContinuationResult c = continue_hunting_cycle(p, lin, co);
-        branch = "index,speed,period,amplitude,stable,max_multiplier,bifurcation\n";
-        for (std::size_t i = 0; i < c.branch.size(); ++i) {
-          const BranchPoint& b = c.branch[i];
-          branch += std::to_string(i) + cf(b.speed) + cf(b.period) + cf(b.amplitude) + "," +
-                    (b.stable ? "1" : "0") + cf(b.floquet.max_modulus) + "," +
-                    (b.bifurcation.empty() ? "none" : b.bifurcation) + "\n";
-        }
+        c = continue_hunting_cycle(p, lin, co);
+        branch = true;
         j["branch"] = {{"hopf_speed", c.v_hopf}, {"criticality", c.criticality}, {"v_lim", c.v_lim},
                        {"fold_found", c.fold_found}, {"points", c.branch.size()}, {"message", c.message}};
       }
     }
-    io::write_file_atomically((dir / "bifurcation.csv").string(), diag);
-    io::write_file_atomically((dir / "poincare.csv").string(), sec);
-    if (!branch.empty()) io::write_file_atomically((dir / "branch.csv").string(), branch);
-    io::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
+    io::write_bifurcation_csv((dir / "bifurcation.csv").string(), all, forced);
+    io::write_sweep_sections_csv((dir / "poincare.csv").string(), all, forced);
+    if (branch) io::write_branch_csv((dir / "branch.csv").string(), c.branch);
+    io::write_json_file((dir / "summary.json").string(), j);
     if (!o.quiet)
       std::printf("wheelset bifurcation: %zu runs; wrote %s/{bifurcation,poincare%s}.csv\n", all.size(),
-                  o.out.c_str(), branch.empty() ? "" : ",branch");
+                  o.out.c_str(), branch ? ",branch" : "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;

@@ -17,6 +17,8 @@
 #include "wheelset/analysis/stability_map.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/map_csv.hpp"
 
 namespace wheelset::app {
 
@@ -33,8 +35,6 @@ struct MapCliOptions {
   bool quiet = false, no_progress = false;
   bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
-
-const char* b01(bool b) { return b ? "1" : "0"; }
 
 int map_command(const MapCliOptions& o) {
   Scenario s;
@@ -71,20 +71,9 @@ int map_command(const MapCliOptions& o) {
       bar.update(double(done) / double(total), std::to_string(done) + "/" + std::to_string(total) + " points");
     });
     bar.finish();
-    std::string csv =
-        "speed,gpe,beta,class,max_abs_y,flange_fraction,max_YQ,max_SumY,lift,flag_YQ,flag_SumY,flag_lift,"
-        "h_max_abs_y,h_flange_fraction,h_max_YQ,h_max_SumY,h_lift,h_hunting,admissible\n";
-    for (const MapPoint& q : map)
-      csv += fmt(q.speed) + cf(q.gpe) + cf(q.beta) + "," + q.cls + cf(q.max_abs_y) + "," +
-             fmt(q.flange_fraction) + cf(q.max_YQ) + cf(q.max_SumY) + "," + b01(q.lift) + "," +
-             b01(q.flag_YQ) + "," + b01(q.flag_SumY) + "," + b01(q.flag_lift) + cf(q.h_max_abs_y) + "," +
-             fmt(q.h_flange_fraction) + cf(q.h_max_YQ) + cf(q.h_max_SumY) + "," + b01(q.h_lift) + "," +
-             b01(q.h_hunting) + "," + b01(q.admissible) + "\n";
     const auto limits = gpe_limits(map, mo);
-    std::string lim = "speed,gpe_limit,any_admissible,next_gpe,limited_by\n";
     nlohmann::ordered_json jl = nlohmann::ordered_json::array();
     for (const GpeLimit& g : limits) {
-      lim += fmt(g.speed) + cf(g.gpe_limit) + "," + b01(g.any) + cf(g.next_gpe) + "," + g.limited_by + "\n";
       jl.push_back({{"speed", g.speed}, {"gpe_limit", g.any ? nlohmann::ordered_json(g.gpe_limit) : nlohmann::ordered_json(nullptr)},
                     {"limited_by", g.limited_by}});
     }
@@ -98,9 +87,9 @@ int map_command(const MapCliOptions& o) {
     j["threads"] = mo.threads;
     j["limits"] = {{"YQ", yq_limit}, {"SumY", sumy_limit(s.parameters)}};
     j["gpe_limit"] = jl;
-    io::write_file_atomically((dir / "map.csv").string(), csv);
-    io::write_file_atomically((dir / "gpe_limit.csv").string(), lim);
-    io::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
+    io::write_map_csv((dir / "map.csv").string(), map);
+    io::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
+    io::write_json_file((dir / "summary.json").string(), j);
     if (!o.quiet) {
       std::printf("wheelset map: %zu points (%zu speeds x %zu GPEs, beta = %g deg) on %d threads\n", map.size(),
                   mo.speeds.size(), mo.gpes.size(), mo.beta * 180.0 / 3.14159265358979323846, mo.threads);

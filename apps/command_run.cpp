@@ -12,7 +12,7 @@
 #include "wheelset/results/atomic_file.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/results/summary_json.hpp"
-#include "wheelset/results/timeseries_writer.hpp"
+#include "wheelset/results/timeseries_csv.hpp"
 
 namespace wheelset::app {
 

@@ -22,6 +22,12 @@
 #include "wheelset/analysis/shooting.hpp"
 #include "wheelset/analysis/speed_ramp.hpp"
 #include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/branch_csv.hpp"
+#include "wheelset/results/eigen_csv.hpp"
+#include "wheelset/results/floquet_csv.hpp"
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/parameter_study_csv.hpp"
+#include "wheelset/results/parameters_json.hpp"
 
 namespace wheelset::app {
 
@@ -77,23 +83,6 @@ Nonlinear nonlinear_speed(const Parameters& p, const LinearCriticalSpeed& lin, d
   ro.tol = 0.02;
   n.ramp = ramp_down(without_eccentricity(p), lin.v_cr + 5.0, ro);
   return n;
-}
-
-std::string branch_csv(const ContinuationResult& c) {
-  std::string s = "index,speed,period,amplitude,arclength,stable,max_multiplier,bifurcation,newton_iterations";
-  for (int k = 0; k < state_size; ++k) s += mu_header(k);
-  for (int k = 0; k < state_size; ++k) (s += ",x0_") += state_names[k];
-  s += "\n";
-  for (std::size_t i = 0; i < c.branch.size(); ++i) {
-    const BranchPoint& b = c.branch[i];
-    s += std::to_string(i) + cf(b.speed) + cf(b.period) + cf(b.amplitude) + "," +
-         fmt(b.arclength) + "," + (b.stable ? "1" : "0") + cf(b.floquet.max_modulus) + "," +
-         (b.bifurcation.empty() ? "none" : b.bifurcation) + "," + std::to_string(b.newton_iterations);
-    for (const auto& z : b.floquet.mu) s += cf(z.real()) + cf(z.imag());
-    for (int k = 0; k < state_size; ++k) s += cf(b.x0[k]);
-    s += "\n";
-  }
-  return s;
 }
 
 json nonlinear_json(const Nonlinear& n) {
@@ -166,13 +155,6 @@ int stability_command(const StabilityOptions& o) {
   try {
     // 1. root locus and v_cr (e = 0)
     const auto locus = root_locus(p, speeds);
-    std::string eig = "speed,mode,re,im,frequency_hz,damping_ratio\n";
-    for (const auto& pt : locus)
-      for (int k = 0; k < state_size; ++k) {
-        const Eigenmode& m = pt.modes[k];
-        eig += fmt(pt.speed) + "," + std::to_string(k) + cf(m.lambda.real()) + cf(m.lambda.imag()) +
-               cf(m.frequency_hz) + cf(m.damping_ratio) + "\n";
-      }
     const LinearCriticalSpeed lin = linear_critical_speed(p, o.vcr_min, o.vcr_max, 400, o.tol);
     json j;
     j["wheelset_version"] = WHEELSET_VERSION;
@@ -188,22 +170,12 @@ int stability_command(const StabilityOptions& o) {
       j["linear"]["critical_mode"] = mode_json(lin.mode);
     }
     // 2. forced response (e != 0): Floquet multipliers over the speeds and v_cr(e)
-    std::string floq;
+    ForcedCriticalSpeed fc;
     const bool forced = p.e_L != 0.0 || p.e_R != 0.0;
     if (forced) {
       ShootingOptions so;
       const double tol_f = std::max(o.tol, 0.01);
-      const ForcedCriticalSpeed fc = forced_critical_speed(p, speeds.front(), speeds.back(),
-                                                           static_cast<int>(speeds.size()), tol_f, so);
-      floq = "speed,converged,max_modulus,flange_events";
-      for (int k = 0; k < state_size; ++k) floq += mu_header(k);
-      floq += "\n";
-      for (const auto& sp : fc.scan) {
-        floq += fmt(sp.speed) + "," + (sp.converged ? "1" : "0") + cf(sp.max_modulus) + "," +
-                std::to_string(sp.orbit.flange_events);
-        for (const auto& z : sp.orbit.floquet.mu) floq += cf(z.real()) + cf(z.imag());
-        floq += "\n";
-      }
+      fc = forced_critical_speed(p, speeds.front(), speeds.back(), static_cast<int>(speeds.size()), tol_f, so);
       j["forced"] = {{"e_L", p.e_L},
                      {"e_R", p.e_R},
                      {"beta", p.beta},
@@ -221,42 +193,37 @@ int stability_command(const StabilityOptions& o) {
       j["nonlinear"] = nonlinear_json(nl);
     }
     // 7. parameter study
-    std::string study;
+    std::vector<io::ParameterStudyRow> study;
     if (!param_values.empty()) {
-      study = param_name + ",v_cr,hunting_frequency_hz" + (o.nonlinear ? ",v_lim_continuation,criticality,v_lim_ramp" : "") + "\n";
       ProgressBar bar("stability --param", !o.no_progress && stderr_is_terminal());
       for (std::size_t i = 0; i < param_values.size(); ++i) {
         Parameters q = p;
         set_parameter(q, param_name, param_values[i]);
         const LinearCriticalSpeed lq = linear_critical_speed(q, o.vcr_min, o.vcr_max, 400, o.tol);
-        study += fmt(param_values[i]) + "," + (lq.found ? fmt(lq.v_cr) : std::string("none")) + "," +
-                 (lq.found ? fmt(lq.frequency_hz) : std::string("none"));
-        if (o.nonlinear) {
-          if (lq.found) {
-            const Nonlinear nq = nonlinear_speed(q, lq, lq.v_cr + 50.0);
-            study += cf(nq.cont.v_lim) + "," + nq.cont.criticality + "," +
-                     (nq.ramp.found ? fmt(nq.ramp.v_lim) : std::string("none"));
-          } else {
-            study += ",none,none,none";
-          }
+        io::ParameterStudyRow row{param_values[i]};
+        if (lq.found) row.v_cr = lq.v_cr, row.hunting_frequency_hz = lq.frequency_hz;
+        if (o.nonlinear && lq.found) {
+          const Nonlinear nq = nonlinear_speed(q, lq, lq.v_cr + 50.0);
+          row.v_lim_continuation = nq.cont.v_lim;
+          row.criticality = nq.cont.criticality;
+          if (nq.ramp.found) row.v_lim_ramp = nq.ramp.v_lim;
         }
-        study += "\n";
+        study.push_back(row);
         bar.update(double(i + 1) / double(param_values.size()), param_name + " = " + fmt(param_values[i]));
       }
       bar.finish();
       j["parameter_study"] = {{"parameter", param_name}, {"values", param_values.size()}, {"file", "param_study.csv"}};
     }
     j["speeds"] = {{"from", speeds.front()}, {"to", speeds.back()}, {"count", speeds.size()}};
-    json par;
-    for (const ParameterInfo& info : parameter_table()) par[std::string(info.name)] = get_parameter(p, info.name);
-    j["parameters"] = par;
+    j["parameters"] = io::parameters_json(p);
     j["units"] = "SI (m, s, kg, N, rad); eigenvalues [1/s]";
     // write everything at the end, each file atomically
-    io::write_file_atomically((dir / "eigen.csv").string(), eig);
-    if (forced) io::write_file_atomically((dir / "floquet.csv").string(), floq);
-    if (o.nonlinear && lin.found) io::write_file_atomically((dir / "branch.csv").string(), branch_csv(nl.cont));
-    if (!study.empty()) io::write_file_atomically((dir / "param_study.csv").string(), study);
-    io::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
+    io::write_eigen_csv((dir / "eigen.csv").string(), locus);
+    if (forced) io::write_floquet_csv((dir / "floquet.csv").string(), fc.scan);
+    if (o.nonlinear && lin.found) io::write_branch_csv((dir / "branch.csv").string(), nl.cont.branch);
+    if (!study.empty())
+      io::write_parameter_study_csv((dir / "param_study.csv").string(), param_name, o.nonlinear, study);
+    io::write_json_file((dir / "summary.json").string(), j);
     if (!o.quiet) {
       std::printf("wheelset stability: %s\n", s.name.c_str());
       if (lin.found)

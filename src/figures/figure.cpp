@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/csv.hpp"
 
 extern char** environ;
 
@@ -131,24 +132,14 @@ std::string gnuplot_quote(const std::string& text) {
 }
 
 void write_figure_data(const std::string& dir, const FigureData& d) {
-  std::string s;
-  for (const std::string& c : d.comments) s += "# " + c + "\n";
-  for (std::size_t i = 0; i < d.columns.size(); ++i) {
-    if (i) s += ',';
-    s += d.columns[i];
-  }
-  s += "\n";
+  CsvWriter w((fs::path(dir) / d.file).string(), d.columns, d.comments);
+  CsvRow r;
   for (const auto& row : d.rows) {
-    if (row.size() != d.columns.size())
-      throw std::invalid_argument(d.file + ": a row has " + std::to_string(row.size()) + " values for " +
-                                  std::to_string(d.columns.size()) + " columns");
-    for (std::size_t i = 0; i < row.size(); ++i) {
-      if (i) s += ',';
-      s += number(row[i]);
-    }
-    s += "\n";
+    r.clear();
+    for (double v : row) r.number(v);
+    w.write(r);  // throws on a row of the wrong length
   }
-  write_file_atomically((fs::path(dir) / d.file).string(), s);
+  w.commit();
 }
 
 std::string gnuplot_script(const Figure& f) {

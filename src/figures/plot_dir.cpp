@@ -16,6 +16,9 @@
 #include "wheelset/analysis/poincare.hpp"
 #include "wheelset/analysis/psd.hpp"
 #include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/csv.hpp"
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/parameters_json.hpp"
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
@@ -23,6 +26,7 @@ namespace wheelset::io {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
+using Csv = CsvTable;
 
 namespace {
 
@@ -38,70 +42,7 @@ const char* c_green = "'#2ca02c'";
 const char* c_red = "'#d62728'";
 const char* c_grey = "'#7f7f7f'";
 
-// A CSV file of the tool: '#' comment lines, a header, rows of numbers or words.
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  int index(const std::string& name) const {
-    for (std::size_t i = 0; i < header.size(); ++i)
-      if (header[i] == name) return static_cast<int>(i);
-    return -1;
-  }
-  bool has(const std::string& name) const { return index(name) >= 0; }
-  std::vector<double> num(const std::string& name) const {
-    const int k = index(name);
-    if (k < 0) throw std::runtime_error("no column '" + name + "'");
-    std::vector<double> v;
-    v.reserve(rows.size());
-    for (const auto& r : rows) {
-      const std::string& c = r[static_cast<std::size_t>(k)];
-      char* end = nullptr;
-      const double x = std::strtod(c.c_str(), &end);
-      v.push_back(end == c.c_str() ? nan : x);
-    }
-    return v;
-  }
-  std::vector<std::string> str(const std::string& name) const {
-    const int k = index(name);
-    if (k < 0) throw std::runtime_error("no column '" + name + "'");
-    std::vector<std::string> v;
-    for (const auto& r : rows) v.push_back(r[static_cast<std::size_t>(k)]);
-    return v;
-  }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-Csv read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
-  Csv c;
-  std::string line;
-  long n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    if (c.header.empty()) {
-      c.header = split(line);
-      continue;
-    }
-    auto r = split(line);
-    if (r.size() != c.header.size())
-      throw std::runtime_error(path.string() + ":" + std::to_string(n) + ": " + std::to_string(r.size()) +
-                               " fields, header has " + std::to_string(c.header.size()));
-    c.rows.push_back(std::move(r));
-  }
-  if (c.header.empty()) throw std::runtime_error(path.string() + ": empty file");
-  return c;
-}
+Csv read_csv(const fs::path& path) { return io::read_csv(path.string()); }
 
 std::string first_line(const fs::path& path) {
   std::ifstream in(path);
@@ -113,15 +54,7 @@ std::string first_line(const fs::path& path) {
 
 bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 
-json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
-  try {
-    return json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path.string() + ": not JSON: " + e.what());
-  }
-}
+json read_json(const fs::path& path) { return read_json_file(path.string()); }
 
 double jnum(const json& j, const char* key, double fallback = nan) {
   if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return fallback;
@@ -152,11 +85,7 @@ Info read_info(const fs::path& summary) {
     if (j.contains("scenario") && j["scenario"].contains("name") && j["scenario"]["name"].is_string())
       i.name = j["scenario"]["name"].get<std::string>();
     if (j.contains("parameters")) {
-      const json& par = j["parameters"];
-      for (const ParameterInfo& info : parameter_table()) {
-        const std::string k(info.name);
-        if (par.contains(k) && par[k].is_number()) set_parameter(i.p, k, par[k].get<double>());
-      }
+      i.p = parameters_from_json(j["parameters"]);
       i.e_L = i.p.e_L;
       i.e_R = i.p.e_R;
       i.beta = i.p.beta;
@@ -334,7 +263,7 @@ void plot_run(Plotter& P, const fs::path& dir) {
   const Info info = read_info(dir / "summary.json");
   const std::string title = title_of(info, "run");
   const Csv c = read_csv(dir / "timeseries.csv");
-  const auto t = c.num("t"), y = c.num("y"), psi = c.num("psi"), ydot = c.num("ydot");
+  const auto t = c.numbers("t"), y = c.numbers("y"), psi = c.numbers("psi"), ydot = c.numbers("ydot");
   if (t.size() < 2) {
     P.error((dir / "timeseries.csv").string() + ": fewer than 2 rows; nothing to plot");
     return;
@@ -342,7 +271,7 @@ void plot_run(Plotter& P, const fs::path& dir) {
   {
     FigureData d{"time_series.csv", {"columns from timeseries.csv scaled to the units in their names"},
                  {"t_s", "y_mm", "psi_mrad", "x_mm", "YQ_L", "YQ_R", "yddot_m_s2"}, {}};
-    const auto x = c.num("x"), yql = c.num("YQ_L"), yqr = c.num("YQ_R"), ydd = c.num("yddot");
+    const auto x = c.numbers("x"), yql = c.numbers("YQ_L"), yqr = c.numbers("YQ_R"), ydd = c.numbers("yddot");
     const std::size_t s = stride_for(t.size());
     if (s > 1) d.comments.push_back("thinned: every " + std::to_string(s) + "th row of timeseries.csv");
     for (std::size_t i = 0; i < t.size(); i += s)
@@ -379,7 +308,7 @@ void plot_run(Plotter& P, const fs::path& dir) {
   // Poincare section from the saved samples (linear interpolation, analysis/poincare.hpp)
   std::vector<State> xs(t.size());
   for (int k = 0; k < state_size; ++k) {
-    const auto v = c.num(std::string(state_names[static_cast<std::size_t>(k)]));
+    const auto v = c.numbers(std::string(state_names[static_cast<std::size_t>(k)]));
     for (std::size_t i = 0; i < t.size(); ++i) xs[i][k] = v[i];
   }
   const bool forced = info.e_L != 0.0 || info.e_R != 0.0;
@@ -403,7 +332,7 @@ void plot_run(Plotter& P, const fs::path& dir) {
     WelchOptions wo;
     wo.fs = 1.0 / dt;
     wo.nperseg = nper;
-    const auto ydd = c.num("yddot");
+    const auto ydd = c.numbers("yddot");
     const Spectrum sy_ = welch_psd(std::vector<double>(y.begin() + static_cast<long>(i0), y.end()), wo);
     const Spectrum sa = welch_psd(std::vector<double>(ydd.begin() + static_cast<long>(i0), ydd.end()), wo);
     plot_psd_figure(P, title, sy_.frequency, {{"psd_y", sy_.density}, {"psd_yddot", sa.density}},
@@ -418,18 +347,18 @@ void plot_analyze(Plotter& P, const fs::path& dir) {
   if (fs::exists(dir / "psd.csv")) {
     const Csv c = read_csv(dir / "psd.csv");
     std::vector<std::pair<std::string, std::vector<double>>> sp;
-    for (const auto& h : c.header)
-      if (starts_with(h, "psd_")) sp.push_back({h, c.num(h)});
-    if (!sp.empty()) plot_psd_figure(P, title, c.num("frequency_hz"), sp, "Computed by wheelset analyze.");
+    for (const auto& h : c.columns())
+      if (starts_with(h, "psd_")) sp.push_back({h, c.numbers(h)});
+    if (!sp.empty()) plot_psd_figure(P, title, c.numbers("frequency_hz"), sp, "Computed by wheelset analyze.");
   }
   if (fs::exists(dir / "phase_portrait.csv")) {
     const Csv c = read_csv(dir / "phase_portrait.csv");
-    if (c.rows.size() >= 2) plot_phase(P, title, c.num("t"), c.num("y"), c.num("ydot"));
+    if (c.rows() >= 2) plot_phase(P, title, c.numbers("t"), c.numbers("y"), c.numbers("ydot"));
   }
   if (fs::exists(dir / "poincare.csv") && starts_with(first_line(dir / "poincare.csv"), "section,t")) {
     const Csv c = read_csv(dir / "poincare.csv");
-    const auto kinds = c.str("section");
-    plot_poincare(P, title, c.num("t"), c.num("y"), c.num("ydot"), !kinds.empty() && kinds[0] == "stroboscopic");
+    const auto kinds = c.texts("section");
+    plot_poincare(P, title, c.numbers("t"), c.numbers("y"), c.numbers("ydot"), !kinds.empty() && kinds[0] == "stroboscopic");
   }
 }
 
@@ -448,11 +377,11 @@ void plot_stability(Plotter& P, const fs::path& dir) {
   lin.e_L = lin.e_R = 0.0;  // the root locus is that of the centred wheelset, e = 0
   const std::string title = title_of(lin, "linear stability");
   const Csv c = read_csv(dir / "eigen.csv");
-  const auto v = c.num("speed"), re = c.num("re"), im = c.num("im");
+  const auto v = c.numbers("speed"), re = c.numbers("re"), im = c.numbers("im");
   {
     FigureData d{"root_locus.csv", {"eigenvalues of the Jacobian at the centred equilibrium, e = 0 (MODEL.md section 10)"},
                  {"speed_m_s", "mode", "re_1_s", "im_1_s"}, {}};
-    const auto mode = c.num("mode");
+    const auto mode = c.numbers("mode");
     for (std::size_t i = 0; i < v.size(); ++i) d.rows.push_back({v[i], mode[i], re[i], im[i]});
     Figure fig{"root_locus", "root_locus", title + " - root locus", "", {}, 1000, 700};
     FigurePanel p;
@@ -494,7 +423,7 @@ void plot_stability(Plotter& P, const fs::path& dir) {
     const Csv f = read_csv(dir / "floquet.csv");
     FigureData d{"floquet.csv", {"largest Floquet multiplier modulus of the forced periodic response"},
                  {"speed_m_s", "max_modulus", "converged"}, {}};
-    const auto s = f.num("speed"), m = f.num("max_modulus"), cv = f.num("converged");
+    const auto s = f.numbers("speed"), m = f.numbers("max_modulus"), cv = f.numbers("converged");
     for (std::size_t i = 0; i < s.size(); ++i) d.rows.push_back({s[i], cv[i] > 0.5 ? m[i] : nan, cv[i]});
     Figure fig{"floquet", "floquet", title_of(info, "forced response stability"), "", {}, 1000, 560};
     FigurePanel p;
@@ -511,8 +440,8 @@ void plot_stability(Plotter& P, const fs::path& dir) {
   }
   if (fs::exists(dir / "branch.csv")) {
     const Csv b = read_csv(dir / "branch.csv");
-    if (b.has("stable") && !b.rows.empty()) {
-      const auto s = b.num("speed"), a = b.num("amplitude"), st = b.num("stable");
+    if (b.has("stable") && b.rows() > 0) {
+      const auto s = b.numbers("speed"), a = b.numbers("amplitude"), st = b.numbers("stable");
       FigureData d{"branch.csv", {"continuation branch of the hunting limit cycle, e = 0; NaN splits stable/unstable"},
                    {"speed_m_s", "stable_mm", "unstable_mm"}, {}};
       for (std::size_t i = 0; i < s.size(); ++i) {
@@ -566,8 +495,8 @@ std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, c
                                                 bool& with_branch) {
   const fs::path dir(result_dir);
   const Csv c = read_csv(dir / "bifurcation.csv");
-  const auto dirn = c.str("direction");
-  const auto s = c.num("speed"), a = c.num("max_abs_y");
+  const auto dirn = c.texts("direction");
+  const auto s = c.numbers("speed"), a = c.numbers("max_abs_y");
   FigureData ext{prefix + "_extrema.csv", {"max |y| of the attractor reached at each speed, by sweep direction"},
                  {"speed_m_s", "up_max_y_mm", "down_max_y_mm"}, {}};
   for (std::size_t i = 0; i < s.size(); ++i)
@@ -577,8 +506,8 @@ std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, c
   if (fs::exists(dir / "poincare.csv")) {
     const Csv p = read_csv(dir / "poincare.csv");
     if (p.has("direction")) {
-      const auto pd = p.str("direction");
-      const auto ps = p.num("speed"), py = p.num("y");
+      const auto pd = p.texts("direction");
+      const auto ps = p.numbers("speed"), py = p.numbers("y");
       // at most 200 points per speed and direction keep the file small
       std::map<std::pair<std::string, double>, int> count;
       for (std::size_t i = 0; i < ps.size(); ++i) {
@@ -592,8 +521,8 @@ std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, c
   with_branch = false;
   if (fs::exists(dir / "branch.csv")) {
     const Csv b = read_csv(dir / "branch.csv");
-    if (b.has("stable") && !b.rows.empty()) {
-      const auto bs = b.num("speed"), ba = b.num("amplitude"), st = b.num("stable");
+    if (b.has("stable") && b.rows() > 0) {
+      const auto bs = b.numbers("speed"), ba = b.numbers("amplitude"), st = b.numbers("stable");
       FigureData br{prefix + "_branch.csv", {"continuation branch of the hunting cycle; NaN splits stable/unstable"},
                     {"speed_m_s", "stable_mm", "unstable_mm"}, {}};
       for (std::size_t i = 0; i < bs.size(); ++i) {
@@ -669,9 +598,9 @@ const MapClass map_classes[] = {
 // Writes the map figure of map.csv + gpe_limit.csv in dir; extra settings (v_cr lines) may be added.
 void plot_map(Plotter& P, const fs::path& dir, const std::vector<std::string>& extra = {}) {
   const Csv c = read_csv(dir / "map.csv");
-  const auto s = c.num("speed"), g = c.num("gpe"), beta = c.num("beta");
-  const auto cls = c.str("class");
-  const auto fy = c.num("flag_YQ"), fs_ = c.num("flag_SumY"), fl = c.num("flag_lift");
+  const auto s = c.numbers("speed"), g = c.numbers("gpe"), beta = c.numbers("beta");
+  const auto cls = c.texts("class");
+  const auto fy = c.numbers("flag_YQ"), fs_ = c.numbers("flag_SumY"), fl = c.numbers("flag_lift");
   std::vector<double> us(s), ug(g);
   std::sort(us.begin(), us.end());
   us.erase(std::unique(us.begin(), us.end()), us.end());
@@ -702,7 +631,7 @@ void plot_map(Plotter& P, const fs::path& dir, const std::vector<std::string>& e
                  {"speed_m_s", "gpe_limit_mm"}, {}};
   if (fs::exists(dir / "gpe_limit.csv")) {
     const Csv l = read_csv(dir / "gpe_limit.csv");
-    const auto ls = l.num("speed"), lg = l.num("gpe_limit"), any = l.num("any_admissible");
+    const auto ls = l.numbers("speed"), lg = l.numbers("gpe_limit"), any = l.numbers("any_admissible");
     for (std::size_t i = 0; i < ls.size(); ++i) lim.rows.push_back({ls[i], any[i] > 0.5 ? lg[i] * 1e3 : nan});
   }
   if (lim.rows.empty()) lim.rows.push_back({nan, nan});
@@ -755,9 +684,9 @@ void plot_wear(Plotter& P, const fs::path& dir) {
   const std::string title = title_of(info, "wear");
   if (fs::exists(dir / "frictional_work.csv")) {
     const Csv c = read_csv(dir / "frictional_work.csv");
-    if (!c.rows.empty()) {
-      const auto seg = c.num("segment"), sig = c.num("sigma_deg"), wl = c.num("W_L"), wr = c.num("W_R"),
-                 step = c.num("step"), dist = c.num("distance_km");
+    if (c.rows() > 0) {
+      const auto seg = c.numbers("segment"), sig = c.numbers("sigma_deg"), wl = c.numbers("W_L"), wr = c.numbers("W_R"),
+                 step = c.numbers("step"), dist = c.numbers("distance_km");
       double mx = 0.0;
       for (std::size_t i = 0; i < wl.size(); ++i) mx = std::max({mx, std::abs(wl[i]), std::abs(wr[i])});
       const WorkUnit u = work_unit(mx);
@@ -817,11 +746,11 @@ void plot_wear(Plotter& P, const fs::path& dir) {
   }
   if (fs::exists(dir / "profiles.csv")) {
     const Csv c = read_csv(dir / "profiles.csv");
-    const auto sig = c.num("sigma_deg"), rl = c.num("R_L"), rr = c.num("R_R");
+    const auto sig = c.numbers("sigma_deg"), rl = c.numbers("R_L"), rr = c.numbers("R_R");
     std::vector<double> il, ir;
     if (fs::exists(dir / "profile_snapshots.csv")) {
       const Csv s = read_csv(dir / "profile_snapshots.csv");
-      const auto d0 = s.num("distance_km"), a = s.num("R_L"), b = s.num("R_R");
+      const auto d0 = s.numbers("distance_km"), a = s.numbers("R_L"), b = s.numbers("R_R");
       for (std::size_t i = 0; i < d0.size(); ++i)
         if (d0[i] == 0.0) il.push_back(a[i]), ir.push_back(b[i]);
     }
@@ -876,7 +805,7 @@ void plot_wear(Plotter& P, const fs::path& dir) {
   }
   if (fs::exists(dir / "wear_history.csv")) {
     const Csv c = read_csv(dir / "wear_history.csv");
-    if (!c.rows.empty()) {
+    if (c.rows() > 0) {
       FigureData d{"harmonics.csv", {"out-of-roundness harmonic amplitudes [um] (order 1 eccentricity, 2 ovality)"},
                    {"distance_km", "revolutions", "oor_pp_L_um", "oor_pp_R_um"}, {}};
       for (int n = 1; n <= 8; ++n) d.columns.push_back("H" + std::to_string(n) + "_L_um");
@@ -885,9 +814,9 @@ void plot_wear(Plotter& P, const fs::path& dir) {
       for (std::size_t k = 0; k < d.columns.size(); ++k) {
         std::string src = d.columns[k];
         if (src.size() > 3 && src.substr(src.size() - 3) == "_um") src = src.substr(0, src.size() - 3);
-        cols.push_back(c.num(src));
+        cols.push_back(c.numbers(src));
       }
-      for (std::size_t i = 0; i < c.rows.size(); ++i) {
+      for (std::size_t i = 0; i < c.rows(); ++i) {
         std::vector<double> r;
         for (std::size_t k = 0; k < cols.size(); ++k) r.push_back(cols[k][i] * (k < 2 ? 1.0 : 1e6));
         d.rows.push_back(r);
@@ -917,8 +846,8 @@ void plot_wear(Plotter& P, const fs::path& dir) {
 
       FigureData w{"wear_load.csv", {"frictional work per revolution summed over the segments [J], per wear step"},
                    {"revolutions_1e6", "distance_km", "work_per_rev_L_J", "work_per_rev_R_J", "worn_mass_L_g", "worn_mass_R_g"}, {}};
-      const auto rev = c.num("revolutions"), dist = c.num("distance_km"), wl = c.num("work_per_rev_L"),
-                 wr = c.num("work_per_rev_R"), ml = c.num("worn_mass_L"), mr = c.num("worn_mass_R");
+      const auto rev = c.numbers("revolutions"), dist = c.numbers("distance_km"), wl = c.numbers("work_per_rev_L"),
+                 wr = c.numbers("work_per_rev_R"), ml = c.numbers("worn_mass_L"), mr = c.numbers("worn_mass_R");
       for (std::size_t i = 0; i < rev.size(); ++i) w.rows.push_back({rev[i] * 1e-6, dist[i], wl[i], wr[i], ml[i] * 1e3, mr[i] * 1e3});
       Figure wf{"wear_load", "wear_load", title + " - wear load", "", {}, 1000, 800};
       FigurePanel a;

@@ -3,11 +3,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/parameters_json.hpp"
+
 namespace wheelset::io {
 
 namespace {
-// JSON has no NaN/inf; a non-finite number becomes null rather than an invalid file.
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::ordered_json num(double v) { return json_number(v); }
 }  // namespace
 
 std::string summary_json(const Scenario& s, const RunSummary& r) {
@@ -21,7 +23,7 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   j["max_YQ"] = num(r.max_YQ);
   j["max_SumY"] = num(r.max_SumY);
   j["wheel_lift"] = r.wheel_lift;
-  j["wheel_lift_time"] = r.wheel_lift ? num(r.wheel_lift_time) : nlohmann::json(nullptr);
+  j["wheel_lift_time"] = r.wheel_lift ? num(r.wheel_lift_time) : nlohmann::ordered_json(nullptr);
   j["derailed"] = r.derailed;
   j["derail_limit"] = s.derail_limit;
   j["t_end"] = num(r.t_end);
@@ -31,14 +33,7 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   j["rhs_evaluations"] = r.rhs_evaluations;
   j["samples"] = r.samples;
   j["wall_time_s"] = r.wall_time_s;
-  nlohmann::ordered_json params;
-  for (const ParameterInfo& info : parameter_table()) {
-    if (info.field == nullptr)
-      params[std::string(info.name)] = s.parameters.n_seg;
-    else
-      params[std::string(info.name)] = s.parameters.*(info.field);
-  }
-  j["parameters"] = params;
+  j["parameters"] = parameters_json(s.parameters);
   j["speed"] = s.speed;
   j["duration"] = s.duration;
   nlohmann::ordered_json init, fin;

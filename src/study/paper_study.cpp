@@ -23,10 +23,17 @@
 #include "wheelset/analysis/speed_ramp.hpp"
 #include "wheelset/analysis/stability_map.hpp"
 #include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/bifurcation_csv.hpp"
+#include "wheelset/results/branch_csv.hpp"
+#include "wheelset/results/eigen_csv.hpp"
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/map_csv.hpp"
+#include "wheelset/results/parameters_json.hpp"
+#include "wheelset/results/poincare_csv.hpp"
 #include "wheelset/figures/plot_dir.hpp"
 #include "wheelset/figures/report_html.hpp"
 #include "wheelset/results/summary_json.hpp"
-#include "wheelset/results/timeseries_writer.hpp"
+#include "wheelset/results/timeseries_csv.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
 #include "wheelset/study/wear_run.hpp"
 #include "wheelset/config/scenario.hpp"
@@ -53,11 +60,6 @@ std::string g(double v, int digits = 4) {
   std::snprintf(b, sizeof b, "%.*g", digits, v);
   return b;
 }
-std::string csvnum(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", std::isfinite(v) ? v : 0.0);
-  return b;
-}
 json jnum(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 std::vector<double> linspace(double a, double b, int n) {
@@ -72,13 +74,9 @@ Parameters with_gpe(Parameters p, double e, double beta) {
   return p;
 }
 
-json parameters_json(const Parameters& p) {
-  json par;
-  for (const ParameterInfo& info : parameter_table()) par[std::string(info.name)] = get_parameter(p, info.name);
-  return par;
-}
+using io::parameters_json;
 
-void write_json(const fs::path& path, const json& j) { io::write_file_atomically(path.string(), j.dump(2) + "\n"); }
+void write_json(const fs::path& path, const json& j) { io::write_json_file(path.string(), j); }
 
 void fresh_dir(const fs::path& d) {
   std::error_code ec;
@@ -86,30 +84,14 @@ void fresh_dir(const fs::path& d) {
   io::prepare_output_directory(d.string());
 }
 
-const char* b01(bool b) { return b ? "1" : "0"; }
-
 // ------------------------------------------------------------------ result writers
 // The same files as the stability, map and bifurcation commands write, so that
 // `wheelset plot` (io/plot_dir.hpp) and users read them alike (docs/stability.md).
 
 void write_root_locus(const fs::path& dir, const Parameters& p, const std::vector<double>& speeds,
                       const LinearCriticalSpeed& lin, const ContinuationResult& cont) {
-  std::string eig = "speed,mode,re,im,frequency_hz,damping_ratio\n";
-  for (const auto& pt : root_locus(p, speeds))
-    for (int k = 0; k < state_size; ++k) {
-      const Eigenmode& m = pt.modes[static_cast<std::size_t>(k)];
-      eig += csvnum(pt.speed) + "," + std::to_string(k) + "," + csvnum(m.lambda.real()) + "," +
-             csvnum(m.lambda.imag()) + "," + csvnum(m.frequency_hz) + "," + csvnum(m.damping_ratio) + "\n";
-    }
-  io::write_file_atomically((dir / "eigen.csv").string(), eig);
-  std::string br = "index,speed,period,amplitude,stable,max_multiplier,bifurcation\n";
-  for (std::size_t i = 0; i < cont.branch.size(); ++i) {
-    const BranchPoint& b = cont.branch[i];
-    br += std::to_string(i) + "," + csvnum(b.speed) + "," + csvnum(b.period) + "," + csvnum(b.amplitude) + "," +
-          b01(b.stable) + "," + csvnum(b.floquet.max_modulus) + "," + (b.bifurcation.empty() ? "none" : b.bifurcation) +
-          "\n";
-  }
-  if (!cont.branch.empty()) io::write_file_atomically((dir / "branch.csv").string(), br);
+  io::write_eigen_csv((dir / "eigen.csv").string(), root_locus(p, speeds));
+  if (!cont.branch.empty()) io::write_branch_csv((dir / "branch.csv").string(), cont.branch);
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", "wheelset paper"}, {"name", "paper-linear-e0"}};
@@ -122,21 +104,8 @@ void write_root_locus(const fs::path& dir, const Parameters& p, const std::vecto
 
 void write_map(const fs::path& dir, const Parameters& p, const MapOptions& mo, const std::vector<MapPoint>& map,
                const std::vector<GpeLimit>& limits, const json& marks) {
-  std::string csv =
-      "speed,gpe,beta,class,max_abs_y,flange_fraction,max_YQ,max_SumY,lift,flag_YQ,flag_SumY,flag_lift,"
-      "h_max_abs_y,h_flange_fraction,h_max_YQ,h_max_SumY,h_lift,h_hunting,admissible\n";
-  for (const MapPoint& q : map)
-    csv += csvnum(q.speed) + "," + csvnum(q.gpe) + "," + csvnum(q.beta) + "," + q.cls + "," + csvnum(q.max_abs_y) + "," +
-           csvnum(q.flange_fraction) + "," + csvnum(q.max_YQ) + "," + csvnum(q.max_SumY) + "," + b01(q.lift) + "," +
-           b01(q.flag_YQ) + "," + b01(q.flag_SumY) + "," + b01(q.flag_lift) + "," + csvnum(q.h_max_abs_y) + "," +
-           csvnum(q.h_flange_fraction) + "," + csvnum(q.h_max_YQ) + "," + csvnum(q.h_max_SumY) + "," + b01(q.h_lift) +
-           "," + b01(q.h_hunting) + "," + b01(q.admissible) + "\n";
-  std::string lim = "speed,gpe_limit,any_admissible,next_gpe,limited_by\n";
-  for (const GpeLimit& l : limits)
-    lim += csvnum(l.speed) + "," + csvnum(l.gpe_limit) + "," + b01(l.any) + "," + csvnum(l.next_gpe) + "," +
-           l.limited_by + "\n";
-  io::write_file_atomically((dir / "map.csv").string(), csv);
-  io::write_file_atomically((dir / "gpe_limit.csv").string(), lim);
+  io::write_map_csv((dir / "map.csv").string(), map);
+  io::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", "wheelset paper"}, {"name", "paper-fig5-map"}};
@@ -153,41 +122,9 @@ void write_map(const fs::path& dir, const Parameters& p, const MapOptions& mo, c
 void write_sweep(const fs::path& dir, const Parameters& p, const std::vector<SweepPoint>& all,
                  const ContinuationResult* cont, const AttractorOptions& ao, const json& marks) {
   const bool forced = p.e_L != 0.0 || p.e_R != 0.0;
-  std::string diag = "direction,speed,max_abs_y,flange_fraction,hunting,section_points,max_YQ,max_SumY,lift,derailed\n";
-  std::string sec = "direction,speed,section,t";
-  for (int k = 0; k < state_size; ++k) {
-    sec += ',';
-    sec += state_names[static_cast<std::size_t>(k)];
-  }
-  sec += "\n";
-  for (const SweepPoint& sp : all) {
-    const AttractorResult& a = sp.attractor;
-    const char* d = sp.down ? "down" : "up";
-    const auto& pts = sp.section(forced);
-    diag += std::string(d) + "," + csvnum(sp.speed) + "," + csvnum(a.max_abs_y) + "," + csvnum(a.flange_fraction) + "," +
-            b01(a.hunting) + "," + std::to_string(pts.size()) + "," + csvnum(a.max_YQ) + "," + csvnum(a.max_SumY) + "," +
-            b01(a.wheel_lift) + "," + b01(a.derailed) + "\n";
-    for (const SectionPoint& q : pts) {
-      sec += std::string(d) + "," + csvnum(sp.speed) + "," + (forced ? "stroboscopic" : "ydot0") + "," + csvnum(q.t);
-      for (int k = 0; k < state_size; ++k) {
-        sec += ',';  // (not "," + csvnum(): GCC 12 -Wrestrict false positive)
-        sec += csvnum(q.x[k]);
-      }
-      sec += "\n";
-    }
-  }
-  io::write_file_atomically((dir / "bifurcation.csv").string(), diag);
-  io::write_file_atomically((dir / "poincare.csv").string(), sec);
-  if (cont && !cont->branch.empty()) {
-    std::string br = "index,speed,period,amplitude,stable,max_multiplier,bifurcation\n";
-    for (std::size_t i = 0; i < cont->branch.size(); ++i) {
-      const BranchPoint& b = cont->branch[i];
-      br += std::to_string(i) + "," + csvnum(b.speed) + "," + csvnum(b.period) + "," + csvnum(b.amplitude) + "," +
-            b01(b.stable) + "," + csvnum(b.floquet.max_modulus) + "," +
-            (b.bifurcation.empty() ? "none" : b.bifurcation) + "\n";
-    }
-    io::write_file_atomically((dir / "branch.csv").string(), br);
-  }
+  io::write_bifurcation_csv((dir / "bifurcation.csv").string(), all, forced);
+  io::write_sweep_sections_csv((dir / "poincare.csv").string(), all, forced);
+  if (cont && !cont->branch.empty()) io::write_branch_csv((dir / "branch.csv").string(), cont->branch);
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", "wheelset paper"}, {"name", forced ? "paper-fig6-gpe" : "paper-fig6-e0"}};

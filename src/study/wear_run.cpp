@@ -17,6 +17,8 @@
 #include <nlohmann/json.hpp>
 
 #include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/parameters_json.hpp"
+#include "wheelset/results/wear_csv.hpp"
 #include "wheelset/results/wear_checkpoint.hpp"
 #include "wheelset/wear/initial_profile.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
@@ -36,12 +38,6 @@ std::string read_text(const std::string& path) {
   buf << in.rdbuf();
   if (in.bad()) throw std::runtime_error(path + ": cannot read");
   return buf.str();
-}
-
-void fmt(std::string& out, double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  out += buf;
 }
 
 // A file that only grows by whole appended blocks; its valid length is kept by the
@@ -100,46 +96,6 @@ void remove_stale_temporaries(const fs::path& dir) {
     if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(e.path(), ec);
 }
 
-std::string snapshot_rows(const WearState& st, double distance) {
-  std::string o;
-  const int n = static_cast<int>(st.radius[0].size());
-  for (int k = 0; k < n; ++k) {
-    fmt(o, distance / 1000.0);
-    o += ',' + std::to_string(k) + ',';
-    fmt(o, segment_centre(k, n) * rad2deg);
-    o += ',';
-    fmt(o, st.radius[0][static_cast<std::size_t>(k)]);
-    o += ',';
-    fmt(o, st.radius[1][static_cast<std::size_t>(k)]);
-    o += '\n';
-  }
-  return o;
-}
-
-std::string history_row(const WearState& st) {
-  const ProfileStats a[2] = {analyse_profile(st.radius[0]), analyse_profile(st.radius[1])};
-  std::string o = std::to_string(st.step) + ',';
-  fmt(o, st.distance / 1000.0);
-  for (double v : {st.revolutions, st.worn_mass[0], st.worn_mass[1], a[0].mean, a[1].mean, a[0].oor_pp, a[1].oor_pp}) {
-    o += ',';
-    fmt(o, v);
-  }
-  for (int j = 0; j < 2; ++j)
-    for (int h = 1; h <= harmonic_orders; ++h) {
-      o += ',';
-      fmt(o, a[j].amplitude[static_cast<std::size_t>(h)]);
-    }
-  double per_rev[2] = {0.0, 0.0};
-  for (int j = 0; j < 2; ++j)
-    for (double w : st.last_work[static_cast<std::size_t>(j)]) per_rev[j] += w;
-  for (double v : {st.last_step_revolutions, per_rev[0], per_rev[1], st.last_max_dr}) {
-    o += ',';
-    fmt(o, v);
-  }
-  o += '\n';
-  return o;
-}
-
 nlohmann::ordered_json profile_json(const std::vector<double>& r) {
   const ProfileStats a = analyse_profile(r);
   nlohmann::ordered_json amp = nlohmann::ordered_json::array(), ph = nlohmann::ordered_json::array();
@@ -192,12 +148,7 @@ std::string summary_text(const Scenario& s, const WearState& st) {
                         {"radius_offset_R", w.radius_offset[1]},
                         {"profile_L", w.measured_profile[0]},
                         {"profile_R", w.measured_profile[1]}};
-  nlohmann::ordered_json params;
-  for (const ParameterInfo& info : parameter_table()) {
-    if (info.field == nullptr) params[std::string(info.name)] = s.parameters.n_seg;
-    else params[std::string(info.name)] = s.parameters.*(info.field);
-  }
-  j["parameters"] = params;
+  j["parameters"] = io::parameters_json(s.parameters);
   j["speed"] = s.speed;
   j["derail_limit"] = s.derail_limit;
   nlohmann::ordered_json init;
@@ -211,62 +162,17 @@ std::string summary_text(const Scenario& s, const WearState& st) {
   return j.dump(2) + "\n";
 }
 
-std::string work_rows(const WearState& st, bool first) {
-  const auto& W = first ? st.first_work : st.last_work;
-  const double d = first ? st.first_work_distance : st.last_work_distance;
-  const long step = first ? 1 : st.step;
-  std::string o;
-  const int n = static_cast<int>(W[0].size());
-  for (int k = 0; k < n; ++k) {
-    o += std::to_string(k) + ',';
-    fmt(o, segment_centre(k, n) * rad2deg);
-    o += ',';
-    fmt(o, W[0][static_cast<std::size_t>(k)]);
-    o += ',';
-    fmt(o, W[1][static_cast<std::size_t>(k)]);
-    o += ',' + std::to_string(step) + ',';
-    fmt(o, d / 1000.0);
-    o += '\n';
-  }
-  return o;
-}
-
 void write_results(const Paths& P, const Scenario& s, const WearState& st, const CheckpointMeta& meta) {
   const std::string hist = read_text(P.history()).substr(0, static_cast<std::size_t>(meta.history_bytes));
   const std::string snaps = read_text(P.snapshots()).substr(0, static_cast<std::size_t>(meta.snapshot_bytes));
-  io::write_file_atomically(P.out("wear_history.csv"), wear_history_header() + "\n" + hist);
-  io::write_file_atomically(P.out("profile_snapshots.csv"), "distance_km,segment,sigma_deg,R_L,R_R\n" + snaps);
-  std::string prof = "segment,sigma_deg,R_L,R_R\n";
-  const int n = static_cast<int>(st.radius[0].size());
-  for (int k = 0; k < n; ++k) {
-    prof += std::to_string(k) + ',';
-    fmt(prof, segment_centre(k, n) * rad2deg);
-    prof += ',';
-    fmt(prof, st.radius[0][static_cast<std::size_t>(k)]);
-    prof += ',';
-    fmt(prof, st.radius[1][static_cast<std::size_t>(k)]);
-    prof += '\n';
-  }
-  io::write_file_atomically(P.out("profiles.csv"), prof);
-  std::string work = "segment,sigma_deg,W_L,W_R,step,distance_km\n";
-  if (st.step > 0) work += work_rows(st, true) + (st.step > 1 ? work_rows(st, false) : std::string());
-  io::write_file_atomically(P.out("frictional_work.csv"), work);
+  io::write_wear_history_csv(P.out("wear_history.csv"), hist);
+  io::write_profile_snapshots_csv(P.out("profile_snapshots.csv"), snaps);
+  io::write_profiles_csv(P.out("profiles.csv"), st);
+  io::write_frictional_work_csv(P.out("frictional_work.csv"), st);
   io::write_file_atomically(P.out("summary.json"), summary_text(s, st));
 }
 
 }  // namespace
-
-const std::string& wear_history_header() {
-  static const std::string h = [] {
-    std::string o =
-        "step,distance_km,revolutions,worn_mass_L,worn_mass_R,mean_radius_L,mean_radius_R,oor_pp_L,oor_pp_R";
-    for (const char* side : {"L", "R"})
-      for (int n = 1; n <= harmonic_orders; ++n) o += ",H" + std::to_string(n) + "_" + side;
-    o += ",step_revolutions,work_per_rev_L,work_per_rev_R,max_dr_per_rev";
-    return o;
-  }();
-  return h;
-}
 
 WearRunReport run_wear(const WearRunOptions& o) {
   Paths P{fs::path(o.out_dir), fs::path(o.out_dir) / "checkpoint"};
@@ -322,7 +228,7 @@ WearRunReport run_wear(const WearRunOptions& o) {
       AppendLog hist(P.history(), 0);
       hist.sync();
       AppendLog snaps(P.snapshots(), 0);
-      snaps.append(snapshot_rows(st, 0.0));
+      snaps.append(io::profile_snapshot_rows(st, 0.0));
       snaps.sync();
       meta.snapshot_bytes = snaps.length();
     }
@@ -336,8 +242,8 @@ WearRunReport run_wear(const WearRunOptions& o) {
     while (!wear_finished(s, st)) {
       const WearStepResult r = wear_step(s, st);
       if (st.status == SimulationStatus::Ok) {
-        hist.append(history_row(st));
-        if (r.on_snapshot) snaps.append(snapshot_rows(st, st.distance));
+        hist.append(io::wear_history_row(st));
+        if (r.on_snapshot) snaps.append(io::profile_snapshot_rows(st, st.distance));
         hist.sync();
         snaps.sync();
       }

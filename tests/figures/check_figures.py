@@ -234,8 +234,8 @@ def cmd_replot(a):
     for l in lines[1:]:
         v = l.strip().split(",")
         worst = max(worst, abs(float(v[iy]) - 2.0 * math.sin(w * float(v[it]))))
-    # the figure data are written with 10 significant digits: 2 mm * 1e-9 relative
-    if worst > 1e-8:
+    # the figure data round-trip every double: only the mm scaling rounds
+    if worst > 1e-12:
         failures.append(f"synthetic time series plotted with error {worst} mm")
     if not os.path.isfile(os.path.join(syn, "figures", "psd.png")):
         failures.append("synthetic run: no psd.png")
@@ -244,7 +244,7 @@ def cmd_replot(a):
             rows = [l.strip().split(",") for l in f if not l.startswith("#")]
         h = rows[0]
         k = h.index("psd_y")
-        best = max(rows[1:], key=lambda r: float(r[k]) if r[k] != "NaN" else -1)
+        best = max(rows[1:], key=lambda r: -1 if math.isnan(float(r[k])) else float(r[k]))
         fpk = float(best[h.index("frequency_Hz")])
         # Welch resolution of the synthetic spectrum: fs / nperseg = 1000 / 512 Hz
         if abs(fpk - 1.5) > 1000.0 / 512:

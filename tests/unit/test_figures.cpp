@@ -81,12 +81,12 @@ TEST(FigureScript, QuotesForGnuplotStrings) {
   EXPECT_EQ(gnuplot_quote("a\"b\\c\nd"), "\"a\\\"b\\\\c\\nd\"");
 }
 
-TEST(FigureData, WritesCommentsHeaderAndNaNForNonFinite) {
+TEST(FigureData, WritesCommentsHeaderAndNonFiniteValues) {
   const fs::path dir = fresh_dir("data");
   write_figure_data(dir.string(), {"d.csv", {"unit: mm"}, {"a", "b"},
                                    {{1.5, std::numeric_limits<double>::quiet_NaN()},
                                     {-0.0, std::numeric_limits<double>::infinity()}}});
-  EXPECT_EQ(read(dir / "d.csv"), "# unit: mm\na,b\n1.5,NaN\n0,NaN\n");
+  EXPECT_EQ(read(dir / "d.csv"), "# unit: mm\na,b\n1.5,nan\n-0,inf\n");  // gnuplot draws a gap at each
   EXPECT_THROW(write_figure_data(dir.string(), {"e.csv", {}, {"a", "b"}, {{1.0}}}), std::invalid_argument);
 }
 

@@ -62,7 +62,8 @@ struct Figure {
 const std::vector<std::string>& figure_kinds();
 
 // A table written as DIR/<file>: optional '#' comment lines, a header, then rows.
-// Non-finite values are written as NaN (gnuplot leaves a gap there).
+// Numbers in the results' number format; non-finite values as nan, inf, -inf (gnuplot
+// leaves a gap at nan).
 struct FigureData {
   std::string file;                       // e.g. "time_series.csv"
   std::vector<std::string> comments;      // written as "# ..." lines (units, provenance)

@@ -43,7 +43,4 @@ struct WearRunReport {
 // std::runtime_error (I/O) with a one-line message.
 WearRunReport run_wear(const WearRunOptions& options);
 
-// Result-file headers (exposed for the tests and docs).
-const std::string& wear_history_header();
-
 }  // namespace wheelset::wear

@@ -1,0 +1,100 @@
+#pragma once
+// The CSV files of the tool: optional "# ..." comment lines, a header of named columns,
+// then rows of numbers (number_format.hpp), integers, 0/1 flags or words. CsvWriter streams
+// rows into an AtomicFile, so a file appears complete or not at all; read_csv reads any of
+// them back and names the file and line of a malformed row.
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <string_view>
+#include <vector>
+
+#include "wheelset/results/atomic_file.hpp"
+
+namespace wheelset::io {
+
+// One CSV line being built, field by field.
+class CsvRow {
+ public:
+  CsvRow& number(double v);
+  CsvRow& integer(long long v);
+  CsvRow& flag(bool v);                  // 1 or 0
+  CsvRow& text(std::string_view word);   // must hold no comma, quote or line break
+  std::size_t fields() const noexcept { return fields_; }
+  const std::string& line() const noexcept { return line_; }  // without the line break
+  void clear() noexcept;
+
+ private:
+  void separate();
+  std::string line_;
+  std::size_t fields_ = 0;
+};
+
+// "a,b,c" of the column names.
+std::string csv_header(const std::vector<std::string>& columns);
+
+class CsvWriter {
+ public:
+  // Writes the comment lines ("# " is prepended) and the header at once.
+  CsvWriter(const std::string& path, std::vector<std::string> columns, const std::vector<std::string>& comments = {});
+  // Appends a row; throws std::invalid_argument if it has not one field per column.
+  void write(const CsvRow& row);
+  void commit() { file_.commit(); }
+  long rows() const noexcept { return rows_; }
+
+ private:
+  AtomicFile file_;
+  std::vector<std::string> columns_;
+  long rows_ = 0;
+};
+
+// Writes a whole file: one row per item, filled by fill(CsvRow&, const Item&).
+template <class Items, class Fill>
+void write_csv(const std::string& path, std::vector<std::string> columns, const Items& items, Fill fill) {
+  CsvWriter w(path, std::move(columns));
+  CsvRow r;
+  for (const auto& item : items) {
+    r.clear();
+    fill(r, item);
+    w.write(r);
+  }
+  w.commit();
+}
+
+// A whole CSV file in memory: the cells of all rows in one buffer.
+class CsvTable {
+ public:
+  const std::string& path() const noexcept { return path_; }
+  const std::vector<std::string>& columns() const noexcept { return columns_; }
+  const std::vector<std::string>& comments() const noexcept { return comments_; }
+  std::size_t rows() const noexcept { return lines_.size(); }
+  bool has(std::string_view column) const noexcept;
+  // Index of a column; throws std::runtime_error("<path>: no column 'name'").
+  std::size_t column(std::string_view name) const;
+  // The indices of the named columns, in that order (throws as column()).
+  std::vector<std::size_t> column_indices(const std::vector<std::string>& names) const;
+  std::string_view cell(std::size_t row, std::size_t column) const;
+  long line(std::size_t row) const { return lines_[row]; }  // 1-based line in the file
+  // Typed cells; a cell that is not of the type throws "<path>:<line>: column 'name': ...".
+  double number(std::size_t row, std::size_t column) const;
+  long long integer(std::size_t row, std::size_t column) const;
+  bool flag(std::size_t row, std::size_t column) const;
+  std::vector<double> numbers(std::string_view column) const;
+  std::vector<std::string> texts(std::string_view column) const;
+
+ private:
+  friend CsvTable read_csv(const std::string& path);
+  [[noreturn]] void bad_cell(std::size_t row, std::size_t column, const char* what) const;
+  std::string path_;
+  std::vector<std::string> columns_, comments_;
+  std::string text_;                          // every cell, back to back
+  std::vector<std::size_t> cell_begin_;       // rows() * columns() + 1 offsets into text_
+  std::vector<long> lines_;
+};
+
+// Reads a CSV file of the tool. Throws std::runtime_error with "<path>: ..." when it
+// cannot be read or has no header, "<path>:<line>: ..." on a row of the wrong length.
+CsvTable read_csv(const std::string& path);
+
+}  // namespace wheelset::io

@@ -1,0 +1,20 @@
+#pragma once
+// The one number format of the result files: the shortest decimal text that reads back to
+// the same double (std::to_chars), and nan, inf, -inf for non-finite values, so that a
+// value that went wrong stays visible instead of turning into a plausible 0.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace wheelset::io {
+
+// Appends v to out; -0 keeps its sign, every NaN is written as "nan".
+void append_number(std::string& out, double v);
+std::string format_number(double v);
+
+// Reads what append_number writes (any decimal or exponent form, nan, inf, -inf); nullopt
+// if text is not one number as a whole.
+std::optional<double> parse_number(std::string_view text);
+
+}  // namespace wheelset::io

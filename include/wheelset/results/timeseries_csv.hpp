@@ -1,0 +1,45 @@
+#pragma once
+// timeseries.csv of a run: one row per output sample, SI units, columns t, the state, then
+// the derived outputs (docs/model.md §4). The writer streams, so that a long run never holds
+// its history in memory; the file appears only when complete.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "wheelset/model/equations_of_motion.hpp"
+#include "wheelset/results/csv.hpp"
+
+namespace wheelset::io {
+
+// Column names in file order.
+const std::vector<std::string>& timeseries_columns();
+const std::string& timeseries_header();  // the same joined by commas
+
+class TimeseriesWriter {
+ public:
+  explicit TimeseriesWriter(const std::string& path);
+  // Appends a row; every value must be finite (the simulation checks before).
+  void write(double t, const State& x, const Outputs& o);
+  void commit() { file_.commit(); }
+  long rows() const noexcept { return file_.rows(); }
+
+ private:
+  CsvWriter file_;
+  CsvRow row_;
+};
+
+// The file read back by column (column-major: a PSD or section takes whole columns).
+struct TimeseriesTable {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> columns;  // one per name, rows() values each [SI]
+  std::size_t rows() const noexcept { return columns.empty() ? 0 : columns[0].size(); }
+  bool has(std::string_view name) const noexcept;
+  const std::vector<double>& column(std::string_view name) const;  // throws std::runtime_error
+};
+
+// Reads a timeseries.csv; it must hold t and the state columns, every cell a number.
+// Throws std::runtime_error("<path>[:<line>]: ...").
+TimeseriesTable read_timeseries_csv(const std::string& path);
+
+}  // namespace wheelset::io

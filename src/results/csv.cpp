@@ -1,0 +1,195 @@
+#include "wheelset/results/csv.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <stdexcept>
+
+#include "wheelset/results/number_format.hpp"
+
+namespace wheelset::io {
+
+void CsvRow::separate() {
+  if (fields_++ > 0) line_ += ',';
+}
+
+CsvRow& CsvRow::number(double v) {
+  separate();
+  append_number(line_, v);
+  return *this;
+}
+
+CsvRow& CsvRow::integer(long long v) {
+  separate();
+  line_ += std::to_string(v);
+  return *this;
+}
+
+CsvRow& CsvRow::flag(bool v) {
+  separate();
+  line_ += v ? '1' : '0';
+  return *this;
+}
+
+CsvRow& CsvRow::text(std::string_view word) {
+  if (word.find_first_of(",\"\r\n") != std::string_view::npos)
+    throw std::invalid_argument("CSV word '" + std::string(word) + "' holds a comma, quote or line break");
+  separate();
+  line_ += word;
+  return *this;
+}
+
+void CsvRow::clear() noexcept {
+  line_.clear();
+  fields_ = 0;
+}
+
+std::string csv_header(const std::vector<std::string>& columns) {
+  std::string h;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    if (i) h += ',';
+    h += columns[i];
+  }
+  return h;
+}
+
+CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns, const std::vector<std::string>& comments)
+    : file_(path), columns_(std::move(columns)) {
+  std::string head;
+  for (const std::string& c : comments) head += "# " + c + "\n";
+  head += csv_header(columns_) + "\n";
+  file_.write(head);
+}
+
+void CsvWriter::write(const CsvRow& row) {
+  if (row.fields() != columns_.size())
+    throw std::invalid_argument(file_.path() + ": a row has " + std::to_string(row.fields()) + " values for " +
+                                std::to_string(columns_.size()) + " columns");
+  file_.write(row.line());
+  file_.write("\n");
+  ++rows_;
+}
+
+namespace {
+
+// Splits a line at commas into [begin, end) offsets appended to text.
+std::size_t split_into(std::string_view line, std::string& text, std::vector<std::size_t>& begin) {
+  std::size_t n = 0, start = 0;
+  for (;;) {
+    const std::size_t k = line.find(',', start);
+    const std::string_view cell = line.substr(start, k == std::string_view::npos ? std::string_view::npos : k - start);
+    begin.push_back(text.size());
+    text += cell;
+    ++n;
+    if (k == std::string_view::npos) return n;
+    start = k + 1;
+  }
+}
+
+std::vector<std::string> split_words(std::string_view line) {
+  std::string text;
+  std::vector<std::size_t> begin;
+  split_into(line, text, begin);
+  begin.push_back(text.size());
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i + 1 < begin.size(); ++i) out.push_back(text.substr(begin[i], begin[i + 1] - begin[i]));
+  return out;
+}
+
+}  // namespace
+
+CsvTable read_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  CsvTable t;
+  t.path_ = path;
+  std::string line;
+  long n = 0;
+  bool have_header = false;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      if (!have_header) t.comments_.push_back(line.substr(line.size() > 1 && line[1] == ' ' ? 2 : 1));
+      continue;
+    }
+    if (!have_header) {
+      t.columns_ = split_words(line);
+      have_header = true;
+      continue;
+    }
+    const std::size_t fields = split_into(line, t.text_, t.cell_begin_);
+    if (fields != t.columns_.size())
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": " + std::to_string(fields) + " fields, the header has " +
+                               std::to_string(t.columns_.size()));
+    t.lines_.push_back(n);
+  }
+  if (in.bad()) throw std::runtime_error(path + ": cannot read");
+  if (!have_header) throw std::runtime_error(path + ": empty file (no header)");
+  t.cell_begin_.push_back(t.text_.size());
+  return t;
+}
+
+bool CsvTable::has(std::string_view column) const noexcept {
+  for (const std::string& c : columns_)
+    if (c == column) return true;
+  return false;
+}
+
+std::size_t CsvTable::column(std::string_view name) const {
+  for (std::size_t i = 0; i < columns_.size(); ++i)
+    if (columns_[i] == name) return i;
+  throw std::runtime_error(path_ + ": no column '" + std::string(name) + "'");
+}
+
+std::vector<std::size_t> CsvTable::column_indices(const std::vector<std::string>& names) const {
+  std::vector<std::size_t> k;
+  for (const std::string& name : names) k.push_back(column(name));
+  return k;
+}
+
+std::string_view CsvTable::cell(std::size_t row, std::size_t column) const {
+  const std::size_t k = row * columns_.size() + column;
+  return std::string_view(text_).substr(cell_begin_[k], cell_begin_[k + 1] - cell_begin_[k]);
+}
+
+void CsvTable::bad_cell(std::size_t row, std::size_t column, const char* what) const {
+  throw std::runtime_error(path_ + ":" + std::to_string(lines_[row]) + ": column '" + columns_[column] + "': '" +
+                           std::string(cell(row, column)) + "' is not " + what);
+}
+
+double CsvTable::number(std::size_t row, std::size_t column) const {
+  const auto v = parse_number(cell(row, column));
+  if (!v) bad_cell(row, column, "a number");
+  return *v;
+}
+
+long long CsvTable::integer(std::size_t row, std::size_t column) const {
+  const std::string_view c = cell(row, column);
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
+  if (ec != std::errc() || end != c.data() + c.size()) bad_cell(row, column, "an integer");
+  return v;
+}
+
+bool CsvTable::flag(std::size_t row, std::size_t column) const {
+  const std::string_view c = cell(row, column);
+  if (c != "0" && c != "1") bad_cell(row, column, "a flag (0 or 1)");
+  return c == "1";
+}
+
+std::vector<double> CsvTable::numbers(std::string_view name) const {
+  const std::size_t k = column(name);
+  std::vector<double> v(rows());
+  for (std::size_t r = 0; r < rows(); ++r) v[r] = number(r, k);
+  return v;
+}
+
+std::vector<std::string> CsvTable::texts(std::string_view name) const {
+  const std::size_t k = column(name);
+  std::vector<std::string> v(rows());
+  for (std::size_t r = 0; r < rows(); ++r) v[r] = std::string(cell(r, k));
+  return v;
+}
+
+}  // namespace wheelset::io

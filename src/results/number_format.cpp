@@ -1,0 +1,38 @@
+#include "wheelset/results/number_format.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+namespace wheelset::io {
+
+void append_number(std::string& out, double v) {
+  if (std::isnan(v)) {
+    out += "nan";  // to_chars would write "-nan" for a NaN with the sign bit set
+    return;
+  }
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, end);
+}
+
+std::string format_number(double v) {
+  std::string s;
+  append_number(s, v);
+  return s;
+}
+
+std::optional<double> parse_number(std::string_view text) {
+  if (text.empty()) return std::nullopt;
+  // from_chars takes no leading '+', which other tools (and users) do write
+  if (text.front() == '+') text.remove_prefix(1);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  // out of range (1e999, 1e-999) is still a number: strtod's inf and 0 are what it means
+  if (ec == std::errc::result_out_of_range && end == text.data() + text.size())
+    return std::strtod(std::string(text).c_str(), nullptr);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+}  // namespace wheelset::io

@@ -1,0 +1,53 @@
+#include "wheelset/results/timeseries_csv.hpp"
+
+#include <stdexcept>
+
+namespace wheelset::io {
+
+const std::vector<std::string>& timeseries_columns() {
+  static const std::vector<std::string> c = {
+      "t",    "x",    "y",    "psi",  "xdot", "ydot",     "psidot", "N_L",  "N_R",  "Fx_L",   "Fx_R",   "Fy_L",
+      "Fy_R", "F_flange", "YQ_L", "YQ_R", "SumY", "P_L",  "P_R",    "yddot", "xi_x_L", "xi_x_R", "xi_y_L", "xi_y_R"};
+  return c;
+}
+
+const std::string& timeseries_header() {
+  static const std::string h = csv_header(timeseries_columns());
+  return h;
+}
+
+TimeseriesWriter::TimeseriesWriter(const std::string& path) : file_(path, timeseries_columns()) {}
+
+void TimeseriesWriter::write(double t, const State& x, const Outputs& o) {
+  const double values[] = {t,       x[X],     x[Y],     x[PSI],   x[XDOT],  x[YDOT],
+                           x[PSIDOT], o.N[0], o.N[1],   o.Fx[0],  o.Fx[1],  o.Fy[0],
+                           o.Fy[1], o.F_flange, o.YQ[0], o.YQ[1], o.SumY,   o.P[0],
+                           o.P[1],  o.yddot,  o.xi_x[0], o.xi_x[1], o.xi_y[0], o.xi_y[1]};
+  row_.clear();
+  for (double v : values) row_.number(v);
+  file_.write(row_);
+}
+
+bool TimeseriesTable::has(std::string_view name) const noexcept {
+  for (const std::string& n : names)
+    if (n == name) return true;
+  return false;
+}
+
+const std::vector<double>& TimeseriesTable::column(std::string_view name) const {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return columns[i];
+  throw std::runtime_error("timeseries.csv: no column '" + std::string(name) + "'");
+}
+
+TimeseriesTable read_timeseries_csv(const std::string& path) {
+  const CsvTable c = read_csv(path);
+  for (const char* required : {"t", "x", "y", "psi", "xdot", "ydot", "psidot"})
+    if (!c.has(required)) throw std::runtime_error(path + ": no column '" + required + "'");
+  TimeseriesTable t;
+  t.names = c.columns();
+  for (const std::string& n : t.names) t.columns.push_back(c.numbers(n));
+  return t;
+}
+
+}  // namespace wheelset::io

@@ -1,0 +1,455 @@
+// The results layer: the number format on edge values, the CSV reader's errors, and a
+// round trip per result file kind (write, read back, every value identical bit for bit;
+// NaN stays NaN, whatever its payload, because text has only one nan).
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <numbers>
+
+#include <unistd.h>
+
+#include "wheelset/results/analysis_csv.hpp"
+#include "wheelset/results/bifurcation_csv.hpp"
+#include "wheelset/results/branch_csv.hpp"
+#include "wheelset/results/csv.hpp"
+#include "wheelset/results/eigen_csv.hpp"
+#include "wheelset/results/floquet_csv.hpp"
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/map_csv.hpp"
+#include "wheelset/results/number_format.hpp"
+#include "wheelset/results/parameter_study_csv.hpp"
+#include "wheelset/results/parameters_json.hpp"
+#include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/results/timeseries_csv.hpp"
+#include "wheelset/results/wear_csv.hpp"
+
+using namespace wheelset;
+using namespace wheelset::io;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf_ = std::numeric_limits<double>::infinity();
+constexpr double denormal = std::numeric_limits<double>::denorm_min();
+
+// The values every round trip carries (cycled through the fields).
+const double edge[] = {0.1, -0.0, 0.0, nan_, inf_, -inf_, 1e308, denormal, -denormal, 1.0 / 3.0,
+                       std::numeric_limits<double>::max(), std::numeric_limits<double>::min(), -2.5e-7, 25.0};
+constexpr std::size_t n_edge = sizeof edge / sizeof edge[0];
+
+double value(std::size_t k) { return edge[k % n_edge]; }
+
+// Bit for bit, except that any NaN equals any NaN.
+::testing::AssertionResult same(double a, double b) {
+  if (std::isnan(a) && std::isnan(b)) return ::testing::AssertionSuccess();
+  if (std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << format_number(a) << " != " << format_number(b);
+}
+
+fs::path dir() {
+  const fs::path d = fs::temp_directory_path() / ("wheelset_test_results_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+std::string file(const char* name) { return (dir() / name).string(); }
+
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+State state(std::size_t k) {
+  State x;
+  for (int i = 0; i < state_size; ++i) x[i] = value(k + static_cast<std::size_t>(i));
+  return x;
+}
+
+void expect_same_state(const State& a, const State& b) {
+  for (int i = 0; i < state_size; ++i) EXPECT_TRUE(same(a[i], b[i])) << "state " << i;
+}
+
+}  // namespace
+
+TEST(NumberFormat, EdgeValuesRoundTripExactly) {
+  EXPECT_EQ(format_number(0.1), "0.1");
+  EXPECT_EQ(format_number(-0.0), "-0");
+  EXPECT_EQ(format_number(1e308), "1e+308");
+  EXPECT_EQ(format_number(nan_), "nan");
+  EXPECT_EQ(format_number(-nan_), "nan");
+  EXPECT_EQ(format_number(inf_), "inf");
+  EXPECT_EQ(format_number(-inf_), "-inf");
+  EXPECT_EQ(format_number(denormal), "5e-324");
+  for (double v : edge) {
+    const auto back = parse_number(format_number(v));
+    ASSERT_TRUE(back.has_value()) << format_number(v);
+    EXPECT_TRUE(same(v, *back));
+  }
+  EXPECT_TRUE(std::signbit(*parse_number("-0")));
+  EXPECT_TRUE(same(*parse_number("+2.5"), 2.5));
+  EXPECT_TRUE(same(*parse_number("1e-400"), 0.0));  // underflow reads as strtod reads it
+  EXPECT_TRUE(same(*parse_number("1e400"), inf_));
+  for (const char* bad : {"", "1,5", "abc", "1.5x", " 1", "--1"}) EXPECT_FALSE(parse_number(bad).has_value()) << bad;
+}
+
+TEST(Csv, WritesCommentsHeaderRowsAndRefusesARowOfTheWrongLength) {
+  const std::string p = file("plain.csv");
+  {
+    CsvWriter w(p, {"a", "word", "n", "f"}, {"units: SI"});
+    CsvRow r;
+    r.number(nan_).text("up").integer(-3).flag(true);
+    w.write(r);
+    r.clear();
+    r.number(1.0);
+    EXPECT_THROW(w.write(r), std::invalid_argument);
+    EXPECT_THROW(r.text("a,b"), std::invalid_argument);
+    w.commit();
+  }
+  std::ifstream in(p);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "# units: SI\na,word,n,f\nnan,up,-3,1\n");
+  const CsvTable t = read_csv(p);
+  EXPECT_EQ(t.comments(), std::vector<std::string>{"units: SI"});
+  ASSERT_EQ(t.rows(), 1u);
+  EXPECT_TRUE(std::isnan(t.numbers("a")[0]));
+  EXPECT_EQ(t.texts("word")[0], "up");
+  EXPECT_EQ(t.integer(0, t.column("n")), -3);
+  EXPECT_TRUE(t.flag(0, t.column("f")));
+}
+
+TEST(Csv, NamesFileAndLineOfAMalformedRow) {
+  const std::string p = file("bad.csv");
+  write_text(p, "# c\na,b\n1,2\n3\n");
+  try {
+    read_csv(p);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), p + ":4: 1 fields, the header has 2");
+  }
+  write_text(p, "a,b\n1,2\n3,x\n");
+  const CsvTable t = read_csv(p);
+  try {
+    t.numbers("b");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), p + ":3: column 'b': 'x' is not a number");
+  }
+  EXPECT_THROW(t.column("c"), std::runtime_error);
+  EXPECT_THROW(read_csv(file("missing.csv")), std::runtime_error);
+}
+
+TEST(ResultRoundTrip, Timeseries) {
+  const std::string p = file("timeseries.csv");
+  std::vector<std::vector<double>> written;
+  {
+    TimeseriesWriter w(p);
+    for (std::size_t k = 0; k < 20; ++k) {
+      Outputs o;
+      o.N[0] = value(k), o.N[1] = value(k + 1);
+      o.Fx[0] = value(k + 2), o.Fx[1] = value(k + 3);
+      o.Fy[0] = value(k + 4), o.Fy[1] = value(k + 5);
+      o.F_flange = value(k + 6);
+      o.YQ[0] = value(k + 7), o.YQ[1] = value(k + 8);
+      o.SumY = value(k + 9);
+      o.P[0] = value(k + 10), o.P[1] = value(k + 11);
+      o.yddot = value(k + 12);
+      o.xi_x[0] = value(k + 13), o.xi_x[1] = value(k + 14);
+      o.xi_y[0] = value(k + 15), o.xi_y[1] = value(k + 16);
+      const State x = state(k + 3);
+      w.write(value(k), x, o);
+      written.push_back({value(k), x[0], x[1], x[2], x[3], x[4], x[5], o.N[0], o.N[1], o.Fx[0], o.Fx[1], o.Fy[0],
+                         o.Fy[1], o.F_flange, o.YQ[0], o.YQ[1], o.SumY, o.P[0], o.P[1], o.yddot, o.xi_x[0], o.xi_x[1],
+                         o.xi_y[0], o.xi_y[1]});
+    }
+    w.commit();
+  }
+  const TimeseriesTable t = read_timeseries_csv(p);
+  ASSERT_EQ(t.names, timeseries_columns());
+  ASSERT_EQ(t.rows(), written.size());
+  for (std::size_t c = 0; c < t.names.size(); ++c)
+    for (std::size_t i = 0; i < written.size(); ++i) EXPECT_TRUE(same(t.columns[c][i], written[i][c])) << t.names[c];
+}
+
+TEST(ResultRoundTrip, MapAndGpeLimit) {
+  std::vector<MapPoint> map(15);
+  for (std::size_t k = 0; k < map.size(); ++k) {
+    MapPoint& q = map[k];
+    q.speed = value(k), q.gpe = value(k + 1), q.beta = value(k + 2), q.cls = k % 2 ? "hunting" : "stable";
+    q.max_abs_y = value(k + 3), q.flange_fraction = value(k + 4), q.max_YQ = value(k + 5), q.max_SumY = value(k + 6);
+    q.h_max_abs_y = value(k + 7), q.h_flange_fraction = value(k + 8), q.h_max_YQ = value(k + 9);
+    q.h_max_SumY = value(k + 10);
+    q.lift = k & 1, q.flag_YQ = k & 2, q.flag_SumY = k & 4, q.flag_lift = k & 8, q.h_lift = k % 3 == 0;
+    q.h_hunting = k % 5 == 0, q.admissible = k % 7 == 0;
+  }
+  write_map_csv(file("map.csv"), map);
+  const std::vector<MapPoint> back = read_map_csv(file("map.csv"));
+  ASSERT_EQ(back.size(), map.size());
+  for (std::size_t k = 0; k < map.size(); ++k) {
+    const MapPoint &a = map[k], &b = back[k];
+    for (auto f : {&MapPoint::speed, &MapPoint::gpe, &MapPoint::beta, &MapPoint::max_abs_y, &MapPoint::flange_fraction,
+                   &MapPoint::max_YQ, &MapPoint::max_SumY, &MapPoint::h_max_abs_y, &MapPoint::h_flange_fraction,
+                   &MapPoint::h_max_YQ, &MapPoint::h_max_SumY})
+      EXPECT_TRUE(same(a.*f, b.*f));
+    EXPECT_EQ(a.cls, b.cls);
+    for (auto f : {&MapPoint::lift, &MapPoint::flag_YQ, &MapPoint::flag_SumY, &MapPoint::flag_lift, &MapPoint::h_lift,
+                   &MapPoint::h_hunting, &MapPoint::admissible})
+      EXPECT_EQ(a.*f, b.*f);
+  }
+  std::vector<GpeLimit> lim;
+  for (std::size_t k = 0; k < n_edge; ++k) lim.push_back({value(k), k % 2 == 0, value(k + 1), value(k + 2), "YQ"});
+  write_gpe_limit_csv(file("gpe_limit.csv"), lim);
+  const std::vector<GpeLimit> lb = read_gpe_limit_csv(file("gpe_limit.csv"));
+  ASSERT_EQ(lb.size(), lim.size());
+  for (std::size_t k = 0; k < lim.size(); ++k) {
+    EXPECT_TRUE(same(lim[k].speed, lb[k].speed));
+    EXPECT_TRUE(same(lim[k].gpe_limit, lb[k].gpe_limit));
+    EXPECT_TRUE(same(lim[k].next_gpe, lb[k].next_gpe));
+    EXPECT_EQ(lim[k].any, lb[k].any);
+    EXPECT_EQ(lim[k].limited_by, lb[k].limited_by);
+  }
+}
+
+TEST(ResultRoundTrip, Branch) {
+  std::vector<BranchPoint> br(n_edge);
+  for (std::size_t k = 0; k < br.size(); ++k) {
+    BranchPoint& b = br[k];
+    b.speed = value(k), b.period = value(k + 1), b.amplitude = value(k + 2), b.arclength = value(k + 3);
+    b.x0 = state(k + 4);
+    for (std::size_t m = 0; m < b.floquet.mu.size(); ++m) b.floquet.mu[m] = {value(k + 2 * m), value(k + 2 * m + 1)};
+    b.floquet.max_modulus = value(k + 5);
+    b.stable = k % 2;
+    b.bifurcation = k == 3 ? "fold" : "";
+    b.newton_iterations = static_cast<int>(k);
+  }
+  write_branch_csv(file("branch.csv"), br);
+  const std::vector<BranchPoint> back = read_branch_csv(file("branch.csv"));
+  ASSERT_EQ(back.size(), br.size());
+  EXPECT_EQ(read_csv(file("branch.csv")).columns().size(), 27u);
+  for (std::size_t k = 0; k < br.size(); ++k) {
+    const BranchPoint &a = br[k], &b = back[k];
+    for (auto f : {&BranchPoint::speed, &BranchPoint::period, &BranchPoint::amplitude, &BranchPoint::arclength})
+      EXPECT_TRUE(same(a.*f, b.*f));
+    EXPECT_TRUE(same(a.floquet.max_modulus, b.floquet.max_modulus));
+    for (std::size_t m = 0; m < a.floquet.mu.size(); ++m) {
+      EXPECT_TRUE(same(a.floquet.mu[m].real(), b.floquet.mu[m].real()));
+      EXPECT_TRUE(same(a.floquet.mu[m].imag(), b.floquet.mu[m].imag()));
+    }
+    expect_same_state(a.x0, b.x0);
+    EXPECT_EQ(a.stable, b.stable);
+    EXPECT_EQ(a.bifurcation, b.bifurcation);
+    EXPECT_EQ(a.newton_iterations, b.newton_iterations);
+  }
+}
+
+TEST(ResultRoundTrip, BifurcationAndSweepSections) {
+  std::vector<SweepPoint> sweep(6);
+  for (std::size_t k = 0; k < sweep.size(); ++k) {
+    SweepPoint& sp = sweep[k];
+    sp.speed = value(k), sp.down = k >= 3;
+    AttractorResult& a = sp.attractor;
+    a.max_abs_y = value(k + 1), a.flange_fraction = value(k + 2), a.max_YQ = value(k + 3), a.max_SumY = value(k + 4);
+    a.hunting = k % 2, a.wheel_lift = k % 3 == 0, a.derailed = k == 5;
+    for (std::size_t i = 0; i < k; ++i) a.plane.push_back({value(k + i), state(k + i)});
+    a.strobe.push_back({value(k + 7), state(k)});
+  }
+  for (bool forced : {false, true}) {
+    write_bifurcation_csv(file("bifurcation.csv"), sweep, forced);
+    write_sweep_sections_csv(file("poincare.csv"), sweep, forced);
+    const std::vector<SweepRow> rows = read_bifurcation_csv(file("bifurcation.csv"));
+    const std::vector<SweepSectionRow> sec = read_sweep_sections_csv(file("poincare.csv"));
+    ASSERT_EQ(rows.size(), sweep.size());
+    EXPECT_TRUE(is_sweep_sections_csv(file("poincare.csv")));
+    std::size_t j = 0;
+    for (std::size_t k = 0; k < sweep.size(); ++k) {
+      const SweepPoint& sp = sweep[k];
+      const AttractorResult& a = sp.attractor;
+      EXPECT_EQ(rows[k].down, sp.down);
+      EXPECT_TRUE(same(rows[k].speed, sp.speed));
+      EXPECT_TRUE(same(rows[k].max_abs_y, a.max_abs_y));
+      EXPECT_TRUE(same(rows[k].flange_fraction, a.flange_fraction));
+      EXPECT_TRUE(same(rows[k].max_YQ, a.max_YQ));
+      EXPECT_TRUE(same(rows[k].max_SumY, a.max_SumY));
+      EXPECT_EQ(rows[k].hunting, a.hunting);
+      EXPECT_EQ(rows[k].lift, a.wheel_lift);
+      EXPECT_EQ(rows[k].derailed, a.derailed);
+      EXPECT_EQ(rows[k].section_points, static_cast<long long>(sp.section(forced).size()));
+      for (const SectionPoint& q : sp.section(forced)) {
+        ASSERT_LT(j, sec.size());
+        EXPECT_EQ(sec[j].down, sp.down);
+        EXPECT_TRUE(same(sec[j].speed, sp.speed));
+        EXPECT_EQ(sec[j].kind, section_kind(forced));
+        EXPECT_TRUE(same(sec[j].point.t, q.t));
+        expect_same_state(sec[j].point.x, q.x);
+        ++j;
+      }
+    }
+    EXPECT_EQ(j, sec.size());
+  }
+}
+
+TEST(ResultRoundTrip, RunSectionsPsdPhasePortraitLyapunov) {
+  RunSections s{SectionKind::Stroboscopic, {}};
+  PhasePortrait pp;
+  PsdTable psd;
+  std::vector<std::pair<double, double>> ly;
+  psd.density = {{"psd_y", {}}, {"psd_x", {}}};
+  for (std::size_t k = 0; k < n_edge; ++k) {
+    s.points.push_back({value(k), state(k + 1)});
+    pp.t.push_back(value(k + 2));
+    pp.x.push_back(state(k + 3));
+    psd.frequency_hz.push_back(value(k));
+    psd.density[0].second.push_back(value(k + 1));
+    psd.density[1].second.push_back(value(k + 2));
+    ly.emplace_back(value(k), value(k + 4));
+  }
+  write_run_sections_csv(file("sections.csv"), s);
+  write_phase_portrait_csv(file("phase.csv"), pp);
+  write_psd_csv(file("psd.csv"), psd);
+  write_lyapunov_csv(file("lyapunov.csv"), ly);
+  const RunSections sb = read_run_sections_csv(file("sections.csv"));
+  const PhasePortrait pb = read_phase_portrait_csv(file("phase.csv"));
+  const PsdTable db = read_psd_csv(file("psd.csv"));
+  const auto lb = read_lyapunov_csv(file("lyapunov.csv"));
+  EXPECT_FALSE(is_sweep_sections_csv(file("sections.csv")));
+  EXPECT_EQ(sb.kind, s.kind);
+  ASSERT_EQ(sb.points.size(), n_edge);
+  ASSERT_EQ(pb.t.size(), n_edge);
+  ASSERT_EQ(db.density.size(), 2u);
+  ASSERT_EQ(lb.size(), n_edge);
+  for (std::size_t k = 0; k < n_edge; ++k) {
+    EXPECT_TRUE(same(sb.points[k].t, s.points[k].t));
+    expect_same_state(sb.points[k].x, s.points[k].x);
+    EXPECT_TRUE(same(pb.t[k], pp.t[k]));
+    expect_same_state(pb.x[k], pp.x[k]);
+    EXPECT_TRUE(same(db.frequency_hz[k], psd.frequency_hz[k]));
+    for (int c = 0; c < 2; ++c) EXPECT_TRUE(same(db.density[c].second[k], psd.density[c].second[k]));
+    EXPECT_TRUE(same(lb[k].first, ly[k].first));
+    EXPECT_TRUE(same(lb[k].second, ly[k].second));
+  }
+  EXPECT_EQ(db.density[1].first, "psd_x");
+}
+
+TEST(ResultRoundTrip, EigenFloquetParameterStudy) {
+  std::vector<RootLocusPoint> locus(4);
+  std::vector<ForcedScanPoint> scan(n_edge);
+  std::vector<ParameterStudyRow> study;
+  for (std::size_t k = 0; k < locus.size(); ++k) {
+    locus[k].speed = value(k);
+    for (std::size_t m = 0; m < locus[k].modes.size(); ++m) {
+      Eigenmode& e = locus[k].modes[m];
+      e.lambda = {value(k + m), value(k + m + 1)};
+      e.frequency_hz = value(k + m + 2);
+      e.damping_ratio = value(k + m + 3);
+    }
+  }
+  for (std::size_t k = 0; k < scan.size(); ++k) {
+    scan[k].speed = value(k), scan[k].converged = k % 2, scan[k].max_modulus = value(k + 1);
+    scan[k].orbit.flange_events = static_cast<long>(k);
+    for (std::size_t m = 0; m < scan[k].orbit.floquet.mu.size(); ++m)
+      scan[k].orbit.floquet.mu[m] = {value(k + m), value(k + m + 5)};
+    study.push_back({value(k), value(k + 1), value(k + 2), value(k + 3), k % 2 ? "subcritical" : "none", value(k + 4)});
+  }
+  write_eigen_csv(file("eigen.csv"), locus);
+  write_floquet_csv(file("floquet.csv"), scan);
+  write_parameter_study_csv(file("param_study.csv"), "s_y", true, study);
+  const auto lb = read_eigen_csv(file("eigen.csv"));
+  const auto sb = read_floquet_csv(file("floquet.csv"));
+  const ParameterStudy pb = read_parameter_study_csv(file("param_study.csv"));
+  ASSERT_EQ(lb.size(), locus.size());
+  for (std::size_t k = 0; k < locus.size(); ++k) {
+    EXPECT_TRUE(same(lb[k].speed, locus[k].speed));
+    for (std::size_t m = 0; m < locus[k].modes.size(); ++m) {
+      const Eigenmode &a = locus[k].modes[m], &b = lb[k].modes[m];
+      EXPECT_TRUE(same(a.lambda.real(), b.lambda.real()));
+      EXPECT_TRUE(same(a.lambda.imag(), b.lambda.imag()));
+      EXPECT_TRUE(same(a.frequency_hz, b.frequency_hz));
+      EXPECT_TRUE(same(a.damping_ratio, b.damping_ratio));
+    }
+  }
+  ASSERT_EQ(sb.size(), scan.size());
+  ASSERT_EQ(pb.rows.size(), study.size());
+  EXPECT_EQ(pb.parameter, "s_y");
+  EXPECT_TRUE(pb.nonlinear);
+  for (std::size_t k = 0; k < scan.size(); ++k) {
+    EXPECT_TRUE(same(sb[k].speed, scan[k].speed));
+    EXPECT_TRUE(same(sb[k].max_modulus, scan[k].max_modulus));
+    EXPECT_EQ(sb[k].converged, scan[k].converged);
+    EXPECT_EQ(sb[k].orbit.flange_events, scan[k].orbit.flange_events);
+    for (std::size_t m = 0; m < scan[k].orbit.floquet.mu.size(); ++m) {
+      EXPECT_TRUE(same(sb[k].orbit.floquet.mu[m].real(), scan[k].orbit.floquet.mu[m].real()));
+      EXPECT_TRUE(same(sb[k].orbit.floquet.mu[m].imag(), scan[k].orbit.floquet.mu[m].imag()));
+    }
+    const ParameterStudyRow &a = study[k], &b = pb.rows[k];
+    for (auto f : {&ParameterStudyRow::value, &ParameterStudyRow::v_cr, &ParameterStudyRow::hunting_frequency_hz,
+                   &ParameterStudyRow::v_lim_continuation, &ParameterStudyRow::v_lim_ramp})
+      EXPECT_TRUE(same(a.*f, b.*f));
+    EXPECT_EQ(a.criticality, b.criticality);
+  }
+}
+
+TEST(ResultRoundTrip, WearFiles) {
+  wear::WearState st;
+  const int n = 20;
+  for (int j = 0; j < 2; ++j) {
+    for (int k = 0; k < n; ++k) {
+      const std::size_t kk = static_cast<std::size_t>(k + 7 * j);
+      // radii stay finite: the history row analyses the profile
+      st.radius[static_cast<std::size_t>(j)].push_back(0.4572 + 1e-6 * value(kk % 2 ? 13 : 0) * k);
+      st.first_work[static_cast<std::size_t>(j)].push_back(value(kk));
+      st.last_work[static_cast<std::size_t>(j)].push_back(value(kk + 3));
+    }
+  }
+  st.step = 2, st.distance = 1234.5, st.first_work_distance = 0.1, st.last_work_distance = 1e308;
+  write_profiles_csv(file("profiles.csv"), st);
+  write_frictional_work_csv(file("frictional_work.csv"), st);
+  write_profile_snapshots_csv(file("profile_snapshots.csv"), profile_snapshot_rows(st, 0.0) + profile_snapshot_rows(st, -0.0));
+  write_wear_history_csv(file("wear_history.csv"), wear_history_row(st));
+  const auto prof = read_profiles_csv(file("profiles.csv"));
+  const auto snaps = read_profile_snapshots_csv(file("profile_snapshots.csv"));
+  const auto work = read_frictional_work_csv(file("frictional_work.csv"));
+  const auto hist = read_wear_history_csv(file("wear_history.csv"));
+  ASSERT_EQ(prof.size(), static_cast<std::size_t>(n));
+  ASSERT_EQ(snaps.size(), 2u * n);
+  ASSERT_EQ(work.size(), 2u * n);
+  ASSERT_EQ(hist.size(), 1u);
+  for (int k = 0; k < n; ++k) {
+    const std::size_t kk = static_cast<std::size_t>(k);
+    EXPECT_EQ(prof[kk].segment, k);
+    EXPECT_TRUE(same(prof[kk].sigma_deg, wear::segment_centre(k, n) * (180.0 / std::numbers::pi)));
+    EXPECT_TRUE(same(prof[kk].R_L, st.radius[0][kk]));
+    EXPECT_TRUE(same(prof[kk].R_R, st.radius[1][kk]));
+    EXPECT_TRUE(same(snaps[kk + n].distance_km, -0.0));
+    EXPECT_TRUE(same(snaps[kk + n].R_R, st.radius[1][kk]));
+    EXPECT_TRUE(same(work[kk].W_L, st.first_work[0][kk]));
+    EXPECT_TRUE(same(work[kk + n].W_R, st.last_work[1][kk]));
+    EXPECT_EQ(work[kk + n].step, 2);
+    EXPECT_TRUE(same(work[kk + n].distance_km, 1e308 / 1000.0));
+  }
+  EXPECT_EQ(hist[0].step, 2);
+  EXPECT_TRUE(same(hist[0].distance_km, 1.2345));
+  const wear::ProfileStats a = wear::analyse_profile(st.radius[1]);
+  EXPECT_TRUE(same(hist[0].mean_radius[1], a.mean));
+  EXPECT_TRUE(same(hist[0].harmonic[1][1], a.amplitude[2]));
+  double per_rev = 0.0;
+  for (double w : st.last_work[0]) per_rev += w;
+  EXPECT_TRUE(same(hist[0].work_per_rev[0], per_rev));
+}
+
+TEST(ResultRoundTrip, ParametersJson) {
+  Parameters p;
+  p.e_L = 0.1, p.e_R = denormal, p.beta = -0.0, p.lambda = 1.0 / 3.0, p.n_seg = 72;
+  const std::string path = file("summary.json");
+  nlohmann::ordered_json j;
+  j["parameters"] = parameters_json(p);
+  j["missing"] = json_number(nan_);
+  write_json_file(path, j);
+  const nlohmann::json back = read_json_file(path);
+  const Parameters q = parameters_from_json(back.at("parameters"));
+  for (const ParameterInfo& info : parameter_table())
+    EXPECT_TRUE(same(get_parameter(p, info.name), get_parameter(q, info.name))) << info.name;
+  EXPECT_TRUE(back.at("parameters").at("n_seg").is_number_integer());
+  EXPECT_TRUE(std::isnan(number_or_nan(back, "missing")));
+  EXPECT_THROW(parameters_from_json(nlohmann::json{{"mu", "0.1"}}), std::runtime_error);
+}
