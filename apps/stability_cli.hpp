@@ -1,6 +1,6 @@
 #pragma once
 // Command-line helpers shared by the stability commands (`stability`, `bifurcation`, `map`,
-// `analyze`): ranges of speeds and GPEs, scenario loading, CSV number formatting.
+// `analyze`): ranges of speeds and GPEs, numbers in messages.
 // Bad input throws std::invalid_argument with a message naming the option.
 
 #include <cmath>
@@ -11,6 +11,7 @@
 
 #include "wheelset/config/scenario.hpp"
 #include "wheelset/input/units.hpp"
+#include "wheelset/results/number_format.hpp"
 
 namespace wheelset::app {
 
@@ -90,25 +91,7 @@ inline double parse_degrees(const std::string& text, const std::string& option) 
   }
 }
 
-// A number for a CSV file (10 significant digits). The analyses never produce non-finite
-// values; should one slip through it is written as 0 rather than as an unreadable NaN.
-inline std::string fmt(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", std::isfinite(x) ? x : 0.0);
-  return buf;
-}
-// The same preceded by a comma (a following CSV field). Built in one piece: chains of
-// `"," + std::string` trip GCC 12's -Wrestrict false positive (GCC bug 105329).
-inline std::string cf(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, ",%.10g", std::isfinite(x) ? x : 0.0);
-  return buf;
-}
-// Header fields ",muK_re,muK_im" of multiplier K.
-inline std::string mu_header(int k) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, ",mu%d_re,mu%d_im", k, k);
-  return buf;
-}
+// A number in a message, as the result files write it (so that it can be looked up there).
+inline std::string fmt(double x) { return io::format_number(x); }
 
 }  // namespace wheelset::app

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -16,9 +17,17 @@
 #include "wheelset/analysis/poincare.hpp"
 #include "wheelset/analysis/psd.hpp"
 #include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/csv.hpp"
+#include "wheelset/results/analysis_csv.hpp"
+#include "wheelset/results/bifurcation_csv.hpp"
+#include "wheelset/results/branch_csv.hpp"
+#include "wheelset/results/eigen_csv.hpp"
+#include "wheelset/results/floquet_csv.hpp"
 #include "wheelset/results/json_file.hpp"
+#include "wheelset/results/map_csv.hpp"
 #include "wheelset/results/parameters_json.hpp"
+#include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/results/timeseries_csv.hpp"
+#include "wheelset/results/wear_csv.hpp"
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
@@ -26,7 +35,6 @@ namespace wheelset::io {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
-using Csv = CsvTable;
 
 namespace {
 
@@ -42,7 +50,14 @@ const char* c_green = "'#2ca02c'";
 const char* c_red = "'#d62728'";
 const char* c_grey = "'#7f7f7f'";
 
-Csv read_csv(const fs::path& path) { return io::read_csv(path.string()); }
+// One column of typed rows: f(row) of each.
+template <class Row, class F>
+std::vector<double> pick(const std::vector<Row>& rows, F f) {
+  std::vector<double> v;
+  v.reserve(rows.size());
+  for (const Row& r : rows) v.push_back(static_cast<double>(std::invoke(f, r)));
+  return v;
+}
 
 std::string first_line(const fs::path& path) {
   std::ifstream in(path);
@@ -262,8 +277,8 @@ void plot_poincare(Plotter& P, const std::string& title, const std::vector<doubl
 void plot_run(Plotter& P, const fs::path& dir) {
   const Info info = read_info(dir / "summary.json");
   const std::string title = title_of(info, "run");
-  const Csv c = read_csv(dir / "timeseries.csv");
-  const auto t = c.numbers("t"), y = c.numbers("y"), psi = c.numbers("psi"), ydot = c.numbers("ydot");
+  const TimeseriesTable c = read_timeseries_csv((dir / "timeseries.csv").string());
+  const auto t = c.column("t"), y = c.column("y"), psi = c.column("psi"), ydot = c.column("ydot");
   if (t.size() < 2) {
     P.error((dir / "timeseries.csv").string() + ": fewer than 2 rows; nothing to plot");
     return;
@@ -271,7 +286,7 @@ void plot_run(Plotter& P, const fs::path& dir) {
   {
     FigureData d{"time_series.csv", {"columns from timeseries.csv scaled to the units in their names"},
                  {"t_s", "y_mm", "psi_mrad", "x_mm", "YQ_L", "YQ_R", "yddot_m_s2"}, {}};
-    const auto x = c.numbers("x"), yql = c.numbers("YQ_L"), yqr = c.numbers("YQ_R"), ydd = c.numbers("yddot");
+    const auto x = c.column("x"), yql = c.column("YQ_L"), yqr = c.column("YQ_R"), ydd = c.column("yddot");
     const std::size_t s = stride_for(t.size());
     if (s > 1) d.comments.push_back("thinned: every " + std::to_string(s) + "th row of timeseries.csv");
     for (std::size_t i = 0; i < t.size(); i += s)
@@ -308,7 +323,7 @@ void plot_run(Plotter& P, const fs::path& dir) {
   // Poincare section from the saved samples (linear interpolation, analysis/poincare.hpp)
   std::vector<State> xs(t.size());
   for (int k = 0; k < state_size; ++k) {
-    const auto v = c.numbers(std::string(state_names[static_cast<std::size_t>(k)]));
+    const auto& v = c.column(state_names[static_cast<std::size_t>(k)]);
     for (std::size_t i = 0; i < t.size(); ++i) xs[i][k] = v[i];
   }
   const bool forced = info.e_L != 0.0 || info.e_R != 0.0;
@@ -332,7 +347,7 @@ void plot_run(Plotter& P, const fs::path& dir) {
     WelchOptions wo;
     wo.fs = 1.0 / dt;
     wo.nperseg = nper;
-    const auto ydd = c.numbers("yddot");
+    const auto& ydd = c.column("yddot");
     const Spectrum sy_ = welch_psd(std::vector<double>(y.begin() + static_cast<long>(i0), y.end()), wo);
     const Spectrum sa = welch_psd(std::vector<double>(ydd.begin() + static_cast<long>(i0), ydd.end()), wo);
     plot_psd_figure(P, title, sy_.frequency, {{"psd_y", sy_.density}, {"psd_yddot", sa.density}},
@@ -345,20 +360,20 @@ void plot_analyze(Plotter& P, const fs::path& dir) {
   Info info = read_info(dir / ".." / "summary.json");
   const std::string title = title_of(info, "analyze");
   if (fs::exists(dir / "psd.csv")) {
-    const Csv c = read_csv(dir / "psd.csv");
-    std::vector<std::pair<std::string, std::vector<double>>> sp;
-    for (const auto& h : c.columns())
-      if (starts_with(h, "psd_")) sp.push_back({h, c.numbers(h)});
-    if (!sp.empty()) plot_psd_figure(P, title, c.numbers("frequency_hz"), sp, "Computed by wheelset analyze.");
+    const PsdTable c = read_psd_csv((dir / "psd.csv").string());
+    if (!c.density.empty()) plot_psd_figure(P, title, c.frequency_hz, c.density, "Computed by wheelset analyze.");
   }
   if (fs::exists(dir / "phase_portrait.csv")) {
-    const Csv c = read_csv(dir / "phase_portrait.csv");
-    if (c.rows() >= 2) plot_phase(P, title, c.numbers("t"), c.numbers("y"), c.numbers("ydot"));
+    const PhasePortrait c = read_phase_portrait_csv((dir / "phase_portrait.csv").string());
+    if (c.t.size() >= 2)
+      plot_phase(P, title, c.t, pick(c.x, [](const State& x) { return x[Y]; }),
+                 pick(c.x, [](const State& x) { return x[YDOT]; }));
   }
   if (fs::exists(dir / "poincare.csv") && starts_with(first_line(dir / "poincare.csv"), "section,t")) {
-    const Csv c = read_csv(dir / "poincare.csv");
-    const auto kinds = c.texts("section");
-    plot_poincare(P, title, c.numbers("t"), c.numbers("y"), c.numbers("ydot"), !kinds.empty() && kinds[0] == "stroboscopic");
+    const RunSections c = read_run_sections_csv((dir / "poincare.csv").string());
+    plot_poincare(P, title, pick(c.points, &SectionPoint::t),
+                  pick(c.points, [](const SectionPoint& q) { return q.x[Y]; }),
+                  pick(c.points, [](const SectionPoint& q) { return q.x[YDOT]; }), c.kind == SectionKind::Stroboscopic);
   }
 }
 
@@ -376,12 +391,15 @@ void plot_stability(Plotter& P, const fs::path& dir) {
   Info lin = info;
   lin.e_L = lin.e_R = 0.0;  // the root locus is that of the centred wheelset, e = 0
   const std::string title = title_of(lin, "linear stability");
-  const Csv c = read_csv(dir / "eigen.csv");
-  const auto v = c.numbers("speed"), re = c.numbers("re"), im = c.numbers("im");
+  std::vector<double> v, mode, re, im;  // one entry per speed and mode, as in eigen.csv
+  for (const RootLocusPoint& pt : read_eigen_csv((dir / "eigen.csv").string()))
+    for (std::size_t k = 0; k < pt.modes.size(); ++k) {
+      v.push_back(pt.speed), mode.push_back(double(k));
+      re.push_back(pt.modes[k].lambda.real()), im.push_back(pt.modes[k].lambda.imag());
+    }
   {
     FigureData d{"root_locus.csv", {"eigenvalues of the Jacobian at the centred equilibrium, e = 0 (MODEL.md section 10)"},
                  {"speed_m_s", "mode", "re_1_s", "im_1_s"}, {}};
-    const auto mode = c.numbers("mode");
     for (std::size_t i = 0; i < v.size(); ++i) d.rows.push_back({v[i], mode[i], re[i], im[i]});
     Figure fig{"root_locus", "root_locus", title + " - root locus", "", {}, 1000, 700};
     FigurePanel p;
@@ -420,10 +438,11 @@ void plot_stability(Plotter& P, const fs::path& dir) {
     P.add(fig, {d});
   }
   if (fs::exists(dir / "floquet.csv")) {
-    const Csv f = read_csv(dir / "floquet.csv");
+    const std::vector<ForcedScanPoint> f = read_floquet_csv((dir / "floquet.csv").string());
     FigureData d{"floquet.csv", {"largest Floquet multiplier modulus of the forced periodic response"},
                  {"speed_m_s", "max_modulus", "converged"}, {}};
-    const auto s = f.numbers("speed"), m = f.numbers("max_modulus"), cv = f.numbers("converged");
+    const auto s = pick(f, &ForcedScanPoint::speed), m = pick(f, &ForcedScanPoint::max_modulus),
+               cv = pick(f, &ForcedScanPoint::converged);
     for (std::size_t i = 0; i < s.size(); ++i) d.rows.push_back({s[i], cv[i] > 0.5 ? m[i] : nan, cv[i]});
     Figure fig{"floquet", "floquet", title_of(info, "forced response stability"), "", {}, 1000, 560};
     FigurePanel p;
@@ -439,9 +458,9 @@ void plot_stability(Plotter& P, const fs::path& dir) {
     P.add(fig, {d});
   }
   if (fs::exists(dir / "branch.csv")) {
-    const Csv b = read_csv(dir / "branch.csv");
-    if (b.has("stable") && b.rows() > 0) {
-      const auto s = b.numbers("speed"), a = b.numbers("amplitude"), st = b.numbers("stable");
+    const std::vector<BranchPoint> b = read_branch_csv((dir / "branch.csv").string());
+    if (!b.empty()) {
+      const auto s = pick(b, &BranchPoint::speed), a = pick(b, &BranchPoint::amplitude), st = pick(b, &BranchPoint::stable);
       FigureData d{"branch.csv", {"continuation branch of the hunting limit cycle, e = 0; NaN splits stable/unstable"},
                    {"speed_m_s", "stable_mm", "unstable_mm"}, {}};
       for (std::size_t i = 0; i < s.size(); ++i) {
@@ -494,9 +513,10 @@ void add_bifurcation_series(FigurePanel& p, const std::string& file_prefix, cons
 std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, const std::string& prefix,
                                                 bool& with_branch) {
   const fs::path dir(result_dir);
-  const Csv c = read_csv(dir / "bifurcation.csv");
-  const auto dirn = c.texts("direction");
-  const auto s = c.numbers("speed"), a = c.numbers("max_abs_y");
+  const std::vector<SweepRow> c = read_bifurcation_csv((dir / "bifurcation.csv").string());
+  const auto s = pick(c, &SweepRow::speed), a = pick(c, &SweepRow::max_abs_y);
+  std::vector<std::string> dirn;
+  for (const SweepRow& r : c) dirn.push_back(r.down ? "down" : "up");
   FigureData ext{prefix + "_extrema.csv", {"max |y| of the attractor reached at each speed, by sweep direction"},
                  {"speed_m_s", "up_max_y_mm", "down_max_y_mm"}, {}};
   for (std::size_t i = 0; i < s.size(); ++i)
@@ -504,15 +524,13 @@ std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, c
   FigureData sec{prefix + "_sections.csv", {"lateral displacement y of the Poincare section points, by sweep direction"},
                  {"speed_m_s", "y_up_mm", "y_down_mm"}, {}};
   if (fs::exists(dir / "poincare.csv")) {
-    const Csv p = read_csv(dir / "poincare.csv");
-    if (p.has("direction")) {
-      const auto pd = p.texts("direction");
-      const auto ps = p.numbers("speed"), py = p.numbers("y");
+    if (starts_with(first_line(dir / "poincare.csv"), "direction,")) {
       // at most 200 points per speed and direction keep the file small
-      std::map<std::pair<std::string, double>, int> count;
-      for (std::size_t i = 0; i < ps.size(); ++i) {
-        if (++count[{pd[i], ps[i]}] > 200) continue;
-        sec.rows.push_back({ps[i], pd[i] == "up" ? py[i] * 1e3 : nan, pd[i] == "down" ? py[i] * 1e3 : nan});
+      std::map<std::pair<bool, double>, int> count;
+      for (const SweepSectionRow& q : read_sweep_sections_csv((dir / "poincare.csv").string())) {
+        if (++count[{q.down, q.speed}] > 200) continue;
+        const double y = q.point.x[Y] * 1e3;
+        sec.rows.push_back({q.speed, q.down ? nan : y, q.down ? y : nan});
       }
     }
   }
@@ -520,9 +538,10 @@ std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, c
   std::vector<FigureData> out{ext, sec};
   with_branch = false;
   if (fs::exists(dir / "branch.csv")) {
-    const Csv b = read_csv(dir / "branch.csv");
-    if (b.has("stable") && b.rows() > 0) {
-      const auto bs = b.numbers("speed"), ba = b.numbers("amplitude"), st = b.numbers("stable");
+    const std::vector<BranchPoint> b = read_branch_csv((dir / "branch.csv").string());
+    if (!b.empty()) {
+      const auto bs = pick(b, &BranchPoint::speed), ba = pick(b, &BranchPoint::amplitude),
+                 st = pick(b, &BranchPoint::stable);
       FigureData br{prefix + "_branch.csv", {"continuation branch of the hunting cycle; NaN splits stable/unstable"},
                     {"speed_m_s", "stable_mm", "unstable_mm"}, {}};
       for (std::size_t i = 0; i < bs.size(); ++i) {
@@ -597,10 +616,11 @@ const MapClass map_classes[] = {
 
 // Writes the map figure of map.csv + gpe_limit.csv in dir; extra settings (v_cr lines) may be added.
 void plot_map(Plotter& P, const fs::path& dir, const std::vector<std::string>& extra = {}) {
-  const Csv c = read_csv(dir / "map.csv");
-  const auto s = c.numbers("speed"), g = c.numbers("gpe"), beta = c.numbers("beta");
-  const auto cls = c.texts("class");
-  const auto fy = c.numbers("flag_YQ"), fs_ = c.numbers("flag_SumY"), fl = c.numbers("flag_lift");
+  const std::vector<MapPoint> c = read_map_csv((dir / "map.csv").string());
+  const auto s = pick(c, &MapPoint::speed), g = pick(c, &MapPoint::gpe), beta = pick(c, &MapPoint::beta);
+  std::vector<std::string> cls;
+  for (const MapPoint& q : c) cls.push_back(q.cls);
+  const auto fy = pick(c, &MapPoint::flag_YQ), fs_ = pick(c, &MapPoint::flag_SumY), fl = pick(c, &MapPoint::flag_lift);
   std::vector<double> us(s), ug(g);
   std::sort(us.begin(), us.end());
   us.erase(std::unique(us.begin(), us.end()), us.end());
@@ -630,8 +650,8 @@ void plot_map(Plotter& P, const fs::path& dir, const std::vector<std::string>& e
   FigureData lim{"stability_map_gpe_limit.csv", {"largest admissible GPE per speed (gpe_limit.csv); NaN: none admissible"},
                  {"speed_m_s", "gpe_limit_mm"}, {}};
   if (fs::exists(dir / "gpe_limit.csv")) {
-    const Csv l = read_csv(dir / "gpe_limit.csv");
-    const auto ls = l.numbers("speed"), lg = l.numbers("gpe_limit"), any = l.numbers("any_admissible");
+    const std::vector<GpeLimit> l = read_gpe_limit_csv((dir / "gpe_limit.csv").string());
+    const auto ls = pick(l, &GpeLimit::speed), lg = pick(l, &GpeLimit::gpe_limit), any = pick(l, &GpeLimit::any);
     for (std::size_t i = 0; i < ls.size(); ++i) lim.rows.push_back({ls[i], any[i] > 0.5 ? lg[i] * 1e3 : nan});
   }
   if (lim.rows.empty()) lim.rows.push_back({nan, nan});
@@ -683,10 +703,11 @@ void plot_wear(Plotter& P, const fs::path& dir) {
   const Info info = read_info(dir / "summary.json");
   const std::string title = title_of(info, "wear");
   if (fs::exists(dir / "frictional_work.csv")) {
-    const Csv c = read_csv(dir / "frictional_work.csv");
-    if (c.rows() > 0) {
-      const auto seg = c.numbers("segment"), sig = c.numbers("sigma_deg"), wl = c.numbers("W_L"), wr = c.numbers("W_R"),
-                 step = c.numbers("step"), dist = c.numbers("distance_km");
+    const std::vector<FrictionalWorkRow> c = read_frictional_work_csv((dir / "frictional_work.csv").string());
+    if (!c.empty()) {
+      using W = FrictionalWorkRow;
+      const auto seg = pick(c, &W::segment), sig = pick(c, &W::sigma_deg), wl = pick(c, &W::W_L), wr = pick(c, &W::W_R),
+                 step = pick(c, &W::step), dist = pick(c, &W::distance_km);
       double mx = 0.0;
       for (std::size_t i = 0; i < wl.size(); ++i) mx = std::max({mx, std::abs(wl[i]), std::abs(wr[i])});
       const WorkUnit u = work_unit(mx);
@@ -745,12 +766,12 @@ void plot_wear(Plotter& P, const fs::path& dir) {
     }
   }
   if (fs::exists(dir / "profiles.csv")) {
-    const Csv c = read_csv(dir / "profiles.csv");
-    const auto sig = c.numbers("sigma_deg"), rl = c.numbers("R_L"), rr = c.numbers("R_R");
+    const std::vector<ProfileRow> c = read_profiles_csv((dir / "profiles.csv").string());
+    const auto sig = pick(c, &ProfileRow::sigma_deg), rl = pick(c, &ProfileRow::R_L), rr = pick(c, &ProfileRow::R_R);
     std::vector<double> il, ir;
     if (fs::exists(dir / "profile_snapshots.csv")) {
-      const Csv s = read_csv(dir / "profile_snapshots.csv");
-      const auto d0 = s.numbers("distance_km"), a = s.numbers("R_L"), b = s.numbers("R_R");
+      const std::vector<ProfileRow> s = read_profile_snapshots_csv((dir / "profile_snapshots.csv").string());
+      const auto d0 = pick(s, &ProfileRow::distance_km), a = pick(s, &ProfileRow::R_L), b = pick(s, &ProfileRow::R_R);
       for (std::size_t i = 0; i < d0.size(); ++i)
         if (d0[i] == 0.0) il.push_back(a[i]), ir.push_back(b[i]);
     }
@@ -804,19 +825,19 @@ void plot_wear(Plotter& P, const fs::path& dir) {
     P.add(fig, {d});
   }
   if (fs::exists(dir / "wear_history.csv")) {
-    const Csv c = read_csv(dir / "wear_history.csv");
-    if (c.rows() > 0) {
+    const std::vector<WearHistoryRow> c = read_wear_history_csv((dir / "wear_history.csv").string());
+    if (!c.empty()) {
       FigureData d{"harmonics.csv", {"out-of-roundness harmonic amplitudes [um] (order 1 eccentricity, 2 ovality)"},
                    {"distance_km", "revolutions", "oor_pp_L_um", "oor_pp_R_um"}, {}};
       for (int n = 1; n <= 8; ++n) d.columns.push_back("H" + std::to_string(n) + "_L_um");
       for (int n = 1; n <= 8; ++n) d.columns.push_back("H" + std::to_string(n) + "_R_um");
-      std::vector<std::vector<double>> cols;
-      for (std::size_t k = 0; k < d.columns.size(); ++k) {
-        std::string src = d.columns[k];
-        if (src.size() > 3 && src.substr(src.size() - 3) == "_um") src = src.substr(0, src.size() - 3);
-        cols.push_back(c.numbers(src));
-      }
-      for (std::size_t i = 0; i < c.rows(); ++i) {
+      using H = WearHistoryRow;
+      std::vector<std::vector<double>> cols = {pick(c, &H::distance_km), pick(c, &H::revolutions),
+                                               pick(c, [](const H& h) { return h.oor_pp[0]; }),
+                                               pick(c, [](const H& h) { return h.oor_pp[1]; })};
+      for (std::size_t j = 0; j < 2; ++j)
+        for (std::size_t n = 0; n < 8; ++n) cols.push_back(pick(c, [&](const H& h) { return h.harmonic[j][n]; }));
+      for (std::size_t i = 0; i < c.size(); ++i) {
         std::vector<double> r;
         for (std::size_t k = 0; k < cols.size(); ++k) r.push_back(cols[k][i] * (k < 2 ? 1.0 : 1e6));
         d.rows.push_back(r);
@@ -846,8 +867,11 @@ void plot_wear(Plotter& P, const fs::path& dir) {
 
       FigureData w{"wear_load.csv", {"frictional work per revolution summed over the segments [J], per wear step"},
                    {"revolutions_1e6", "distance_km", "work_per_rev_L_J", "work_per_rev_R_J", "worn_mass_L_g", "worn_mass_R_g"}, {}};
-      const auto rev = c.numbers("revolutions"), dist = c.numbers("distance_km"), wl = c.numbers("work_per_rev_L"),
-                 wr = c.numbers("work_per_rev_R"), ml = c.numbers("worn_mass_L"), mr = c.numbers("worn_mass_R");
+      const auto rev = pick(c, &H::revolutions), dist = pick(c, &H::distance_km),
+                 wl = pick(c, [](const H& h) { return h.work_per_rev[0]; }),
+                 wr = pick(c, [](const H& h) { return h.work_per_rev[1]; }),
+                 ml = pick(c, [](const H& h) { return h.worn_mass[0]; }),
+                 mr = pick(c, [](const H& h) { return h.worn_mass[1]; });
       for (std::size_t i = 0; i < rev.size(); ++i) w.rows.push_back({rev[i] * 1e-6, dist[i], wl[i], wr[i], ml[i] * 1e3, mr[i] * 1e3});
       Figure wf{"wear_load", "wear_load", title + " - wear load", "", {}, 1000, 800};
       FigurePanel a;
