@@ -23,6 +23,7 @@
 #include "wheelset/results/json_file.hpp"
 #include "wheelset/results/parameters_json.hpp"
 #include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/results/summary_json.hpp"
 #include "wheelset/results/timeseries_csv.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
@@ -47,21 +48,19 @@ int analyze_command(const AnalyzeOptions& o) {
   const fs::path dir(o.dir);
   const std::string out = o.out.empty() ? (dir / "analysis").string() : o.out;
   io::TimeseriesTable tab;
-  nlohmann::json summary;
   Parameters p;
   double speed = 0.0;
   State x_final = State::Zero();
   std::vector<std::string> columns;
   try {
     tab = io::read_timeseries_csv((dir / "timeseries.csv").string());
-    summary = io::read_json_file((dir / "summary.json").string());
-    p = io::parameters_from_json(summary.at("parameters"));
+    const io::RunSummaryFile summary = io::read_summary_json((dir / "summary.json").string());
+    p = summary.scenario.parameters;
     validate(p);
-    speed = summary.at("speed").get<double>();
-    for (int k = 0; k < state_size; ++k) {
-      const auto& v = summary.at("final_state").at(std::string(state_names[k]));
-      x_final[k] = v.is_null() ? 0.0 : v.get<double>();
-    }
+    speed = summary.scenario.speed;
+    // a non-finite final state (a blown-up run) starts the exponents from rest
+    for (int k = 0; k < state_size; ++k)
+      x_final[k] = std::isfinite(summary.summary.final_state[k]) ? summary.summary.final_state[k] : 0.0;
     std::stringstream ss(o.columns);
     std::string c;
     while (std::getline(ss, c, ','))

@@ -1,6 +1,9 @@
 #include "wheelset/results/summary_json.hpp"
 #include "wheelset/config/scenario.hpp"
 
+#include <limits>
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
 
 #include "wheelset/results/json_file.hpp"
@@ -53,6 +56,88 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   j["output_interval"] = s.output_interval;
   j["units"] = "SI (m, s, kg, N, rad)";
   return j.dump(2) + "\n";
+}
+
+}  // namespace wheelset::io
+
+namespace wheelset::io {
+
+namespace {
+
+RunStatus run_status(const std::string& text) {
+  for (RunStatus s : {RunStatus::Completed, RunStatus::Derailed, RunStatus::BlowUp, RunStatus::StepUnderflow,
+                      RunStatus::Interrupted})
+    if (text == to_string(s)) return s;
+  throw std::runtime_error("unknown status '" + text + "'");
+}
+
+double number(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+  return v.get<double>();
+}
+
+State state_of(const nlohmann::json& j) {
+  State x;
+  for (int i = 0; i < state_size; ++i) x[i] = number(j, std::string(state_names[i]).c_str());
+  return x;
+}
+
+void read_scenario(const nlohmann::json& j, Scenario& s) {
+  s.source = j.at("scenario").at("source").get<std::string>();
+  s.name = j.at("scenario").at("name").get<std::string>();
+  s.description = j.at("scenario").at("description").get<std::string>();
+  s.derail_limit = number(j, "derail_limit");
+  s.parameters = parameters_from_json(j.at("parameters"));
+  s.speed = number(j, "speed");
+  s.duration = number(j, "duration");
+  s.initial = state_of(j.at("initial_state"));
+  const nlohmann::json& in = j.at("integrator");
+  if (!parse_method(in.at("method").get<std::string>(), s.integrator.method))
+    throw std::runtime_error("unknown integrator method");
+  s.integrator.dt = number(in, "dt");
+  s.integrator.rtol = number(in, "rtol");
+  s.integrator.atol = number(in, "atol");
+  s.integrator.max_step = number(in, "max_step");
+  s.integrator.adaptive = in.at("adaptive").get<bool>();
+  s.integrator.locate_events = in.at("locate_events").get<bool>();
+  s.output_interval = number(j, "output_interval");
+}
+
+void read_results(const nlohmann::json& j, RunSummary& r) {
+  r.status = run_status(j.at("status").get<std::string>());
+  r.status_time = number(j, "status_time");
+  r.max_abs_y = number(j, "max_abs_y");
+  r.flange_contact_fraction = number(j, "flange_contact_fraction");
+  r.max_YQ = number(j, "max_YQ");
+  r.max_SumY = number(j, "max_SumY");
+  r.wheel_lift = j.at("wheel_lift").get<bool>();
+  r.wheel_lift_time = r.wheel_lift ? number(j, "wheel_lift_time") : -1.0;
+  r.derailed = j.at("derailed").get<bool>();
+  r.t_end = number(j, "t_end");
+  r.steps = j.at("steps").get<long>();
+  r.rejected_steps = j.at("rejected_steps").get<long>();
+  r.flange_events = j.at("flange_events").get<long>();
+  r.rhs_evaluations = j.at("rhs_evaluations").get<long>();
+  r.samples = j.at("samples").get<long>();
+  r.wall_time_s = number(j, "wall_time_s");
+  r.final_state = state_of(j.at("final_state"));
+}
+
+}  // namespace
+
+RunSummaryFile read_summary_json(const std::string& path) {
+  const nlohmann::json j = read_json_file(path);
+  RunSummaryFile f;
+  try {
+    read_scenario(j, f.scenario);
+    read_results(j, f.summary);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not a run summary: " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  return f;
 }
 
 }  // namespace wheelset::io

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "wheelset/results/analysis_csv.hpp"
+#include "wheelset/results/atomic_file.hpp"
 #include "wheelset/results/bifurcation_csv.hpp"
 #include "wheelset/results/branch_csv.hpp"
 #include "wheelset/results/csv.hpp"
@@ -25,6 +26,7 @@
 #include "wheelset/results/parameter_study_csv.hpp"
 #include "wheelset/results/parameters_json.hpp"
 #include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/results/summary_json.hpp"
 #include "wheelset/results/timeseries_csv.hpp"
 #include "wheelset/results/wear_csv.hpp"
 
@@ -452,4 +454,54 @@ TEST(ResultRoundTrip, ParametersJson) {
   EXPECT_TRUE(back.at("parameters").at("n_seg").is_number_integer());
   EXPECT_TRUE(std::isnan(number_or_nan(back, "missing")));
   EXPECT_THROW(parameters_from_json(nlohmann::json{{"mu", "0.1"}}), std::runtime_error);
+}
+
+// JSON holds no infinity (null, read back as NaN): the states of a summary stay finite or NaN.
+State without_infinity(State x) {
+  for (int i = 0; i < state_size; ++i)
+    if (std::isinf(x[i])) x[i] = nan_;
+  return x;
+}
+
+TEST(ResultRoundTrip, RunSummaryJson) {
+  Scenario s = default_scenario();
+  s.source = "a/b.toml", s.name = "edge", s.description = "every edge value";
+  s.parameters.e_L = denormal, s.parameters.beta = 1.0 / 3.0, s.parameters.n_seg = 61;
+  s.speed = 0.1, s.duration = 1e308, s.initial = without_infinity(state(2)), s.output_interval = 2.5e-7;
+  s.integrator.method = Method::RK4, s.integrator.dt = 0.1, s.integrator.adaptive = false;
+  RunSummary r;
+  r.status = RunStatus::BlowUp;
+  r.t_end = 0.1, r.status_time = nan_, r.max_abs_y = inf_, r.flange_contact_fraction = -0.0, r.max_YQ = denormal;
+  r.max_SumY = 1e308, r.wheel_lift = true, r.wheel_lift_time = 1.0 / 3.0, r.derailed = true;
+  r.steps = 7, r.rejected_steps = 1, r.flange_events = 2, r.rhs_evaluations = 99, r.samples = 3, r.wall_time_s = 0.5;
+  r.final_state = without_infinity(state(5));
+  const std::string path = file("run_summary.json");
+  write_file_atomically(path, summary_json(s, r));
+  const RunSummaryFile f = read_summary_json(path);
+  EXPECT_EQ(f.scenario.source, s.source);
+  EXPECT_EQ(f.scenario.name, s.name);
+  EXPECT_EQ(f.scenario.description, s.description);
+  for (const ParameterInfo& info : parameter_table())
+    EXPECT_TRUE(same(get_parameter(f.scenario.parameters, info.name), get_parameter(s.parameters, info.name)));
+  for (auto fld : {&RunSpec::speed, &RunSpec::duration, &RunSpec::derail_limit, &RunSpec::output_interval})
+    EXPECT_TRUE(same(f.scenario.*fld, s.*fld));
+  expect_same_state(f.scenario.initial, s.initial);
+  EXPECT_EQ(f.scenario.integrator.method, s.integrator.method);
+  for (auto fld : {&IntegratorSettings::dt, &IntegratorSettings::rtol, &IntegratorSettings::atol,
+                   &IntegratorSettings::max_step})
+    EXPECT_TRUE(same(f.scenario.integrator.*fld, s.integrator.*fld));
+  EXPECT_EQ(f.scenario.integrator.adaptive, s.integrator.adaptive);
+  EXPECT_EQ(f.scenario.integrator.locate_events, s.integrator.locate_events);
+  const RunSummary& b = f.summary;
+  EXPECT_EQ(b.status, r.status);
+  for (auto fld : {&RunSummary::t_end, &RunSummary::status_time, &RunSummary::flange_contact_fraction,
+                   &RunSummary::max_YQ, &RunSummary::max_SumY, &RunSummary::wheel_lift_time, &RunSummary::wall_time_s})
+    EXPECT_TRUE(same(b.*fld, r.*fld));
+  EXPECT_TRUE(std::isnan(b.max_abs_y));  // JSON has no infinity: written as null, read as NaN
+  EXPECT_EQ(b.wheel_lift, r.wheel_lift);
+  EXPECT_EQ(b.derailed, r.derailed);
+  for (auto fld : {&RunSummary::steps, &RunSummary::rejected_steps, &RunSummary::flange_events,
+                   &RunSummary::rhs_evaluations, &RunSummary::samples})
+    EXPECT_EQ(b.*fld, r.*fld);
+  expect_same_state(b.final_state, r.final_state);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // summary.json of a run: the results, the run statistics and the full resolved input
 // (every parameter in SI units), so that a run can be reproduced from its summary.
+// Non-finite results are written as null and read back as NaN.
 
 #include <string>
 
@@ -10,5 +11,14 @@
 namespace wheelset::io {
 
 std::string summary_json(const Scenario& s, const RunSummary& r);
+
+// A run's summary.json read back: the run part of the scenario (parameters, speed,
+// duration, derail limit, initial state, integrator, output interval, source, name,
+// description) and the results. Throws std::runtime_error("<path>: ...").
+struct RunSummaryFile {
+  Scenario scenario;  // its wear settings keep their defaults
+  RunSummary summary;
+};
+RunSummaryFile read_summary_json(const std::string& path);
 
 }  // namespace wheelset::io
