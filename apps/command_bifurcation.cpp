@@ -8,8 +8,6 @@
 #include <memory>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.hpp"
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
@@ -20,8 +18,8 @@
 #include "wheelset/results/atomic_file.hpp"
 #include "wheelset/results/bifurcation_csv.hpp"
 #include "wheelset/results/branch_csv.hpp"
-#include "wheelset/results/json_file.hpp"
 #include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/results/sweep_summary_json.hpp"
 
 namespace wheelset::app {
 
@@ -80,12 +78,6 @@ int bifurcation_command(const BifurcationOptions& o) {
       all.insert(all.end(), down.begin(), down.end());
     }
     bar.finish();
-    nlohmann::ordered_json j;
-    j["wheelset_version"] = WHEELSET_VERSION;
-    j["scenario"] = {{"source", s.source}, {"name", s.name}};
-    j["section"] = forced ? "stroboscopic at the rotation period" : "ydot = 0, y > 0";
-    j["settle"] = o.settle;
-    j["window"] = o.window;
     ContinuationResult c;
     bool branch = false;  // continued (a file, even if the branch has no point)
     if (!forced && !o.no_branch) {
@@ -95,14 +87,14 @@ int bifurcation_command(const BifurcationOptions& o) {
         co.v_max = std::max(speeds.back(), lin.v_cr + 10.0);
         c = continue_hunting_cycle(p, lin, co);
         branch = true;
-        j["branch"] = {{"hopf_speed", c.v_hopf}, {"criticality", c.criticality}, {"v_lim", c.v_lim},
-                       {"fold_found", c.fold_found}, {"points", c.branch.size()}, {"message", c.message}};
       }
     }
     io::write_bifurcation_csv((dir / "bifurcation.csv").string(), all, forced);
     io::write_sweep_sections_csv((dir / "poincare.csv").string(), all, forced);
     if (branch) io::write_branch_csv((dir / "branch.csv").string(), c.branch);
-    io::write_json_file((dir / "summary.json").string(), j);
+    io::SweepSummary summary{s.source, s.name, forced, o.settle, o.window, std::nullopt, std::nullopt, std::nullopt};
+    if (branch) summary.branch = c;
+    io::write_sweep_summary_json((dir / "summary.json").string(), summary);
     if (!o.quiet)
       std::printf("wheelset bifurcation: %zu runs; wrote %s/{bifurcation,poincare%s}.csv\n", all.size(),
                   o.out.c_str(), branch ? ",branch" : "");

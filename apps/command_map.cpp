@@ -8,8 +8,6 @@
 #include <string>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.hpp"
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
@@ -17,8 +15,8 @@
 #include "wheelset/analysis/stability_map.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/json_file.hpp"
 #include "wheelset/results/map_csv.hpp"
+#include "wheelset/results/sweep_summary_json.hpp"
 
 namespace wheelset::app {
 
@@ -72,24 +70,10 @@ int map_command(const MapCliOptions& o) {
     });
     bar.finish();
     const auto limits = gpe_limits(map, mo);
-    nlohmann::ordered_json jl = nlohmann::ordered_json::array();
-    for (const GpeLimit& g : limits) {
-      jl.push_back({{"speed", g.speed}, {"gpe_limit", g.any ? nlohmann::ordered_json(g.gpe_limit) : nlohmann::ordered_json(nullptr)},
-                    {"limited_by", g.limited_by}});
-    }
-    nlohmann::ordered_json j;
-    j["wheelset_version"] = WHEELSET_VERSION;
-    j["scenario"] = {{"source", s.source}, {"name", s.name}};
-    j["grid"] = {{"speeds", mo.speeds.size()}, {"speed_from", mo.speeds.front()}, {"speed_to", mo.speeds.back()},
-                 {"gpes", mo.gpes.size()}, {"gpe_from", mo.gpes.front()}, {"gpe_to", mo.gpes.back()}, {"beta", mo.beta}};
-    j["settle"] = o.settle;
-    j["window"] = o.window;
-    j["threads"] = mo.threads;
-    j["limits"] = {{"YQ", yq_limit}, {"SumY", sumy_limit(s.parameters)}};
-    j["gpe_limit"] = jl;
     io::write_map_csv((dir / "map.csv").string(), map);
     io::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
-    io::write_json_file((dir / "summary.json").string(), j);
+    io::write_map_summary_json((dir / "summary.json").string(),
+                               {s.source, s.name, mo, sumy_limit(s.parameters), mo.threads, limits, std::nullopt});
     if (!o.quiet) {
       std::printf("wheelset map: %zu points (%zu speeds x %zu GPEs, beta = %g deg) on %d threads\n", map.size(),
                   mo.speeds.size(), mo.gpes.size(), mo.beta * 180.0 / 3.14159265358979323846, mo.threads);

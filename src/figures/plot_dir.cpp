@@ -26,6 +26,7 @@
 #include "wheelset/results/map_csv.hpp"
 #include "wheelset/results/parameters_json.hpp"
 #include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/results/sweep_summary_json.hpp"
 #include "wheelset/results/timeseries_csv.hpp"
 #include "wheelset/results/wear_csv.hpp"
 #include "wheelset/model/parameters.hpp"
@@ -563,11 +564,7 @@ namespace {
 std::vector<std::string> speed_marks(const fs::path& summary) {
   std::vector<std::string> v;
   try {
-    const json j = read_json(summary);
-    if (j.contains("marks") && j["marks"].is_array())
-      for (const json& m : j["marks"])
-        if (m.contains("speed") && m["speed"].is_number())
-          v.push_back(vline(m["speed"].get<double>(), m.value("label", "")));
+    for (const SpeedMark& m : read_speed_marks(read_json(summary))) v.push_back(vline(m.speed, m.label));
   } catch (const std::exception&) {
   }
   return v;

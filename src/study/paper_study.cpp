@@ -30,6 +30,7 @@
 #include "wheelset/results/map_csv.hpp"
 #include "wheelset/results/parameters_json.hpp"
 #include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/results/sweep_summary_json.hpp"
 #include "wheelset/figures/plot_dir.hpp"
 #include "wheelset/figures/report_html.hpp"
 #include "wheelset/results/summary_json.hpp"
@@ -103,37 +104,22 @@ void write_root_locus(const fs::path& dir, const Parameters& p, const std::vecto
 }
 
 void write_map(const fs::path& dir, const Parameters& p, const MapOptions& mo, const std::vector<MapPoint>& map,
-               const std::vector<GpeLimit>& limits, const json& marks) {
+               const std::vector<GpeLimit>& limits, const std::vector<io::SpeedMark>& marks) {
   io::write_map_csv((dir / "map.csv").string(), map);
   io::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
-  json j;
-  j["wheelset_version"] = WHEELSET_VERSION;
-  j["scenario"] = {{"source", "wheelset paper"}, {"name", "paper-fig5-map"}};
-  j["grid"] = {{"speeds", mo.speeds.size()}, {"speed_from", mo.speeds.front()}, {"speed_to", mo.speeds.back()},
-               {"gpes", mo.gpes.size()},     {"gpe_from", mo.gpes.front()},     {"gpe_to", mo.gpes.back()},
-               {"beta", mo.beta}};
-  j["settle"] = mo.attractor.settle;
-  j["window"] = mo.attractor.window;
-  j["limits"] = {{"YQ", yq_limit}, {"SumY", sumy_limit(p)}};
-  j["marks"] = marks;
-  write_json(dir / "summary.json", j);
+  io::write_map_summary_json((dir / "summary.json").string(),
+                             {"wheelset paper", "paper-fig5-map", mo, sumy_limit(p), std::nullopt, std::nullopt, marks});
 }
 
 void write_sweep(const fs::path& dir, const Parameters& p, const std::vector<SweepPoint>& all,
-                 const ContinuationResult* cont, const AttractorOptions& ao, const json& marks) {
+                 const ContinuationResult* cont, const AttractorOptions& ao, const std::vector<io::SpeedMark>& marks) {
   const bool forced = p.e_L != 0.0 || p.e_R != 0.0;
   io::write_bifurcation_csv((dir / "bifurcation.csv").string(), all, forced);
   io::write_sweep_sections_csv((dir / "poincare.csv").string(), all, forced);
   if (cont && !cont->branch.empty()) io::write_branch_csv((dir / "branch.csv").string(), cont->branch);
-  json j;
-  j["wheelset_version"] = WHEELSET_VERSION;
-  j["scenario"] = {{"source", "wheelset paper"}, {"name", forced ? "paper-fig6-gpe" : "paper-fig6-e0"}};
-  j["section"] = forced ? "stroboscopic at the rotation period" : "ydot = 0, y > 0";
-  j["settle"] = ao.settle;
-  j["window"] = ao.window;
-  j["parameters"] = parameters_json(p);
-  j["marks"] = marks;
-  write_json(dir / "summary.json", j);
+  io::write_sweep_summary_json((dir / "summary.json").string(),
+                               {"wheelset paper", forced ? "paper-fig6-gpe" : "paper-fig6-e0", forced, ao.settle,
+                                ao.window, std::nullopt, p, marks});
 }
 
 // One `wheelset run` equivalent into dir; returns the lateral acceleration samples at t >= t_from.
@@ -295,9 +281,9 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
              double(done) / double(total));
   });
   const auto limits = gpe_limits(map, mo);
-  json marks = json::array({{{"speed", v_cr0}, {"label", "v_cr (e = 0) = " + g(v_cr0, 5) + " m/s"}}});
+  std::vector<io::SpeedMark> marks = {{v_cr0, "v_cr (e = 0) = " + g(v_cr0, 5) + " m/s"}};
   if (std::isfinite(v_lim0) && std::abs(v_lim0 - v_cr0) > 0.5)
-    marks.push_back({{"speed", v_lim0}, {"label", "v_lim (e = 0) = " + g(v_lim0, 5) + " m/s"}});
+    marks.push_back({v_lim0, "v_lim (e = 0) = " + g(v_lim0, 5) + " m/s"});
   write_map(d_map, p0, mo, map, limits, marks);
   // GPE limit at 25 m/s (the first speed of the grid) and its minimum below v_cr
   double e_lim_25 = nan, e_lim_min = nan, e_lim_min_speed = nan;
@@ -364,14 +350,14 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
     sweep_vlim[k] = lowest_hunting(down);
     std::vector<SweepPoint> all = up;
     all.insert(all.end(), down.begin(), down.end());
-    json m = json::array();
+    std::vector<io::SpeedMark> m;
     if (k == 0) {
-      m.push_back({{"speed", v_cr0}, {"label", "v_cr = " + g(v_cr0, 5) + " m/s"}});
+      m.push_back({v_cr0, "v_cr = " + g(v_cr0, 5) + " m/s"});
       if (std::isfinite(v_lim0) && std::abs(v_lim0 - v_cr0) > 0.5)
-        m.push_back({{"speed", v_lim0}, {"label", "v_lim = " + g(v_lim0, 5) + " m/s"}});
+        m.push_back({v_lim0, "v_lim = " + g(v_lim0, 5) + " m/s"});
     } else {
-      if (std::isfinite(v_cr6)) m.push_back({{"speed", v_cr6}, {"label", "v_cr(e) = " + g(v_cr6, 5) + " m/s"}});
-      if (std::isfinite(v_lim6)) m.push_back({{"speed", v_lim6}, {"label", "v_lim(e) = " + g(v_lim6, 5) + " m/s"}});
+      if (std::isfinite(v_cr6)) m.push_back({v_cr6, "v_cr(e) = " + g(v_cr6, 5) + " m/s"});
+      if (std::isfinite(v_lim6)) m.push_back({v_lim6, "v_lim(e) = " + g(v_lim6, 5) + " m/s"});
     }
     write_sweep(d, p, all, k == 0 ? &cont0 : nullptr, ao, m);
   }

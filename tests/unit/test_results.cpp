@@ -27,6 +27,7 @@
 #include "wheelset/results/parameters_json.hpp"
 #include "wheelset/results/poincare_csv.hpp"
 #include "wheelset/results/summary_json.hpp"
+#include "wheelset/results/sweep_summary_json.hpp"
 #include "wheelset/results/timeseries_csv.hpp"
 #include "wheelset/results/wear_csv.hpp"
 
@@ -504,4 +505,27 @@ TEST(ResultRoundTrip, RunSummaryJson) {
                    &RunSummary::rhs_evaluations, &RunSummary::samples})
     EXPECT_EQ(b.*fld, r.*fld);
   expect_same_state(b.final_state, r.final_state);
+}
+
+TEST(ResultRoundTrip, SpeedMarksOfMapAndSweepSummaries) {
+  MapSummary m;
+  m.options.speeds = {20.0, 0.1}, m.options.gpes = {0.0, denormal};
+  m.marks = std::vector<SpeedMark>{{1.0 / 3.0, "v_cr = 0.333 m/s"}, {-0.0, "zero"}};
+  write_map_summary_json(file("map_summary.json"), m);
+  SweepSummary w;
+  w.parameters = Parameters{};
+  w.marks = std::vector<SpeedMark>{{1e308, "far"}};
+  write_sweep_summary_json(file("sweep_summary.json"), w);
+  const auto mb = read_speed_marks(read_json_file(file("map_summary.json")));
+  const auto wb = read_speed_marks(read_json_file(file("sweep_summary.json")));
+  ASSERT_EQ(mb.size(), 2u);
+  ASSERT_EQ(wb.size(), 1u);
+  EXPECT_TRUE(same(mb[0].speed, 1.0 / 3.0));
+  EXPECT_TRUE(same(mb[1].speed, -0.0));
+  EXPECT_EQ(mb[0].label, "v_cr = 0.333 m/s");
+  EXPECT_TRUE(same(wb[0].speed, 1e308));
+  EXPECT_EQ(wb[0].label, "far");
+  const nlohmann::json j = read_json_file(file("map_summary.json"));
+  EXPECT_TRUE(same(j.at("grid").at("gpe_to").get<double>(), denormal));
+  EXPECT_FALSE(j.contains("threads"));
 }

@@ -1,0 +1,47 @@
+#pragma once
+// summary.json of a stability map (`wheelset map`, the paper's Fig. 5) and of a bifurcation
+// sweep (`wheelset bifurcation`, the paper's Fig. 6), docs/stability.md. Optional parts are
+// written only when set, so that each front end writes what it knows.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wheelset/analysis/continuation.hpp"
+#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/model/parameters.hpp"
+
+namespace wheelset::io {
+
+// A dashed vertical line a figure draws at a speed (v_cr, v_lim).
+struct SpeedMark {
+  double speed = 0.0;  // [m/s]
+  std::string label;
+};
+
+struct MapSummary {
+  std::string source, name;          // of the scenario
+  MapOptions options;                // grid, beta, settle and window
+  double sumy_limit = 0.0;           // [N] (docs/model.md §10)
+  std::optional<int> threads;        // worker threads used
+  std::optional<std::vector<GpeLimit>> gpe_limits;
+  std::optional<std::vector<SpeedMark>> marks;
+};
+void write_map_summary_json(const std::string& path, const MapSummary& s);
+
+struct SweepSummary {
+  std::string source, name;  // of the scenario
+  bool forced = false;       // a GPE: stroboscopic section, else ydot = 0
+  double settle = 0.0, window = 0.0;  // per speed [s]
+  std::optional<ContinuationResult> branch;  // the continued hunting cycle (its summary only)
+  std::optional<Parameters> parameters;
+  std::optional<std::vector<SpeedMark>> marks;
+};
+void write_sweep_summary_json(const std::string& path, const SweepSummary& s);
+
+// The speed marks of any summary.json (none if it has no "marks").
+std::vector<SpeedMark> read_speed_marks(const nlohmann::json& summary);
+
+}  // namespace wheelset::io

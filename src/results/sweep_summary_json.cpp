@@ -1,0 +1,68 @@
+#include "wheelset/results/sweep_summary_json.hpp"
+
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/parameters_json.hpp"
+
+namespace wheelset::io {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json marks_json(const std::vector<SpeedMark>& marks) {
+  json a = json::array();
+  for (const SpeedMark& m : marks) a.push_back({{"speed", m.speed}, {"label", m.label}});
+  return a;
+}
+
+}  // namespace
+
+void write_map_summary_json(const std::string& path, const MapSummary& s) {
+  const MapOptions& mo = s.options;
+  json j;
+  j["wheelset_version"] = WHEELSET_VERSION;
+  j["scenario"] = {{"source", s.source}, {"name", s.name}};
+  j["grid"] = {{"speeds", mo.speeds.size()}, {"speed_from", mo.speeds.front()}, {"speed_to", mo.speeds.back()},
+               {"gpes", mo.gpes.size()},     {"gpe_from", mo.gpes.front()},     {"gpe_to", mo.gpes.back()},
+               {"beta", mo.beta}};
+  j["settle"] = mo.attractor.settle;
+  j["window"] = mo.attractor.window;
+  if (s.threads) j["threads"] = *s.threads;
+  j["limits"] = {{"YQ", yq_limit}, {"SumY", s.sumy_limit}};
+  if (s.gpe_limits) {
+    json jl = json::array();
+    for (const GpeLimit& g : *s.gpe_limits)
+      jl.push_back({{"speed", g.speed}, {"gpe_limit", g.any ? json(g.gpe_limit) : json(nullptr)},
+                    {"limited_by", g.limited_by}});
+    j["gpe_limit"] = jl;
+  }
+  if (s.marks) j["marks"] = marks_json(*s.marks);
+  write_json_file(path, j);
+}
+
+void write_sweep_summary_json(const std::string& path, const SweepSummary& s) {
+  json j;
+  j["wheelset_version"] = WHEELSET_VERSION;
+  j["scenario"] = {{"source", s.source}, {"name", s.name}};
+  j["section"] = s.forced ? "stroboscopic at the rotation period" : "ydot = 0, y > 0";
+  j["settle"] = s.settle;
+  j["window"] = s.window;
+  if (s.branch) {
+    const ContinuationResult& c = *s.branch;
+    j["branch"] = {{"hopf_speed", c.v_hopf}, {"criticality", c.criticality}, {"v_lim", c.v_lim},
+                   {"fold_found", c.fold_found}, {"points", c.branch.size()}, {"message", c.message}};
+  }
+  if (s.parameters) j["parameters"] = parameters_json(*s.parameters);
+  if (s.marks) j["marks"] = marks_json(*s.marks);
+  write_json_file(path, j);
+}
+
+std::vector<SpeedMark> read_speed_marks(const nlohmann::json& summary) {
+  std::vector<SpeedMark> v;
+  if (!summary.contains("marks") || !summary["marks"].is_array()) return v;
+  for (const nlohmann::json& m : summary["marks"])
+    if (m.contains("speed") && m["speed"].is_number()) v.push_back({m["speed"].get<double>(), m.value("label", "")});
+  return v;
+}
+
+}  // namespace wheelset::io
