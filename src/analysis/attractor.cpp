@@ -35,6 +35,10 @@ AttractorResult run_attractor(const Model& m, const State& x0, const AttractorOp
       dp, sys, x, 0.0, t_end, adaptive_options(o.flow), [&](const integrate::DormandPrince54<State>& step) {
         const double t0 = step.t_begin(), t1 = step.t_end();
         const State& x1 = step.state_end();
+        if (o.stop != nullptr && o.stop->load(std::memory_order_relaxed)) {
+          r.stopped = true;
+          return false;
+        }
         if (std::abs(x1[Y]) > o.derail_limit) {
           r.derailed = true;
           return false;
@@ -85,7 +89,7 @@ AttractorResult run_attractor(const Model& m, const State& x0, const AttractorOp
       });
   r.end_state = x;
   r.t_end = st.t;
-  if (!r.derailed && (st.stop != integrate::Stop::Completed || !x.allFinite())) r.blow_up = true;
+  if (!r.derailed && !r.stopped && (st.stop != integrate::Stop::Completed || !x.allFinite())) r.blow_up = true;
   if (!x.allFinite()) r.end_state = x0;
   r.flange_fraction = o.window > 0.0 ? std::clamp(contact_time / o.window, 0.0, 1.0) : 0.0;
   const std::size_t n = r.strobe.size();

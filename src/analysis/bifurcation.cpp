@@ -17,6 +17,7 @@ std::vector<SweepPoint> speed_sweep(const Parameters& p, const std::vector<doubl
     sp.speed = v;
     sp.down = down;
     sp.attractor = run_attractor(make_model(p, v), x, o);
+    if (sp.attractor.stopped) break;
     // a derailed or blown-up run restarts the next speed from the initial state
     x = (sp.attractor.derailed || sp.attractor.blow_up) ? x_start : sp.attractor.end_state;
     if (reseed && std::abs(x[Y]) < std::abs(x_start[Y]) && sp.attractor.max_abs_y < std::abs(x_start[Y]))

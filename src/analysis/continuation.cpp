@@ -158,6 +158,10 @@ ContinuationResult continue_hunting_cycle(const Parameters& p, const LinearCriti
   int past_fold = -1;
   r.message = "maximum number of points";
   while (static_cast<int>(r.branch.size()) < o.max_points) {
+    if (o.stop != nullptr && o.stop->load(std::memory_order_relaxed)) {
+      r.message = "stopped";
+      break;
+    }
     Vec8 t = u_cur - u_prev;
     t.normalize();
     const Vec8 pred = u_cur + ds * t;

@@ -17,6 +17,7 @@ MapPoint classify_point(const Parameters& p0, double speed, double gpe, const Ma
   const Model m = make_model(p, speed);
   const AttractorResult rest = run_attractor(m, rest_state(), o.attractor);
   const AttractorResult hunt = run_attractor(m, hunting_state(p, o.hunting_y0), o.attractor);
+  if (rest.stopped || hunt.stopped) return MapPoint{};
   MapPoint q;
   q.speed = speed;
   q.gpe = gpe;
@@ -52,9 +53,11 @@ std::vector<MapPoint> stability_map(const Parameters& p, const MapOptions& o,
   std::atomic<std::size_t> next{0}, done{0};
   auto worker = [&]() {
     for (;;) {
+      if (o.attractor.stop != nullptr && o.attractor.stop->load(std::memory_order_relaxed)) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= total) return;
       out[i] = classify_point(p, o.speeds[i / ng], o.gpes[i % ng], o);
+      if (out[i].cls.empty()) return;
       const std::size_t d = done.fetch_add(1) + 1;
       if (progress) progress(d, total);
     }

@@ -234,13 +234,14 @@ std::string wear_scenario(const std::string& name, const std::string& descriptio
   return t;
 }
 
-wear::WearRunReport wear_into(const fs::path& dir, const std::string& scenario_text) {
+wear::WearRunReport wear_into(const fs::path& dir, const std::string& scenario_text, const std::atomic<bool>* stop) {
   io::prepare_output_directory(dir.string());
   const std::string path = (dir / "scenario.toml").string();
   io::write_file_atomically(path, scenario_text);
   wear::WearRunOptions wo;
   wo.scenario = path;
   wo.out_dir = dir.string();
+  if (stop != nullptr) wo.progress = [stop](double, double) { return !stop->load(std::memory_order_relaxed); };
   return wear::run_wear(wo);
 }
 
@@ -292,6 +293,35 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   json numbers;
   std::vector<Claim> claims;
+  // stop: the stages before `stage` are written; this one's partial results are not
+  const bool can_stop = o.stop != nullptr;
+  auto stop_requested = [&] { return can_stop && o.stop->load(std::memory_order_relaxed); };
+  auto interrupted_in = [&](int stage, const std::string& name) {
+    json j;
+    j["wheelset_version"] = WHEELSET_VERSION;
+    j["study"] = quick ? "quick" : "full";
+    j["status"] = "interrupted";
+    j["interrupted"] = {{"stages_done", stage - 1}, {"stages", stages}, {"stage", name}};
+    j["numbers"] = numbers;
+    timings["total"] = elapsed();
+    j["timings_s"] = timings;
+    write_json(out / "study.json", j);
+    PaperStudyResult r;
+    r.study_json = (out / "study.json").string();
+    r.interrupted = true;
+    r.stages_done = stage - 1;
+    r.stopped_in = name;
+    r.wall_time_s = elapsed();
+    return r;
+  };
+  const char* stage_name[stages + 1] = {"",
+                                        "linear stability",
+                                        "Fig. 5 stability map",
+                                        "Fig. 6 bifurcation diagrams",
+                                        "Fig. 7 runs",
+                                        "Fig. 8 frictional work",
+                                        "Fig. 9 wear",
+                                        "figures and report"};
 
   // ---------------------------------------------------------------- 1. linear stability, e = 0
   progress(1, "linear stability and continuation (e = 0)", 0.0);
@@ -304,11 +334,14 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   ContinuationOptions co;
   co.v_max = 1.3 * v_cr0;
   if (quick) co.max_points = 120;
+  co.stop = o.stop;
   const ContinuationResult cont0 = continue_hunting_cycle(p0, lin0, co);
   RampOptions ro;
   ro.tol = quick ? 0.5 : 0.05;
   if (quick) ro.attractor.settle = 1.0, ro.attractor.window = 0.5, ro.start_settle = 3.0;
+  ro.attractor.stop = o.stop;
   const RampResult ramp0 = ramp_down(p0, 1.1 * v_cr0, ro);
+  if (stop_requested()) return interrupted_in(1, stage_name[1]);
   const double v_lim0 = cont0.ok || !cont0.branch.empty() ? cont0.v_lim : (ramp0.found ? ramp0.v_lim : nan);
   write_root_locus(d_lin, p0, linspace(5.0, 1.25 * v_cr0, quick ? 40 : 120), lin0, cont0);
   numbers["v_cr_e0"] = v_cr0;
@@ -326,6 +359,7 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   if (quick) so.flow.rtol = 1e-9;
   for (std::size_t i = 0; i < e_list.size(); ++i) {
     progress(1, "forced response v_cr(e), e = " + g(e_list[i] * 1e3) + " mm", double(i) / double(e_list.size()));
+    if (stop_requested()) return interrupted_in(1, stage_name[1]);
     const ForcedCriticalSpeed fc =
         forced_critical_speed(with_gpe(p0, e_list[i], map_beta), 10.0, 1.3 * v_cr0, quick ? 12 : 30, quick ? 0.5 : 0.05, so);
     vcr_e.push_back({{"gpe", e_list[i]}, {"found", fc.found}, {"v_cr", fc.found ? json(fc.v_cr) : json(nullptr)},
@@ -340,6 +374,7 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   timings["linear_stability"] = elapsed() - ts;
 
   // ---------------------------------------------------------------- 2. Fig. 5: stability map
+  if (stop_requested()) return interrupted_in(2, stage_name[2]);
   progress(2, "Fig. 5 stability map", 0.0);
   ts = elapsed();
   const fs::path d_map = out / "fig5_map";
@@ -351,12 +386,14 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   mo.threads = threads;
   if (quick) mo.attractor.settle = 1.0, mo.attractor.window = 0.5;
   else mo.attractor.settle = 3.0, mo.attractor.window = 1.5;
+  mo.attractor.stop = o.stop;
   std::mutex mtx;
   const auto map = stability_map(with_gpe(p0, 0.0, map_beta), mo, [&](std::size_t done, std::size_t total) {
     std::lock_guard<std::mutex> lock(mtx);
     progress(2, "Fig. 5 stability map (" + std::to_string(done) + "/" + std::to_string(total) + " points)",
              double(done) / double(total));
   });
+  if (stop_requested()) return interrupted_in(2, stage_name[2]);
   const auto limits = gpe_limits(map, mo);
   json marks = json::array({{{"speed", v_cr0}, {"label", "v_cr (e = 0) = " + g(v_cr0, 5) + " m/s"}}});
   if (std::isfinite(v_lim0) && std::abs(v_lim0 - v_cr0) > 0.5)
@@ -386,6 +423,7 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   timings["fig5_map"] = elapsed() - ts;
 
   // ---------------------------------------------------------------- 3. Fig. 6: bifurcation with and without GPE
+  if (stop_requested()) return interrupted_in(3, stage_name[3]);
   progress(3, "Fig. 6 bifurcation diagrams", 0.0);
   ts = elapsed();
   const fs::path d_bif = out / "fig6_bifurcation";
@@ -393,6 +431,7 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   AttractorOptions ao;
   if (quick) ao.settle = 1.0, ao.window = 0.5;
   else ao.settle = 3.0, ao.window = 1.5;
+  ao.stop = o.stop;
   // up to 1.3 v_cr: with a GPE, v_cr(e) and v_lim(e) may lie above v_cr of e = 0
   const std::vector<double> sweep = linspace(0.6 * v_cr0, 1.3 * v_cr0, quick ? 15 : 71);
   const Parameters p6 = with_gpe(p0, fig6_gpe, map_beta);
@@ -424,6 +463,7 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
     auto up = speed_sweep(p, sweep, false, rest_state(), ao, sweep_progress);
     std::vector<double> rev(sweep.rbegin(), sweep.rend());
     auto down = speed_sweep(p, rev, true, hunting_state(p), ao, sweep_progress);
+    if (stop_requested()) return interrupted_in(3, stage_name[3]);
     sweep_vlim[k] = lowest_hunting(down);
     std::vector<SweepPoint> all = up;
     all.insert(all.end(), down.begin(), down.end());
@@ -454,6 +494,7 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   timings["fig6_bifurcation"] = elapsed() - ts;
 
   // ---------------------------------------------------------------- 4. Fig. 7: PSD at 25 m/s
+  if (stop_requested()) return interrupted_in(4, stage_name[4]);
   progress(4, "Fig. 7 runs at 25 m/s", 0.0);
   ts = elapsed();
   const fs::path d_psd = out / "fig7_psd";
@@ -474,6 +515,7 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
     const fs::path d = d_psd / (k == 0 ? "e0" : "gpe");
     fresh_dir(d);
     acc[k] = run_into(d, s, t_from, fs_hz, rs[k]);
+    if (stop_requested()) return interrupted_in(4, stage_name[4]);
     progress(4, "Fig. 7 runs at 25 m/s", 0.5 * (k + 1));
   }
   WelchOptions wo;
@@ -497,13 +539,15 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   timings["fig7_psd"] = elapsed() - ts;
 
   // ---------------------------------------------------------------- 5. Fig. 8: frictional work
+  if (stop_requested()) return interrupted_in(5, stage_name[5]);
   progress(5, "Fig. 8 frictional work per segment", 0.0);
   ts = elapsed();
   const fs::path d_work = out / "fig8_work";
   fresh_dir(d_work);
   const wear::WearRunReport w8 =
       wear_into(d_work, wear_scenario("paper-fig8", "v = 25 m/s, e_L = e_R = 0.2 mm, beta = 45 deg", 0.2e-3, 45.0,
-                                      "1000 km", "1000 km", quick));
+                                      "1000 km", "1000 km", quick), o.stop);
+  if (w8.interrupted) return interrupted_in(5, stage_name[5]);
   const Periodicity per8 = periodicity(w8.state.first_work[0]);
   const Periodicity per8r = periodicity(w8.state.first_work[1]);
   double w8_total = 0.0;
@@ -519,13 +563,15 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
   timings["fig8_work"] = elapsed() - ts;
 
   // ---------------------------------------------------------------- 6. Fig. 9: wear load and worn radius
+  if (stop_requested()) return interrupted_in(6, stage_name[6]);
   progress(6, "Fig. 9 wear over 100000 km", 0.0);
   ts = elapsed();
   const fs::path d_wear = out / "fig9_wear";
   fresh_dir(d_wear);
   const wear::WearRunReport w9 =
       wear_into(d_wear, wear_scenario("paper-fig9", "v = 25 m/s, e_L = e_R = 0.4 mm, beta = 180 deg", 0.4e-3, 180.0,
-                                      "100000 km", "10000 km", quick));
+                                      "100000 km", "10000 km", quick), o.stop);
+  if (w9.interrupted) return interrupted_in(6, stage_name[6]);
   const wear::ProfileStats ps9 = wear::analyse_profile(w9.state.radius[0]);
   int dom = 1;
   for (int n = 1; n <= wear::harmonic_orders; ++n)
@@ -664,11 +710,13 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
                     "Order 2 (ovality) is the egg form; harmonics from the segment radii (docs/wear.md)."});
 
   // ---------------------------------------------------------------- 7. figures and report
+  if (stop_requested()) return interrupted_in(7, stage_name[7]);
   progress(7, "figures and report", 0.0);
   ts = elapsed();
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["study"] = quick ? "quick" : "full";
+  j["status"] = "complete";
   j["threads"] = threads;
   j["parameters"] = parameters_json(p0);
   j["choices"] = {{"map_beta_deg", map_beta / deg},

@@ -150,7 +150,7 @@ nlohmann::ordered_json profile_json(const std::vector<double>& r) {
   return {{"mean_radius", a.mean}, {"oor_pp", a.oor_pp}, {"harmonic_amplitude", amp}, {"harmonic_phase_deg", ph}};
 }
 
-std::string summary_text(const Scenario& s, const WearState& st) {
+nlohmann::ordered_json summary_json(const Scenario& s, const WearState& st) {
   nlohmann::ordered_json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}, {"description", s.description}};
@@ -208,6 +208,17 @@ std::string summary_text(const Scenario& s, const WearState& st) {
                      {"max_step", s.integrator.max_step},        {"adaptive", s.integrator.adaptive},
                      {"locate_events", s.integrator.locate_events}};
   j["units"] = "SI (m, kg, J, rad); distance_km in km";
+  return j;
+}
+
+std::string summary_text(const Scenario& s, const WearState& st) { return summary_json(s, st).dump(2) + "\n"; }
+
+// The summary of a run stopped by its progress callback: the results so far, and how to
+// go on. The run resumed to its end replaces it.
+std::string interrupted_summary_text(const Scenario& s, const WearState& st, const std::string& dir) {
+  nlohmann::ordered_json j = summary_json(s, st);
+  j["status"] = "interrupted";
+  j["interrupted"] = {{"wear_steps_done", st.step}, {"resume", "wheelset wear --resume " + dir}};
   return j.dump(2) + "\n";
 }
 
@@ -347,6 +358,8 @@ WearRunReport run_wear(const WearRunOptions& o) {
       ++rep.steps_this_session;
       if (o.progress && !o.progress(st.distance, s.wear.distance) && !wear_finished(s, st)) {
         rep.interrupted = true;
+        write_results(P, s, st, meta);  // what is finished, in the result files' own format
+        io::write_file_atomically(P.out("summary.json"), interrupted_summary_text(s, st, o.out_dir));
         break;
       }
     }

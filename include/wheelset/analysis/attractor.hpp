@@ -6,6 +6,7 @@
 // self-excited (hunting). The building block of the speed ramp, the bifurcation sweep and
 // the stability map.
 
+#include <atomic>
 #include <vector>
 
 #include "wheelset/analysis/poincare.hpp"
@@ -20,6 +21,9 @@ struct AttractorOptions {
   double window = 1.0;          // observation window [s]
   double derail_limit = 0.030;  // |y| [m] at which the run stops as derailed
   std::size_t max_points = 20000;  // cap on recorded section points of each kind
+  // When *stop becomes true (another thread, a signal handler) the run ends at its next
+  // step with AttractorResult::stopped; its statistics are then incomplete.
+  const std::atomic<bool>* stop = nullptr;
   // Hunting criterion (docs/stability.md). The motion is self-excited if
   //  (a) the spread of y between consecutive stroboscopic points in the second half of the
   //      window exceeds hunting_spread [m] (a forced periodic response has none) and the
@@ -42,6 +46,7 @@ struct AttractorResult {
   double t_end = 0.0;              // time reached [s]
   bool derailed = false;           // |y| exceeded derail_limit
   bool blow_up = false;            // non-finite state or integrator failure
+  bool stopped = false;            // ended early by AttractorOptions::stop
   // over the observation window:
   double max_abs_y = 0.0;          // [m]
   double flange_fraction = 0.0;    // share of the window with |y| > delta [-]

@@ -26,7 +26,8 @@ struct SweepPoint {
 // later one from the end state of the one before. With reseed, a motion that has decayed
 // below the lateral offset of x_start gets that offset added again before the next speed
 // (a real track always disturbs the wheelset; without it an up-sweep that has settled on
-// the exact equilibrium would stay there above v_cr).
+// the exact equilibrium would stay there above v_cr). A speed whose run was stopped
+// (o.stop) ends the sweep and is not returned.
 std::vector<SweepPoint> speed_sweep(const Parameters& p, const std::vector<double>& speeds, bool down,
                                     const State& x_start, const AttractorOptions& o,
                                     const std::function<void(std::size_t)>& progress = {}, bool reseed = false);

@@ -11,6 +11,7 @@
 // eigenvector at a small amplitude; Floquet multipliers along it give its stability and the
 // fold, period-doubling and torus points.
 
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct ContinuationOptions {
   int points_past_fold = 6;     // points computed after the first fold, then stop
   int newton_max = 12;
   double newton_tol = 1e-10;    // scaled residual (|.|_inf)
+  // When *stop becomes true the branch ends before its next point (message "stopped").
+  const std::atomic<bool>* stop = nullptr;
   double v_scale = 10.0;        // speed scale of the arclength [m/s]
   double max_turn = 0.1;        // largest angle between consecutive secants [rad]; else ds is halved
 };

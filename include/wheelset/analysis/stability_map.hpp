@@ -32,7 +32,7 @@ struct MapOptions {
 
 struct MapPoint {
   double speed = 0.0, gpe = 0.0, beta = 0.0;
-  std::string cls;              // class, see above
+  std::string cls;              // class, see above; empty: not computed (the map was stopped)
   // from rest
   double max_abs_y = 0.0, flange_fraction = 0.0, max_YQ = 0.0, max_SumY = 0.0;
   bool lift = false;
@@ -52,7 +52,9 @@ double sumy_limit(const Parameters& p);  // 10 kN + 2 N0/3 [N]
 MapPoint classify_point(const Parameters& p, double speed, double gpe, const MapOptions& o);
 
 // The whole grid, speed-major (index = i_speed * n_gpe + i_gpe). progress (may be empty) is
-// called from the worker threads with (done, total); it must be thread-safe.
+// called from the worker threads with (done, total); it must be thread-safe. When
+// o.attractor.stop is set the workers stop within the point they run; the points not
+// finished keep an empty cls.
 std::vector<MapPoint> stability_map(const Parameters& p, const MapOptions& o,
                                     const std::function<void(std::size_t, std::size_t)>& progress = {});
 

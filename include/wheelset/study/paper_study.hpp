@@ -13,6 +13,7 @@
 // and renders every figure (io/plot_dir.hpp). docs/figures.md describes the study and its
 // choices (which GPE for Figs. 6-7, beta of the map).
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -24,6 +25,9 @@ struct PaperStudyOptions {
   int threads = 0;     // worker threads of the stability map (0: all cores)
   // Progress: (stage number 1..stages, stages, stage name, fraction of the stage done).
   std::function<void(int, int, const std::string&, double)> progress;
+  // When *stop becomes true the study ends within the computation it runs: the stages
+  // finished are kept, study.json says "interrupted" and in which stage (no report).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct PaperStudyResult {
@@ -32,6 +36,9 @@ struct PaperStudyResult {
   int figures = 0;         // figures rendered
   int figure_errors = 0;   // figures that could not be drawn (listed in study.json)
   double wall_time_s = 0.0;
+  bool interrupted = false;  // stopped by PaperStudyOptions::stop
+  int stages_done = 0;       // stages whose results are complete
+  std::string stopped_in;    // name of the stage that was running
 };
 
 // Runs the study; throws std::runtime_error (I/O, gnuplot missing: io::FigureError).
