@@ -98,7 +98,7 @@ add_library(wheelset::core ALIAS wheelset_core)
 
 # The command line: one front end over the library.
 add_executable(wheelset
-  apps/main.cpp apps/progress_bar.cpp apps/interrupt.cpp
+  apps/main.cpp apps/progress_bar.cpp apps/interrupt.cpp apps/ignored_keys.cpp
   apps/command_run.cpp apps/command_wear.cpp
   apps/command_stability.cpp apps/command_bifurcation.cpp apps/command_map.cpp
   apps/command_analyze.cpp apps/command_plot.cpp apps/command_paper.cpp)

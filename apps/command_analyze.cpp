@@ -29,11 +29,11 @@ namespace {
 struct AnalyzeOptions {
   std::string dir;
   std::string out;            // default DIR/analysis
-  double from = 0.0;          // analyse t >= from [s]
+  std::string from = "0 s";   // analyse t >= from
   int nperseg = 1024;
   std::string columns = "y,psi,x";
   bool lyapunov = false;
-  double lyap_duration = 50.0;
+  std::string lyap_duration = "50 s";
   bool quiet = false;
   bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
@@ -89,7 +89,11 @@ int analyze_command(const AnalyzeOptions& o) {
   double speed = 0.0;
   State x_final = State::Zero();
   std::vector<std::string> columns;
+  double from = 0.0, lyap_duration = 0.0;
   try {
+    from = parse_value(o.from, "time", "--from");
+    lyap_duration = parse_value(o.lyap_duration, "time", "--lyap-duration");
+    if (!(lyap_duration > 0.0)) throw std::invalid_argument("--lyap-duration: must be > 0");
     tab = read_csv((dir / "timeseries.csv").string());
     {
       std::ifstream f(dir / "summary.json");
@@ -125,7 +129,7 @@ int analyze_command(const AnalyzeOptions& o) {
   try {
     const auto& tcol = tab.cols[tab.index("t")];
     std::size_t i0 = 0;
-    while (i0 < tcol.size() && tcol[i0] < o.from) ++i0;
+    while (i0 < tcol.size() && tcol[i0] < from) ++i0;
     const std::size_t n = tcol.size() - i0;
     if (n < 8) throw std::invalid_argument("fewer than 8 samples at t >= --from");
     const double dt = (tcol.back() - tcol[i0]) / double(n - 1);
@@ -139,7 +143,7 @@ int analyze_command(const AnalyzeOptions& o) {
     nlohmann::ordered_json j;
     j["wheelset_version"] = WHEELSET_VERSION;
     j["run"] = o.dir;
-    j["from"] = o.from;
+    j["from"] = from;
     j["samples"] = n;
     j["sampling_frequency_hz"] = wo.fs;
     std::vector<Spectrum> spectra;
@@ -163,7 +167,7 @@ int analyze_command(const AnalyzeOptions& o) {
       for (int k = 0; k < state_size; ++k) xs[i][k] = tab.cols[tab.index(std::string(state_names[k]))][i0 + i];
     const bool forced = p.e_L != 0.0 || p.e_R != 0.0;
     const Model m = make_model(p, speed);
-    const auto sec = forced ? stroboscopic_section(tt, xs, rotation_period(m), o.from) : plane_section(tt, xs, o.from);
+    const auto sec = forced ? stroboscopic_section(tt, xs, rotation_period(m), from) : plane_section(tt, xs, from);
     std::string pc = "section,t";
     for (int k = 0; k < state_size; ++k) (pc += ',') += state_names[k];
     pc += "\n";
@@ -182,7 +186,7 @@ int analyze_command(const AnalyzeOptions& o) {
     std::string ly;
     if (o.lyapunov) {
       LyapunovOptions lo;
-      lo.duration = o.lyap_duration;
+      lo.duration = lyap_duration;
       lo.transient = 0.0;  // the run's final state is already on its attractor
       const LyapunovResult lr = lyapunov_exponents(m, x_final, lo, forced);
       j["lyapunov"] = {{"ok", lr.ok}, {"spectrum", lr.spectrum}, {"largest", lr.largest}, {"motion", lr.motion},
@@ -197,7 +201,7 @@ int analyze_command(const AnalyzeOptions& o) {
     if (!ly.empty()) io::write_file_atomically((od / "lyapunov.csv").string(), ly);
     io::write_file_atomically((od / "analysis.json").string(), j.dump(2) + "\n");
     if (!o.quiet) {
-      std::printf("wheelset analyze: %s (%zu samples from t = %g s)\n", o.dir.c_str(), n, o.from);
+      std::printf("wheelset analyze: %s (%zu samples from t = %g s)\n", o.dir.c_str(), n, from);
       for (std::size_t c = 0; c < columns.size(); ++c)
         std::printf("  PSD of %-6s peak at %.4g Hz\n", columns[c].c_str(), peak_frequency(spectra[c]));
       std::printf("  Poincare section: %zu points, spread in y %.3g m\n", sec.size(), section_spread_y(sec));
@@ -206,9 +210,12 @@ int analyze_command(const AnalyzeOptions& o) {
                     j["lyapunov"]["motion"].get<std::string>().c_str());
       std::printf("  wrote %s/\n", out.c_str());
     }
-  } catch (const std::exception& e) {
+  } catch (const std::invalid_argument& e) {  // the data do not fit the options
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: analyze: %s\n", e.what());
+    return exit_computation_failed;
   }
   return exit_ok;
 }
@@ -225,11 +232,11 @@ void register_analyze(CLI::App& app) {
       "the run's final state (lyapunov.csv). Summary in analysis.json.");
   c->add_option("dir", o->dir, "Output directory of `wheelset run`")->required()->check(CLI::ExistingDirectory);
   c->add_option("--out,-o", o->out, "Where to write (default DIR/analysis)");
-  c->add_option("--from", o->from, "Analyse t >= FROM [s] (skip the transient)")->capture_default_str();
+  c->add_option("--from", o->from, "Analyse t >= FROM (s, or with a unit: \"1 s\"; skips the transient)")->capture_default_str();
   c->add_option("--nperseg", o->nperseg, "Welch segment length [samples]")->capture_default_str();
   c->add_option("--columns", o->columns, "Comma-separated columns for the PSD")->capture_default_str();
   c->add_flag("--lyapunov", o->lyapunov, "Also compute the Lyapunov exponents");
-  c->add_option("--lyap-duration", o->lyap_duration, "Averaging time of the exponents [s]")->capture_default_str();
+  c->add_option("--lyap-duration", o->lyap_duration, "Averaging time of the exponents (s, or with a unit)")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
   c->callback([o]() {

@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "ignored_keys.hpp"
+#include "interrupt.hpp"
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
@@ -28,23 +30,28 @@ struct BifurcationOptions {
   std::string out = "out/bifurcation";
   std::string speeds;
   std::string direction = "both";
-  double settle = 5.0, window = 2.0;  // [s]
-  double y0 = -1.0;
+  std::string settle = "5 s", window = "2 s";
+  std::string y0;  // empty: delta
   bool no_branch = false;
-  bool quiet = false, no_progress = false;
+  bool quiet = false, no_progress = false, log_progress = false;
   bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
 int bifurcation_command(const BifurcationOptions& o) {
   Scenario s;
   std::vector<double> speeds;
+  double settle = 0.0, window = 0.0, y0 = -1.0;
   try {
     s = load_scenario(o.scenario);
     speeds = parse_step_range(o.speeds, "speed", "--speeds");
     require_positive(speeds, "--speeds");
     if (o.direction != "up" && o.direction != "down" && o.direction != "both")
       throw std::invalid_argument("--direction: must be up, down or both");
-    if (!(o.settle >= 0.0) || !(o.window > 0.0)) throw std::invalid_argument("--settle/--window: must be >= 0 / > 0");
+    settle = parse_value(o.settle, "time", "--settle");
+    window = parse_value(o.window, "time", "--window");
+    if (!(settle >= 0.0)) throw std::invalid_argument("--settle: must be >= 0");
+    if (!(window > 0.0)) throw std::invalid_argument("--window: must be > 0");
+    if (!o.y0.empty()) y0 = parse_value(o.y0, "length", "--hunting-y0");
     io::prepare_output_directory(o.out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
@@ -56,26 +63,38 @@ int bifurcation_command(const BifurcationOptions& o) {
   ao.flow.rtol = s.integrator.rtol;
   ao.flow.atol = s.integrator.atol;
   ao.flow.max_step = s.integrator.max_step;
-  ao.settle = o.settle;
-  ao.window = o.window;
+  ao.settle = settle;
+  ao.window = window;
   ao.derail_limit = s.derail_limit;
+  warn_ignored_keys(s, "bifurcation",
+                    keys_ignored_by_grid_commands("--speeds", "each speed runs --settle + --window",
+                                                  "the sweeps start from rest and from --hunting-y0"));
+  warn_ignored_keys(s, "bifurcation",
+                    {{{"integrator.method", "integrator.dt", "integrator.adaptive", "integrator.locate_events"},
+                      "the runs use dopri5 with [integrator] rtol, atol and max_step"}});
+  install_interrupt_handler();
+  ao.stop = &interrupt_flag();
   const auto dir = std::filesystem::path(o.out);
   try {
     std::vector<SweepPoint> all;
     const std::size_t total = speeds.size() * (o.direction == "both" ? 2 : 1);
     ProgressBar bar("bifurcation", !o.no_progress && stderr_is_terminal());
     std::size_t done = 0;
-    auto prog = [&](std::size_t) { bar.update(double(++done) / double(total)); };
+    auto prog = [&](std::size_t) {
+      bar.update(double(++done) / double(total));
+      if (o.log_progress) std::fprintf(stderr, "bifurcation: %zu/%zu speeds\n", done, total);
+    };
     if (o.direction != "down") {
       auto up = speed_sweep(p, speeds, false, rest_state(), ao, prog, true);
       all.insert(all.end(), up.begin(), up.end());
     }
-    if (o.direction != "up") {
+    if (o.direction != "up" && !interrupted()) {
       std::vector<double> rev(speeds.rbegin(), speeds.rend());
-      auto down = speed_sweep(p, rev, true, hunting_state(p, o.y0), ao, prog);
+      auto down = speed_sweep(p, rev, true, hunting_state(p, y0), ao, prog);
       all.insert(all.end(), down.begin(), down.end());
     }
     bar.finish();
+    const bool stopped = interrupted();
     std::string diag =
         "direction,speed,max_abs_y,flange_fraction,hunting,section_points,max_YQ,max_SumY,lift,derailed\n";
     std::string sec = "direction,speed,section,t";
@@ -97,16 +116,23 @@ int bifurcation_command(const BifurcationOptions& o) {
     nlohmann::ordered_json j;
     j["wheelset_version"] = WHEELSET_VERSION;
     j["scenario"] = {{"source", s.source}, {"name", s.name}};
+    j["status"] = stopped ? "interrupted" : "complete";
+    if (stopped) j["interrupted"] = {{"speeds_done", all.size()}, {"speeds_total", total}};
     j["section"] = forced ? "stroboscopic at the rotation period" : "ydot = 0, y > 0";
-    j["settle"] = o.settle;
-    j["window"] = o.window;
+    j["settle"] = settle;
+    j["window"] = window;
     std::string branch;
-    if (!forced && !o.no_branch) {
+    if (!forced && !o.no_branch && !stopped) {
       const LinearCriticalSpeed lin = linear_critical_speed(p, 1.0, std::max(1000.0, speeds.back()), 400, 1e-4);
       if (lin.found) {
         ContinuationOptions co;
         co.v_max = std::max(speeds.back(), lin.v_cr + 10.0);
+        co.stop = &interrupt_flag();
         const ContinuationResult c = continue_hunting_cycle(p, lin, co);
+        if (interrupted()) {
+          j["status"] = "interrupted";
+          j["interrupted"] = {{"speeds_done", all.size()}, {"speeds_total", total}, {"stage", "continuation branch"}};
+        }
         branch = "index,speed,period,amplitude,stable,max_multiplier,bifurcation\n";
         for (std::size_t i = 0; i < c.branch.size(); ++i) {
           const BranchPoint& b = c.branch[i];
@@ -120,14 +146,19 @@ int bifurcation_command(const BifurcationOptions& o) {
     }
     io::write_file_atomically((dir / "bifurcation.csv").string(), diag);
     io::write_file_atomically((dir / "poincare.csv").string(), sec);
-    if (!branch.empty()) io::write_file_atomically((dir / "branch.csv").string(), branch);
+    if (!branch.empty() && !interrupted()) io::write_file_atomically((dir / "branch.csv").string(), branch);
     io::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
+    if (interrupted()) {
+      std::fprintf(stderr, "wheelset: interrupted after %zu of %zu speeds; wrote the finished ones to %s\n",
+                   all.size(), total, o.out.c_str());
+      return exit_interrupted;
+    }
     if (!o.quiet)
       std::printf("wheelset bifurcation: %zu runs; wrote %s/{bifurcation,poincare%s}.csv\n", all.size(),
                   o.out.c_str(), branch.empty() ? "" : ",branch");
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
-    return exit_input_error;
+    std::fprintf(stderr, "wheelset: error: bifurcation: %s\n", e.what());
+    return exit_computation_failed;
   }
   return exit_ok;
 }
@@ -147,9 +178,10 @@ void register_bifurcation(CLI::App& app) {
   c->add_option("--speeds", o->speeds, "Speeds A:B:step (m/s, or with a unit)")->required();
   c->add_option("--direction", o->direction, "up, down or both")->capture_default_str();
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
-  c->add_option("--settle", o->settle, "Settling time per speed [s]")->capture_default_str();
-  c->add_option("--window", o->window, "Observation window per speed [s]")->capture_default_str();
-  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state [m] (default: delta)");
+  c->add_option("--settle", o->settle, "Settling time per speed (s, or with a unit)")->capture_default_str();
+  c->add_option("--window", o->window, "Observation window per speed (s, or with a unit)")->capture_default_str();
+  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state (m, or \"9 mm\"; default: delta)");
+  c->add_flag("--log-progress", o->log_progress, "Print a line per finished speed on stderr (for logs)");
   c->add_flag("--no-branch", o->no_branch, "Skip the continuation branch");
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");

@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "ignored_keys.hpp"
+#include "interrupt.hpp"
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
@@ -28,17 +30,44 @@ struct MapCliOptions {
   std::string speeds, gpe;
   std::string beta;           // empty: the scenario's beta
   int threads = 0;            // 0: all cores
-  double settle = 3.0, window = 2.0;  // [s]
-  double y0 = -1.0;
-  bool quiet = false, no_progress = false;
+  std::string settle = "3 s", window = "2 s";
+  std::string y0;             // empty: delta
+  bool quiet = false, no_progress = false, log_progress = false;
   bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
 const char* b01(bool b) { return b ? "1" : "0"; }
 
+// After an interruption: the finished points (for map.csv), and the speeds whose points are
+// all finished (for gpe_limit.csv, whose limit needs every GPE of the speed).
+struct FinishedPart {
+  std::vector<MapPoint> points, whole_speeds;
+  MapOptions whole_speeds_grid;
+};
+
+FinishedPart finished_part(const std::vector<MapPoint>& all, const MapOptions& mo) {
+  FinishedPart f;
+  f.whole_speeds_grid = mo;
+  f.whole_speeds_grid.speeds.clear();
+  const std::size_t ng = mo.gpes.size();
+  for (std::size_t i = 0; i < mo.speeds.size(); ++i) {
+    bool whole = true;
+    for (std::size_t k = 0; k < ng; ++k) {
+      const MapPoint& q = all[i * ng + k];
+      if (q.cls.empty()) whole = false;
+      else f.points.push_back(q);
+    }
+    if (!whole) continue;
+    f.whole_speeds_grid.speeds.push_back(mo.speeds[i]);
+    f.whole_speeds.insert(f.whole_speeds.end(), all.begin() + long(i * ng), all.begin() + long((i + 1) * ng));
+  }
+  return f;
+}
+
 int map_command(const MapCliOptions& o) {
   Scenario s;
   MapOptions mo;
+  double settle = 0.0, window = 0.0;
   try {
     s = load_scenario(o.scenario);
     mo.speeds = parse_count_range(o.speeds, "speed", "--speeds");
@@ -46,9 +75,13 @@ int map_command(const MapCliOptions& o) {
     mo.gpes = parse_count_range(o.gpe, "length", "--gpe");
     for (double g : mo.gpes)
       if (!(g >= 0.0)) throw std::invalid_argument("--gpe: every value must be >= 0");
-    mo.beta = o.beta.empty() ? s.parameters.beta : parse_degrees(o.beta, "--beta");
+    mo.beta = o.beta.empty() ? s.parameters.beta : parse_value(o.beta, "angle", "--beta");
     if (o.threads < 0) throw std::invalid_argument("--threads: must be >= 0");
-    if (!(o.settle >= 0.0) || !(o.window > 0.0)) throw std::invalid_argument("--settle/--window: must be >= 0 / > 0");
+    settle = parse_value(o.settle, "time", "--settle");
+    window = parse_value(o.window, "time", "--window");
+    if (!(settle >= 0.0)) throw std::invalid_argument("--settle: must be >= 0");
+    if (!(window > 0.0)) throw std::invalid_argument("--window: must be > 0");
+    mo.hunting_y0 = o.y0.empty() ? -1.0 : parse_value(o.y0, "length", "--hunting-y0");
     io::prepare_output_directory(o.out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
@@ -58,19 +91,31 @@ int map_command(const MapCliOptions& o) {
   mo.attractor.flow.rtol = s.integrator.rtol;
   mo.attractor.flow.atol = s.integrator.atol;
   mo.attractor.flow.max_step = s.integrator.max_step;
-  mo.attractor.settle = o.settle;
-  mo.attractor.window = o.window;
+  mo.attractor.settle = settle;
+  mo.attractor.window = window;
   mo.attractor.derail_limit = s.derail_limit;
-  mo.hunting_y0 = o.y0;
+  warn_ignored_keys(s, "map", keys_ignored_by_grid_commands("--speeds", "each point runs --settle + --window",
+                                                            "the runs start from rest and from --hunting-y0"));
+  warn_ignored_keys(s, "map", {{{"integrator.method", "integrator.dt", "integrator.adaptive", "integrator.locate_events"},
+                                "the runs use dopri5 with [integrator] rtol, atol and max_step"}});
+  install_interrupt_handler();
+  mo.attractor.stop = &interrupt_flag();
   const auto dir = std::filesystem::path(o.out);
+  std::size_t points_done = 0;
   try {
     ProgressBar bar("map", !o.no_progress && stderr_is_terminal());
     std::mutex mtx;
-    const auto map = stability_map(s.parameters, mo, [&](std::size_t done, std::size_t total) {
+    const auto grid = stability_map(s.parameters, mo, [&](std::size_t done, std::size_t total) {
       std::lock_guard<std::mutex> lock(mtx);
-      bar.update(double(done) / double(total), std::to_string(done) + "/" + std::to_string(total) + " points");
+      const std::string what = std::to_string(done) + "/" + std::to_string(total) + " points";
+      bar.update(double(done) / double(total), what);
+      if (o.log_progress) std::fprintf(stderr, "map: %s\n", what.c_str());
     });
     bar.finish();
+    const bool stopped = interrupted();
+    const FinishedPart finished = finished_part(grid, mo);
+    points_done = finished.points.size();
+    const auto& map = finished.points;
     std::string csv =
         "speed,gpe,beta,class,max_abs_y,flange_fraction,max_YQ,max_SumY,lift,flag_YQ,flag_SumY,flag_lift,"
         "h_max_abs_y,h_flange_fraction,h_max_YQ,h_max_SumY,h_lift,h_hunting,admissible\n";
@@ -80,7 +125,7 @@ int map_command(const MapCliOptions& o) {
              b01(q.flag_YQ) + "," + b01(q.flag_SumY) + "," + b01(q.flag_lift) + cf(q.h_max_abs_y) + "," +
              fmt(q.h_flange_fraction) + cf(q.h_max_YQ) + cf(q.h_max_SumY) + "," + b01(q.h_lift) + "," +
              b01(q.h_hunting) + "," + b01(q.admissible) + "\n";
-    const auto limits = gpe_limits(map, mo);
+    const auto limits = gpe_limits(finished.whole_speeds, finished.whole_speeds_grid);
     std::string lim = "speed,gpe_limit,any_admissible,next_gpe,limited_by\n";
     nlohmann::ordered_json jl = nlohmann::ordered_json::array();
     for (const GpeLimit& g : limits) {
@@ -91,16 +136,23 @@ int map_command(const MapCliOptions& o) {
     nlohmann::ordered_json j;
     j["wheelset_version"] = WHEELSET_VERSION;
     j["scenario"] = {{"source", s.source}, {"name", s.name}};
+    j["status"] = stopped ? "interrupted" : "complete";
+    if (stopped) j["interrupted"] = {{"points_done", points_done}, {"points_total", grid.size()}};
     j["grid"] = {{"speeds", mo.speeds.size()}, {"speed_from", mo.speeds.front()}, {"speed_to", mo.speeds.back()},
                  {"gpes", mo.gpes.size()}, {"gpe_from", mo.gpes.front()}, {"gpe_to", mo.gpes.back()}, {"beta", mo.beta}};
-    j["settle"] = o.settle;
-    j["window"] = o.window;
+    j["settle"] = settle;
+    j["window"] = window;
     j["threads"] = mo.threads;
     j["limits"] = {{"YQ", yq_limit}, {"SumY", sumy_limit(s.parameters)}};
     j["gpe_limit"] = jl;
     io::write_file_atomically((dir / "map.csv").string(), csv);
     io::write_file_atomically((dir / "gpe_limit.csv").string(), lim);
     io::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
+    if (stopped) {
+      std::fprintf(stderr, "wheelset: interrupted after %zu of %zu points; wrote the finished ones to %s\n",
+                   points_done, grid.size(), o.out.c_str());
+      return exit_interrupted;
+    }
     if (!o.quiet) {
       std::printf("wheelset map: %zu points (%zu speeds x %zu GPEs, beta = %g deg) on %d threads\n", map.size(),
                   mo.speeds.size(), mo.gpes.size(), mo.beta * 180.0 / 3.14159265358979323846, mo.threads);
@@ -113,8 +165,8 @@ int map_command(const MapCliOptions& o) {
       std::printf("  wrote %s/{map.csv,gpe_limit.csv,summary.json}\n", o.out.c_str());
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
-    return exit_input_error;
+    std::fprintf(stderr, "wheelset: error: map: %s\n", e.what());
+    return exit_computation_failed;
   }
   return exit_ok;
 }
@@ -133,11 +185,12 @@ void register_map(CLI::App& app) {
   c->add_option("scenario", o->scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
   c->add_option("--speeds", o->speeds, "Speeds A:B:n (m/s, or with a unit)")->required();
   c->add_option("--gpe", o->gpe, "GPEs A:B:n (m, or with a unit: \"0 mm:0.5 mm:11\")")->required();
-  c->add_option("--beta", o->beta, "Phase angle between the GPEs [deg] (default: the scenario's)");
+  c->add_option("--beta", o->beta, "Phase angle between the GPEs, with its unit: \"45 deg\" (default: the scenario's)");
   c->add_option("--threads,-j", o->threads, "Worker threads (0: all cores)")->capture_default_str();
-  c->add_option("--settle", o->settle, "Settling time per run [s]")->capture_default_str();
-  c->add_option("--window", o->window, "Observation window per run [s]")->capture_default_str();
-  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state [m] (default: delta)");
+  c->add_option("--settle", o->settle, "Settling time per run (s, or with a unit)")->capture_default_str();
+  c->add_option("--window", o->window, "Observation window per run (s, or with a unit)")->capture_default_str();
+  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state (m, or \"9 mm\"; default: delta)");
+  c->add_flag("--log-progress", o->log_progress, "Print a line per finished point on stderr (for logs)");
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");

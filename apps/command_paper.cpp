@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "progress_bar.hpp"
 #include "wheelset/study/paper_study.hpp"
 
@@ -30,6 +31,8 @@ int paper_command(const PaperOptions& o) {
   po.out_dir = o.out;
   po.quick = o.quick;
   po.threads = o.threads;
+  install_interrupt_handler();
+  po.stop = &interrupt_flag();
   const bool bars = !o.no_progress && !o.quiet && stderr_is_terminal();
   const auto t0 = std::chrono::steady_clock::now();
   int stage = 0;
@@ -50,16 +53,21 @@ int paper_command(const PaperOptions& o) {
     r = run_paper_study(po);
   } catch (const std::exception& e) {
     if (bar) bar->finish();
-    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
-    return exit_input_error;
+    std::fprintf(stderr, "wheelset: error: paper: %s\n", e.what());
+    return exit_computation_failed;
   }
   if (bar) bar->finish();
+  if (r.interrupted) {
+    std::fprintf(stderr, "wheelset: interrupted in stage %d (%s) after %d finished stages; see %s\n",
+                 r.stages_done + 1, r.stopped_in.c_str(), r.stages_done, r.study_json.c_str());
+    return exit_interrupted;
+  }
   if (!o.quiet) {
     std::printf("wheelset paper: %s study in %.1f s, %d figures%s\n", o.quick ? "quick" : "full", r.wall_time_s,
                 r.figures, r.figure_errors ? (" (" + std::to_string(r.figure_errors) + " could not be drawn)").c_str() : "");
     std::printf("  report  %s\n  data    %s\n", r.report.c_str(), r.study_json.c_str());
   }
-  return r.figure_errors == 0 ? exit_ok : 1;
+  return r.figure_errors == 0 ? exit_ok : exit_computation_failed;
 }
 
 }  // namespace

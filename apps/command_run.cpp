@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "ignored_keys.hpp"
 #include "plot_after.hpp"  // --plot (issue: figures)
 #include "interrupt.hpp"
 #include "progress_bar.hpp"
@@ -41,6 +42,7 @@ int run_command(const RunOptions& o) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;
   }
+  warn_ignored_keys(s, "run", {{{"wear.*"}, "only `wheelset wear` reads [wear]"}});
   const std::string csv_path = (std::filesystem::path(o.out) / "timeseries.csv").string();
   const std::string json_path = (std::filesystem::path(o.out) / "summary.json").string();
   RunSummary r;
@@ -60,7 +62,7 @@ int run_command(const RunOptions& o) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     std::remove(json_path.c_str());
-    return exit_input_error;
+    return exit_computation_failed;
   }
   if (!o.quiet) {
     const Parameters& p = s.parameters;

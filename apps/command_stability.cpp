@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "ignored_keys.hpp"
+#include "interrupt.hpp"
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
@@ -31,11 +33,11 @@ struct StabilityOptions {
   std::string scenario;
   std::string out = "out/stability";
   std::string speeds = "5:300:60";
-  double vcr_min = 1.0, vcr_max = 1000.0;  // v_cr search range [m/s]
-  double tol = 1e-3;                        // v_cr bisection tolerance [m/s]
+  std::string vcr_min = "1 m/s", vcr_max = "1000 m/s";  // v_cr search range
+  std::string tol = "0.001 m/s";                        // v_cr bisection tolerance
   bool nonlinear = false;
   std::string param;                        // NAME=A:B:n
-  bool quiet = false, no_progress = false;
+  bool quiet = false, no_progress = false, log_progress = false;
   bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
 
@@ -68,14 +70,17 @@ struct Nonlinear {
   RampResult ramp;
 };
 
+// Both end early once the interrupt flag is set; the caller then discards the result.
 Nonlinear nonlinear_speed(const Parameters& p, const LinearCriticalSpeed& lin, double v_top) {
   Nonlinear n;
   ContinuationOptions co;
   co.v_max = v_top;
+  co.stop = &interrupt_flag();
   n.cont = continue_hunting_cycle(p, lin, co);
   RampOptions ro;
   ro.tol = 0.02;
-  n.ramp = ramp_down(without_eccentricity(p), lin.v_cr + 5.0, ro);
+  ro.attractor.stop = &interrupt_flag();
+  if (!interrupted()) n.ramp = ramp_down(without_eccentricity(p), lin.v_cr + 5.0, ro);
   return n;
 }
 
@@ -133,13 +138,17 @@ int stability_command(const StabilityOptions& o) {
   std::vector<double> speeds;
   std::string param_name;
   std::vector<double> param_values;
+  double vcr_min = 0.0, vcr_max = 0.0, tol = 0.0;
   try {
     s = load_scenario(o.scenario);
     speeds = parse_count_range(o.speeds, "speed", "--speeds");
     require_positive(speeds, "--speeds");
-    if (!(o.vcr_min > 0.0) || !(o.vcr_max > o.vcr_min))
-      throw std::invalid_argument("--vcr-range: need 0 < min < max");
-    if (!(o.tol > 0.0)) throw std::invalid_argument("--tol: must be > 0");
+    vcr_min = parse_value(o.vcr_min, "speed", "--vcr-min");
+    vcr_max = parse_value(o.vcr_max, "speed", "--vcr-max");
+    tol = parse_value(o.tol, "speed", "--tol");
+    if (!(vcr_min > 0.0)) throw std::invalid_argument("--vcr-min: must be > 0");
+    if (!(vcr_max > vcr_min)) throw std::invalid_argument("--vcr-max: must be larger than --vcr-min");
+    if (!(tol > 0.0)) throw std::invalid_argument("--tol: must be > 0");
     if (!o.param.empty()) {
       const auto eq = o.param.find('=');
       if (eq == std::string::npos) throw std::invalid_argument("--param: expected NAME=A:B:n");
@@ -161,6 +170,17 @@ int stability_command(const StabilityOptions& o) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;
   }
+  warn_ignored_keys(s, "stability",
+                    keys_ignored_by_grid_commands("--speeds", "the analyses set their own durations",
+                                                  "the analyses start from the centred wheelset"));
+  warn_ignored_keys(s, "stability", {{{"integrator.*", "run.derail_limit"},
+                                      "the analyses use their own tolerances and limits, docs/stability.md"}});
+  install_interrupt_handler();
+  std::string stopped_in;  // the stage running when the interrupt came; empty: none
+  auto check_stop = [&](const char* stage) {
+    if (stopped_in.empty() && interrupted()) stopped_in = stage;
+    return !stopped_in.empty();
+  };
   const Parameters& p = s.parameters;
   const auto dir = std::filesystem::path(o.out);
   try {
@@ -173,13 +193,13 @@ int stability_command(const StabilityOptions& o) {
         eig += fmt(pt.speed) + "," + std::to_string(k) + cf(m.lambda.real()) + cf(m.lambda.imag()) +
                cf(m.frequency_hz) + cf(m.damping_ratio) + "\n";
       }
-    const LinearCriticalSpeed lin = linear_critical_speed(p, o.vcr_min, o.vcr_max, 400, o.tol);
+    const LinearCriticalSpeed lin = linear_critical_speed(p, vcr_min, vcr_max, 400, tol);
     json j;
     j["wheelset_version"] = WHEELSET_VERSION;
     j["scenario"] = {{"source", s.source}, {"name", s.name}};
     j["linear"] = {{"found", lin.found},
-                   {"search_range", {o.vcr_min, o.vcr_max}},
-                   {"tolerance", o.tol},
+                   {"search_range", {vcr_min, vcr_max}},
+                   {"tolerance", tol},
                    {"unstable_at_range_start", lin.unstable_at_v_lo}};
     j["v_cr"] = lin.found ? json(lin.v_cr) : json(nullptr);
     j["hunting_frequency_hz"] = lin.found ? json(lin.frequency_hz) : json(nullptr);
@@ -192,7 +212,7 @@ int stability_command(const StabilityOptions& o) {
     const bool forced = p.e_L != 0.0 || p.e_R != 0.0;
     if (forced) {
       ShootingOptions so;
-      const double tol_f = std::max(o.tol, 0.01);
+      const double tol_f = std::max(tol, 0.01);
       const ForcedCriticalSpeed fc = forced_critical_speed(p, speeds.front(), speeds.back(),
                                                            static_cast<int>(speeds.size()), tol_f, so);
       floq = "speed,converged,max_modulus,flange_events";
@@ -214,34 +234,41 @@ int stability_command(const StabilityOptions& o) {
                      {"v_cr", fc.found ? json(fc.v_cr) : json(nullptr)}};
       if (fc.found) j["forced"]["floquet_at_v_cr"] = floquet_json(fc.at_v_cr.floquet);
     }
+    check_stop("forced response");
     // 3. nonlinear critical speed (e = 0)
     Nonlinear nl;
-    if (o.nonlinear && lin.found) {
+    const bool with_nonlinear = o.nonlinear && lin.found && stopped_in.empty();
+    if (with_nonlinear) {
       nl = nonlinear_speed(p, lin, std::max(speeds.back(), lin.v_cr + 50.0));
-      j["nonlinear"] = nonlinear_json(nl);
+      if (!check_stop("nonlinear critical speed")) j["nonlinear"] = nonlinear_json(nl);
     }
     // 7. parameter study
     std::string study;
-    if (!param_values.empty()) {
+    std::size_t param_values_done = 0;
+    if (!param_values.empty() && stopped_in.empty()) {
       study = param_name + ",v_cr,hunting_frequency_hz" + (o.nonlinear ? ",v_lim_continuation,criticality,v_lim_ramp" : "") + "\n";
       ProgressBar bar("stability --param", !o.no_progress && stderr_is_terminal());
-      for (std::size_t i = 0; i < param_values.size(); ++i) {
+      for (std::size_t i = 0; i < param_values.size() && !check_stop("parameter study"); ++i) {
         Parameters q = p;
         set_parameter(q, param_name, param_values[i]);
-        const LinearCriticalSpeed lq = linear_critical_speed(q, o.vcr_min, o.vcr_max, 400, o.tol);
-        study += fmt(param_values[i]) + "," + (lq.found ? fmt(lq.v_cr) : std::string("none")) + "," +
+        const LinearCriticalSpeed lq = linear_critical_speed(q, vcr_min, vcr_max, 400, tol);
+        std::string row = fmt(param_values[i]) + "," + (lq.found ? fmt(lq.v_cr) : std::string("none")) + "," +
                  (lq.found ? fmt(lq.frequency_hz) : std::string("none"));
         if (o.nonlinear) {
           if (lq.found) {
             const Nonlinear nq = nonlinear_speed(q, lq, lq.v_cr + 50.0);
-            study += cf(nq.cont.v_lim) + "," + nq.cont.criticality + "," +
+            if (check_stop("parameter study")) break;  // this row is unfinished
+            row += cf(nq.cont.v_lim) + "," + nq.cont.criticality + "," +
                      (nq.ramp.found ? fmt(nq.ramp.v_lim) : std::string("none"));
           } else {
-            study += ",none,none,none";
+            row += ",none,none,none";
           }
         }
-        study += "\n";
+        study += row + "\n";
+        param_values_done = i + 1;
         bar.update(double(i + 1) / double(param_values.size()), param_name + " = " + fmt(param_values[i]));
+        if (o.log_progress)
+          std::fprintf(stderr, "stability: %zu/%zu values of %s\n", i + 1, param_values.size(), param_name.c_str());
       }
       bar.finish();
       j["parameter_study"] = {{"parameter", param_name}, {"values", param_values.size()}, {"file", "param_study.csv"}};
@@ -251,19 +278,32 @@ int stability_command(const StabilityOptions& o) {
     for (const ParameterInfo& info : parameter_table()) par[std::string(info.name)] = get_parameter(p, info.name);
     j["parameters"] = par;
     j["units"] = "SI (m, s, kg, N, rad); eigenvalues [1/s]";
+    j["status"] = stopped_in.empty() ? "complete" : "interrupted";
+    if (!stopped_in.empty()) {
+      j["interrupted"] = {{"stage", stopped_in}};
+      if (!param_values.empty()) {
+        j["interrupted"]["param_values_done"] = param_values_done;
+        j["interrupted"]["param_values_total"] = param_values.size();
+      }
+    }
     // write everything at the end, each file atomically
     io::write_file_atomically((dir / "eigen.csv").string(), eig);
     if (forced) io::write_file_atomically((dir / "floquet.csv").string(), floq);
-    if (o.nonlinear && lin.found) io::write_file_atomically((dir / "branch.csv").string(), branch_csv(nl.cont));
+    if (with_nonlinear && j.contains("nonlinear")) io::write_file_atomically((dir / "branch.csv").string(), branch_csv(nl.cont));
     if (!study.empty()) io::write_file_atomically((dir / "param_study.csv").string(), study);
     io::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
+    if (!stopped_in.empty()) {
+      std::fprintf(stderr, "wheelset: interrupted in the %s; wrote what was finished to %s\n", stopped_in.c_str(),
+                   o.out.c_str());
+      return exit_interrupted;
+    }
     if (!o.quiet) {
       std::printf("wheelset stability: %s\n", s.name.c_str());
       if (lin.found)
         std::printf("  linear critical speed v_cr = %.4f m/s (%.2f km/h), hunting frequency %.4f Hz\n", lin.v_cr,
                     lin.v_cr * 3.6, lin.frequency_hz);
       else
-        std::printf("  no linear critical speed in [%g, %g] m/s\n", o.vcr_min, o.vcr_max);
+        std::printf("  no linear critical speed in [%g, %g] m/s\n", vcr_min, vcr_max);
       if (j.contains("forced") && j["forced"]["found"].get<bool>())
         std::printf("  forced response (e_L = %g mm, e_R = %g mm): v_cr(e) = %.3f m/s\n", p.e_L * 1e3, p.e_R * 1e3,
                     j["forced"]["v_cr"].get<double>());
@@ -275,8 +315,8 @@ int stability_command(const StabilityOptions& o) {
       std::printf("  wrote %s\n", (dir / "summary.json").string().c_str());
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
-    return exit_input_error;
+    std::fprintf(stderr, "wheelset: error: stability: %s\n", e.what());
+    return exit_computation_failed;
   }
   return exit_ok;
 }
@@ -298,11 +338,13 @@ void register_stability(CLI::App& app) {
       ->check(CLI::ExistingFile);
   c->add_option("--speeds", o->speeds, "Root-locus speeds A:B:n (m/s, or with a unit)")->capture_default_str();
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
-  c->add_option("--vcr-min", o->vcr_min, "Lower end of the v_cr search [m/s]")->capture_default_str();
-  c->add_option("--vcr-max", o->vcr_max, "Upper end of the v_cr search [m/s]")->capture_default_str();
-  c->add_option("--tol", o->tol, "v_cr bisection tolerance [m/s]")->capture_default_str();
+  c->add_option("--vcr-min", o->vcr_min, "Lower end of the v_cr search (m/s, or \"150 km/h\")")->capture_default_str();
+  c->add_option("--vcr-max", o->vcr_max, "Upper end of the v_cr search (m/s, or with a unit)")->capture_default_str();
+  c->add_option("--tol", o->tol, "v_cr bisection tolerance (m/s, or with a unit)")->capture_default_str();
+  c->add_flag("--log-progress", o->log_progress, "Print a line per finished --param value on stderr (for logs)");
   c->add_flag("--nonlinear", o->nonlinear, "Also compute v_lim (continuation and ramp-down, e = 0)");
-  c->add_option("--param", o->param, "Parameter study NAME=A:B:n, e.g. s_y=1e5:4e6:20");
+  c->add_option("--param", o->param,
+                "Parameter study NAME=A:B:n, e.g. s_y=1e5:4e6:20 or \"beta=0 deg:180 deg:7\" (an angle needs its unit)");
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
   add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)

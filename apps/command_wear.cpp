@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "wheelset/config/scenario.hpp"
@@ -48,17 +49,27 @@ int wear_command(const WearOptions& o) {
     std::snprintf(detail, sizeof detail, "%.0f / %.0f km, %.0f km/s", d / 1000.0, total / 1000.0,
                   el > 0.0 ? (d - d_start) / 1000.0 / el : 0.0);
     bar.update(d / total, detail);
-    return true;
+    return !interrupted();
   };
+  install_interrupt_handler();
   wear::WearRunReport r;
   try {
     r = wear::run_wear(ro);
-  } catch (const std::exception& e) {
+  } catch (const ScenarioError& e) {
     bar.finish();
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;
+  } catch (const std::exception& e) {
+    bar.finish();
+    std::fprintf(stderr, "wheelset: error: wear: %s\n", e.what());
+    return exit_computation_failed;
   }
   bar.finish();
+  if (r.interrupted) {
+    std::fprintf(stderr, "wheelset: interrupted after wear step %ld (%.6g km); continue with: wheelset wear --resume %s\n",
+                 r.steps, r.distance / 1000.0, ro.out_dir.c_str());
+    return exit_interrupted;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (!o.quiet) {
     const wear::WearState& st = r.state;

@@ -15,9 +15,10 @@ void register_analyze(CLI::App& app);
 void register_plot(CLI::App& app);
 void register_paper(CLI::App& app);
 
-// Exit codes shared by the commands.
+// Exit codes shared by the commands (README, docs/wheelset.1).
 inline constexpr int exit_ok = 0;
-inline constexpr int exit_input_error = 2;   // bad scenario, option or file
-inline constexpr int exit_interrupted = 130;
+inline constexpr int exit_computation_failed = 1;  // the input was fine, the computation failed
+inline constexpr int exit_input_error = 2;         // bad scenario, option or file
+inline constexpr int exit_interrupted = 130;       // SIGINT/SIGTERM: what was finished is written
 
 }  // namespace wheelset::app

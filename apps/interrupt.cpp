@@ -23,4 +23,6 @@ void install_interrupt_handler() {
 
 bool interrupted() noexcept { return g_interrupted.load(std::memory_order_relaxed); }
 
+const std::atomic<bool>& interrupt_flag() noexcept { return g_interrupted; }
+
 }  // namespace wheelset::app

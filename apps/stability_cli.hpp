@@ -1,6 +1,6 @@
 #pragma once
 // Command-line helpers shared by the stability commands (`stability`, `bifurcation`, `map`,
-// `analyze`): ranges of speeds and GPEs, scenario loading, CSV number formatting.
+// `analyze`): quantities and ranges of speeds and GPEs, CSV number formatting.
 // Bad input throws std::invalid_argument with a message naming the option.
 
 #include <cmath>
@@ -26,11 +26,11 @@ inline std::vector<std::string> split_colon(const std::string& text) {
   return parts;
 }
 
+// A quantity on the command line, by the scenario file's rule (input/units.hpp): a bare
+// number is SI, a unit must fit the kind, an angle needs its unit.
 inline double parse_value(const std::string& text, const char* kind, const std::string& option) {
   try {
-    // a plain number is SI; a number with a unit must fit the kind
-    const units::Quantity q = units::parse_quantity(text);
-    const double v = q.dimension == units::Dimension{} ? q.value : units::parse_as(text, kind);
+    const double v = units::parse_as(text, kind);
     if (!std::isfinite(v)) throw std::invalid_argument("not finite");
     return v;
   } catch (const std::exception& e) {
@@ -77,17 +77,6 @@ inline std::vector<double> parse_step_range(const std::string& text, const char*
 inline void require_positive(const std::vector<double>& v, const std::string& option) {
   for (double x : v)
     if (!(x > 0.0)) throw std::invalid_argument(option + ": every value must be > 0");
-}
-
-// An angle given as a plain number is in degrees (the options say DEG); "0.5 rad" also works.
-inline double parse_degrees(const std::string& text, const std::string& option) {
-  try {
-    const units::Quantity q = units::parse_quantity(text);
-    if (q.dimension == units::Dimension{}) return q.value * 3.14159265358979323846 / 180.0;
-    return units::parse_as(text, "angle");
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(option + ": '" + text + "': " + e.what());
-  }
 }
 
 // A number for a CSV file (10 significant digits). The analyses never produce non-finite

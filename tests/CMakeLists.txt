@@ -74,7 +74,10 @@ set(bad_cli_cases
   "unknown_option|run --bogus|--bogus"
   "no_subcommand||subcommand is required"
   "wear_resume_without_checkpoint|wear --resume {dir}|no wear checkpoint"
-  "wear_resume_missing_directory|wear --resume {dir}/nothing-here|nothing-here")
+  "wear_resume_missing_directory|wear --resume {dir}/nothing-here|nothing-here"
+  "bare_angle_on_command_line|map ${PROJECT_SOURCE_DIR}/examples/stability_gpe_map.toml --speeds 20:30:2 --gpe 0:1e-3:2 --beta 45 --out {out}|--beta: '45': a bare number is ambiguous for an angle"
+  "unit_mismatch_on_command_line|stability ${PROJECT_SOURCE_DIR}/examples/stability_paper_defaults.toml --vcr-min 150kg --out {out}|--vcr-min: '150kg': '150kg' is not a speed"
+  "bare_angle_in_param_study|stability ${PROJECT_SOURCE_DIR}/examples/stability_paper_defaults.toml --param beta=0:3:4 --out {out}|--param: '3': a bare number is ambiguous")
 foreach(entry ${bad_cli_cases})
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 case_name)

@@ -283,8 +283,8 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
           }
           case Field::Quantity: {
             double v = 0.0;
-            if (value.is_integer()) v = static_cast<double>(value.as_integer()->get());
-            else if (value.is_floating_point()) v = value.as_floating_point()->get();
+            if (value.is_integer()) v = units::bare_number_as(static_cast<double>(value.as_integer()->get()), field->kind);
+            else if (value.is_floating_point()) v = units::bare_number_as(value.as_floating_point()->get(), field->kind);
             else if (value.is_string()) v = units::parse_as(value.as_string()->get(), field->kind);
             else bad_type("a number (SI) or a quantity string such as \"0.2 mm\"");
             if (!std::isfinite(v)) throw std::invalid_argument("must be a finite number (got " + describe(value) + ")");
@@ -299,6 +299,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
       } catch (const std::invalid_argument& e) {
         throw ScenarioError(at + ": " + full + ": " + e.what());
       }
+      s.keys_set.insert(full);
     }
   }
   read_measured_profiles(s);

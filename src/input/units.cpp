@@ -161,11 +161,22 @@ Quantity parse_quantity(std::string_view text) {
   if (!std::isfinite(value)) throw std::invalid_argument("'" + std::string(body) + "' is not finite");
   const std::string_view unit = body.substr(static_cast<std::size_t>(ptr - body.data()));
   auto [factor, d] = parse_unit(unit);
-  return {value * factor, d};
+  const bool has_unit = unit.find_first_not_of(' ') != std::string_view::npos;
+  return {value * factor, d, has_unit};
+}
+
+const char* const bare_angle_hint = "a bare number is ambiguous for an angle: write \"45 deg\" or \"0.785 rad\"";
+
+double bare_number_as(double value, std::string_view kind) {
+  const Dimension d = dimension_of(kind);
+  // zero is the same in every angle unit, so it needs none
+  if (d == dimension_of("angle") && value != 0.0) throw std::invalid_argument(bare_angle_hint);
+  return value;
 }
 
 double parse_as(std::string_view text, std::string_view kind) {
   const Quantity q = parse_quantity(text);
+  if (!q.has_unit) return bare_number_as(q.value, kind);
   const Dimension want = dimension_of(kind);
   if (!(q.dimension == want)) {
     std::string k(kind);

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """One case of the bad-input corpus (tests/bad_inputs): run `wheelset` on it and check
-that it fails the way a user needs: non-zero exit (not a crash or a signal), exactly one
+that it fails the way a user needs: exit 2 (not a crash or a signal), exactly one
 line of message that names the problem (the `# expect:` fragment) and the file, and no
 result file written.
 
@@ -44,8 +44,8 @@ def main():
         p = subprocess.run(cmd, capture_output=True, text=True, errors="replace", timeout=120, preexec_fn=no_core)
         msg = (p.stdout + p.stderr).strip("\n")
         problems = []
-        if p.returncode == 0:
-            problems.append("exit code 0")
+        if p.returncode != 2:
+            problems.append(f"exit code {p.returncode}, not 2 (bad input)")
         if p.returncode < 0 or p.returncode >= 128 and p.returncode != 130:
             problems.append(f"killed by a signal / crashed (code {p.returncode})")
         if msg.count("\n") != 0:

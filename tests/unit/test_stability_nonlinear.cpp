@@ -172,7 +172,7 @@ TEST(StabilityMap, IdenticalForOneAndTwoThreads) {
   const fs::path dir = fs::temp_directory_path() / ("wheelset_map_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string base = std::string(WHEELSET_BINARY) + " map " + WHEELSET_SOURCE_DIR +
-                           "/examples/stability_gpe_map.toml --speeds 150:240:4 --gpe 0:0.8e-3:3 --beta 90"
+                           "/examples/stability_gpe_map.toml --speeds 150:240:4 --gpe 0:0.8e-3:3 --beta \"90 deg\""
                            " --settle 1 --window 0.5 --quiet --no-progress";
   ASSERT_EQ(std::system((base + " --threads 1 --out " + (dir / "t1").string()).c_str()), 0);
   ASSERT_EQ(std::system((base + " --threads 2 --out " + (dir / "t2").string()).c_str()), 0);

@@ -9,6 +9,7 @@
 // validate() checks the rules between fields; a value that breaks one is refused with a
 // ScenarioError whose message names the source and the key.
 
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,9 @@ struct Scenario : WearSpec {
   std::string source = "<built-in default>";  // where the scenario came from (file path)
   std::string name = "default";
   std::string description;
+  // The keys the source set, as "section.key" (e.g. "run.speed"): a command that does not
+  // use one of them can say so instead of ignoring it silently.
+  std::set<std::string> keys_set;
 };
 
 class ScenarioError : public std::runtime_error {

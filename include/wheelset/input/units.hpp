@@ -1,7 +1,10 @@
 #pragma once
 // Physical quantities as users write them: "0.2 mm", "45 deg", "90 km/h", "2.92 kN s/m".
 // A quantity has a dimension (exponents of kg, m, s and the plane angle rad, which is
-// kept as its own base so that "45 mm" is refused for an angle). Plain numbers are SI.
+// kept as its own base so that "45 mm" is refused for an angle).
+//
+// One rule for the scenario file and the command line: a bare number is SI, except for an
+// angle, where it is refused (degrees or radians? write "45 deg" or "0.785 rad").
 
 #include <array>
 #include <string>
@@ -27,14 +30,23 @@ std::string si_unit(std::string_view kind);
 struct Quantity {
   double value;         // in SI units
   Dimension dimension;  // of the unit expression given
+  bool has_unit = false;  // false for a bare number
 };
 
 // Parses "<number> [unit]" (the unit may be omitted: SI). Throws std::invalid_argument
 // with a short reason on a malformed number or unknown unit.
 Quantity parse_quantity(std::string_view text);
 
-// Parses and converts to the SI value of the given kind; throws std::invalid_argument if
-// the unit does not fit the kind ("'3 kg' is not a length").
+// Parses and converts to the SI value of the given kind; a bare number is taken as SI.
+// Throws std::invalid_argument if the unit does not fit the kind ("'3 kg' is not a
+// length") or if a bare number is given for an angle.
 double parse_as(std::string_view text, std::string_view kind);
+
+// A bare number (a TOML number, say) as a quantity of the given kind: the same rule as
+// parse_as for text without a unit. Throws std::invalid_argument for an angle.
+double bare_number_as(double value, std::string_view kind);
+
+// The one-line hint given when a bare number is written for an angle.
+extern const char* const bare_angle_hint;
 
 }  // namespace wheelset::units

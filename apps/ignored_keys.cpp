@@ -1,0 +1,51 @@
+#include "ignored_keys.hpp"
+
+#include <cstdio>
+
+namespace wheelset::app {
+
+namespace {
+
+bool matches(const std::string& key, const std::string& pattern) {
+  if (pattern.size() > 2 && pattern.compare(pattern.size() - 2, 2, ".*") == 0)
+    return key.compare(0, pattern.size() - 1, pattern, 0, pattern.size() - 1) == 0;
+  return key == pattern;
+}
+
+// "run.speed" -> "[run] speed". Built by append: `"[" + std::string` trips GCC 12's
+// -Wrestrict false positive (GCC bug 105329).
+std::string as_written(const std::string& key) {
+  const auto dot = key.find('.');
+  std::string w = "[";
+  w.append(key, 0, dot).append("] ").append(key, dot + 1);
+  return w;
+}
+
+}  // namespace
+
+int warn_ignored_keys(const Scenario& s, const std::string& command, const std::vector<IgnoredKeys>& groups) {
+  int lines = 0;
+  for (const IgnoredKeys& g : groups) {
+    std::string named;
+    for (const std::string& key : s.keys_set) {
+      bool hit = false;
+      for (const std::string& pattern : g.keys) hit = hit || matches(key, pattern);
+      if (hit) named += (named.empty() ? "" : ", ") + as_written(key);
+    }
+    if (named.empty()) continue;
+    std::fprintf(stderr, "wheelset %s: ignoring %s (%s)\n", command.c_str(), named.c_str(), g.reason.c_str());
+    ++lines;
+  }
+  return lines;
+}
+
+std::vector<IgnoredKeys> keys_ignored_by_grid_commands(const std::string& speeds_from,
+                                                       const std::string& duration_from,
+                                                       const std::string& initial_from) {
+  return {{{"run.speed"}, "the speeds come from " + speeds_from},
+          {{"run.duration", "output.*"}, duration_from},
+          {{"initial.*"}, initial_from},
+          {{"wear.*"}, "only `wheelset wear` reads [wear]"}};
+}
+
+}  // namespace wheelset::app

@@ -1,0 +1,28 @@
+#pragma once
+// A command that does not use some keys of a scenario file says so, one line per reason,
+// instead of ignoring them silently:
+//   wheelset map: ignoring [run] speed (the speeds come from --speeds)
+
+#include <string>
+#include <vector>
+
+#include "wheelset/config/scenario.hpp"
+
+namespace wheelset::app {
+
+struct IgnoredKeys {
+  std::vector<std::string> keys;  // "run.speed", or "wear.*" for a whole section
+  std::string reason;             // why the command does not use them
+};
+
+// Prints "wheelset COMMAND: ignoring [sec] key, ... (reason)" on stderr for each group with
+// a key the scenario set; returns the number of lines printed.
+int warn_ignored_keys(const Scenario& s, const std::string& command, const std::vector<IgnoredKeys>& groups);
+
+// The groups of the commands that take their runs from the command line (stability, map,
+// bifurcation): [run] speed and duration, [initial], [output] and [wear].
+std::vector<IgnoredKeys> keys_ignored_by_grid_commands(const std::string& speeds_from,
+                                                       const std::string& duration_from,
+                                                       const std::string& initial_from);
+
+}  // namespace wheelset::app
