@@ -19,6 +19,8 @@ wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_
 wheelset_add_gtest(test_integrate unit/test_integrators.cpp)
 wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
 wheelset_add_gtest(test_cli unit/test_cli.cpp)
+wheelset_add_gtest(test_cli_interrupt unit/test_cli_interrupt.cpp)
+target_link_libraries(test_cli_interrupt PRIVATE nlohmann_json::nlohmann_json)
 # --- wear: add below ---
 wheelset_add_gtest(test_wear unit/test_wear_profile.cpp unit/test_wear_work.cpp unit/test_wear_loop.cpp)
 wheelset_add_gtest(test_wear_resume unit/test_wear_resume.cpp)

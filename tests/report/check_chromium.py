@@ -5,7 +5,8 @@ as a resource that failed to load), takes a screenshot and checks it is not blan
 
 A control page with a deliberate console.error and a missing image is opened first: if
 its messages are not seen, the console check itself is broken and the test fails.
-Exits 77 (CTest: skipped) with a clear message only if chromium is not installed.
+Exits 77 (CTest: skipped) with a clear message only if chromium is not installed and the
+environment variable CI is not set; in CI a missing chromium fails.
 """
 import argparse
 import os
@@ -46,7 +47,11 @@ def main():
     a = ap.parse_args()
     exe = chromium()
     if exe is None:
-        print("SKIP: chromium is not installed (Debian package chromium; bash scripts/install-deps.sh installs it)")
+        why = "chromium is not installed (Debian package chromium; bash scripts/install-deps.sh installs it)"
+        # in CI a missing browser is a broken environment, not a reason to pass
+        if os.environ.get("CI"):
+            sys.exit("FAIL: " + why + "; CI is set, so this check may not be skipped")
+        print("SKIP: " + why)
         sys.exit(77)
     os.makedirs(a.workdir, exist_ok=True)
     failures = []

@@ -1,6 +1,7 @@
 // The `wheelset run` front end, driven as a user would: exit codes, messages, files.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <algorithm>
@@ -226,7 +227,11 @@ TEST(Cli, SigintStopsCleanlyAndKeepsCompleteRows) {
 TEST(Cli, PlotFlagOnAnalysisCommandsWritesFigures) {
   // --plot exists on every command that writes results (docs/figures.md); a small map is
   // the cheapest of them. Needs gnuplot, which scripts/install-deps.sh installs.
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed";
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    // in CI a missing gnuplot is a broken environment, not a reason to pass
+    if (std::getenv("CI") != nullptr) FAIL() << "gnuplot not installed and CI is set";
+    GTEST_SKIP() << "gnuplot not installed";
+  }
   const fs::path d = scratch("plotflag");
   const Result r = run("map " + std::string(WHEELSET_SOURCE_DIR) +
                        "/examples/stability_gpe_map.toml --speeds 20:240:2 --gpe 0:1e-3:2 --no-progress --quiet --plot --out " +

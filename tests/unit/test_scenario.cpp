@@ -154,3 +154,19 @@ TEST(Scenario, ExamplesLoad) {
     EXPECT_NO_THROW(load_scenario(std::string(WHEELSET_SOURCE_DIR) + "/examples/" + f)) << f;
   }
 }
+
+TEST(Scenario, BareNumberForAnAngleIsRefused) {
+  expect_error("[parameters]\nbeta = 0.785\n", "parameters.beta: a bare number is ambiguous for an angle",
+               "write \"45 deg\" or \"0.785 rad\"");
+  expect_error("[initial]\npsi = 1\n", "initial.psi: a bare number is ambiguous for an angle");
+  // other kinds: a bare number is SI, in a TOML number and in a string alike
+  const Scenario s = parse_scenario("[run]\nspeed = 30\nduration = \"2\"\n[initial]\npsi = 0\n", "case.toml");
+  EXPECT_DOUBLE_EQ(s.speed, 30.0);
+  EXPECT_DOUBLE_EQ(s.duration, 2.0);
+}
+
+TEST(Scenario, RecordsTheKeysTheFileSets) {
+  const Scenario s = parse_scenario("[run]\nspeed = \"25 m/s\"\n[wear]\nn_rev = 5\n[scenario]\nname = \"x\"\n", "case.toml");
+  EXPECT_EQ(s.keys_set, (std::set<std::string>{"run.speed", "wear.n_rev", "scenario.name"}));
+  EXPECT_TRUE(parse_scenario("", "empty.toml").keys_set.empty());
+}

@@ -48,3 +48,23 @@ TEST(Units, RefusesMalformedText) {
   for (const char* bad : {"", "mm", "abc", "1 furlong", "1 mm^x", "1 /s", "nan mm", "inf", "1e999 m", "1 m^9"})
     EXPECT_THROW(parse_quantity(bad), std::invalid_argument) << "'" << bad << "'";
 }
+
+TEST(Units, BareNumberIsSiExceptForAnAngle) {
+  // one rule for the scenario file and the command line (docs/scenario.md)
+  EXPECT_DOUBLE_EQ(parse_as("25", "speed"), 25.0);
+  EXPECT_DOUBLE_EQ(parse_as(" 3 ", "time"), 3.0);
+  EXPECT_DOUBLE_EQ(parse_as("1e-3", "length"), 1e-3);
+  EXPECT_DOUBLE_EQ(bare_number_as(2.5, "length"), 2.5);
+  EXPECT_DOUBLE_EQ(parse_as("0", "angle"), 0.0);  // zero is zero in every angle unit
+  for (const char* bare : {"45", "0.785", "-1"}) {
+    try {
+      parse_as(bare, "angle");
+      ADD_FAILURE() << bare << " accepted as an angle";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_STREQ(e.what(), "a bare number is ambiguous for an angle: write \"45 deg\" or \"0.785 rad\"");
+    }
+  }
+  EXPECT_THROW(bare_number_as(0.785, "angle"), std::invalid_argument);
+  EXPECT_TRUE(parse_quantity("45 deg").has_unit);
+  EXPECT_FALSE(parse_quantity("45").has_unit);
+}

@@ -1,5 +1,6 @@
-// Checkpoint and resume (wear issue, item 6): a `wheelset wear` child process is killed
-// with SIGKILL at random moments and resumed; the result files must equal those of an
+// Checkpoint and resume (docs/wear.md): a `wheelset wear` child process is killed with
+// SIGKILL at chosen wear steps, observed through its checkpoint (not at wall-clock moments,
+// which a loaded machine shifts), and resumed; the result files must equal those of an
 // uninterrupted run byte for byte, and no result file may ever be half-written.
 #include <gtest/gtest.h>
 
@@ -7,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -61,13 +61,30 @@ long checkpoint_step(const fs::path& dir) {
   return -1;
 }
 
+// Polls the child's checkpoint until it has written wear step `step` (or a later one), then
+// kills it with SIGKILL. The kill lands inside the run whatever the machine's speed: the
+// child is past that checkpoint and still busy with the next step. Returns the step the
+// checkpoint held after the kill, or -1 if the child ended before reaching `step`.
+long kill_after_step(pid_t pid, const fs::path& dir, long step) {
+  for (;;) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return -1;  // ended on its own
+    if (checkpoint_step(dir) >= step) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ::kill(pid, SIGKILL);
+  bool by_signal = false;
+  wait_exit(pid, &by_signal);
+  return by_signal ? checkpoint_step(dir) : -1;
+}
+
 }  // namespace
 
-TEST(WearResume, SigkillAtRandomMomentsThenResumeGivesIdenticalFiles) {
+TEST(WearResume, SigkillAtChosenWearStepsThenResumeGivesIdenticalFiles) {
   const fs::path dir = fs::temp_directory_path() / "wheelset_test_wear_resume" / std::to_string(::getpid());
   fs::remove_all(dir);
   fs::create_directories(dir);
-  // ~75 wear steps of 30 revolutions each, about 1-3 s in Release
+  // ~75 wear steps of 20 revolutions each, about 1-3 s in Release
   const fs::path scen = dir / "scenario.toml";
   std::ofstream(scen) << "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
                          "[integrator]\nrtol = 1e-9\natol = 1e-13\n"
@@ -75,64 +92,40 @@ TEST(WearResume, SigkillAtRandomMomentsThenResumeGivesIdenticalFiles) {
                          "output_interval = \"100 km\"\nharmonics_L = \"2: 5 um\"\n";
   const std::string bin = WHEELSET_BINARY;
   const fs::path ref = dir / "ref";
-  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(wait_exit(spawn({bin, "wear", scen.string(), "--out", ref.string(), "--quiet"})), 0);
-  const double T = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const long final_step = checkpoint_step(ref);
   ASSERT_GT(final_step, 50);
 
-  std::mt19937 rng(20261213);  // fixed seed: the test is reproducible
-  std::uniform_real_distribution<double> frac(0.02, 0.95);
-  int killed_mid_run = 0;
-  for (int trial = 0; trial < 4; ++trial) {
+  // the wear steps after which each trial's runs are killed (the later ones kill a resume);
+  // none near the end, so that the child is always still running when it is killed
+  const std::vector<std::vector<long>> kills_at = {{1}, {10, 30}, {25}, {5, 20, 45}};
+  for (std::size_t trial = 0; trial < kills_at.size(); ++trial) {
     const fs::path out = dir / "trial" / std::to_string(trial);
     std::vector<std::string> cmd = {bin, "wear", scen.string(), "--out", out.string(), "--quiet"};
-    int kills = trial % 2 == 0 ? 1 : 2;  // odd trials also kill the first resume
-    for (int attempt = 0; attempt < 10; ++attempt) {
-      const pid_t pid = spawn(cmd);
-      if (kills > 0) {
-        std::this_thread::sleep_for(std::chrono::duration<double>(frac(rng) * T));
-        ::kill(pid, SIGKILL);
-        bool by_signal = false;
-        wait_exit(pid, &by_signal);
-        --kills;
-        const long step = checkpoint_step(out);
-        if (by_signal && step > 0 && step < final_step) ++killed_mid_run;
-        // result files appear complete or not at all: any one present equals the reference
-        for (const char* f : result_files) {
-          if (fs::exists(out / f) && step == final_step) {
-            EXPECT_EQ(slurp(out / f), slurp(ref / f)) << f;
-          }
-        }
-        // resume if there is a checkpoint, otherwise (killed within the first
-        // milliseconds) start again, as a user would
-        if (fs::exists(out / "checkpoint" / "state.txt"))
-          cmd = {bin, "wear", "--resume", out.string(), "--quiet"};
-        continue;
-      }
-      ASSERT_EQ(wait_exit(pid), 0) << "trial " << trial;
-      break;
+    for (long at : kills_at[trial]) {
+      ASSERT_LT(at, final_step - 10);
+      const long step = kill_after_step(spawn(cmd), out, at);
+      ASSERT_GE(step, at) << "trial " << trial << ": the run ended before wear step " << at;
+      ASSERT_LT(step, final_step) << "trial " << trial;
+      // no result file exists before the run is finished, so none can be half-written
+      for (const char* f : result_files) EXPECT_FALSE(fs::exists(out / f)) << "trial " << trial << ": " << f;
+      cmd = {bin, "wear", "--resume", out.string(), "--quiet"};
     }
+    ASSERT_EQ(wait_exit(spawn(cmd)), 0) << "trial " << trial;
     for (const char* f : result_files) EXPECT_EQ(slurp(out / f), slurp(ref / f)) << "trial " << trial << ": " << f;
     // no temporary files are left behind in the result directory
     for (const auto& e : fs::directory_iterator(out))
       EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
   }
-  std::printf("uninterrupted run %.2f s, %ld wear steps; %d SIGKILLs landed inside a run\n", T, final_step,
-              killed_mid_run);
-  EXPECT_GE(killed_mid_run, 3) << "too few kills landed inside the run to test anything";
   // resuming a finished run rewrites the same files
   ASSERT_EQ(wait_exit(spawn({bin, "wear", "--resume", (dir / "trial" / "0").string(), "--quiet"})), 0);
   for (const char* f : result_files) EXPECT_EQ(slurp(dir / "trial" / "0" / f), slurp(ref / f)) << f;
   // a fresh run into a directory holding an unfinished run is refused (exit 2)
   fs::create_directories(dir / "u");
-  const pid_t pid = spawn({bin, "wear", scen.string(), "--out", (dir / "u").string(), "--quiet"});
-  std::this_thread::sleep_for(std::chrono::duration<double>(0.3 * T));
-  ::kill(pid, SIGKILL);
-  wait_exit(pid);
-  if (checkpoint_step(dir / "u") >= 0 && checkpoint_step(dir / "u") < final_step) {
-    EXPECT_EQ(wait_exit(spawn({bin, "wear", scen.string(), "--out", (dir / "u").string(), "--quiet"})), 2);
-  }
+  const long step = kill_after_step(spawn({bin, "wear", scen.string(), "--out", (dir / "u").string(), "--quiet"}),
+                                    dir / "u", 3);
+  ASSERT_GE(step, 3);
+  EXPECT_EQ(wait_exit(spawn({bin, "wear", scen.string(), "--out", (dir / "u").string(), "--quiet"})), 2);
   fs::remove_all(dir);
 }
 
