@@ -90,6 +90,16 @@ foreach(entry ${bad_cli_cases})
                    --wheelset $<TARGET_FILE:wheelset> "--args=${case_args}" "--expect=${case_expect}")
 endforeach()
 
+# --- examples: every examples/*.toml with the commands it documents, shortened ---
+file(GLOB example_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.toml)
+foreach(example ${example_scenarios})
+  get_filename_component(example_name ${example} NAME_WE)
+  add_test(NAME examples.${example_name}
+           COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_example.py
+                   --wheelset $<TARGET_FILE:wheelset> --workdir ${CMAKE_CURRENT_BINARY_DIR}/examples ${example})
+  set_tests_properties(examples.${example_name} PROPERTIES TIMEOUT 600)
+endforeach()
+
 # --- figures ---
 # Figure writer, `wheelset plot`, `wheelset paper` and its report (docs/figures.md).
 wheelset_add_gtest(test_figures unit/test_figures.cpp)
