@@ -47,10 +47,7 @@ int bifurcation_command(const BifurcationOptions& o) {
     require_positive(speeds, "--speeds");
     if (o.direction != "up" && o.direction != "down" && o.direction != "both")
       throw std::invalid_argument("--direction: must be up, down or both");
-    settle = parse_value(o.settle, "time", "--settle");
-    window = parse_value(o.window, "time", "--window");
-    if (!(settle >= 0.0)) throw std::invalid_argument("--settle: must be >= 0");
-    if (!(window > 0.0)) throw std::invalid_argument("--window: must be > 0");
+    parse_run_windows(o.settle, o.window, settle, window);
     if (!o.y0.empty()) y0 = parse_value(o.y0, "length", "--hunting-y0");
     io::prepare_output_directory(o.out);
   } catch (const std::exception& e) {
@@ -66,12 +63,8 @@ int bifurcation_command(const BifurcationOptions& o) {
   ao.settle = settle;
   ao.window = window;
   ao.derail_limit = s.derail_limit;
-  warn_ignored_keys(s, "bifurcation",
-                    keys_ignored_by_grid_commands("--speeds", "each speed runs --settle + --window",
-                                                  "the sweeps start from rest and from --hunting-y0"));
-  warn_ignored_keys(s, "bifurcation",
-                    {{{"integrator.method", "integrator.dt", "integrator.adaptive", "integrator.locate_events"},
-                      "the runs use dopri5 with [integrator] rtol, atol and max_step"}});
+  warn_keys_ignored_by_attractor_runs(s, "bifurcation", "each speed runs --settle + --window",
+                                      "the sweeps start from rest and from --hunting-y0");
   install_interrupt_handler();
   ao.stop = &interrupt_flag();
   const auto dir = std::filesystem::path(o.out);

@@ -77,10 +77,7 @@ int map_command(const MapCliOptions& o) {
       if (!(g >= 0.0)) throw std::invalid_argument("--gpe: every value must be >= 0");
     mo.beta = o.beta.empty() ? s.parameters.beta : parse_value(o.beta, "angle", "--beta");
     if (o.threads < 0) throw std::invalid_argument("--threads: must be >= 0");
-    settle = parse_value(o.settle, "time", "--settle");
-    window = parse_value(o.window, "time", "--window");
-    if (!(settle >= 0.0)) throw std::invalid_argument("--settle: must be >= 0");
-    if (!(window > 0.0)) throw std::invalid_argument("--window: must be > 0");
+    parse_run_windows(o.settle, o.window, settle, window);
     mo.hunting_y0 = o.y0.empty() ? -1.0 : parse_value(o.y0, "length", "--hunting-y0");
     io::prepare_output_directory(o.out);
   } catch (const std::exception& e) {
@@ -94,10 +91,8 @@ int map_command(const MapCliOptions& o) {
   mo.attractor.settle = settle;
   mo.attractor.window = window;
   mo.attractor.derail_limit = s.derail_limit;
-  warn_ignored_keys(s, "map", keys_ignored_by_grid_commands("--speeds", "each point runs --settle + --window",
-                                                            "the runs start from rest and from --hunting-y0"));
-  warn_ignored_keys(s, "map", {{{"integrator.method", "integrator.dt", "integrator.adaptive", "integrator.locate_events"},
-                                "the runs use dopri5 with [integrator] rtol, atol and max_step"}});
+  warn_keys_ignored_by_attractor_runs(s, "map", "each point runs --settle + --window",
+                                      "the runs start from rest and from --hunting-y0");
   install_interrupt_handler();
   mo.attractor.stop = &interrupt_flag();
   const auto dir = std::filesystem::path(o.out);

@@ -133,43 +133,57 @@ json nonlinear_json(const Nonlinear& n) {
   return j;
 }
 
-int stability_command(const StabilityOptions& o) {
+// The command line and the scenario as values; throws std::invalid_argument or
+// ScenarioError naming the option or key.
+struct StabilityInput {
   Scenario s;
   std::vector<double> speeds;
+  double vcr_min = 0.0, vcr_max = 0.0, tol = 0.0;  // v_cr search range and tolerance [m/s]
   std::string param_name;
   std::vector<double> param_values;
-  double vcr_min = 0.0, vcr_max = 0.0, tol = 0.0;
-  try {
-    s = load_scenario(o.scenario);
-    speeds = parse_count_range(o.speeds, "speed", "--speeds");
-    require_positive(speeds, "--speeds");
-    vcr_min = parse_value(o.vcr_min, "speed", "--vcr-min");
-    vcr_max = parse_value(o.vcr_max, "speed", "--vcr-max");
-    tol = parse_value(o.tol, "speed", "--tol");
-    if (!(vcr_min > 0.0)) throw std::invalid_argument("--vcr-min: must be > 0");
-    if (!(vcr_max > vcr_min)) throw std::invalid_argument("--vcr-max: must be larger than --vcr-min");
-    if (!(tol > 0.0)) throw std::invalid_argument("--tol: must be > 0");
-    if (!o.param.empty()) {
-      const auto eq = o.param.find('=');
-      if (eq == std::string::npos) throw std::invalid_argument("--param: expected NAME=A:B:n");
-      param_name = o.param.substr(0, eq);
-      bool known = false;
-      for (const auto& info : parameter_table())
-        if (info.name == param_name) {
-          known = true;
-          param_values = parse_count_range(o.param.substr(eq + 1), std::string(info.dimension).c_str(), "--param");
-          for (double v : param_values) {
-            const std::string why = check_parameter(info, v);
-            if (!why.empty()) throw std::invalid_argument("--param: " + param_name + " = " + fmt(v) + ": " + why);
-          }
-        }
-      if (!known) throw std::invalid_argument("--param: unknown parameter '" + param_name + "'");
+};
+
+StabilityInput parse_stability_input(const StabilityOptions& o) {
+  StabilityInput in;
+  in.s = load_scenario(o.scenario);
+  in.speeds = parse_count_range(o.speeds, "speed", "--speeds");
+  require_positive(in.speeds, "--speeds");
+  in.vcr_min = parse_value(o.vcr_min, "speed", "--vcr-min");
+  in.vcr_max = parse_value(o.vcr_max, "speed", "--vcr-max");
+  in.tol = parse_value(o.tol, "speed", "--tol");
+  if (!(in.vcr_min > 0.0)) throw std::invalid_argument("--vcr-min: must be > 0");
+  if (!(in.vcr_max > in.vcr_min)) throw std::invalid_argument("--vcr-max: must be larger than --vcr-min");
+  if (!(in.tol > 0.0)) throw std::invalid_argument("--tol: must be > 0");
+  if (o.param.empty()) return in;
+  const auto eq = o.param.find('=');
+  if (eq == std::string::npos) throw std::invalid_argument("--param: expected NAME=A:B:n");
+  in.param_name = o.param.substr(0, eq);
+  for (const auto& info : parameter_table()) {
+    if (info.name != in.param_name) continue;
+    in.param_values = parse_count_range(o.param.substr(eq + 1), std::string(info.dimension).c_str(), "--param");
+    for (double v : in.param_values) {
+      const std::string why = check_parameter(info, v);
+      if (!why.empty()) throw std::invalid_argument("--param: " + in.param_name + " = " + fmt(v) + ": " + why);
     }
+    return in;
+  }
+  throw std::invalid_argument("--param: unknown parameter '" + in.param_name + "'");
+}
+
+int stability_command(const StabilityOptions& o) {
+  StabilityInput in;
+  try {
+    in = parse_stability_input(o);
     io::prepare_output_directory(o.out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;
   }
+  const Scenario& s = in.s;
+  const std::vector<double>& speeds = in.speeds;
+  const std::string& param_name = in.param_name;
+  const std::vector<double>& param_values = in.param_values;
+  const double vcr_min = in.vcr_min, vcr_max = in.vcr_max, tol = in.tol;
   warn_ignored_keys(s, "stability",
                     keys_ignored_by_grid_commands("--speeds", "the analyses set their own durations",
                                                   "the analyses start from the centred wheelset"));

@@ -48,4 +48,12 @@ std::vector<IgnoredKeys> keys_ignored_by_grid_commands(const std::string& speeds
           {{"wear.*"}, "only `wheelset wear` reads [wear]"}};
 }
 
+void warn_keys_ignored_by_attractor_runs(const Scenario& s, const std::string& command,
+                                         const std::string& duration_from, const std::string& initial_from) {
+  std::vector<IgnoredKeys> groups = keys_ignored_by_grid_commands("--speeds", duration_from, initial_from);
+  groups.push_back({{"integrator.method", "integrator.dt", "integrator.adaptive", "integrator.locate_events"},
+                    "the runs use dopri5 with [integrator] rtol, atol and max_step"});
+  warn_ignored_keys(s, command, groups);
+}
+
 }  // namespace wheelset::app

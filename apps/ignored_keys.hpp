@@ -25,4 +25,9 @@ std::vector<IgnoredKeys> keys_ignored_by_grid_commands(const std::string& speeds
                                                        const std::string& duration_from,
                                                        const std::string& initial_from);
 
+// The same plus the [integrator] keys that the attractor runs of map and bifurcation do not
+// use (they run dopri5 with rtol, atol and max_step), printed for `command`.
+void warn_keys_ignored_by_attractor_runs(const Scenario& s, const std::string& command,
+                                         const std::string& duration_from, const std::string& initial_from);
+
 }  // namespace wheelset::app

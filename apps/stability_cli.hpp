@@ -38,6 +38,15 @@ inline double parse_value(const std::string& text, const char* kind, const std::
   }
 }
 
+// --settle and --window of the attractor runs (map, bifurcation) [s].
+inline void parse_run_windows(const std::string& settle_text, const std::string& window_text, double& settle,
+                              double& window) {
+  settle = parse_value(settle_text, "time", "--settle");
+  window = parse_value(window_text, "time", "--window");
+  if (!(settle >= 0.0)) throw std::invalid_argument("--settle: must be >= 0");
+  if (!(window > 0.0)) throw std::invalid_argument("--window: must be > 0");
+}
+
 // "A:B:n": n equally spaced values from A to B (n = 1: A alone). A and B in SI or with a unit.
 inline std::vector<double> parse_count_range(const std::string& text, const char* kind, const std::string& option) {
   const auto parts = split_colon(text);
