@@ -232,11 +232,13 @@ void register_analyze(CLI::App& app) {
       "the run's final state (lyapunov.csv). Summary in analysis.json.");
   c->add_option("dir", o->dir, "Output directory of `wheelset run`")->required()->check(CLI::ExistingDirectory);
   c->add_option("--out,-o", o->out, "Where to write (default DIR/analysis)");
-  c->add_option("--from", o->from, "Analyse t >= FROM (s, or with a unit: \"1 s\"; skips the transient)")->capture_default_str();
+  c->add_option("--from", o->from, "Analyse t >= FROM (s, or with a unit: \"1 s\"; skips the transient)")
+      ->type_name("QUANTITY")->capture_default_str();
   c->add_option("--nperseg", o->nperseg, "Welch segment length [samples]")->capture_default_str();
   c->add_option("--columns", o->columns, "Comma-separated columns for the PSD")->capture_default_str();
   c->add_flag("--lyapunov", o->lyapunov, "Also compute the Lyapunov exponents");
-  c->add_option("--lyap-duration", o->lyap_duration, "Averaging time of the exponents (s, or with a unit)")->capture_default_str();
+  c->add_option("--lyap-duration", o->lyap_duration, "Averaging time of the exponents (s, or with a unit)")
+      ->type_name("QUANTITY")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
   c->callback([o]() {

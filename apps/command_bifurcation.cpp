@@ -171,9 +171,12 @@ void register_bifurcation(CLI::App& app) {
   c->add_option("--speeds", o->speeds, "Speeds A:B:step (m/s, or with a unit)")->required();
   c->add_option("--direction", o->direction, "up, down or both")->capture_default_str();
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
-  c->add_option("--settle", o->settle, "Settling time per speed (s, or with a unit)")->capture_default_str();
-  c->add_option("--window", o->window, "Observation window per speed (s, or with a unit)")->capture_default_str();
-  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state (m, or \"9 mm\"; default: delta)");
+  c->add_option("--settle", o->settle, "Settling time per speed (s, or with a unit)")
+      ->type_name("QUANTITY")->capture_default_str();
+  c->add_option("--window", o->window, "Observation window per speed (s, or with a unit)")
+      ->type_name("QUANTITY")->capture_default_str();
+  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state (m, or \"9 mm\"; default: delta)")
+      ->type_name("QUANTITY");
   c->add_flag("--log-progress", o->log_progress, "Print a line per finished speed on stderr (for logs)");
   c->add_flag("--no-branch", o->no_branch, "Skip the continuation branch");
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");

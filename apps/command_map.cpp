@@ -1,4 +1,4 @@
-// `wheelset map SCENARIO --speeds A:B:n --gpe A:B:n [--beta DEG]`: stability map over speed and
+// `wheelset map SCENARIO --speeds A:B:n --gpe A:B:n [--beta "45 deg"]`: stability map over speed and
 // GPE (e_L = e_R = gpe), each point classified from rest and from a hunting state, with the
 // safety flags; and the GPE limit per speed. MODEL.md section 10; docs/stability.md.
 #include <cstdio>
@@ -180,11 +180,15 @@ void register_map(CLI::App& app) {
   c->add_option("scenario", o->scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
   c->add_option("--speeds", o->speeds, "Speeds A:B:n (m/s, or with a unit)")->required();
   c->add_option("--gpe", o->gpe, "GPEs A:B:n (m, or with a unit: \"0 mm:0.5 mm:11\")")->required();
-  c->add_option("--beta", o->beta, "Phase angle between the GPEs, with its unit: \"45 deg\" (default: the scenario's)");
+  c->add_option("--beta", o->beta, "Phase angle between the GPEs, with its unit: \"45 deg\" (default: the scenario's)")
+      ->type_name("QUANTITY");
   c->add_option("--threads,-j", o->threads, "Worker threads (0: all cores)")->capture_default_str();
-  c->add_option("--settle", o->settle, "Settling time per run (s, or with a unit)")->capture_default_str();
-  c->add_option("--window", o->window, "Observation window per run (s, or with a unit)")->capture_default_str();
-  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state (m, or \"9 mm\"; default: delta)");
+  c->add_option("--settle", o->settle, "Settling time per run (s, or with a unit)")
+      ->type_name("QUANTITY")->capture_default_str();
+  c->add_option("--window", o->window, "Observation window per run (s, or with a unit)")
+      ->type_name("QUANTITY")->capture_default_str();
+  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state (m, or \"9 mm\"; default: delta)")
+      ->type_name("QUANTITY");
   c->add_flag("--log-progress", o->log_progress, "Print a line per finished point on stderr (for logs)");
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");

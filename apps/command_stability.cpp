@@ -352,9 +352,12 @@ void register_stability(CLI::App& app) {
       ->check(CLI::ExistingFile);
   c->add_option("--speeds", o->speeds, "Root-locus speeds A:B:n (m/s, or with a unit)")->capture_default_str();
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
-  c->add_option("--vcr-min", o->vcr_min, "Lower end of the v_cr search (m/s, or \"150 km/h\")")->capture_default_str();
-  c->add_option("--vcr-max", o->vcr_max, "Upper end of the v_cr search (m/s, or with a unit)")->capture_default_str();
-  c->add_option("--tol", o->tol, "v_cr bisection tolerance (m/s, or with a unit)")->capture_default_str();
+  c->add_option("--vcr-min", o->vcr_min, "Lower end of the v_cr search (m/s, or \"150 km/h\")")
+      ->type_name("QUANTITY")->capture_default_str();
+  c->add_option("--vcr-max", o->vcr_max, "Upper end of the v_cr search (m/s, or with a unit)")
+      ->type_name("QUANTITY")->capture_default_str();
+  c->add_option("--tol", o->tol, "v_cr bisection tolerance (m/s, or with a unit)")
+      ->type_name("QUANTITY")->capture_default_str();
   c->add_flag("--log-progress", o->log_progress, "Print a line per finished --param value on stderr (for logs)");
   c->add_flag("--nonlinear", o->nonlinear, "Also compute v_lim (continuation and ramp-down, e = 0)");
   c->add_option("--param", o->param,
