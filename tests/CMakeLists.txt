@@ -73,6 +73,7 @@ set(bad_cli_cases
   "missing_file|run {dir}/nope.toml --out {out}|nope.toml"
   "directory_as_scenario|run {dir} --out {out}|not a regular file"
   "output_cannot_be_created|run --out /proc/1/wheelset-out|/proc/1/wheelset-out"
+  "wear_output_cannot_be_created|wear ${PROJECT_SOURCE_DIR}/examples/wear_measured_profile.toml --out /proc/1/wheelset-out|/proc/1/wheelset-out"
   "unknown_option|run --bogus|--bogus"
   "no_subcommand||subcommand is required"
   "wear_resume_without_checkpoint|wear --resume {dir}|no wear checkpoint"

@@ -306,7 +306,11 @@ WearRunReport run_wear(const WearRunOptions& o) {
     const std::string text = read_text(o.scenario);
     s = parse_scenario(text, o.scenario);
     validate_for_wear(s);
-    io::prepare_output_directory(o.out_dir);
+    try {
+      io::prepare_output_directory(o.out_dir);
+    } catch (const std::runtime_error& e) {
+      throw ScenarioError(e.what());  // an --out that cannot be used is bad input, like a bad key
+    }
     std::error_code ec;
     if (fs::exists(P.state(), ec)) {
       WearState old;

@@ -39,7 +39,8 @@ struct WearRunReport {
   WearState state;              // final state
 };
 
-// Throws ScenarioError (bad scenario, resume of a directory without a checkpoint) or
+// Throws ScenarioError (bad scenario, an output directory that cannot be created, resume of
+// a directory without a checkpoint) or
 // std::runtime_error (I/O) with a one-line message.
 WearRunReport run_wear(const WearRunOptions& options);
 
