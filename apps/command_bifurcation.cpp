@@ -87,7 +87,7 @@ int bifurcation_command(const BifurcationOptions& o) {
       all.insert(all.end(), down.begin(), down.end());
     }
     bar.finish();
-    const bool stopped = interrupted();
+    bool stopped = interrupted();  // read at fixed points, so that files and summary agree
     std::string diag =
         "direction,speed,max_abs_y,flange_fraction,hunting,section_points,max_YQ,max_SumY,lift,derailed\n";
     std::string sec = "direction,speed,section,t";
@@ -123,6 +123,7 @@ int bifurcation_command(const BifurcationOptions& o) {
         co.stop = &interrupt_flag();
         const ContinuationResult c = continue_hunting_cycle(p, lin, co);
         if (interrupted()) {
+          stopped = true;
           j["status"] = "interrupted";
           j["interrupted"] = {{"speeds_done", all.size()}, {"speeds_total", total}, {"stage", "continuation branch"}};
         }
@@ -139,9 +140,9 @@ int bifurcation_command(const BifurcationOptions& o) {
     }
     io::write_file_atomically((dir / "bifurcation.csv").string(), diag);
     io::write_file_atomically((dir / "poincare.csv").string(), sec);
-    if (!branch.empty() && !interrupted()) io::write_file_atomically((dir / "branch.csv").string(), branch);
+    if (!branch.empty() && !stopped) io::write_file_atomically((dir / "branch.csv").string(), branch);
     io::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
-    if (interrupted()) {
+    if (stopped) {
       std::fprintf(stderr, "wheelset: interrupted after %zu of %zu speeds; wrote the finished ones to %s\n",
                    all.size(), total, o.out.c_str());
       return exit_interrupted;

@@ -107,9 +107,9 @@ int map_command(const MapCliOptions& o) {
       if (o.log_progress) std::fprintf(stderr, "map: %s\n", what.c_str());
     });
     bar.finish();
-    const bool stopped = interrupted();
     const FinishedPart finished = finished_part(grid, mo);
     points_done = finished.points.size();
+    const bool stopped = points_done < grid.size();  // a signal after the last point stops nothing
     const auto& map = finished.points;
     std::string csv =
         "speed,gpe,beta,class,max_abs_y,flange_fraction,max_YQ,max_SumY,lift,flag_YQ,flag_SumY,flag_lift,"
