@@ -1,14 +1,17 @@
-// `wheelset map SCENARIO --speeds A:B:n --gpe A:B:n [--beta DEG]`: stability map over speed and
+// `wheelset map SCENARIO --speeds A:B:n --gpe A:B:n [--beta "45 deg"]`: stability map over speed and
 // GPE (e_L = e_R = gpe), each point classified from rest and from a hunting state, with the
 // safety flags; and the GPE limit per speed. MODEL.md section 10; docs/stability.md.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <mutex>
 #include <string>
 #include <thread>
 
 #include "commands.hpp"
+#include "ignored_keys.hpp"
+#include "interrupt.hpp"
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
@@ -28,15 +31,42 @@ struct MapCliOptions {
   std::string speeds, gpe;
   std::string beta;           // empty: the scenario's beta
   int threads = 0;            // 0: all cores
-  double settle = 3.0, window = 2.0;  // [s]
-  double y0 = -1.0;
-  bool quiet = false, no_progress = false;
+  std::string settle = "3 s", window = "2 s";
+  std::string y0;             // empty: delta
+  bool quiet = false, no_progress = false, log_progress = false;
   bool plot = false;  // --plot (issue: figures; docs/figures.md)
 };
+
+// After an interruption: the finished points (for map.csv), and the speeds whose points are
+// all finished (for gpe_limit.csv, whose limit needs every GPE of the speed).
+struct FinishedPart {
+  std::vector<MapPoint> points, whole_speeds;
+  MapOptions whole_speeds_grid;
+};
+
+FinishedPart finished_part(const std::vector<MapPoint>& all, const MapOptions& mo) {
+  FinishedPart f;
+  f.whole_speeds_grid = mo;
+  f.whole_speeds_grid.speeds.clear();
+  const std::size_t ng = mo.gpes.size();
+  for (std::size_t i = 0; i < mo.speeds.size(); ++i) {
+    bool whole = true;
+    for (std::size_t k = 0; k < ng; ++k) {
+      const MapPoint& q = all[i * ng + k];
+      if (q.cls.empty()) whole = false;
+      else f.points.push_back(q);
+    }
+    if (!whole) continue;
+    f.whole_speeds_grid.speeds.push_back(mo.speeds[i]);
+    f.whole_speeds.insert(f.whole_speeds.end(), all.begin() + long(i * ng), all.begin() + long((i + 1) * ng));
+  }
+  return f;
+}
 
 int map_command(const MapCliOptions& o) {
   Scenario s;
   MapOptions mo;
+  double settle = 0.0, window = 0.0;
   try {
     s = load_scenario(o.scenario);
     mo.speeds = parse_count_range(o.speeds, "speed", "--speeds");
@@ -44,9 +74,10 @@ int map_command(const MapCliOptions& o) {
     mo.gpes = parse_count_range(o.gpe, "length", "--gpe");
     for (double g : mo.gpes)
       if (!(g >= 0.0)) throw std::invalid_argument("--gpe: every value must be >= 0");
-    mo.beta = o.beta.empty() ? s.parameters.beta : parse_degrees(o.beta, "--beta");
+    mo.beta = o.beta.empty() ? s.parameters.beta : parse_value(o.beta, "angle", "--beta");
     if (o.threads < 0) throw std::invalid_argument("--threads: must be >= 0");
-    if (!(o.settle >= 0.0) || !(o.window > 0.0)) throw std::invalid_argument("--settle/--window: must be >= 0 / > 0");
+    parse_run_windows(o.settle, o.window, settle, window);
+    mo.hunting_y0 = o.y0.empty() ? -1.0 : parse_value(o.y0, "length", "--hunting-y0");
     io::prepare_output_directory(o.out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
@@ -56,27 +87,43 @@ int map_command(const MapCliOptions& o) {
   mo.attractor.flow.rtol = s.integrator.rtol;
   mo.attractor.flow.atol = s.integrator.atol;
   mo.attractor.flow.max_step = s.integrator.max_step;
-  mo.attractor.settle = o.settle;
-  mo.attractor.window = o.window;
+  mo.attractor.settle = settle;
+  mo.attractor.window = window;
   mo.attractor.derail_limit = s.derail_limit;
-  mo.hunting_y0 = o.y0;
+  warn_keys_ignored_by_attractor_runs(s, "map", "each point runs --settle + --window",
+                                      "the runs start from rest and from --hunting-y0");
+  install_interrupt_handler();
+  mo.attractor.stop = &interrupt_flag();
   const auto dir = std::filesystem::path(o.out);
+  std::size_t points_done = 0;
   try {
     ProgressBar bar("map", !o.no_progress && stderr_is_terminal());
     std::mutex mtx;
-    const auto map = stability_map(s.parameters, mo, [&](std::size_t done, std::size_t total) {
+    const auto grid = stability_map(s.parameters, mo, [&](std::size_t done, std::size_t total) {
       std::lock_guard<std::mutex> lock(mtx);
-      bar.update(double(done) / double(total), std::to_string(done) + "/" + std::to_string(total) + " points");
+      const std::string what = std::to_string(done) + "/" + std::to_string(total) + " points";
+      bar.update(double(done) / double(total), what);
+      if (o.log_progress) std::fprintf(stderr, "map: %s\n", what.c_str());
     });
     bar.finish();
-    const auto limits = gpe_limits(map, mo);
+    const FinishedPart finished = finished_part(grid, mo);
+    points_done = finished.points.size();
+    const bool stopped = points_done < grid.size();  // a signal after the last point stops nothing
+    const auto& map = finished.points;
+    const auto limits = gpe_limits(finished.whole_speeds, finished.whole_speeds_grid);
     io::write_map_csv((dir / "map.csv").string(), map);
     io::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
-    io::write_map_summary_json((dir / "summary.json").string(),
-                               {s.source, s.name, mo, sumy_limit(s.parameters), mo.threads, limits, std::nullopt});
+    io::MapSummary summary{s.source, s.name, {stopped, "points", points_done, grid.size(), ""}, mo,
+                           sumy_limit(s.parameters), mo.threads, limits, std::nullopt};
+    io::write_map_summary_json((dir / "summary.json").string(), summary);
+    if (stopped) {
+      std::fprintf(stderr, "wheelset: interrupted after %zu of %zu points; wrote the finished ones to %s\n",
+                   points_done, grid.size(), o.out.c_str());
+      return exit_interrupted;
+    }
     if (!o.quiet) {
       std::printf("wheelset map: %zu points (%zu speeds x %zu GPEs, beta = %g deg) on %d threads\n", map.size(),
-                  mo.speeds.size(), mo.gpes.size(), mo.beta * 180.0 / 3.14159265358979323846, mo.threads);
+                  mo.speeds.size(), mo.gpes.size(), mo.beta * 180.0 / std::numbers::pi, mo.threads);
       for (const GpeLimit& g : limits) {
         if (g.any)
           std::printf("  v = %8.3f m/s: GPE limit %.4g mm (next %s)\n", g.speed, g.gpe_limit * 1e3, g.limited_by.c_str());
@@ -86,8 +133,8 @@ int map_command(const MapCliOptions& o) {
       std::printf("  wrote %s/{map.csv,gpe_limit.csv,summary.json}\n", o.out.c_str());
     }
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
-    return exit_input_error;
+    std::fprintf(stderr, "wheelset: error: map: %s\n", e.what());
+    return exit_computation_failed;
   }
   return exit_ok;
 }
@@ -106,11 +153,16 @@ void register_map(CLI::App& app) {
   c->add_option("scenario", o->scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
   c->add_option("--speeds", o->speeds, "Speeds A:B:n (m/s, or with a unit)")->required();
   c->add_option("--gpe", o->gpe, "GPEs A:B:n (m, or with a unit: \"0 mm:0.5 mm:11\")")->required();
-  c->add_option("--beta", o->beta, "Phase angle between the GPEs [deg] (default: the scenario's)");
+  c->add_option("--beta", o->beta, "Phase angle between the GPEs, with its unit: \"45 deg\" (default: the scenario's)")
+      ->type_name("QUANTITY");
   c->add_option("--threads,-j", o->threads, "Worker threads (0: all cores)")->capture_default_str();
-  c->add_option("--settle", o->settle, "Settling time per run [s]")->capture_default_str();
-  c->add_option("--window", o->window, "Observation window per run [s]")->capture_default_str();
-  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state [m] (default: delta)");
+  c->add_option("--settle", o->settle, "Settling time per run (s, or with a unit)")
+      ->type_name("QUANTITY")->capture_default_str();
+  c->add_option("--window", o->window, "Observation window per run (s, or with a unit)")
+      ->type_name("QUANTITY")->capture_default_str();
+  c->add_option("--hunting-y0", o->y0, "Lateral offset of the hunting start state (m, or \"9 mm\"; default: delta)")
+      ->type_name("QUANTITY");
+  c->add_flag("--log-progress", o->log_progress, "Print a line per finished point on stderr (for logs)");
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");

@@ -1,6 +1,6 @@
 #pragma once
 // Command-line helpers shared by the stability commands (`stability`, `bifurcation`, `map`,
-// `analyze`): ranges of speeds and GPEs, numbers in messages.
+// `analyze`): quantities, ranges of speeds and GPEs, numbers in messages.
 // Bad input throws std::invalid_argument with a message naming the option.
 
 #include <cmath>
@@ -27,16 +27,25 @@ inline std::vector<std::string> split_colon(const std::string& text) {
   return parts;
 }
 
+// A quantity on the command line, by the scenario file's rule (input/units.hpp): a bare
+// number is SI, a unit must fit the kind, an angle needs its unit.
 inline double parse_value(const std::string& text, const char* kind, const std::string& option) {
   try {
-    // a plain number is SI; a number with a unit must fit the kind
-    const units::Quantity q = units::parse_quantity(text);
-    const double v = q.dimension == units::Dimension{} ? q.value : units::parse_as(text, kind);
+    const double v = units::parse_as(text, kind);
     if (!std::isfinite(v)) throw std::invalid_argument("not finite");
     return v;
   } catch (const std::exception& e) {
     throw std::invalid_argument(option + ": '" + text + "': " + e.what());
   }
+}
+
+// --settle and --window of the attractor runs (map, bifurcation) [s].
+inline void parse_run_windows(const std::string& settle_text, const std::string& window_text, double& settle,
+                              double& window) {
+  settle = parse_value(settle_text, "time", "--settle");
+  window = parse_value(window_text, "time", "--window");
+  if (!(settle >= 0.0)) throw std::invalid_argument("--settle: must be >= 0");
+  if (!(window > 0.0)) throw std::invalid_argument("--window: must be > 0");
 }
 
 // "A:B:n": n equally spaced values from A to B (n = 1: A alone). A and B in SI or with a unit.
@@ -78,17 +87,6 @@ inline std::vector<double> parse_step_range(const std::string& text, const char*
 inline void require_positive(const std::vector<double>& v, const std::string& option) {
   for (double x : v)
     if (!(x > 0.0)) throw std::invalid_argument(option + ": every value must be > 0");
-}
-
-// An angle given as a plain number is in degrees (the options say DEG); "0.5 rad" also works.
-inline double parse_degrees(const std::string& text, const std::string& option) {
-  try {
-    const units::Quantity q = units::parse_quantity(text);
-    if (q.dimension == units::Dimension{}) return q.value * 3.14159265358979323846 / 180.0;
-    return units::parse_as(text, "angle");
-  } catch (const std::exception& e) {
-    throw std::invalid_argument(option + ": '" + text + "': " + e.what());
-  }
 }
 
 // A number in a message, as the result files write it (so that it can be looked up there).

@@ -21,6 +21,8 @@ wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
 wheelset_add_gtest(test_cli unit/test_cli.cpp)
 # result files: number format, CSV reader, one round trip per file kind
 wheelset_add_gtest(test_results unit/test_results.cpp)
+wheelset_add_gtest(test_cli_interrupt unit/test_cli_interrupt.cpp)
+target_link_libraries(test_cli_interrupt PRIVATE nlohmann_json::nlohmann_json)
 # --- wear: add below ---
 wheelset_add_gtest(test_wear unit/test_wear_profile.cpp unit/test_wear_work.cpp unit/test_wear_loop.cpp)
 wheelset_add_gtest(test_wear_resume unit/test_wear_resume.cpp)
@@ -74,10 +76,14 @@ set(bad_cli_cases
   "missing_file|run {dir}/nope.toml --out {out}|nope.toml"
   "directory_as_scenario|run {dir} --out {out}|not a regular file"
   "output_cannot_be_created|run --out /proc/1/wheelset-out|/proc/1/wheelset-out"
+  "wear_output_cannot_be_created|wear ${PROJECT_SOURCE_DIR}/examples/wear_measured_profile.toml --out /proc/1/wheelset-out|/proc/1/wheelset-out"
   "unknown_option|run --bogus|--bogus"
   "no_subcommand||subcommand is required"
   "wear_resume_without_checkpoint|wear --resume {dir}|no wear checkpoint"
-  "wear_resume_missing_directory|wear --resume {dir}/nothing-here|nothing-here")
+  "wear_resume_missing_directory|wear --resume {dir}/nothing-here|nothing-here"
+  "bare_angle_on_command_line|map ${PROJECT_SOURCE_DIR}/examples/stability_gpe_map.toml --speeds 20:30:2 --gpe 0:1e-3:2 --beta 45 --out {out}|--beta: '45': a bare number is ambiguous for an angle"
+  "unit_mismatch_on_command_line|stability ${PROJECT_SOURCE_DIR}/examples/stability_paper_defaults.toml --vcr-min 150kg --out {out}|--vcr-min: '150kg': '150kg' is not a speed"
+  "bare_angle_in_param_study|stability ${PROJECT_SOURCE_DIR}/examples/stability_paper_defaults.toml --param beta=0:3:4 --out {out}|--param: '3': a bare number is ambiguous")
 foreach(entry ${bad_cli_cases})
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 case_name)
@@ -86,6 +92,16 @@ foreach(entry ${bad_cli_cases})
   add_test(NAME bad_input.cli.${case_name}
            COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/check_bad_input.py
                    --wheelset $<TARGET_FILE:wheelset> "--args=${case_args}" "--expect=${case_expect}")
+endforeach()
+
+# --- examples: every examples/*.toml with the commands it documents, shortened ---
+file(GLOB example_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*.toml)
+foreach(example ${example_scenarios})
+  get_filename_component(example_name ${example} NAME_WE)
+  add_test(NAME examples.${example_name}
+           COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/examples/run_example.py
+                   --wheelset $<TARGET_FILE:wheelset> --workdir ${CMAKE_CURRENT_BINARY_DIR}/examples ${example})
+  set_tests_properties(examples.${example_name} PROPERTIES TIMEOUT 600)
 endforeach()
 
 # --- figures ---

@@ -15,6 +15,14 @@ json marks_json(const std::vector<SpeedMark>& marks) {
   return a;
 }
 
+void put_progress(json& j, const SweepProgress& p) {
+  j["status"] = p.interrupted ? "interrupted" : "complete";
+  if (!p.interrupted) return;
+  json where = {{p.unit + "_done", p.done}, {p.unit + "_total", p.total}};
+  if (!p.stage.empty()) where["stage"] = p.stage;
+  j["interrupted"] = where;
+}
+
 }  // namespace
 
 void write_map_summary_json(const std::string& path, const MapSummary& s) {
@@ -22,6 +30,7 @@ void write_map_summary_json(const std::string& path, const MapSummary& s) {
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}};
+  put_progress(j, s.progress);
   j["grid"] = {{"speeds", mo.speeds.size()}, {"speed_from", mo.speeds.front()}, {"speed_to", mo.speeds.back()},
                {"gpes", mo.gpes.size()},     {"gpe_from", mo.gpes.front()},     {"gpe_to", mo.gpes.back()},
                {"beta", mo.beta}};
@@ -44,6 +53,7 @@ void write_sweep_summary_json(const std::string& path, const SweepSummary& s) {
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}};
+  put_progress(j, s.progress);
   j["section"] = s.forced ? "stroboscopic at the rotation period" : "ydot = 0, y > 0";
   j["settle"] = s.settle;
   j["window"] = s.window;

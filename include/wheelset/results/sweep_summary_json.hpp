@@ -21,8 +21,17 @@ struct SpeedMark {
   std::string label;
 };
 
+// How far a sweep got: "complete", or "interrupted" after `done` of `total` units.
+struct SweepProgress {
+  bool interrupted = false;
+  std::string unit = "points";  // what done and total count: "points", "speeds"
+  std::size_t done = 0, total = 0;
+  std::string stage;            // the stage it stopped in ("" for none)
+};
+
 struct MapSummary {
   std::string source, name;          // of the scenario
+  SweepProgress progress;
   MapOptions options;                // grid, beta, settle and window
   double sumy_limit = 0.0;           // [N] (docs/model.md §10)
   std::optional<int> threads;        // worker threads used
@@ -33,6 +42,7 @@ void write_map_summary_json(const std::string& path, const MapSummary& s);
 
 struct SweepSummary {
   std::string source, name;  // of the scenario
+  SweepProgress progress;
   bool forced = false;       // a GPE: stroboscopic section, else ydot = 0
   double settle = 0.0, window = 0.0;  // per speed [s]
   std::optional<ContinuationResult> branch;  // the continued hunting cycle (its summary only)
