@@ -1,7 +1,7 @@
 // `wheelset analyze DIR`: signal analysis of a run's output (DIR/timeseries.csv and
 // DIR/summary.json of `wheelset run`): Welch PSD, Poincare section, phase portrait and, with
 // --lyapunov, the Lyapunov exponents (Benettin) from the run's final state, which tell
-// periodic, quasi-periodic and chaotic motion apart. MODEL.md section 10; docs/stability.md.
+// periodic, quasi-periodic and chaotic motion apart. docs/model.md §10; docs/stability.md.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -40,7 +40,7 @@ struct AnalyzeOptions {
   bool lyapunov = false;
   std::string lyap_duration = "50 s";
   bool quiet = false;
-  bool plot = false;  // --plot (issue: figures; docs/figures.md)
+  bool plot = false;  // --plot (docs/figures.md)
 };
 
 int analyze_command(const AnalyzeOptions& o) {
@@ -161,7 +161,7 @@ void register_analyze(CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   CLI::App* c = app.add_subcommand(
       "analyze",
-      "Signal analysis of a `wheelset run` output directory (MODEL.md section 10, docs/stability.md):\n"
+      "Signal analysis of a `wheelset run` output directory (docs/model.md §10, docs/stability.md):\n"
       "Welch PSD (psd.csv), Poincare section (poincare.csv: stroboscopic for e != 0, ydot = 0 for\n"
       "e = 0), phase portrait (phase_portrait.csv) and, with --lyapunov, the Lyapunov exponents from\n"
       "the run's final state (lyapunov.csv). Summary in analysis.json.");
@@ -175,7 +175,7 @@ void register_analyze(CLI::App& app) {
   c->add_option("--lyap-duration", o->lyap_duration, "Averaging time of the exponents (s, or with a unit)")
       ->type_name("QUANTITY")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
-  add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
+  add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
   c->callback([o]() {
     int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
     if (code == 0) code = analyze_command(*o);

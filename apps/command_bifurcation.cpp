@@ -1,7 +1,7 @@
 // `wheelset bifurcation SCENARIO --speeds A:B:step --direction up|down|both`: brute-force
 // bifurcation diagram (each speed continues from the previous speed's end state) plus, for
 // e = 0, the continuation branch of the hunting cycle with its stable and unstable parts.
-// MODEL.md section 10; docs/stability.md lists the columns.
+// docs/model.md §10; docs/stability.md lists the columns.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -36,7 +36,7 @@ struct BifurcationOptions {
   std::string y0;  // empty: delta
   bool no_branch = false;
   bool quiet = false, no_progress = false, log_progress = false;
-  bool plot = false;  // --plot (issue: figures; docs/figures.md)
+  bool plot = false;  // --plot (docs/figures.md)
 };
 
 int bifurcation_command(const BifurcationOptions& o) {
@@ -134,7 +134,7 @@ void register_bifurcation(CLI::App& app) {
   auto o = std::make_shared<BifurcationOptions>();
   CLI::App* c = app.add_subcommand(
       "bifurcation",
-      "Bifurcation diagram over speed (MODEL.md section 10, docs/stability.md): per speed the max |y|\n"
+      "Bifurcation diagram over speed (docs/model.md §10, docs/stability.md): per speed the max |y|\n"
       "and the Poincare section points of the attractor reached from the previous speed's end state\n"
       "(up: from rest, re-seeded with the 1 um rest offset once the motion has decayed below it;\n"
       "down: from a hunting state). Writes DIR/bifurcation.csv, DIR/poincare.csv and,\n"
@@ -153,7 +153,7 @@ void register_bifurcation(CLI::App& app) {
   c->add_flag("--no-branch", o->no_branch, "Skip the continuation branch");
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
-  add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
+  add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
   c->callback([o]() {
     int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
     if (code == 0) code = bifurcation_command(*o);

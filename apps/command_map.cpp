@@ -1,6 +1,6 @@
 // `wheelset map SCENARIO --speeds A:B:n --gpe A:B:n [--beta "45 deg"]`: stability map over speed and
 // GPE (e_L = e_R = gpe), each point classified from rest and from a hunting state, with the
-// safety flags; and the GPE limit per speed. MODEL.md section 10; docs/stability.md.
+// safety flags; and the GPE limit per speed. docs/model.md §10; docs/stability.md.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -34,7 +34,7 @@ struct MapCliOptions {
   std::string settle = "3 s", window = "2 s";
   std::string y0;             // empty: delta
   bool quiet = false, no_progress = false, log_progress = false;
-  bool plot = false;  // --plot (issue: figures; docs/figures.md)
+  bool plot = false;  // --plot (docs/figures.md)
 };
 
 // After an interruption: the finished points (for map.csv), and the speeds whose points are
@@ -145,7 +145,7 @@ void register_map(CLI::App& app) {
   auto o = std::make_shared<MapCliOptions>();
   CLI::App* c = app.add_subcommand(
       "map",
-      "Stability map over speed and GPE (e_L = e_R = GPE) at a phase angle beta (MODEL.md section 10,\n"
+      "Stability map over speed and GPE (e_L = e_R = GPE) at a phase angle beta (docs/model.md §10,\n"
       "docs/stability.md). Each point is run from rest and from a hunting state and classified\n"
       "stable / forced_flange / bistable / hunting / derailed, with the flags Y/Q > 0.8,\n"
       "SumY > 10 kN + 2 N0/3 and wheel lift. Writes DIR/map.csv, DIR/gpe_limit.csv (per speed the\n"
@@ -166,7 +166,7 @@ void register_map(CLI::App& app) {
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
-  add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
+  add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
   c->callback([o]() {
     int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
     if (code == 0) code = map_command(*o);

@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "ignored_keys.hpp"
-#include "plot_after.hpp"  // --plot (issue: figures)
+#include "plot_after.hpp"  // --plot (docs/figures.md)
 #include "interrupt.hpp"
 #include "progress_bar.hpp"
 #include "wheelset/analysis/simulation.hpp"
@@ -24,7 +24,7 @@ struct RunOptions {
   std::string out = "out/run";
   bool quiet = false;
   bool no_progress = false;
-  bool plot = false;  // --plot (issue: figures; docs/figures.md)
+  bool plot = false;  // --plot (docs/figures.md)
 };
 
 int run_command(const RunOptions& o) {
@@ -101,11 +101,11 @@ void register_run(CLI::App& app) {
   run->add_option("--out,-o", opts->out, "Output directory (created if missing)")->capture_default_str();
   run->add_flag("--quiet,-q", opts->quiet, "Do not print the summary");
   run->add_flag("--no-progress", opts->no_progress, "Never show the progress bar");
-  add_plot_flag(run, opts->plot);  // --plot (issue: figures; docs/figures.md)
+  add_plot_flag(run, opts->plot);  // --plot (docs/figures.md)
   run->callback([opts]() {
-    int code = opts->plot ? plot_preflight() : 0;  // --plot: no gnuplot, no run (issue: figures)
+    int code = opts->plot ? plot_preflight() : 0;  // --plot: no gnuplot, no run
     if (code == 0) code = run_command(*opts);
-    if (code == 0 && opts->plot) code = plot_after(opts->out, opts->quiet);  // --plot (issue: figures)
+    if (code == 0 && opts->plot) code = plot_after(opts->out, opts->quiet);  // --plot (docs/figures.md)
     if (code != 0) throw CLI::RuntimeError(code);
   });
 }

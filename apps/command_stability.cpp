@@ -2,7 +2,7 @@
 // (root locus, v_cr, hunting frequency, critical mode), the forced response's Floquet
 // multipliers and v_cr(e) when the scenario has a GPE, optionally the nonlinear critical
 // speed v_lim by continuation and by a speed ramp, and parameter studies.
-// MODEL.md section 10; docs/stability.md.
+// docs/model.md §10; docs/stability.md.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -44,7 +44,7 @@ struct StabilityOptions {
   bool nonlinear = false;
   std::string param;                        // NAME=A:B:n
   bool quiet = false, no_progress = false, log_progress = false;
-  bool plot = false;  // --plot (issue: figures; docs/figures.md)
+  bool plot = false;  // --plot (docs/figures.md)
 };
 
 using json = nlohmann::ordered_json;
@@ -308,7 +308,7 @@ void register_stability(CLI::App& app) {
   auto o = std::make_shared<StabilityOptions>();
   CLI::App* c = app.add_subcommand(
       "stability",
-      "Linear and nonlinear stability (MODEL.md section 10, docs/stability.md). Writes DIR/eigen.csv\n"
+      "Linear and nonlinear stability (docs/model.md §10, docs/stability.md). Writes DIR/eigen.csv\n"
       "(root locus of the centred wheelset with e = 0: speed, mode, re, im, frequency_hz,\n"
       "damping_ratio) and DIR/summary.json (v_cr, hunting_frequency_hz, critical mode). With a GPE\n"
       "in the scenario also DIR/floquet.csv and v_cr(e) of the forced response; with --nonlinear\n"
@@ -331,7 +331,7 @@ void register_stability(CLI::App& app) {
                 "Parameter study NAME=A:B:n, e.g. s_y=1e5:4e6:20 or \"beta=0 deg:180 deg:7\" (an angle needs its unit)");
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
-  add_plot_flag(c, o->plot);  // --plot (issue: figures; docs/figures.md)
+  add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
   c->callback([o]() {
     int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
     if (code == 0) code = stability_command(*o);

@@ -1,5 +1,5 @@
 // `wheelset wear SCENARIO.toml --out DIR` / `wheelset wear --resume DIR`: the
-// wear-dynamics loop of MODEL.md section 8 (docs/wear.md).
+// wear-dynamics loop of docs/model.md §8 (docs/wear.md).
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -23,7 +23,7 @@ struct WearOptions {
   std::string resume;
   bool quiet = false;
   bool no_progress = false;
-  bool plot = false;  // --plot (issue: figures; docs/figures.md)
+  bool plot = false;  // --plot (docs/figures.md)
 };
 
 int wear_command(const WearOptions& o) {
@@ -100,7 +100,7 @@ void register_wear(CLI::App& app) {
   auto opts = std::make_shared<WearOptions>();
   CLI::App* cmd = app.add_subcommand(
       "wear",
-      "Circumferential wear of both wheels and its feedback on the dynamics (MODEL.md section 8):\n"
+      "Circumferential wear of both wheels and its feedback on the dynamics (docs/model.md §8):\n"
       "simulate with frozen radius profiles, average the frictional work per segment over\n"
       "[wear] n_rev revolutions, wear the profiles by an adaptive step (largest depth per step\n"
       "[wear] max_depth_per_step), repeat to [wear] distance. Writes DIR/wear_history.csv,\n"
@@ -115,7 +115,7 @@ void register_wear(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success (no summary, no progress bar)");
   cmd->add_flag("--no-progress", opts->no_progress, "Never show the progress bar (distance, rate, time left)");
-  add_plot_flag(cmd, opts->plot);  // --plot (issue: figures; docs/figures.md)
+  add_plot_flag(cmd, opts->plot);  // --plot (docs/figures.md)
   cmd->callback([opts]() {
     int code = opts->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
     if (code == 0) code = wear_command(*opts);

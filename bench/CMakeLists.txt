@@ -1,4 +1,4 @@
-# Benchmarks (issue: speed). Built with -DWHEELSET_BUILD_BENCH=ON; run by bench/compare
+# Benchmarks. Built with -DWHEELSET_BUILD_BENCH=ON; run by bench/compare
 # and bench/run-micro. They measure, they do not assert: targets are judged from their
 # output (docs/performance.md), never by timed unit tests.
 find_package(benchmark REQUIRED)
@@ -10,6 +10,6 @@ target_link_libraries(bench_micro PRIVATE wheelset_core benchmark::benchmark ben
 add_executable(bench_compare compare.cpp floor_rk4.cpp)
 target_link_libraries(bench_compare PRIVATE wheelset_core Boost::headers)
 
-# --- wear (issue: circumferential wear): the paper's wear case per 1,000 km; bench/wear_bench
+# Wear: the paper's wear case per 1,000 km; bench/wear_bench
 add_executable(bench_wear wear_bench.cpp)
 target_link_libraries(bench_wear PRIVATE wheelset_core benchmark::benchmark benchmark::benchmark_main)

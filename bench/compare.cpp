@@ -4,7 +4,7 @@
 //
 //   bench_compare [--t-end S] [--target E] [--json FILE]
 //
-// Scenario: MODEL.md defaults with e_L = e_R = 0.2 mm, beta = 45 deg, v = 25 m/s,
+// Scenario: default parameters (docs/model.md §2) with e_L = e_R = 0.2 mm, beta = 45 deg, v = 25 m/s,
 // y(0) = 1 mm (the paper's Fig. 8 case; smooth, no flange contact, so every method,
 // including those without event location, is on equal terms).
 // Error: max over components of |x(t_end) - x_ref(t_end)| / max_t |x_ref|.

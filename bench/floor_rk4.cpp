@@ -1,4 +1,4 @@
-// The floor: classic RK4 on the same equations (MODEL.md sections 3-7), written out by
+// The floor: classic RK4 on the same equations (docs/model.md §3-7), written out by
 // hand in one function with plain doubles, no abstractions, constants folded. Round
 // wheels only. Used by bench_compare to measure what the library's layering costs.
 #include "floor_rk4.hpp"

@@ -132,7 +132,7 @@ std::vector<Section> schema() {
                         [](Scenario& s, double v) { s.output_interval = v; }, {}, positive});
   sections.push_back(out);
 
-  // --- wear (issue: circumferential wear; docs/wear.md). k_w, rho, c, n_seg are read
+  // [wear] (docs/wear.md). k_w, rho, c, n_seg are read
   // from [parameters] only; this section holds the settings of the wear loop.
   Section wear{"wear", {}};
   auto at_least = [](int lo) {
@@ -168,7 +168,7 @@ std::vector<Section> schema() {
                            },
                            {}});
   }
-  // the wear constants are parameters (MODEL.md section 2): one place only, with a pointer
+  // the wear constants are parameters (docs/model.md §2): one place only, with a pointer
   for (const char* name : {"k_w", "rho", "c", "n_seg"}) {
     const std::string key(name);
     const std::string kind(key == "k_w" ? "wear_coefficient" : key == "rho" ? "density" : key == "c" ? "length" : "count");
@@ -232,7 +232,7 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
     std::string msg(e.description());
     throw ScenarioError(where(source, e.source()) + ": malformed TOML: " + msg);
   }
-  Scenario s;  // defaults of MODEL.md and of the run
+  Scenario s;  // defaults of docs/model.md §2 and of the run
   s.source = source;
   const std::vector<Section> sections = schema();
   std::vector<std::string> section_names;

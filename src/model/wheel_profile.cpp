@@ -24,7 +24,7 @@ void WheelProfile::build() {
   const int n = static_cast<int>(radii_.size());
   inv_alpha_ = n / (2.0 * std::numbers::pi);
   round_ = std::all_of(radii_.begin(), radii_.end(), [&](double r) { return r == radii_[0]; });
-  // a round wheel's mean is its radius exactly (rbar = r0 for new wheels, MODEL.md section 1)
+  // a round wheel's mean is its radius exactly (rbar = r0 for new wheels, docs/model.md §1)
   mean_ = round_ ? radii_[0] : std::accumulate(radii_.begin(), radii_.end(), 0.0) / n;
   curvature_.assign(radii_.size(), 0.0);
   if (round_) return;

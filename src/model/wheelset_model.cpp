@@ -26,7 +26,7 @@ Model make_model(const Parameters& p, double speed, WheelProfile left, WheelProf
   m.inv_m = 1.0 / m.m;
   m.inv_I = 1.0 / p.I;
   m.inv_v = 1.0 / speed;
-  // MODEL.md section 1: rbar is the mean of both wheels' mean radii (r0 when new).
+  // docs/model.md §1: rbar is the mean of both wheels' mean radii (r0 when new).
   m.rbar = 0.5 * (m.profile[LEFT].mean_radius() + m.profile[RIGHT].mean_radius());
   m.inv_rbar = 1.0 / m.rbar;
   m.Omega = speed / m.rbar;

@@ -5,7 +5,7 @@
 
 IN.txt: one sample per line (%.17g).  OUT.txt: one line per frequency bin, "f density"
 (%.17g).  Everything else is scipy's default (periodic Hann window, constant detrend,
-one-sided, density scaling, mean average), which is what MODEL.md section 10 asks for.
+one-sided, density scaling, mean average), which is what docs/model.md §10 asks for.
 """
 import argparse
 import sys

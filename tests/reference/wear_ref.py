@@ -1,21 +1,21 @@
 #!/usr/bin/python3
-"""SciPy reference for the frictional work per wear segment and the wear loop (MODEL.md 8).
+"""SciPy reference for the frictional work per wear segment and the wear loop (docs/model.md §8).
 
-Built on wheelset_ref.py (same folder, unchanged), which was written from MODEL.md
-sections 1-7 only, for round new wheels. This file wraps it with what the wear issue
-needs, again derived from MODEL.md alone and not from the C++ sources:
+Built on wheelset_ref.py (same folder, unchanged), which was written from the model
+specification (docs/model.md §1-7) only, for round new wheels. This file wraps it with what the wear issue
+needs, again derived from docs/model.md §8 alone and not from the C++ sources:
 
-  * worn wheels (MODEL.md 3): R_j(sigma) is the periodic cubic spline (scipy
+  * worn wheels (docs/model.md §3): R_j(sigma) is the periodic cubic spline (scipy
     CubicSpline, bc 'periodic') through the segment radii at the segment centres
     (k + 1/2) * 2 pi / n_seg; rbar = mean of both wheels' mean segment radii,
     Omega = v / rbar. wheelset_ref is used with r0 := rbar (so that its Omega, its
     unbalance and its conicity term use rbar), and the creepage gets the extra term
     (rbar - R_j(sigma_c)) / rbar;
-  * P_j = -v (F_x,j xi_x,j + F_y,j xi_y,j) (MODEL.md 8), integrated as two extra
+  * P_j = -v (F_x,j xi_x,j + F_y,j xi_y,j) (docs/model.md §8), integrated as two extra
     state components, segment passage by segment passage;
-  * the segment of a passage is found from sigma_c = (-Omega t) mod 2 pi (MODEL.md 1)
+  * the segment of a passage is found from sigma_c = (-Omega t) mod 2 pi (docs/model.md §1)
     at the middle of the passage;
-  * the wear loop (MODEL.md 8): dr = k_w Wbar / (rho r0 alpha c), N = max_depth /
+  * the wear loop (docs/model.md §8): dr = k_w Wbar / (rho r0 alpha c), N = max_depth /
     max dr, clipped to the requested distance (distance per revolution 2 pi rbar),
     profile -= N dr, next step from the carried state with the clock restarted at 0.
 
@@ -56,7 +56,7 @@ RTOL = 1e-12
 
 
 class WornWheelset:
-    """The wheelset of wheelset_ref on worn wheels (MODEL.md 3): radii R[2][n_seg] [m]."""
+    """The wheelset of wheelset_ref on worn wheels (docs/model.md §3): radii R[2][n_seg] [m]."""
 
     def __init__(self, p, radii):
         self.n = p.n_seg
@@ -172,7 +172,7 @@ def main(argv=None):
     steps = int(js["wear_steps"])
     replay = min(steps, args.max_steps)
 
-    T = p.r0 * (2.0 * math.pi / n) * p.c  # segment surface with the nominal r0 (MODEL.md 8)
+    T = p.r0 * (2.0 * math.pi / n) * p.c  # segment surface with the nominal r0 (docs/model.md §8)
     distance, D = 0.0, float(ws["distance"])
     R0 = R.copy()
     works = []

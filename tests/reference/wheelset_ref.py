@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Independent SciPy reference ("oracle") for the wheelset dynamics model.
 
-Written from /work/shared/MODEL.md only (sections 1-7), deliberately without
+Written from the model specification only (docs/model.md §1-7), deliberately without
 looking at the C++ implementation.  Scope: new (uniformly round) wheels, so the
 radius profile is r0 everywhere and rbar = r0; no wear.
 
@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
-S_L, S_R = +1.0, -1.0  # sign factors of the left / right wheel (MODEL.md 1)
+S_L, S_R = +1.0, -1.0  # sign factors of the left / right wheel (docs/model.md §1)
 
 STATE_NAMES = ["x", "y", "psi", "xdot", "ydot", "psidot"]
 OUTPUT_NAMES = ["N_L", "N_R", "Fx_L", "Fx_R", "Fy_L", "Fy_R", "F_flange",
@@ -51,7 +51,7 @@ DEFAULT_ATOL = np.array([1e-15, 1e-15, 1e-15, 1e-13, 1e-13, 1e-13])
 # --------------------------------------------------------------------------
 @dataclass
 class Params:
-    """Model parameters in SI units (MODEL.md section 2), plus the speed v."""
+    """Model parameters in SI units (docs/model.md §2), plus the speed v."""
     m_w: float = 511.0          # kg, one wheel + half axle (m = 2 m_w)
     I: float = 678.0            # kg m^2, yaw inertia
     b0: float = 0.716           # m, half distance between contact points
@@ -109,7 +109,7 @@ class Params:
 
     @classmethod
     def from_dict(cls, dct: dict, **overrides) -> "Params":
-        """Build from a dict keyed by MODEL.md names; unknown keys ignored."""
+        """Build from a dict keyed by the parameter names of docs/model.md §2; unknown keys ignored."""
         kw = {}
         for f in dataclasses.fields(cls):
             key = cls.key_of(f.name)
@@ -133,7 +133,7 @@ WEAR_KEYS = ["rho", "k_w", "c", "n_seg"]
 # Model pieces
 # --------------------------------------------------------------------------
 def creepages(p: Params, state):
-    """Creepages (MODEL.md 3): returns (xi_x_L, xi_x_R, xi_y_L, xi_y_R).
+    """Creepages (docs/model.md §3): returns (xi_x_L, xi_x_R, xi_y_L, xi_y_R).
 
     r_j = r0 + s_j*lambda*y and rbar = r0, so (rbar - r_j)/rbar is evaluated
     in the algebraically identical, cancellation-free form -s_j*lambda*y/rbar.
@@ -148,7 +148,7 @@ def creepages(p: Params, state):
 
 
 def creep_force(p: Params, xi_x: float, xi_y: float, N: float):
-    """Vermeulen-Johnson creep force on the wheelset (MODEL.md 4): (F_x, F_y).
+    """Vermeulen-Johnson creep force on the wheelset (docs/model.md §4): (F_x, F_y).
 
     Zero if the wheel has lifted (N <= 0) or if xi_R == 0.  Uses
     F_R/xi_R = C*(1 - u/3 + u^2/27) (u < 3), which is the printed law
@@ -180,7 +180,7 @@ def creep_resultant(p: Params, xi_R: float, N: float) -> float:
 
 
 def unbalance(p: Params, t: float):
-    """Rotating unbalance (MODEL.md 5): returns (Fcx_L, Fcx_R, N_L, N_R)."""
+    """Rotating unbalance (docs/model.md §5): returns (Fcx_L, Fcx_R, N_L, N_R)."""
     Om = p.Omega
     th = Om * t
     Fc_L = p.m_w * p.e_L * Om * Om
@@ -201,7 +201,7 @@ def flange_branch(p: Params, y: float) -> int:
 
 
 def flange_force(p: Params, y: float, branch: int | None = None) -> float:
-    """Flange force F_T(y) (MODEL.md 6).
+    """Flange force F_T(y) (docs/model.md §6).
 
     With branch=None the true piecewise law is used.  With branch in
     {-1, 0, +1} that linear branch is used for every y (the branch extended
@@ -230,7 +230,7 @@ def _forces(p: Params, t: float, state, branch=None):
 
 
 def _accelerations(p: Params, state, f):
-    """Equations of motion (MODEL.md 7): (xddot, yddot, psiddot)."""
+    """Equations of motion (docs/model.md §7): (xddot, yddot, psiddot)."""
     x, y, psi, xd, yd, pd = (float(q) for q in state)
     m = p.m
     d2 = p.d * p.d

@@ -1,4 +1,4 @@
-// Vermeulen-Johnson creep law (MODEL.md section 4).
+// Vermeulen-Johnson creep law (docs/model.md §4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +12,7 @@ using namespace wheelset;
 namespace {
 const Parameters P;
 const CreepConstants C = make_creep_constants(P.G, P.a, P.b, P.h1, P.h2, P.mu);
-const double f_x = P.G * M_PI * P.a * P.b / P.h1;  // linear coefficients of MODEL.md section 4
+const double f_x = P.G * M_PI * P.a * P.b / P.h1;  // linear coefficients of docs/model.md §4
 const double f_y = P.G * M_PI * P.a * P.b / P.h2;
 
 // creepage magnitude that gives a chosen u for a pure longitudinal creepage
@@ -86,7 +86,7 @@ TEST(CreepForce, LiftedWheelCarriesNoForce) {
 }
 
 TEST(CreepForce, DirectionFollowsNormalisedCreepage) {
-  // MODEL.md section 4: F_x : F_y = (xi_x/h1) : (xi_y/h2) in both regimes
+  // docs/model.md §4: F_x : F_y = (xi_x/h1) : (xi_y/h2) in both regimes
   for (double scale : {1e-6, 1e-2}) {
     const double xx = 2.0 * scale, xy = -1.0 * scale;
     const CreepForce f = creep_force(C, xx, xy, P.N0);

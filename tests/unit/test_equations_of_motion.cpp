@@ -1,4 +1,4 @@
-// Equations of motion (MODEL.md section 7): equilibrium, symmetry, analytic limits.
+// Equations of motion (docs/model.md §7): equilibrium, symmetry, analytic limits.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -92,7 +92,7 @@ TEST(EquationsOfMotion, InPhaseEccentricityExcitesOnlyTheLongitudinalMotion) {
 
 TEST(EquationsOfMotion, LongitudinalAmplitudeMatchesLinearFrequencyResponse) {
   // Small in-phase GPE: m x'' + (2 k_x + 2 f_x / v) x' + 2 s_x x = -2 F_c sin(Omega t),
-  // with f_x = G pi a b / h1 (creep law linearised, MODEL.md section 4). The nonlinear
+  // with f_x = G pi a b / h1 (creep law linearised, docs/model.md §4). The nonlinear
   // creep term is u/3 ~ 2e-4 relative here, inside the 0.5 %.
   Parameters p;
   p.e_L = p.e_R = 0.01e-3;

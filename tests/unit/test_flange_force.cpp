@@ -1,4 +1,4 @@
-// Flange contact law (MODEL.md section 6).
+// Flange contact law (docs/model.md §6).
 #include <gtest/gtest.h>
 
 #include "wheelset/model/contact/flange_force.hpp"

@@ -1,4 +1,4 @@
-// Welch PSD (analysis/psd.hpp, MODEL.md section 10) against scipy.signal.welch on the same
+// Welch PSD (analysis/psd.hpp, docs/model.md §10) against scipy.signal.welch on the same
 // samples: the test writes the samples, runs tests/reference/psd_ref.py and compares.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Shooting and Floquet analysis of the forced periodic response (analysis/shooting.hpp,
-// MODEL.md section 10): the multipliers tend to exp(lambda T) of the linear analysis as
+// docs/model.md §10): the multipliers tend to exp(lambda T) of the linear analysis as
 // e -> 0, and a purely forced periodic response has a single stroboscopic Poincare point.
 #include <gtest/gtest.h>
 

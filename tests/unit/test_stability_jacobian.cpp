@@ -1,5 +1,5 @@
 // Analytic Jacobian of the right-hand side (model/jacobian.hpp) against central finite
-// differences of rhs() (MODEL.md sections 3-7), at the centred equilibrium and at generic
+// differences of rhs() (docs/model.md §3-7), at the centred equilibrium and at generic
 // states covering every branch of the creep law (linear-cubic, saturated, lifted wheel),
 // both flange branches and the unbalance terms; and the speed derivative df/dv.
 #include <gtest/gtest.h>

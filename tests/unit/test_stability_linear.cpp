@@ -1,4 +1,4 @@
-// Linear stability of the centred equilibrium (MODEL.md section 10): the Jacobian and v_cr
+// Linear stability of the centred equilibrium (docs/model.md §10): the Jacobian and v_cr
 // against the independent SciPy reference (tests/reference/wheelset_ref.py), and the
 // eigenvalue against the growth of a simulated small disturbance just above v_cr.
 #include <gtest/gtest.h>

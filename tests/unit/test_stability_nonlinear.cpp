@@ -1,4 +1,4 @@
-// Nonlinear critical speed (MODEL.md section 10): continuation of the hunting cycle from the
+// Nonlinear critical speed (docs/model.md §10): continuation of the hunting cycle from the
 // Hopf point against the speed ramp and against plain time integration; the stability map's
 // independence of the thread count.
 #include <gtest/gtest.h>
@@ -90,7 +90,7 @@ TEST(StabilityContinuation, CycleAmplitudeMatchesTimeIntegration) {
   EXPECT_TRUE(a.hunting);
 }
 
-// v_lim two ways for the MODEL.md defaults: the lowest speed of the continued branch (for
+// v_lim two ways for the default parameters (docs/model.md §2): the lowest speed of the continued branch (for
 // their supercritical Hopf point the branch has no fold and starts at v_cr, so this is the
 // Hopf point) and the ramp-down from a hunting state agree within 0.5 m/s (the bound).
 TEST(StabilityContinuation, ContinuationAndRampAgreeOnVlim) {
@@ -111,7 +111,7 @@ TEST(StabilityContinuation, ContinuationAndRampAgreeOnVlim) {
 }
 
 // A wheelset with a soft primary suspension (s_x = 0.3 MN/m, s_y = 0.1 MN/m per axle box,
-// the rest as MODEL.md) has a subcritical Hopf point: the unstable small cycles grow towards
+// the rest the defaults of docs/model.md §2) has a subcritical Hopf point: the unstable small cycles grow towards
 // lower speeds until flange contact stiffens the wheelset and the branch folds back. The
 // fold of the continuation and the ramp-down v_lim agree within 0.5 m/s (the bound).
 TEST(StabilityContinuation, FoldAndRampAgreeForSubcriticalHopf) {

@@ -1,4 +1,4 @@
-// Unbalance forces and normal loads (MODEL.md sections 1 and 5).
+// Unbalance forces and normal loads (docs/model.md §1 and §5).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The wear-dynamics loop (MODEL.md section 8): mass balance, uniform wear without GPE,
+// The wear-dynamics loop (docs/model.md §8): mass balance, uniform wear without GPE,
 // equivariance under turning the GPEs, convergence in the wear step, exact end distance.
 // Distances are short (hundreds to a few thousand km) and tolerances coarse enough for
 // the test to run in seconds; each bound says where it comes from.

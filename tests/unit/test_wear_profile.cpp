@@ -1,4 +1,4 @@
-// Out-of-roundness analysis and initial profiles of the wear issue (MODEL.md section 8,
+// Out-of-roundness analysis and initial profiles of the wear issue (docs/model.md §8,
 // docs/wear.md): harmonic analysis, harmonics from the scenario, measured-profile CSV.
 #include <gtest/gtest.h>
 

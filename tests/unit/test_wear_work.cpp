@@ -1,5 +1,5 @@
-// Frictional work per segment (MODEL.md section 8) and the segment bookkeeping
-// (MODEL.md section 1), checked against the engine's own contact angle, the sign of the
+// Frictional work per segment (docs/model.md §8) and the segment bookkeeping
+// (docs/model.md §1), checked against the engine's own contact angle, the sign of the
 // frictional power, and the convergence order of the fixed-step integrator.
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ double max_abs(const std::vector<double> (&a)[2]) {
 TEST(SegmentBookkeeping, IntervalsMatchTheEngineContactAngle) {
   // segment_work.hpp assigns the passage [g+i, g+i+1) * T_seg of the engine clock to the
   // engine segment (-(g+i+1)) mod n, i.e. the physical segment n-1-(i mod n). Check it
-  // against the engine's contact_angle() (MODEL.md section 1) at the middle of each piece.
+  // against the engine's contact_angle() (docs/model.md §1) at the middle of each piece.
   const Model m = make_model(paper_case(), 25.0);
   const int n = m.p.n_seg;
   const double T_seg = rotation_period(m) / n;

@@ -1,4 +1,4 @@
-// Wheel radius profiles (MODEL.md sections 1 and 3): periodic interpolation between
+// Wheel radius profiles (docs/model.md §1 and §3): periodic interpolation between
 // segment centres.
 #include <gtest/gtest.h>
 

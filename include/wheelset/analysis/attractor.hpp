@@ -1,7 +1,7 @@
 #pragma once
 // Where the motion from a given state ends up: integrates for a settling time, then
-// records over an observation window the safety quantities (MODEL.md section 7), the
-// flange-contact fraction and the Poincare section points (MODEL.md section 10, on the
+// records over an observation window the safety quantities (docs/model.md §7), the
+// flange-contact fraction and the Poincare section points (docs/model.md §10, on the
 // integrator's dense output), and classifies the motion as decaying / forced periodic or
 // self-excited (hunting). The building block of the speed ramp, the bifurcation sweep and
 // the stability map.
@@ -33,7 +33,7 @@ struct AttractorOptions {
   //      its first-half value (an unstable equilibrium or forced response being left).
   // Over half of a 1 s window, ratios of 1.1 and 0.95 resolve growth rates above 0.19 /s
   // and decay rates above 0.10 /s: speeds more than ~1.2 m/s above or ~0.6 m/s below v_cr
-  // for the MODEL.md defaults (dRe/dv = 0.16 /s per m/s). Closer to v_cr the motion is too
+  // for the default parameters (docs/model.md §2) (dRe/dv = 0.16 /s per m/s). Closer to v_cr the motion is too
   // slow to classify in the window (critical slowing down); a longer window narrows the band.
   double hunting_spread = 0.1e-3;
   double decay_ratio = 0.95;
@@ -63,7 +63,7 @@ struct AttractorResult {
 // Runs from x0 at t = 0 (the forcing phase theta(0) = 0).
 AttractorResult run_attractor(const Model& m, const State& x0, const AttractorOptions& o);
 
-// The initial conditions of the stability map (MODEL.md section 10): "rest" is the
+// The initial conditions of the stability map (docs/model.md §10): "rest" is the
 // centred state with a 1 micrometre lateral offset, so that an unstable equilibrium of the
 // e = 0 wheelset does leave; the "hunting state" is a lateral offset of y0 [m] (default: the
 // flange clearance delta), from which a large hunting cycle is reached where one exists.

@@ -1,5 +1,5 @@
 #pragma once
-// Brute-force bifurcation diagram (MODEL.md section 10): a sweep over speed in which each
+// Brute-force bifurcation diagram (docs/model.md §10): a sweep over speed in which each
 // speed starts from the previous speed's end state (the attractor is followed, as on a test
 // rig), recording the max |y| and the Poincare section points of the attractor reached:
 // the plane ydot = 0, y > 0 for e = 0, stroboscopic at the rotation period for e != 0.

@@ -1,6 +1,6 @@
 #pragma once
 // Numerical continuation of the hunting limit cycle of the autonomous (e = 0) wheelset
-// (MODEL.md section 10): from the Hopf point at v_cr through the fold, where the branch turns
+// (docs/model.md §10): from the Hopf point at v_cr through the fold, where the branch turns
 // back in speed; the fold is the nonlinear critical speed v_lim.
 //
 // Unknowns u = (x0 (6), T, v): the state on the Poincare plane ydot = 0 (y > 0, the maximum

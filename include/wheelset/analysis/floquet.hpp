@@ -1,5 +1,5 @@
 #pragma once
-// Floquet multipliers of a periodic orbit from its monodromy matrix (MODEL.md section 10),
+// Floquet multipliers of a periodic orbit from its monodromy matrix (docs/model.md §10),
 // and the bifurcations they signal along a branch: a real multiplier through +1 (fold or
 // branch point), through -1 (period doubling), a complex pair through the unit circle
 // (torus / Neimark-Sacker).

@@ -1,5 +1,5 @@
 #pragma once
-// Linear stability of the centred equilibrium for e = 0 (MODEL.md section 10): the analytic
+// Linear stability of the centred equilibrium for e = 0 (docs/model.md §10): the analytic
 // Jacobian of model/jacobian.hpp at x = 0, its eigenvalues (Eigen), the root locus over
 // speed and the linear critical speed v_cr at which the least damped pair crosses the
 // imaginary axis (Hopf point), with the hunting frequency and the critical mode shape.

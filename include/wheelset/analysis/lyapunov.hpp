@@ -3,7 +3,7 @@
 // (analysis/variational.hpp): the tangent matrix is integrated with the motion and
 // re-orthonormalised (QR) every renormalisation interval; the exponents are the time
 // averages of log |R_ii|. Used to tell periodic, quasi-periodic and chaotic motion apart
-// (MODEL.md section 10).
+// (docs/model.md §10).
 
 #include <array>
 #include <string>

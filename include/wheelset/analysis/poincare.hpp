@@ -1,5 +1,5 @@
 #pragma once
-// Poincare sections (MODEL.md section 10): stroboscopic at the rotation period T for the
+// Poincare sections (docs/model.md §10): stroboscopic at the rotation period T for the
 // forced system, the plane ydot = 0 with y > 0 (crossed from ydot > 0 to ydot < 0, i.e. at
 // the maxima of y) for the autonomous one. Used on the fly by analysis/attractor.hpp (on the
 // integrator's dense output) and on sampled time series by `wheelset analyze`.

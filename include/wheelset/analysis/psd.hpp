@@ -1,5 +1,5 @@
 #pragma once
-// Power spectral density by Welch's method (MODEL.md section 10), defined to equal
+// Power spectral density by Welch's method (docs/model.md §10), defined to equal
 // scipy.signal.welch with its defaults: periodic ("DFT-even") Hann window, 50 % overlap,
 // constant (mean) detrend per segment, one-sided spectrum, density scaling, mean over
 // segments. The FFT is Eigen's FFT module (unsupported/Eigen/FFT, Debian libeigen3-dev)

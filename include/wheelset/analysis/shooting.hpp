@@ -1,5 +1,5 @@
 #pragma once
-// Periodic forced response of the eccentric wheelset (e != 0, MODEL.md section 10) by
+// Periodic forced response of the eccentric wheelset (e != 0, docs/model.md §10) by
 // single shooting: Newton's method on the stroboscopic map over one rotation period
 // T = 2 pi/Omega, P(x0) = x(T; x0, t0 = 0), with the Jacobian dP/dx0 from the variational
 // equations; the converged Jacobian is the monodromy matrix, whose eigenvalues are the

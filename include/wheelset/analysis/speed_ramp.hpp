@@ -1,6 +1,6 @@
 #pragma once
 // Nonlinear critical speed v_lim by the speed-ramp method of the railway dynamics tools
-// (MODEL.md section 10): start from a large hunting motion above v_cr, lower the speed step
+// (docs/model.md §10): start from a large hunting motion above v_cr, lower the speed step
 // by step, each time continuing from the previous end state, until the oscillation dies;
 // then bisect between the last speed where it persisted and the first where it died.
 

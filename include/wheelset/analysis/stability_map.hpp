@@ -1,5 +1,5 @@
 #pragma once
-// Stability map over (speed, GPE) at a fixed phase angle beta (MODEL.md section 10). Each
+// Stability map over (speed, GPE) at a fixed phase angle beta (docs/model.md §10). Each
 // grid point is run from two initial conditions, rest and a hunting state
 // (analysis/attractor.hpp), and classified:
 //   "stable"        from rest: decaying / forced periodic response without flange contact
@@ -44,7 +44,7 @@ struct MapPoint {
   bool admissible = false;      // stable, no flange contact, no flag (also from the hunting state)
 };
 
-// Safety limits of MODEL.md section 10.
+// Safety limits of docs/model.md §10.
 inline constexpr double yq_limit = 0.8;
 double sumy_limit(const Parameters& p);  // 10 kN + 2 N0/3 [N]
 

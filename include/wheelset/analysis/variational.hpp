@@ -1,5 +1,5 @@
 #pragma once
-// Variational equations of the wheelset (MODEL.md sections 7 and 10): the state x together
+// Variational equations of the wheelset (docs/model.md §7 and §10): the state x together
 // with its sensitivity Phi = dx(t)/dx(t0) (6 x 6) and s = dx(t)/dv (6), integrated as one
 // 48-component system by the same Dormand-Prince integrator as the motion itself:
 //   x'   = f(x, t)

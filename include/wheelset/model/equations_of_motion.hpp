@@ -1,5 +1,5 @@
 #pragma once
-// Forces and equations of motion of the eccentric wheelset (MODEL.md sections 3-7).
+// Forces and equations of motion of the eccentric wheelset (docs/model.md §3-7).
 // Everything here is inline, fixed-size and allocation-free: it is the hot path.
 // This header knows nothing about integrators; WheelsetSystem is a plain callable
 // rhs(x, dxdt, t) plus the switching functions of the flange law.
@@ -108,7 +108,7 @@ inline void evaluate_forces(const Model& m, const State& x, double t, FlangeBran
   evaluate_forces(m, x, t, std::sin(v), std::cos(v), branch, f);
 }
 
-// Accelerations from the forces (MODEL.md section 7): returns {xddot, yddot, psiddot}.
+// Accelerations from the forces (docs/model.md §7): returns {xddot, yddot, psiddot}.
 struct Accelerations {
   double xddot, yddot, psiddot;  // [m/s^2], [m/s^2], [rad/s^2]
 };
@@ -159,12 +159,12 @@ inline void rhs(const Model& m, const State& x, double t, FlangeBranch branch, S
 }
 
 // Frictional power of one wheel, P_j = -v (F_x,j xi_x,j + F_y,j xi_y,j) >= 0 [W]
-// (MODEL.md section 8).
+// (docs/model.md §8).
 inline double frictional_power(const Model& m, const WheelContact& w) noexcept {
   return -m.v * (w.Fx * w.xi_x + w.Fy * w.xi_y);
 }
 
-// Derived outputs of MODEL.md sections 7 and 8 at one instant (SI units).
+// Derived outputs of docs/model.md §7 and §8 at one instant (SI units).
 struct Outputs {
   double N[2], Fx[2], Fy[2];  // normal loads, creep forces [N]
   double xi_x[2], xi_y[2];    // creepages [-]
@@ -209,7 +209,7 @@ inline Outputs evaluate_outputs(const Model& m, const State& x, double t) noexce
 }
 
 // The wheelset as a dynamical system for the integrators.
-// Plain use: sys(x, dxdt, t), with the flange branch chosen from y (MODEL.md section 6).
+// Plain use: sys(x, dxdt, t), with the flange branch chosen from y (docs/model.md §6).
 // Switched use (an event-locating integrator): the two switching functions
 // g0 = y - delta and g1 = y + delta define the flange regions; set_region() locks the
 // branch to the region given by their signs, so that within a step the right-hand side

@@ -1,18 +1,18 @@
 #pragma once
-// Analytic Jacobian of the right-hand side of MODEL.md sections 3-7 with respect to the
+// Analytic Jacobian of the right-hand side of docs/model.md §3-7 with respect to the
 // six states, at any state and time and on any flange branch, and its derivative with
 // respect to the speed v. One code path serves the eigenvalues at the centred equilibrium
-// (MODEL.md section 10, v_cr), the variational equations of shooting and Floquet analysis,
+// (docs/model.md §10, v_cr), the variational equations of shooting and Floquet analysis,
 // and the Lyapunov exponents. Inline, fixed-size, allocation-free: it runs inside the
 // integrator's stages. Like the rest of model/, it knows nothing about integrators.
 //
 // Differentiated pieces (see docs/stability.md for the formulas):
 //   creepages  xi_x,j = xdot/v - s_j b0 psidot/v + (rbar - R_j - s_j lambda y)/rbar,
-//              xi_y   = ydot/v - psi                                      (MODEL.md 3)
+//              xi_y   = ydot/v - psi                                      (docs/model.md §3)
 //   creep law  F = -G pi a b g(u) (xi_x/h1, xi_y/h2), g = 1 - u/3 + u^2/27 below
-//              saturation, F = -mu N q/|q| at u >= 3, zero on a lifted wheel (MODEL.md 4)
-//   flange     dF_T/dy = -k0 on a contact branch, 0 on the free one          (MODEL.md 6)
-//   unbalance  d(sin(psi) * (F_cx,L + F_cx,R))/dpsi = cos(psi) * (F_cx,L + F_cx,R) (MODEL.md 7)
+//              saturation, F = -mu N q/|q| at u >= 3, zero on a lifted wheel (docs/model.md §4)
+//   flange     dF_T/dy = -k0 on a contact branch, 0 on the free one          (docs/model.md §6)
+//   unbalance  d(sin(psi) * (F_cx,L + F_cx,R))/dpsi = cos(psi) * (F_cx,L + F_cx,R) (docs/model.md §7)
 
 #include <cmath>
 
@@ -98,7 +98,7 @@ inline void rhs_and_jacobian(const Model& m, const State& x, double t, FlangeBra
     const WheelContact& w = f.wheel[j];
     const double s = wheel_sign[j];
     const CreepDerivative cd = creep_force_derivative(m.creep, w.xi_x, w.xi_y, w.N);
-    // creepage gradients (MODEL.md 3): xi_x depends on xdot, psidot, y; xi_y on ydot, psi
+    // creepage gradients (docs/model.md §3): xi_x depends on xdot, psidot, y; xi_y on ydot, psi
     const double dxix_dxdot = m.inv_v;
     const double dxix_dpsidot = -s * p.b0 * m.inv_v;
     const double dxix_dy = -s * p.lambda * m.inv_rbar;
@@ -141,7 +141,7 @@ inline void rhs_jacobian(const Model& m, const State& x, double t, FlangeBranch 
   rhs_and_jacobian(m, x, t, branch, dxdt, J);
 }
 
-// The Jacobian on the branch given by y (MODEL.md section 6).
+// The Jacobian on the branch given by y (docs/model.md §6).
 inline StateMatrix rhs_jacobian(const Model& m, const State& x, double t) noexcept {
   StateMatrix J;
   rhs_jacobian(m, x, t, flange_branch(x[Y], m.p.delta), J);
@@ -151,7 +151,7 @@ inline StateMatrix rhs_jacobian(const Model& m, const State& x, double t) noexce
 // Partial derivative of f(x, t) with respect to the speed v [state units / (s m/s)] at fixed
 // state and time, for round wheels (the only wheels a scenario describes): v enters through
 // 1/v in the creepages, through Omega = v/rbar in the mass angle theta = Omega t, and through
-// F_c = m_w e Omega^2 in the unbalance force (MODEL.md 3, 5). On a worn wheel the radius
+// F_c = m_w e Omega^2 in the unbalance force (docs/model.md §3, §5). On a worn wheel the radius
 // term R_j(sigma_c(t)) also depends on v; that term is not included (documented limit).
 inline State rhs_speed_derivative(const Model& m, const State& x, double t,
                                   FlangeBranch branch) noexcept {

@@ -1,5 +1,5 @@
 #pragma once
-// Model parameters of MODEL.md section 2 (paper Table 1 with its corrections).
+// Model parameters of docs/model.md §2 (paper Table 1 with its corrections).
 // Everything is SI: kg, m, s, N, rad. Speed is a property of the run, not of the
 // wheelset, and lives in the scenario (see io/scenario.hpp).
 
@@ -51,7 +51,7 @@ struct ParameterInfo {
   double Parameters::*field;   // nullptr for n_seg (an int)
 };
 
-// The table of every parameter, in MODEL.md order.
+// The table of every parameter, in the order of docs/model.md §2.
 const std::vector<ParameterInfo>& parameter_table();
 
 // Reads/writes a parameter by name (n_seg is converted to/from double).

@@ -1,5 +1,5 @@
 #pragma once
-// The dynamic state of the wheelset centre (MODEL.md section 1).
+// The dynamic state of the wheelset centre (docs/model.md §1).
 // Layout [x, y, psi, xdot, ydot, psidot] in m, m, rad, m/s, m/s, rad/s; time t is kept
 // by the integrator (the paper's 7th state x7 = t). Mapping to the paper's
 // [x1..x6] = [xdot, psidot, ydot, x, psi, y]: see docs/model.md.

@@ -1,5 +1,5 @@
 #pragma once
-// Rotating unbalance of an eccentric wheel (MODEL.md section 5, paper eq. 9 corrected).
+// Rotating unbalance of an eccentric wheel (docs/model.md §5, paper eq. 9 corrected).
 // A wheel whose gravity point sits e [m] off the axle, spinning at Omega [rad/s], carries
 // a centrifugal force of magnitude F_c = m_w * e * Omega^2 [N] that turns with it.
 

@@ -1,6 +1,6 @@
 #pragma once
 // The rolling radius of one wheel as a function of the wheel-fixed angle sigma
-// (MODEL.md sections 1 and 3). A new wheel is round (radius r0 everywhere); a worn one
+// (docs/model.md §1 and §3). A new wheel is round (radius r0 everywhere); a worn one
 // carries one radius per wear segment, given at the segment centres
 // sigma_k = (k + 1/2) * 2*pi/n, and is interpolated between them by a periodic cubic
 // spline so that the creepage, and with it the right-hand side, stays smooth (C2) in

@@ -11,7 +11,7 @@
 namespace wheelset {
 
 enum Wheel : int { LEFT = 0, RIGHT = 1 };
-inline constexpr double wheel_sign[2] = {+1.0, -1.0};  // s_L, s_R (MODEL.md section 1)
+inline constexpr double wheel_sign[2] = {+1.0, -1.0};  // s_L, s_R (docs/model.md §1)
 
 struct Model {
   Parameters p;

@@ -1,5 +1,5 @@
 #pragma once
-// Out-of-roundness of a worn wheel (MODEL.md section 8): mean radius, peak-to-peak
+// Out-of-roundness of a worn wheel (docs/model.md §8): mean radius, peak-to-peak
 // out-of-roundness and the harmonic orders of the radius deviation.
 //
 // Harmonics: with d_k = R_k - mean over the n_seg segment radii at the segment centres

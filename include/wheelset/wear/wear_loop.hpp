@@ -1,5 +1,5 @@
 #pragma once
-// The wear-dynamics loop of MODEL.md section 8 (paper eqs. 20-23), one wear step at a
+// The wear-dynamics loop of docs/model.md §8 (paper eqs. 20-23), one wear step at a
 // time: simulate with frozen radius profiles (settle, then average the frictional work
 // over n_rev revolutions), turn the work into a radius decrement per revolution
 //   dr_j,k = k_w * Wbar_j,k / (rho * T),   T = r0 * alpha * c,   alpha = 2*pi/n_seg,

@@ -1,11 +1,11 @@
 #pragma once
-// Vermeulen-Johnson creep law (MODEL.md section 4, paper eqs. 3-7).
+// Vermeulen-Johnson creep law (docs/model.md §4, paper eqs. 3-7).
 //
 // Inputs are the creepages of one wheel (dimensionless), its normal load N [N] and the
 // contact constants; the result is the creep force acting on the wheelset [N].
 // The law is written in the form  F = -G*pi*a*b * g(u) * (xi_x/h1, xi_y/h2)
 // with g(u) = 1 - u/3 + u^2/27 below saturation, which equals
-// F_R * (xi/h) / xi_R of MODEL.md but has no 0/0 at zero creepage.
+// F_R * (xi/h) / xi_R of docs/model.md §4 but has no 0/0 at zero creepage.
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Flange contact (MODEL.md section 6, paper eq. 8): a linear spring of stiffness k0
+// Flange contact (docs/model.md §6, paper eq. 8): a linear spring of stiffness k0
 // [N/m] beyond the clearance delta [m], acting laterally on the wheelset [N].
 
 namespace wheelset {
@@ -28,7 +28,7 @@ inline double flange_force(double y, double k0, double delta, FlangeBranch branc
   return 0.0;
 }
 
-// The flange force of MODEL.md section 6 (branch chosen by y).
+// The flange force of docs/model.md §6 (branch chosen by y).
 inline double flange_force(double y, double k0, double delta) noexcept {
   return flange_force(y, k0, delta, flange_branch(y, delta));
 }
