@@ -80,7 +80,7 @@ wheelset_layer(input
 wheelset_layer(results
   SOURCES src/results/atomic_file.cpp src/results/number_format.cpp src/results/csv.cpp
           src/results/json_file.cpp src/results/parameters_json.cpp src/results/timeseries_csv.cpp
-          src/results/summary_json.cpp src/results/wear_checkpoint.cpp src/results/wear_csv.cpp
+          src/results/summary_json.cpp src/results/stability_summary_json.cpp src/results/wear_checkpoint.cpp src/results/wear_csv.cpp
           src/results/map_csv.cpp src/results/branch_csv.cpp src/results/bifurcation_csv.cpp src/results/poincare_csv.cpp
           src/results/eigen_csv.cpp src/results/floquet_csv.cpp src/results/parameter_study_csv.cpp src/results/sweep_summary_json.cpp src/results/analysis_csv.cpp
   PUBLIC wheelset_input nlohmann_json::nlohmann_json)

@@ -75,6 +75,28 @@ double seconds_per_run(const std::function<void()>& f) {
 
 using Arr = std::array<double, 6>;
 
+// The table as JSON for bench/compare's report.
+bool write_json(const std::string& path, double t_end, double target, const State& x0, const State& ref,
+                const State& scale, const Parameters& p, const std::vector<Row>& rows) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return false;
+  std::fprintf(f, "{\n  \"t_end\": %.17g,\n  \"target\": %.17g,\n  \"speed\": %.17g,\n", t_end, target, speed);
+  std::fprintf(f, "  \"initial\": [%.17g,%.17g,%.17g,%.17g,%.17g,%.17g],\n", x0[0], x0[1], x0[2], x0[3], x0[4], x0[5]);
+  std::fprintf(f, "  \"reference\": [%.17g,%.17g,%.17g,%.17g,%.17g,%.17g],\n", ref[0], ref[1], ref[2], ref[3], ref[4], ref[5]);
+  std::fprintf(f, "  \"scale\": [%.17g,%.17g,%.17g,%.17g,%.17g,%.17g],\n", scale[0], scale[1], scale[2], scale[3], scale[4], scale[5]);
+  std::fprintf(f, "  \"parameters\": {\"e_L\": %.17g, \"e_R\": %.17g, \"beta\": %.17g},\n", p.e_L, p.e_R, p.beta);
+  std::fprintf(f, "  \"rows\": [\n");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& r = rows[i];
+    std::fprintf(f, "    {\"method\": \"%s\", \"setting\": \"%s\", \"steps\": %ld, \"error\": %.6g, \"wall_s\": %.6g}%s\n",
+                 r.method.c_str(), r.setting.c_str(), r.steps, std::isfinite(r.error) ? r.error : -1.0,
+                 std::isfinite(r.wall_s) ? r.wall_s : -1.0, i + 1 < rows.size() ? "," : "");
+  }
+  std::fprintf(f, "  ]\n}\n");
+  std::fclose(f);
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -191,23 +213,5 @@ int main(int argc, char** argv) {
   for (const Row& r : rows)
     std::printf("%-28s %-20s %10ld %12.3e %12.4e\n", r.method.c_str(), r.setting.c_str(), r.steps, r.error, r.wall_s);
 
-  if (!json_path.empty()) {
-    FILE* f = std::fopen(json_path.c_str(), "w");
-    if (!f) return 1;
-    std::fprintf(f, "{\n  \"t_end\": %.17g,\n  \"target\": %.17g,\n  \"speed\": %.17g,\n", t_end, target, speed);
-    std::fprintf(f, "  \"initial\": [%.17g,%.17g,%.17g,%.17g,%.17g,%.17g],\n", x0[0], x0[1], x0[2], x0[3], x0[4], x0[5]);
-    std::fprintf(f, "  \"reference\": [%.17g,%.17g,%.17g,%.17g,%.17g,%.17g],\n", ref[0], ref[1], ref[2], ref[3], ref[4], ref[5]);
-    std::fprintf(f, "  \"scale\": [%.17g,%.17g,%.17g,%.17g,%.17g,%.17g],\n", scale[0], scale[1], scale[2], scale[3], scale[4], scale[5]);
-    std::fprintf(f, "  \"parameters\": {\"e_L\": %.17g, \"e_R\": %.17g, \"beta\": %.17g},\n", p.e_L, p.e_R, p.beta);
-    std::fprintf(f, "  \"rows\": [\n");
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const Row& r = rows[i];
-      std::fprintf(f, "    {\"method\": \"%s\", \"setting\": \"%s\", \"steps\": %ld, \"error\": %.6g, \"wall_s\": %.6g}%s\n",
-                   r.method.c_str(), r.setting.c_str(), r.steps, std::isfinite(r.error) ? r.error : -1.0,
-                   std::isfinite(r.wall_s) ? r.wall_s : -1.0, i + 1 < rows.size() ? "," : "");
-    }
-    std::fprintf(f, "  ]\n}\n");
-    std::fclose(f);
-  }
-  return 0;
+  return json_path.empty() || write_json(json_path, t_end, target, x0, ref, scale, p, rows) ? 0 : 1;
 }

@@ -114,6 +114,23 @@ double parabola_vertex(double s0, double v0, double s1, double v1, double s2, do
   return v0 + (s - s0) * (d1 + a * (s - s1));
 }
 
+// A fold in speed at the middle one of three consecutive branch points: the speed
+// increment changes sign. The event's speed is the vertex of the parabola through the
+// three (arclength, speed) points, its amplitude interpolated linearly in arclength.
+bool fold_between(const BranchPoint& q0, const BranchPoint& q1, const BranchPoint& q2, int index, BranchEvent& e) {
+  const double dv1 = q1.speed - q0.speed, dv2 = q2.speed - q1.speed;
+  if (!(dv1 * dv2 < 0.0)) return false;
+  double s_at;
+  e.type = "fold";
+  e.index = index;
+  e.speed = parabola_vertex(q0.arclength, q0.speed, q1.arclength, q1.speed, q2.arclength, q2.speed, &s_at);
+  const double w = (s_at - q1.arclength) / (s_at >= q1.arclength ? (q2.arclength - q1.arclength)
+                                                                  : (q1.arclength - q0.arclength));
+  e.amplitude = s_at >= q1.arclength ? q1.amplitude + w * (q2.amplitude - q1.amplitude)
+                                     : q1.amplitude + w * (q1.amplitude - q0.amplitude);
+  return true;
+}
+
 }  // namespace
 
 ContinuationResult continue_hunting_cycle(const Parameters& p, const LinearCriticalSpeed& hopf,
@@ -186,26 +203,13 @@ ContinuationResult continue_hunting_cycle(const Parameters& p, const LinearCriti
     b.bifurcation = multiplier_crossing(a.floquet, b.floquet);
     r.branch.push_back(b);
     const std::size_t n = r.branch.size();
-    // fold in speed: the speed increment changes sign
-    const double dv1 = r.branch[n - 2].speed - r.branch[n - 3].speed;
-    const double dv2 = r.branch[n - 1].speed - r.branch[n - 2].speed;
-    if (dv1 * dv2 < 0.0) {
-      double s_at;
-      const BranchPoint &q0 = r.branch[n - 3], &q1 = r.branch[n - 2], &q2 = r.branch[n - 1];
-      BranchEvent e;
-      e.type = "fold";
-      e.index = static_cast<int>(n - 1);
-      e.speed = parabola_vertex(q0.arclength, q0.speed, q1.arclength, q1.speed, q2.arclength, q2.speed, &s_at);
-      // amplitude at the vertex by linear interpolation in arclength
-      const double w = (s_at - q1.arclength) / (s_at >= q1.arclength ? (q2.arclength - q1.arclength)
-                                                                      : (q1.arclength - q0.arclength));
-      e.amplitude = s_at >= q1.arclength ? q1.amplitude + w * (q2.amplitude - q1.amplitude)
-                                         : q1.amplitude + w * (q1.amplitude - q0.amplitude);
-      r.events.push_back(e);
-      if (!r.fold_found && dv1 < 0.0) {  // the speed minimum
+    BranchEvent fold;
+    if (fold_between(r.branch[n - 3], r.branch[n - 2], r.branch[n - 1], static_cast<int>(n - 1), fold)) {
+      r.events.push_back(fold);
+      if (!r.fold_found && r.branch[n - 2].speed - r.branch[n - 3].speed < 0.0) {  // the speed minimum
         r.fold_found = true;
-        r.v_fold = e.speed;
-        r.fold_amplitude = e.amplitude;
+        r.v_fold = fold.speed;
+        r.fold_amplitude = fold.amplitude;
         past_fold = 0;
       }
     }
