@@ -91,7 +91,7 @@ endforeach()
 # --- figures ---
 # Figure writer, `wheelset plot`, `wheelset paper` and its report (docs/figures.md).
 wheelset_add_gtest(test_figures unit/test_figures.cpp)
-foreach(check render replot missing-gnuplot)
+foreach(check render replot missing-gnuplot bad-results)
   add_test(NAME figures.${check}
            COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figures/check_figures.py
                    --wheelset $<TARGET_FILE:wheelset> --workdir ${CMAKE_CURRENT_BINARY_DIR}/figures ${check})

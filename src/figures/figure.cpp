@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -61,7 +62,7 @@ void panel_lines(std::string& s, const FigurePanel& p, const std::string& title)
       // angle labels every 30 deg just outside the outer circle (placed by hand: gnuplot's
       // own ttic labels vanish once the x/y ranges are fixed)
       for (int k = 0; k < 12; ++k) {
-        const double a = k * 30.0 * 3.14159265358979323846 / 180.0, rr = 1.07 * p.y.max;
+        const double a = k * 30.0 * std::numbers::pi / 180.0, rr = 1.07 * p.y.max;
         s += "  set label " + std::to_string(100 + k) + " \"" + std::to_string(30 * k) + " deg\" at " +
              number(rr * std::cos(a)) + "," + number(rr * std::sin(a)) + " center textcolor rgb \"#555555\"\n";
       }
@@ -188,7 +189,7 @@ std::string find_gnuplot(const RenderOptions& o) {
       if (executable(c)) return c;
     }
   }
-  throw FigureError("gnuplot not found ('" + exe +
+  throw GnuplotMissing("gnuplot not found ('" + exe +
                     "' is not an executable on PATH): install the Debian package gnuplot-nox "
                     "(bash scripts/install-deps.sh), or name it in WHEELSET_GNUPLOT; --no-plot skips figures");
 }

@@ -94,27 +94,8 @@ std::string figure_html(const fs::path& root, const Item& it, const std::string&
   return h;
 }
 
-}  // namespace
-
-void write_report_html(const std::string& dir) {
-  const fs::path root(dir);
-  json j;
-  {
-    std::ifstream in(root / "study.json");
-    if (!in) throw std::runtime_error((root / "study.json").string() + ": cannot open (run `wheelset paper` first)");
-    try {
-      j = json::parse(in);
-    } catch (const std::exception& e) {
-      throw std::runtime_error((root / "study.json").string() + ": not JSON: " + e.what());
-    }
-  }
-  const std::vector<Item> items = collect(root);
-  auto find = [&](const std::string& rel, const std::string& name) -> const Item* {
-    for (const Item& it : items)
-      if (it.rel == rel && it.f.name == name) return &it;
-    return nullptr;
-  };
-  const std::string study = j.value("study", "full");
+// The page head, title and the introduction with the navigation.
+std::string head_html(const json& j, const std::string& study) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   h += "<title>wheelset: the paper's study (" + esc(study) + ")</title>\n";
@@ -141,9 +122,11 @@ void write_report_html(const std::string& dir) {
   h += "<nav><a href=\"#parameters\">Parameters</a> &middot; <a href=\"#figures\">Figures</a> &middot; "
        "<a href=\"#comparison\">Paper vs model</a> &middot; <a href=\"#choices\">Choices</a> &middot; "
        "<a href=\"#supplementary\">Supplementary figures</a> &middot; <a href=\"#files\">Files</a></nav>\n";
+  return h;
+}
 
-  // parameters
-  h += "<section id=\"parameters\">\n<h2>Parameters</h2>\n<p>MODEL.md section 2 (the paper's Table 1 with its "
+std::string parameters_html(const json& j) {
+  std::string h = "<section id=\"parameters\">\n<h2>Parameters</h2>\n<p>MODEL.md section 2 (the paper's Table 1 with its "
        "corrections), SI units. Every run of the study uses these; the eccentricities e_L, e_R and the phase beta "
        "are set per figure as stated in its title.</p>\n<table>\n<tr><th>name</th><th>value</th><th>dimension</th><th>meaning</th></tr>\n";
   const json par = j.value("parameters", json::object());
@@ -154,8 +137,11 @@ void write_report_html(const std::string& dir) {
          esc(std::string(info.meaning)) + "</td></tr>\n";
   }
   h += "</table>\n</section>\n";
+  return h;
+}
 
-  // the paper's figures
+// The paper's figures, in its order; shown collects those found.
+std::string paper_figures_html(const fs::path& root, const std::vector<Item>& items, std::vector<const Item*>& shown) {
   struct Want {
     std::string label, rel, name;
   };
@@ -169,20 +155,23 @@ void write_report_html(const std::string& dir) {
       {"Fig. 9b.", "fig9_wear/figures", "egg"},
       {"Fig. 9c.", "fig9_wear/figures", "harmonics"},
   };
-  h += "<section id=\"figures\">\n<h2>Figures</h2>\n";
-  std::vector<const Item*> shown;
+  std::string h = "<section id=\"figures\">\n<h2>Figures</h2>\n";
   for (const Want& w : wanted) {
-    if (const Item* it = find(w.rel, w.name)) {
+    const auto it = std::find_if(items.begin(), items.end(),
+                                 [&](const Item& i) { return i.rel == w.rel && i.f.name == w.name; });
+    if (it != items.end()) {
       h += figure_html(root, *it, w.label);
-      shown.push_back(it);
+      shown.push_back(&*it);
     } else {
       h += "<p class=\"missing\">" + esc(w.label) + " was not produced (see study.json, figure_errors).</p>\n";
     }
   }
   h += "</section>\n";
+  return h;
+}
 
-  // claims
-  h += "<section id=\"comparison\">\n<h2>The paper states / this model computes</h2>\n"
+std::string claims_html(const json& j) {
+  std::string h = "<section id=\"comparison\">\n<h2>The paper states / this model computes</h2>\n"
        "<p>Every number and claim of the paper's results section, against this model's value. Where they differ, the "
        "last column says why, as far as it is known (MODEL.md section 9 lists the paper's errata).</p>\n"
        "<table>\n<tr><th>quantity</th><th>the paper states</th><th>this model computes</th><th>verdict</th><th>why</th></tr>\n";
@@ -195,9 +184,11 @@ void write_report_html(const std::string& dir) {
          "</td><td>" + esc(c.value("why", "")) + "</td></tr>\n";
   }
   h += "</table>\n</section>\n";
+  return h;
+}
 
-  // choices
-  h += "<section id=\"choices\">\n<h2>Choices this study makes</h2>\n<ul>\n";
+std::string choices_html(const json& j, const std::string& study) {
+  std::string h = "<section id=\"choices\">\n<h2>Choices this study makes</h2>\n<ul>\n";
   const json ch = j.value("choices", json::object());
   h += "<li>The paper does not state the phase angle beta of Figs. 5-7: the study uses beta = " +
        g(ch.value("map_beta_deg", 45.0), 4) + " deg, the case of its Fig. 8.</li>\n";
@@ -213,11 +204,15 @@ void write_report_html(const std::string& dir) {
                                        "<code>wheelset paper</code> for the full grids.")
                          : std::string("full grids (<code>wheelset paper</code>).")) +
        "</li>\n</ul>\n</section>\n";
+  return h;
+}
 
-  // supplementary figures
-  h += "<section id=\"supplementary\">\n<h2>Supplementary figures</h2>\n<p>Every other figure of the study's results: "
-       "root locus and largest real part, the continued hunting cycle, the single bifurcation diagrams, time series, "
-       "phase portraits, Poincare sections and spectra of the runs at 25 m/s.</p>\n";
+// Every figure of the study that is not one of the paper's.
+std::string supplementary_html(const fs::path& root, const std::vector<Item>& items,
+                               const std::vector<const Item*>& shown) {
+  std::string h = "<section id=\"supplementary\">\n<h2>Supplementary figures</h2>\n<p>Every other figure of the study's results: "
+       "root locus and largest real part, the continued hunting cycle, the single bifurcation diagrams, time series "
+       "and phase portraits of the runs at 25 m/s (their spectra are Fig. 7).</p>\n";
   int n = 0;
   for (const Item& it : items) {
     bool done = false;
@@ -226,9 +221,11 @@ void write_report_html(const std::string& dir) {
     h += figure_html(root, it, "S" + std::to_string(++n) + " (" + it.rel + ").");
   }
   h += "</section>\n";
+  return h;
+}
 
-  // files
-  h += "<section id=\"files\">\n<h2>Files</h2>\n<ul>\n";
+std::string files_html(const fs::path& root) {
+  std::string h = "<section id=\"files\">\n<h2>Files</h2>\n<ul>\n";
   h += "<li><a href=\"study.json\">study.json</a>: every number computed, the claims, the choices and timings</li>\n";
   const std::vector<std::pair<std::string, std::string>> dirs = {
       {"stability", "linear stability of e = 0: eigen.csv, branch.csv, summary.json"},
@@ -254,7 +251,36 @@ void write_report_html(const std::string& dir) {
     }
     h += ")</li>\n";
   }
-  h += "</ul>\n</section>\n</body>\n</html>\n";
+  h += "</ul>\n</section>\n";
+  return h;
+}
+
+json read_study_json(const fs::path& root) {
+  std::ifstream in(root / "study.json");
+  if (!in) throw std::runtime_error((root / "study.json").string() + ": cannot open (run `wheelset paper` first)");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const std::exception& e) {
+    throw std::runtime_error((root / "study.json").string() + ": not JSON: " + e.what());
+  }
+  if (!j.is_object()) throw std::runtime_error((root / "study.json").string() + ": not a JSON object");
+  return j;
+}
+
+}  // namespace
+
+void write_report_html(const std::string& dir) {
+  const fs::path root(dir);
+  const json j = read_study_json(root);
+  const std::vector<Item> items = collect(root);
+  const std::string study = j.value("study", "full");
+  std::vector<const Item*> shown;
+  std::string h = head_html(j, study) + parameters_html(j);
+  h += paper_figures_html(root, items, shown);
+  h += claims_html(j) + choices_html(j, study);
+  h += supplementary_html(root, items, shown);
+  h += files_html(root) + "</body>\n</html>\n";
   write_file_atomically((root / "report.html").string(), h);
 }
 

@@ -10,7 +10,10 @@
       `wheelset plot DIR` reproduces the figures from saved data without simulating: the
       result files are untouched, the figure data and scripts come out byte-identical, and a
       hand-written (synthetic) time series, which no simulation produced, is plotted with
-      its own values.
+      its own values (and no spectrum until `wheelset analyze` has computed one).
+  ... bad-results
+      A corrupt summary.json of a run makes `plot` exit 1 with one error line naming it;
+      with the file absent the run is drawn without its scenario.
   ... missing-gnuplot
       With WHEELSET_GNUPLOT naming no executable, `plot` and `run --plot` fail with exit
       code 2 and one line naming the Debian package gnuplot-nox.
@@ -223,8 +226,12 @@ def cmd_replot(a):
             row.update(t=t, y=2e-3 * math.sin(w * t), ydot=2e-3 * w * math.cos(w * t),
                        yddot=-2e-3 * w * w * math.sin(w * t), N_L=66670.0, N_R=66670.0)
             f.write(",".join(repr(row[c]) for c in cols) + "\n")
+    # the summary of a real run (analyze reads all of it), renamed
+    with open(os.path.join(work, "run", "summary.json")) as f:
+        summary = json.load(f)
+    summary["scenario"]["name"] = "synthetic"
     with open(os.path.join(syn, "summary.json"), "w") as f:
-        json.dump({"scenario": {"name": "synthetic"}, "speed": 25.0, "duration": 3.0, "parameters": {"delta": 0.0091}}, f)
+        json.dump(summary, f)
     run([a.wheelset, "plot", syn, "--quiet"])
     with open(os.path.join(syn, "figures", "time_series.csv")) as f:
         lines = [l for l in f if not l.startswith("#")]
@@ -237,17 +244,23 @@ def cmd_replot(a):
     # the figure data round-trip every double: only the mm scaling rounds
     if worst > 1e-12:
         failures.append(f"synthetic time series plotted with error {worst} mm")
-    if not os.path.isfile(os.path.join(syn, "figures", "psd.png")):
-        failures.append("synthetic run: no psd.png")
+    # plot draws no spectrum of a plain run (it computes nothing); `wheelset analyze` does
+    if os.path.exists(os.path.join(syn, "figures", "psd.png")):
+        failures.append("synthetic run: plot drew a psd.png from timeseries.csv alone")
+    run([a.wheelset, "analyze", syn, "--quiet"])
+    run([a.wheelset, "plot", syn, "--quiet"])
+    psd = os.path.join(syn, "analysis", "figures", "psd.csv")
+    if not os.path.isfile(psd):
+        failures.append("synthetic run, analyzed: no analysis/figures/psd.csv")
     else:
-        with open(os.path.join(syn, "figures", "psd.csv")) as f:
+        with open(psd) as f:
             rows = [l.strip().split(",") for l in f if not l.startswith("#")]
         h = rows[0]
         k = h.index("psd_y")
         best = max(rows[1:], key=lambda r: -1 if math.isnan(float(r[k])) else float(r[k]))
         fpk = float(best[h.index("frequency_Hz")])
-        # Welch resolution of the synthetic spectrum: fs / nperseg = 1000 / 512 Hz
-        if abs(fpk - 1.5) > 1000.0 / 512:
+        # within the Welch resolution of the synthetic spectrum (fs / nperseg, nperseg >= 256)
+        if abs(fpk - 1.5) > 1000.0 / 256:
             failures.append(f"synthetic PSD peaks at {fpk} Hz, not 1.5 Hz")
     if failures:
         sys.exit("FAIL:\n  " + "\n  ".join(failures))
@@ -278,14 +291,49 @@ def cmd_missing(a):
     print("OK: a missing gnuplot is one clear error (exit 2)")
 
 
+def cmd_bad_results(a):
+    """A corrupt summary.json is one error line naming it (exit 1), not a figure drawn as if
+    e = 0; an absent one is no error."""
+    work = os.path.join(a.workdir, "bad-results")
+    if os.path.exists(work):
+        shutil.rmtree(work)
+    os.makedirs(work)
+    with open(os.path.join(work, "gpe.toml"), "w") as f:
+        f.write(SCENARIO_GPE.replace('duration = "2 s"', 'duration = "0.5 s"'))
+    d = os.path.join(work, "run")
+    run([a.wheelset, "run", os.path.join(work, "gpe.toml"), "--out", d, "--quiet", "--no-progress"])
+    failures = []
+    summary = os.path.join(d, "summary.json")
+    with open(summary) as f:
+        text = f.read()
+    with open(summary, "w") as f:
+        f.write(text[: len(text) // 2])  # cut in the middle, as by a full disk
+    p = run([a.wheelset, "plot", d, "--quiet"], expect=None)
+    lines = p.stderr.strip().splitlines()
+    if p.returncode != 1 or len(lines) != 1 or summary not in lines[0]:
+        failures.append(f"corrupt summary.json: exit {p.returncode}, stderr {p.stderr!r} (want exit 1, one line naming it)")
+    if os.path.exists(os.path.join(d, "figures", "time_series.png")):
+        failures.append("corrupt summary.json: the run was drawn anyway")
+    os.remove(summary)
+    p = run([a.wheelset, "plot", d, "--quiet"], expect=None)
+    if p.returncode != 0 or p.stderr.strip():
+        failures.append(f"absent summary.json: exit {p.returncode}, stderr {p.stderr!r} (want exit 0, no error)")
+    if not os.path.isfile(os.path.join(d, "figures", "time_series.png")):
+        failures.append("absent summary.json: no time_series.png")
+    if failures:
+        sys.exit("FAIL:\n  " + "\n  ".join(failures))
+    print("OK: a corrupt summary.json is one error naming it; an absent one is drawn without its scenario")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--wheelset", required=True)
     ap.add_argument("--workdir", required=True)
-    ap.add_argument("check", choices=["render", "replot", "missing-gnuplot"])
+    ap.add_argument("check", choices=["render", "replot", "missing-gnuplot", "bad-results"])
     a = ap.parse_args()
     os.makedirs(a.workdir, exist_ok=True)
-    {"render": cmd_render, "replot": cmd_replot, "missing-gnuplot": cmd_missing}[a.check](a)
+    {"render": cmd_render, "replot": cmd_replot, "missing-gnuplot": cmd_missing,
+     "bad-results": cmd_bad_results}[a.check](a)
 
 
 if __name__ == "__main__":

@@ -11,11 +11,13 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
 #include "wheelset/figures/figure.hpp"
 #include "wheelset/figures/plot_dir.hpp"
+#include "wheelset/results/timeseries_csv.hpp"
 
 namespace fs = std::filesystem;
 using namespace wheelset::io;
@@ -180,4 +182,70 @@ TEST(PlotDirectory, ScenarioLabelStatesSpeedGpeAndPhase) {
   EXPECT_EQ(scenario_label(25.0, 0.0, 0.0, 0.0), "v = 25 m/s, e_L = e_R = 0 mm");
   EXPECT_EQ(scenario_label(std::numeric_limits<double>::quiet_NaN(), 0.4e-3, 0.1e-3, std::numbers::pi),
             "e_L = 0.4 mm, e_R = 0.1 mm, beta = 180 deg");
+}
+
+// A run directory by hand: timeseries.csv with y = 1 mm sin(2 pi t) (every other column 0)
+// and, unless summary is empty, summary.json with the text given.
+fs::path hand_made_run(const std::string& name, const std::string& summary) {
+  const fs::path dir = fresh_dir(name);
+  const std::vector<std::string>& cols = timeseries_columns();
+  std::ofstream ts(dir / "timeseries.csv");
+  for (std::size_t k = 0; k < cols.size(); ++k) ts << (k ? "," : "") << cols[k];
+  ts << "\n";
+  for (int i = 0; i <= 200; ++i) {
+    const double t = i * 0.01;
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const double v = cols[k] == "t" ? t : cols[k] == "y" ? 1e-3 * std::sin(2 * std::numbers::pi * t) : 0.0;
+      ts << (k ? "," : "") << v;
+    }
+    ts << "\n";
+  }
+  if (!summary.empty()) std::ofstream(dir / "summary.json") << summary;
+  return dir;
+}
+
+bool has_figure(const PlotResult& r, const std::string& name) {
+  for (const PlottedFigure& f : r.figures)
+    if (f.name == name) return true;
+  return false;
+}
+
+TEST(PlotDirectory, CorruptSummaryIsOneErrorNamingTheFile) {
+  const fs::path dir = hand_made_run("corrupt-summary", "{\"speed\": 25, \"parameters\": ");
+  const PlotResult r = plot_directory(dir.string());
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find((dir / "summary.json").string()), std::string::npos) << r.errors[0];
+  EXPECT_EQ(r.errors[0].find('\n'), std::string::npos) << r.errors[0];
+  EXPECT_TRUE(r.figures.empty());  // not drawn as if e = 0
+}
+
+TEST(PlotDirectory, SummaryWithAParameterThatIsNoNumberIsAnError) {
+  const fs::path dir = hand_made_run("bad-parameter", R"({"speed": 25, "parameters": {"e_L": "0.2 mm"}})");
+  const PlotResult r = plot_directory(dir.string());
+  ASSERT_EQ(r.errors.size(), 1u);
+  EXPECT_NE(r.errors[0].find("summary.json"), std::string::npos) << r.errors[0];
+  EXPECT_NE(r.errors[0].find("e_L"), std::string::npos) << r.errors[0];
+}
+
+TEST(PlotDirectory, AbsentSummaryDrawsTheRunWithoutItsScenario) {
+  const fs::path dir = hand_made_run("no-summary", "");
+  const PlotResult r = plot_directory(dir.string());
+  EXPECT_TRUE(r.errors.empty()) << r.errors[0];
+  EXPECT_TRUE(has_figure(r, "time_series"));
+  EXPECT_TRUE(has_figure(r, "phase_portrait"));
+  // spectra and sections are computed by `wheelset analyze`, not while plotting
+  EXPECT_FALSE(has_figure(r, "psd"));
+  EXPECT_FALSE(has_figure(r, "poincare"));
+  ASSERT_EQ(r.notes.size(), 1u);
+  EXPECT_NE(r.notes[0].find("wheelset analyze"), std::string::npos) << r.notes[0];
+}
+
+TEST(PlotDirectory, CorruptManifestIsAnErrorNamingIt) {
+  const fs::path dir = hand_made_run("corrupt-manifest", "");
+  fs::create_directories(dir / "figures");
+  std::ofstream(dir / "figures" / "figures.json") << "[1, 2";
+  EXPECT_THROW(read_manifest((dir / "figures").string()), std::runtime_error);
+  const PlotResult r = plot_directory(dir.string());
+  ASSERT_FALSE(r.errors.empty());
+  for (const std::string& e : r.errors) EXPECT_NE(e.find("figures.json"), std::string::npos) << e;
 }

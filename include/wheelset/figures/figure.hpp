@@ -24,6 +24,12 @@ class FigureError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// gnuplot cannot be found: no figure can be drawn at all (find_gnuplot).
+class GnuplotMissing : public FigureError {
+ public:
+  using FigureError::FigureError;
+};
+
 // One plotted data set: `plot "<data>" using <using_spec> with <style> title "<title>"`.
 struct FigureSeries {
   std::string data;        // CSV file name, relative to the figure directory ("" : a function)
@@ -80,8 +86,8 @@ struct RenderOptions {
 // The gnuplot script of a figure (renders PNG then SVG; paths relative to its directory).
 std::string gnuplot_script(const Figure& f);
 
-// The gnuplot executable that would be run; throws FigureError naming the Debian package
-// if it cannot be found.
+// The gnuplot executable that would be run; throws GnuplotMissing naming the Debian
+// package if it cannot be found.
 std::string find_gnuplot(const RenderOptions& o = {});
 
 struct RenderedFigure {

@@ -1,9 +1,11 @@
 #pragma once
 // `wheelset plot DIR` and `--plot`: recognises the result files of every command in a
 // directory (and, optionally, its subdirectories) and renders each figure it can, from
-// the saved data alone (no simulation is run). docs/figures.md lists what is drawn from
+// the saved data alone (no simulation is run, nothing is computed but units and layout:
+// every figure of src/figures draws what a result file holds). docs/figures.md lists what is drawn from
 // which file:
-//   run          timeseries.csv + summary.json     time_series, phase_portrait, poincare, psd
+//   run          timeseries.csv + summary.json     time_series, phase_portrait
+//                (a run's spectra and Poincare section are computed by `wheelset analyze`)
 //   analyze      analysis.json + psd.csv, ...      psd, phase_portrait, poincare
 //   stability    eigen.csv [floquet.csv, branch.csv]  root_locus, max_real_part, floquet, branch
 //   bifurcation  bifurcation.csv + poincare.csv [branch.csv]  bifurcation
@@ -46,7 +48,9 @@ struct PlotResult {
 };
 
 // Renders every figure of the results in dir. Throws FigureError only if gnuplot is
-// missing or dir is not a directory; a figure that cannot be drawn is listed in errors.
+// missing (GnuplotMissing) or dir is not a directory; a figure that cannot be drawn, or a
+// result file that is unreadable or malformed, is listed in errors (one line naming the
+// file). An absent optional file (summary.json, branch.csv, ...) is no error.
 PlotResult plot_directory(const std::string& dir, const PlotOptions& o = {});
 
 // Renders a figure whose data CSVs are already in fig_dir and records it in the manifest
@@ -54,7 +58,8 @@ PlotResult plot_directory(const std::string& dir, const PlotOptions& o = {});
 PlottedFigure render_and_record(const Figure& f, const std::vector<std::string>& data, const std::string& fig_dir,
                                 bool composite, const RenderOptions& o = {});
 
-// The manifest of a figures directory (empty if there is none).
+// The manifest of a figures directory (empty if there is none); throws std::runtime_error
+// naming figures.json if it is unreadable or malformed.
 std::vector<PlottedFigure> read_manifest(const std::string& fig_dir);
 void write_manifest(const std::string& fig_dir, const std::vector<PlottedFigure>& figures);
 

@@ -1,0 +1,125 @@
+#include "plot_common.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/parameters_json.hpp"
+#include "wheelset/results/sweep_summary_json.hpp"
+
+namespace wheelset::io::plot {
+
+using json = nlohmann::json;
+
+std::string fmtg(double v, int digits) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+bool file_present(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
+json read_optional_json_object(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return nullptr;
+  json j = read_json_file(path.string());  // names the file if unreadable or not JSON
+  if (!j.is_object()) throw std::runtime_error(path.string() + ": not a JSON object");
+  return j;
+}
+
+double number_at(const json& j, const char* key, double fallback) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return fallback;
+  return j[key].get<double>();
+}
+
+ScenarioInfo read_scenario_info(const fs::path& summary) {
+  ScenarioInfo i;
+  const json j = read_optional_json_object(summary);
+  if (j.is_null()) return i;
+  i.speed = number_at(j, "speed");
+  if (j.contains("scenario") && j["scenario"].is_object() && j["scenario"].contains("name") &&
+      j["scenario"]["name"].is_string())
+    i.name = j["scenario"]["name"].get<std::string>();
+  if (j.contains("parameters")) {
+    try {
+      i.p = parameters_from_json(j["parameters"]);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(summary.string() + ": " + e.what());
+    }
+    i.e_L = i.p.e_L;
+    i.e_R = i.p.e_R;
+    i.beta = i.p.beta;
+  }
+  i.have = true;
+  return i;
+}
+
+std::string title_of(const ScenarioInfo& i, const std::string& what) {
+  if (!i.have) return what;
+  std::string t = what + ": " + scenario_label(i.speed, i.e_L, i.e_R, i.beta);
+  if (!i.name.empty() && i.name != "default") t += " (" + i.name + ")";
+  return t;
+}
+
+std::vector<std::string> speed_marks(const fs::path& summary) {
+  std::vector<std::string> v;
+  const json j = read_optional_json_object(summary);
+  if (j.is_null()) return v;
+  for (const SpeedMark& m : read_speed_marks(j)) v.push_back(vertical_marker(m.speed, m.label));
+  return v;
+}
+
+void Plotter::add(const Figure& f, const std::vector<FigureData>& data) {
+  try {
+    if (!made_) {
+      prepare_output_directory(fig_.string());
+      made_ = true;
+    }
+    std::vector<std::string> files;
+    for (const FigureData& d : data) {
+      write_figure_data(fig_.string(), d);
+      files.push_back(d.file);
+    }
+    if (o_.on_figure) o_.on_figure((fig_ / f.name).string());
+    out_.figures.push_back(render_and_record(f, files, fig_.string(), false, o_.render));
+  } catch (const GnuplotMissing&) {
+    throw;
+  } catch (const FigureError& e) {
+    out_.errors.push_back(e.what());
+  } catch (const std::exception& e) {
+    out_.errors.push_back((fig_ / f.name).string() + ": " + e.what());
+  }
+}
+
+FigureSeries data_series(const std::string& file, const std::string& using_spec, const std::string& style,
+                         const std::string& title) {
+  return FigureSeries{file, using_spec, style, title};
+}
+
+std::string col(const std::string& name) { return "\"" + name + "\""; }
+
+std::string where(const std::string& value_col, const std::string& flag_col, double value) {
+  return "(column(\"" + flag_col + "\") == " + fmtg(value, 17) + " ? column(\"" + value_col + "\") : NaN)";
+}
+
+std::size_t stride_for(std::size_t n) {
+  constexpr std::size_t max_plot_rows = 20000;
+  return n > max_plot_rows ? (n + max_plot_rows - 1) / max_plot_rows : 1;
+}
+
+FigureData branch_figure_data(const std::string& file, const std::string& comment, const std::vector<double>& speed,
+                              const std::vector<double>& amplitude, const std::vector<double>& stable) {
+  FigureData d{file, {comment}, {"speed_m_s", "stable_mm", "unstable_mm"}, {}};
+  for (std::size_t i = 0; i < speed.size(); ++i) {
+    const bool change = (i > 0 && stable[i - 1] != stable[i]) || (i + 1 < speed.size() && stable[i + 1] != stable[i]);
+    d.rows.push_back({speed[i], stable[i] > 0.5 || change ? amplitude[i] * 1e3 : nan,
+                      stable[i] < 0.5 || change ? amplitude[i] * 1e3 : nan});
+  }
+  return d;
+}
+
+}  // namespace wheelset::io::plot

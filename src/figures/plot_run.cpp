@@ -1,0 +1,182 @@
+// Figures of a run (timeseries.csv + summary.json) and of its signal analysis (analyze:
+// psd.csv, phase_portrait.csv, poincare.csv). Only what the files hold is drawn: the
+// spectra and Poincare sections are computed by `wheelset analyze`, never here.
+
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "plot_common.hpp"
+#include "wheelset/model/state.hpp"
+#include "wheelset/results/analysis_csv.hpp"
+#include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/results/timeseries_csv.hpp"
+
+namespace wheelset::io::plot {
+
+namespace {
+
+// spectra: (signal column name in the CSV, density); units chosen from the name
+void plot_psd_figure(Plotter& P, const std::string& title, const std::vector<double>& f,
+                     const std::vector<std::pair<std::string, std::vector<double>>>& spectra,
+                     const std::string& note) {
+  FigureData d{"psd.csv", {"Welch PSD (Hann, 50 % overlap, one-sided, density): MODEL.md section 10", note},
+               {"frequency_Hz"}, {}};
+  for (const auto& s : spectra) d.columns.push_back(s.first);
+  for (std::size_t i = 1; i < f.size(); ++i) {  // DC excluded: a log axis
+    std::vector<double> r{f[i]};
+    for (const auto& s : spectra) r.push_back(s.second[i] > 0.0 ? s.second[i] : nan);
+    d.rows.push_back(r);
+  }
+  Figure fig{"psd", "psd", title, "", {}, 1000, 300 + 260 * static_cast<int>(spectra.size())};
+  std::string names;
+  for (std::size_t k = 0; k < spectra.size(); ++k) {
+    const std::string& c = spectra[k].first;
+    bool any = false;
+    for (double v : spectra[k].second) any = any || v > 0.0;
+    if (!any) continue;
+    std::string unit = "[m^2/Hz]", what = c;
+    if (c == "psd_y") unit = "[m^2/Hz]", what = "lateral displacement y";
+    else if (c == "psd_yddot") unit = "[(m/s^2)^2/Hz]", what = "lateral acceleration";
+    else if (c == "psd_psi") unit = "[rad^2/Hz]", what = "yaw angle psi";
+    else if (c == "psd_x") unit = "[m^2/Hz]", what = "longitudinal displacement x";
+    FigurePanel p;
+    p.title = "PSD of " + what;
+    p.x = {"frequency [Hz]", false};
+    p.y = {"PSD " + unit, true};
+    p.series.push_back(data_series("psd.csv", col("frequency_Hz") + ":" + col(c), "lines lw 1.5 lc rgb " + c_blue, ""));
+    fig.panels.push_back(p);
+    names += (names.empty() ? "" : ", ") + what;
+  }
+  if (fig.panels.empty()) {
+    P.note("psd: every spectrum is zero; nothing to draw on a log scale; figure left out");
+    return;
+  }
+  if (fig.panels.size() == 1) fig.panels[0].title.clear(), fig.title += " - PSD of " + names;
+  fig.height = 300 + 260 * static_cast<int>(fig.panels.size());
+  fig.caption = "Power spectral density (Welch) of " + names + " on a logarithmic scale. " + note;
+  P.add(fig, {d});
+}
+
+void plot_phase(Plotter& P, const std::string& title, const std::vector<double>& t, const std::vector<double>& y,
+                const std::vector<double>& ydot) {
+  FigureData d{"phase_portrait.csv", {"phase portrait of the lateral motion (SI values scaled to mm)"},
+               {"t_s", "y_mm", "ydot_mm_s", "start"}, {}};
+  const std::size_t s = stride_for(t.size());
+  for (std::size_t i = 0; i < t.size(); i += s) d.rows.push_back({t[i], y[i] * 1e3, ydot[i] * 1e3, i == 0 ? 1.0 : 0.0});
+  Figure fig{"phase_portrait", "phase_portrait", title + " - phase portrait", "", {}, 800, 700};
+  FigurePanel p;
+  p.x = {"lateral displacement y [mm]"};
+  p.y = {"lateral velocity dy/dt [mm/s]"};
+  p.series.push_back(data_series("phase_portrait.csv", col("y_mm") + ":" + col("ydot_mm_s"),
+                                 "lines lw 1 lc rgb " + c_blue, "trajectory"));
+  p.series.push_back(data_series("phase_portrait.csv", where("y_mm", "start", 1) + ":" + col("ydot_mm_s"),
+                                 "points pt 7 ps 1.5 lc rgb " + c_red, "start"));
+  fig.panels.push_back(p);
+  fig.caption = "Phase portrait of the lateral motion (y, dy/dt) from t = " + fmtg(t.front()) + " s to " +
+                fmtg(t.back()) + " s; the red dot marks the start.";
+  P.add(fig, {d});
+}
+
+void plot_poincare(Plotter& P, const std::string& title, const RunSections& sections) {
+  if (sections.points.empty()) {
+    P.note("poincare: no section points (the motion has come to rest); figure left out");
+    return;
+  }
+  const bool forced = sections.kind == SectionKind::Stroboscopic;
+  FigureData d{"poincare.csv",
+               {forced ? "stroboscopic section at the rotation period (MODEL.md section 10)"
+                       : "section ydot = 0, y > 0 (maxima of y; MODEL.md section 10)"},
+               {"t_s", "y_mm", "ydot_mm_s"},
+               {}};
+  for (const SectionPoint& q : sections.points) d.rows.push_back({q.t, q.x[Y] * 1e3, q.x[YDOT] * 1e3});
+  Figure fig{"poincare", "poincare", title + " - Poincare section", "", {}, 800, 700};
+  FigurePanel p;
+  p.x = {"lateral displacement y [mm]"};
+  p.y = {"lateral velocity dy/dt [mm/s]"};
+  p.settings.push_back("set cblabel \"time t [s]\"");
+  p.series.push_back(data_series("poincare.csv", col("y_mm") + ":" + col("ydot_mm_s") + ":" + col("t_s"),
+                                 "points pt 7 ps 0.8 lc palette", "section points (colour: time)"));
+  fig.panels.push_back(p);
+  fig.caption = std::string("Poincare section, ") +
+                (forced ? "stroboscopic at the wheel rotation period (forced system, e != 0)"
+                        : "on the plane dy/dt = 0 with y > 0 (autonomous system, e = 0)") +
+                ": " + std::to_string(sections.points.size()) +
+                " points. A single point is a periodic response, a closed curve quasi-periodic motion.";
+  P.add(fig, {d});
+}
+
+void plot_time_series(Plotter& P, const std::string& title, const ScenarioInfo& info, const TimeseriesTable& c) {
+  const auto &t = c.column("t"), &y = c.column("y"), &psi = c.column("psi"), &x = c.column("x");
+  const auto &yql = c.column("YQ_L"), &yqr = c.column("YQ_R"), &ydd = c.column("yddot");
+  FigureData d{"time_series.csv", {"columns from timeseries.csv scaled to the units in their names"},
+               {"t_s", "y_mm", "psi_mrad", "x_mm", "YQ_L", "YQ_R", "yddot_m_s2"}, {}};
+  const std::size_t s = stride_for(t.size());
+  if (s > 1) d.comments.push_back("thinned: every " + std::to_string(s) + "th row of timeseries.csv");
+  for (std::size_t i = 0; i < t.size(); i += s)
+    d.rows.push_back({t[i], y[i] * 1e3, psi[i] * 1e3, x[i] * 1e3, yql[i], yqr[i], ydd[i]});
+  Figure fig{"time_series", "time_series", title, "", {}, 1000, 900};
+  const double delta_mm = info.have ? info.p.delta * 1e3 : nan;
+  FigurePanel a;
+  a.title = "lateral displacement";
+  a.x = {"time t [s]"};
+  a.y = {"y [mm]"};
+  a.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("y_mm"), "lines lw 1.2 lc rgb " + c_blue, "y"));
+  if (std::isfinite(delta_mm)) {
+    a.series.push_back({"", fmtg(delta_mm), "lines dt 2 lc rgb " + c_grey, "flange clearance +/-" + fmtg(delta_mm) + " mm"});
+    a.series.push_back({"", fmtg(-delta_mm), "lines dt 2 lc rgb " + c_grey, ""});
+  }
+  FigurePanel b;
+  b.title = "yaw angle and longitudinal displacement";
+  b.x = {"time t [s]"};
+  b.y = {"psi [mrad], x [mm]"};
+  b.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("psi_mrad"), "lines lw 1.2 lc rgb " + c_orange, "psi [mrad]"));
+  b.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("x_mm"), "lines lw 1.2 lc rgb " + c_green, "x [mm]"));
+  FigurePanel q;
+  q.title = "derailment quotient";
+  q.x = {"time t [s]"};
+  q.y = {"Y/Q [-]"};
+  q.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("YQ_L"), "lines lc rgb " + c_blue, "left wheel"));
+  q.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("YQ_R"), "lines lc rgb " + c_orange, "right wheel"));
+  fig.panels = {a, b, q};
+  fig.caption = "Time series of the run: lateral displacement y (flange clearance dashed), yaw angle and "
+                "longitudinal displacement, and the derailment quotients Y/Q of both wheels.";
+  P.add(fig, {d});
+}
+
+}  // namespace
+
+void plot_run(Plotter& P, const fs::path& dir) {
+  const ScenarioInfo info = read_scenario_info(dir / "summary.json");
+  const std::string title = title_of(info, "run");
+  const TimeseriesTable c = read_timeseries_csv((dir / "timeseries.csv").string());
+  const auto &t = c.column("t"), &y = c.column("y"), &ydot = c.column("ydot");
+  if (t.size() < 2) {
+    P.error((dir / "timeseries.csv").string() + ": fewer than 2 rows; nothing to plot");
+    return;
+  }
+  plot_time_series(P, title, info, c);
+  plot_phase(P, title, t, y, ydot);
+  if (!file_present(dir / "analysis" / "analysis.json"))
+    P.note("poincare, psd: computed by `wheelset analyze " + dir.string() + "` (figures in its analysis/)");
+}
+
+void plot_analyze(Plotter& P, const fs::path& dir) {
+  const ScenarioInfo info = read_scenario_info(dir / ".." / "summary.json");
+  const std::string title = title_of(info, "analyze");
+  if (file_present(dir / "psd.csv")) {
+    const PsdTable c = read_psd_csv((dir / "psd.csv").string());
+    if (!c.density.empty()) plot_psd_figure(P, title, c.frequency_hz, c.density, "Computed by wheelset analyze.");
+  }
+  if (file_present(dir / "phase_portrait.csv")) {
+    const PhasePortrait c = read_phase_portrait_csv((dir / "phase_portrait.csv").string());
+    if (c.t.size() >= 2)
+      plot_phase(P, title, c.t, pick(c.x, [](const State& x) { return x[Y]; }),
+                 pick(c.x, [](const State& x) { return x[YDOT]; }));
+  }
+  if (file_present(dir / "poincare.csv") && !is_sweep_sections_csv((dir / "poincare.csv").string()))
+    plot_poincare(P, title, read_run_sections_csv((dir / "poincare.csv").string()));
+}
+
+}  // namespace wheelset::io::plot

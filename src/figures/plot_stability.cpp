@@ -1,0 +1,135 @@
+// Figures of `wheelset stability`: root locus and largest real part against speed
+// (eigen.csv), the largest Floquet multiplier of the forced response (floquet.csv) and
+// the continued hunting cycle (branch.csv); v_cr from summary.json.
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "plot_common.hpp"
+#include "wheelset/results/branch_csv.hpp"
+#include "wheelset/results/eigen_csv.hpp"
+#include "wheelset/results/floquet_csv.hpp"
+
+namespace wheelset::io::plot {
+
+namespace {
+
+// The eigenvalues of eigen.csv, one entry per speed and mode.
+struct Eigenvalues {
+  std::vector<double> speed, mode, re, im;
+};
+
+void plot_root_locus(Plotter& P, const std::string& title, const Eigenvalues& e, double v_cr) {
+  FigureData d{"root_locus.csv", {"eigenvalues of the Jacobian at the centred equilibrium, e = 0 (MODEL.md section 10)"},
+               {"speed_m_s", "mode", "re_1_s", "im_1_s"}, {}};
+  for (std::size_t i = 0; i < e.speed.size(); ++i) d.rows.push_back({e.speed[i], e.mode[i], e.re[i], e.im[i]});
+  Figure fig{"root_locus", "root_locus", title + " - root locus", "", {}, 1000, 700};
+  FigurePanel p;
+  p.x = {"real part Re(lambda) [1/s]"};
+  p.y = {"imaginary part Im(lambda) [1/s]"};
+  p.settings = {"set cblabel \"speed v [m/s]\"", "set arrow from 0, graph 0 to 0, graph 1 nohead lw 1.5 lc rgb " + c_red};
+  p.series.push_back(data_series("root_locus.csv", col("re_1_s") + ":" + col("im_1_s") + ":" + col("speed_m_s"),
+                                 "points pt 7 ps 0.7 lc palette", "eigenvalues (colour: speed)"));
+  fig.panels.push_back(p);
+  fig.caption = "Root locus: the eigenvalues of the linearised wheelset (e = 0) for speeds from " + fmtg(e.speed.front()) +
+                " to " + fmtg(e.speed.back()) + " m/s, coloured by speed; the red line is the imaginary axis" +
+                (std::isfinite(v_cr) ? ", crossed at v_cr = " + fmtg(v_cr, 5) + " m/s." : ".");
+  P.add(fig, {d});
+}
+
+void plot_max_real_part(Plotter& P, const std::string& title, const Eigenvalues& e, double v_cr) {
+  std::map<double, double> mx;
+  for (std::size_t i = 0; i < e.speed.size(); ++i) {
+    auto it = mx.find(e.speed[i]);
+    if (it == mx.end() || e.re[i] > it->second) mx[e.speed[i]] = e.re[i];
+  }
+  FigureData d{"max_real_part.csv", {"largest real part of the eigenvalues per speed"}, {"speed_m_s", "max_re_1_s"}, {}};
+  for (const auto& [s, r] : mx) d.rows.push_back({s, r});
+  Figure fig{"max_real_part", "max_real_part", title + " - largest real part", "", {}, 1000, 560};
+  FigurePanel p;
+  p.x = {"speed v [m/s]"};
+  p.y = {"largest real part max Re(lambda) [1/s]"};
+  p.settings = {"set arrow from graph 0, first 0 to graph 1, first 0 nohead lc rgb " + c_red};
+  if (std::isfinite(v_cr)) p.settings.push_back(vertical_marker(v_cr, "v_cr = " + fmtg(v_cr, 5) + " m/s"));
+  p.series.push_back(data_series("max_real_part.csv", col("speed_m_s") + ":" + col("max_re_1_s"),
+                                 "linespoints pt 7 ps 0.6 lw 1.5 lc rgb " + c_blue, "max Re(lambda)"));
+  fig.panels.push_back(p);
+  fig.caption = "Largest real part of the eigenvalues against speed: the centred wheelset is linearly stable "
+                "where it is negative" +
+                (std::isfinite(v_cr) ? std::string("; it crosses zero at v_cr = ") + fmtg(v_cr, 5) + " m/s (dashed)."
+                                     : std::string("."));
+  P.add(fig, {d});
+}
+
+void plot_floquet(Plotter& P, const std::string& title, const fs::path& file, double v_cr_e) {
+  const std::vector<ForcedScanPoint> f = read_floquet_csv(file.string());
+  FigureData d{"floquet.csv", {"largest Floquet multiplier modulus of the forced periodic response"},
+               {"speed_m_s", "max_modulus", "converged"}, {}};
+  const auto s = pick(f, &ForcedScanPoint::speed), m = pick(f, &ForcedScanPoint::max_modulus),
+             cv = pick(f, &ForcedScanPoint::converged);
+  for (std::size_t i = 0; i < s.size(); ++i) d.rows.push_back({s[i], cv[i] > 0.5 ? m[i] : nan, cv[i]});
+  Figure fig{"floquet", "floquet", title, "", {}, 1000, 560};
+  FigurePanel p;
+  p.x = {"speed v [m/s]"};
+  p.y = {"largest Floquet multiplier |mu| [-]"};
+  p.settings = {"set arrow from graph 0, first 1 to graph 1, first 1 nohead lc rgb " + c_red};
+  if (std::isfinite(v_cr_e)) p.settings.push_back(vertical_marker(v_cr_e, "v_cr(e) = " + fmtg(v_cr_e, 5) + " m/s"));
+  p.series.push_back(data_series("floquet.csv", col("speed_m_s") + ":" + col("max_modulus"),
+                                 "linespoints pt 7 ps 0.6 lw 1.5 lc rgb " + c_blue, "max |mu|"));
+  fig.panels.push_back(p);
+  fig.caption = "Largest Floquet multiplier of the periodic forced response against speed; it is stable below 1 "
+                "(red line).";
+  P.add(fig, {d});
+}
+
+void plot_branch(Plotter& P, const std::string& title, const fs::path& file) {
+  const std::vector<BranchPoint> b = read_branch_csv(file.string());
+  if (b.empty()) return;
+  const FigureData d =
+      branch_figure_data("branch.csv", "continuation branch of the hunting limit cycle, e = 0; NaN splits stable/unstable",
+                         pick(b, &BranchPoint::speed), pick(b, &BranchPoint::amplitude), pick(b, &BranchPoint::stable));
+  Figure fig{"branch", "branch", title + " - hunting limit cycle", "", {}, 1000, 600};
+  FigurePanel p;
+  p.x = {"speed v [m/s]"};
+  p.y = {"limit cycle amplitude max y [mm]"};
+  p.series.push_back(data_series("branch.csv", col("speed_m_s") + ":" + col("stable_mm"),
+                                 "lines lw 2.5 lc rgb " + c_blue, "stable cycle"));
+  p.series.push_back(data_series("branch.csv", col("speed_m_s") + ":" + col("unstable_mm"),
+                                 "lines lw 2 dt 2 lc rgb " + c_red, "unstable cycle"));
+  fig.panels.push_back(p);
+  fig.caption = "Continuation of the hunting limit cycle from the Hopf point: amplitude against speed, stable "
+                "(solid) and unstable (dashed) parts.";
+  P.add(fig, {d});
+}
+
+}  // namespace
+
+void plot_stability(Plotter& P, const fs::path& dir) {
+  const fs::path summary_path = dir / "summary.json";
+  const ScenarioInfo info = read_scenario_info(summary_path);
+  const nlohmann::json summary = read_optional_json_object(summary_path);
+  const double v_cr = number_at(summary, "v_cr");
+  const double v_cr_e = summary.is_object() && summary.contains("forced") ? number_at(summary["forced"], "v_cr") : nan;
+  ScenarioInfo centred = info;
+  centred.e_L = centred.e_R = 0.0;  // the root locus is that of the centred wheelset, e = 0
+  const std::string title = title_of(centred, "linear stability");
+  Eigenvalues e;
+  for (const RootLocusPoint& pt : read_eigen_csv((dir / "eigen.csv").string()))
+    for (std::size_t k = 0; k < pt.modes.size(); ++k) {
+      e.speed.push_back(pt.speed), e.mode.push_back(double(k));
+      e.re.push_back(pt.modes[k].lambda.real()), e.im.push_back(pt.modes[k].lambda.imag());
+    }
+  if (e.speed.empty()) {
+    P.error((dir / "eigen.csv").string() + ": no eigenvalues; nothing to plot");
+    return;
+  }
+  plot_root_locus(P, title, e, v_cr);
+  plot_max_real_part(P, title, e, v_cr);
+  if (file_present(dir / "floquet.csv"))
+    plot_floquet(P, title_of(info, "forced response stability"), dir / "floquet.csv", v_cr_e);
+  if (file_present(dir / "branch.csv")) plot_branch(P, title, dir / "branch.csv");
+}
+
+}  // namespace wheelset::io::plot
