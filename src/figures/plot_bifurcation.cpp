@@ -20,6 +20,7 @@ using plot::c_orange;
 using plot::c_red;
 using plot::col;
 using plot::data_series;
+using plot::xy_series;
 using plot::fmtg;
 using plot::nan;
 using plot::pick;
@@ -34,16 +35,16 @@ void add_bifurcation_series(FigurePanel& p, const std::string& file_prefix, cons
                             bool with_branch) {
   const std::string ext = file_prefix + "_extrema.csv", sec = file_prefix + "_sections.csv",
                     br = file_prefix + "_branch.csv";
-  p.series.push_back(data_series(sec, col("speed_m_s") + ":" + col("y_up_mm"), "points pt 7 ps 0.3 lc rgb " + c_blue, ""));
-  p.series.push_back(data_series(sec, col("speed_m_s") + ":" + col("y_down_mm"), "points pt 7 ps 0.3 lc rgb " + c_orange, ""));
-  p.series.push_back(data_series(ext, col("speed_m_s") + ":" + col("up_max_y_mm"), "points pt 7 ps 1.1 lc rgb " + c_blue,
+  p.series.push_back(xy_series(sec, "speed_m_s", "y_up_mm", "points pt 7 ps 0.3 lc rgb " + c_blue, ""));
+  p.series.push_back(xy_series(sec, "speed_m_s", "y_down_mm", "points pt 7 ps 0.3 lc rgb " + c_orange, ""));
+  p.series.push_back(xy_series(ext, "speed_m_s", "up_max_y_mm", "points pt 7 ps 1.1 lc rgb " + c_blue,
                                  "sweep up, max |y|" + legend_suffix));
-  p.series.push_back(data_series(ext, col("speed_m_s") + ":" + col("down_max_y_mm"), "points pt 6 ps 1.6 lw 1.5 lc rgb " + c_orange,
+  p.series.push_back(xy_series(ext, "speed_m_s", "down_max_y_mm", "points pt 6 ps 1.6 lw 1.5 lc rgb " + c_orange,
                                  "sweep down, max |y|" + legend_suffix));
   if (with_branch) {
-    p.series.push_back(data_series(br, col("speed_m_s") + ":" + col("stable_mm"), "lines lw 2.5 lc rgb " + c_green,
+    p.series.push_back(xy_series(br, "speed_m_s", "stable_mm", "lines lw 2.5 lc rgb " + c_green,
                                    "stable limit cycle (continuation)"));
-    p.series.push_back(data_series(br, col("speed_m_s") + ":" + col("unstable_mm"), "lines lw 2 dt 2 lc rgb " + c_red,
+    p.series.push_back(xy_series(br, "speed_m_s", "unstable_mm", "lines lw 2 dt 2 lc rgb " + c_red,
                                    "unstable limit cycle (continuation)"));
   }
 }
@@ -97,9 +98,7 @@ void plot_bifurcation(Plotter& P, const fs::path& dir) {
   bool br = false;
   const std::vector<FigureData> data = bifurcation_figure_data(dir.string(), "bifurcation", br);
   Figure fig{"bifurcation", "bifurcation", title_of(info, "bifurcation diagram"), "", {}, 1000, 650};
-  FigurePanel p;
-  p.x = {"speed v [m/s]"};
-  p.y = {"lateral displacement y [mm]"};
+  FigurePanel p = panel("", "speed v [m/s]", "lateral displacement y [mm]");
   p.settings = speed_marks(summary_path);
   p.settings.insert(p.settings.begin(), "set key top left opaque box");
   add_bifurcation_series(p, "bifurcation", "", br);

@@ -100,6 +100,19 @@ FigureSeries data_series(const std::string& file, const std::string& using_spec,
   return FigureSeries{file, using_spec, style, title};
 }
 
+FigureSeries xy_series(const std::string& file, const std::string& x, const std::string& y, const std::string& style,
+                       const std::string& title) {
+  return FigureSeries{file, col(x) + ":" + col(y), style, title};
+}
+
+FigurePanel panel(const std::string& title, const std::string& x_label, const std::string& y_label) {
+  FigurePanel p;
+  p.title = title;
+  p.x.label = x_label;
+  p.y.label = y_label;
+  return p;
+}
+
 std::string col(const std::string& name) { return "\"" + name + "\""; }
 
 std::string where(const std::string& value_col, const std::string& flag_col, double value) {

@@ -100,6 +100,13 @@ class Plotter {
 FigureSeries data_series(const std::string& file, const std::string& using_spec, const std::string& style,
                          const std::string& title);
 
+// Column y against column x of file (names of its header).
+FigureSeries xy_series(const std::string& file, const std::string& x, const std::string& y, const std::string& style,
+                       const std::string& title);
+
+// A panel with its title ("" : none) and axis labels, automatic linear ranges.
+FigurePanel panel(const std::string& title, const std::string& x_label, const std::string& y_label);
+
 // A gnuplot `using` column: "name" in double quotes.
 std::string col(const std::string& name);
 // A using-column that is NaN unless column `flag_col` equals `value`.

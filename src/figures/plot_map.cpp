@@ -73,9 +73,7 @@ void plot_map(Plotter& P, const fs::path& dir) {
   const double beta = c.empty() ? 0.0 : c.front().beta;
   Figure fig{"stability_map", "stability_map",
              "stability map over speed and GPE (e_L = e_R), beta = " + fmtg(beta * rad2deg) + " deg", "", {}, 1100, 700};
-  FigurePanel p;
-  p.x = {"speed v [m/s]"};
-  p.y = {"gravity point eccentricity e [mm]"};
+  FigurePanel p = panel("", "speed v [m/s]", "gravity point eccentricity e [mm]");
   p.settings = {"set key outside right top vertical opaque box", "unset grid"};
   if (!us.empty() && !ug.empty()) {
     p.x.min = us.front() - half_cell(us, us.front()), p.x.max = us.back() + half_cell(us, us.back());
@@ -92,7 +90,7 @@ void plot_map(Plotter& P, const fs::path& dir) {
   }
   p.series.push_back(data_series("stability_map.csv", col("speed_m_s") + ":" + where("gpe_mm", "flag", 1),
                                  "points pt 2 ps 0.8 lc rgb '#000000'", "safety flag (Y/Q, SumY or lift)"));
-  p.series.push_back(data_series("stability_map_gpe_limit.csv", col("speed_m_s") + ":" + col("gpe_limit_mm"),
+  p.series.push_back(xy_series("stability_map_gpe_limit.csv", "speed_m_s", "gpe_limit_mm",
                                  "linespoints pt 5 ps 0.8 lw 2.5 lc rgb '#000000'", "GPE limit (largest admissible e)"));
   fig.panels.push_back(p);
   fig.caption = "Stability map: each cell is one (speed, GPE) point classified from a run from rest and one from a "

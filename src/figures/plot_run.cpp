@@ -66,10 +66,8 @@ void plot_phase(Plotter& P, const std::string& title, const std::vector<double>&
   const std::size_t s = stride_for(t.size());
   for (std::size_t i = 0; i < t.size(); i += s) d.rows.push_back({t[i], y[i] * 1e3, ydot[i] * 1e3, i == 0 ? 1.0 : 0.0});
   Figure fig{"phase_portrait", "phase_portrait", title + " - phase portrait", "", {}, 800, 700};
-  FigurePanel p;
-  p.x = {"lateral displacement y [mm]"};
-  p.y = {"lateral velocity dy/dt [mm/s]"};
-  p.series.push_back(data_series("phase_portrait.csv", col("y_mm") + ":" + col("ydot_mm_s"),
+  FigurePanel p = panel("", "lateral displacement y [mm]", "lateral velocity dy/dt [mm/s]");
+  p.series.push_back(xy_series("phase_portrait.csv", "y_mm", "ydot_mm_s",
                                  "lines lw 1 lc rgb " + c_blue, "trajectory"));
   p.series.push_back(data_series("phase_portrait.csv", where("y_mm", "start", 1) + ":" + col("ydot_mm_s"),
                                  "points pt 7 ps 1.5 lc rgb " + c_red, "start"));
@@ -92,9 +90,7 @@ void plot_poincare(Plotter& P, const std::string& title, const RunSections& sect
                {}};
   for (const SectionPoint& q : sections.points) d.rows.push_back({q.t, q.x[Y] * 1e3, q.x[YDOT] * 1e3});
   Figure fig{"poincare", "poincare", title + " - Poincare section", "", {}, 800, 700};
-  FigurePanel p;
-  p.x = {"lateral displacement y [mm]"};
-  p.y = {"lateral velocity dy/dt [mm/s]"};
+  FigurePanel p = panel("", "lateral displacement y [mm]", "lateral velocity dy/dt [mm/s]");
   p.settings.push_back("set cblabel \"time t [s]\"");
   p.series.push_back(data_series("poincare.csv", col("y_mm") + ":" + col("ydot_mm_s") + ":" + col("t_s"),
                                  "points pt 7 ps 0.8 lc palette", "section points (colour: time)"));
@@ -118,27 +114,18 @@ void plot_time_series(Plotter& P, const std::string& title, const ScenarioInfo& 
     d.rows.push_back({t[i], y[i] * 1e3, psi[i] * 1e3, x[i] * 1e3, yql[i], yqr[i], ydd[i]});
   Figure fig{"time_series", "time_series", title, "", {}, 1000, 900};
   const double delta_mm = info.have ? info.p.delta * 1e3 : nan;
-  FigurePanel a;
-  a.title = "lateral displacement";
-  a.x = {"time t [s]"};
-  a.y = {"y [mm]"};
-  a.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("y_mm"), "lines lw 1.2 lc rgb " + c_blue, "y"));
+  FigurePanel a = panel("lateral displacement", "time t [s]", "y [mm]");
+  a.series.push_back(xy_series("time_series.csv", "t_s", "y_mm", "lines lw 1.2 lc rgb " + c_blue, "y"));
   if (std::isfinite(delta_mm)) {
     a.series.push_back({"", fmtg(delta_mm), "lines dt 2 lc rgb " + c_grey, "flange clearance +/-" + fmtg(delta_mm) + " mm"});
     a.series.push_back({"", fmtg(-delta_mm), "lines dt 2 lc rgb " + c_grey, ""});
   }
-  FigurePanel b;
-  b.title = "yaw angle and longitudinal displacement";
-  b.x = {"time t [s]"};
-  b.y = {"psi [mrad], x [mm]"};
-  b.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("psi_mrad"), "lines lw 1.2 lc rgb " + c_orange, "psi [mrad]"));
-  b.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("x_mm"), "lines lw 1.2 lc rgb " + c_green, "x [mm]"));
-  FigurePanel q;
-  q.title = "derailment quotient";
-  q.x = {"time t [s]"};
-  q.y = {"Y/Q [-]"};
-  q.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("YQ_L"), "lines lc rgb " + c_blue, "left wheel"));
-  q.series.push_back(data_series("time_series.csv", col("t_s") + ":" + col("YQ_R"), "lines lc rgb " + c_orange, "right wheel"));
+  FigurePanel b = panel("yaw angle and longitudinal displacement", "time t [s]", "psi [mrad], x [mm]");
+  b.series.push_back(xy_series("time_series.csv", "t_s", "psi_mrad", "lines lw 1.2 lc rgb " + c_orange, "psi [mrad]"));
+  b.series.push_back(xy_series("time_series.csv", "t_s", "x_mm", "lines lw 1.2 lc rgb " + c_green, "x [mm]"));
+  FigurePanel q = panel("derailment quotient", "time t [s]", "Y/Q [-]");
+  q.series.push_back(xy_series("time_series.csv", "t_s", "YQ_L", "lines lc rgb " + c_blue, "left wheel"));
+  q.series.push_back(xy_series("time_series.csv", "t_s", "YQ_R", "lines lc rgb " + c_orange, "right wheel"));
   fig.panels = {a, b, q};
   fig.caption = "Time series of the run: lateral displacement y (flange clearance dashed), yaw angle and "
                 "longitudinal displacement, and the derailment quotients Y/Q of both wheels.";

@@ -26,9 +26,7 @@ void plot_root_locus(Plotter& P, const std::string& title, const Eigenvalues& e,
                {"speed_m_s", "mode", "re_1_s", "im_1_s"}, {}};
   for (std::size_t i = 0; i < e.speed.size(); ++i) d.rows.push_back({e.speed[i], e.mode[i], e.re[i], e.im[i]});
   Figure fig{"root_locus", "root_locus", title + " - root locus", "", {}, 1000, 700};
-  FigurePanel p;
-  p.x = {"real part Re(lambda) [1/s]"};
-  p.y = {"imaginary part Im(lambda) [1/s]"};
+  FigurePanel p = panel("", "real part Re(lambda) [1/s]", "imaginary part Im(lambda) [1/s]");
   p.settings = {"set cblabel \"speed v [m/s]\"", "set arrow from 0, graph 0 to 0, graph 1 nohead lw 1.5 lc rgb " + c_red};
   p.series.push_back(data_series("root_locus.csv", col("re_1_s") + ":" + col("im_1_s") + ":" + col("speed_m_s"),
                                  "points pt 7 ps 0.7 lc palette", "eigenvalues (colour: speed)"));
@@ -48,12 +46,10 @@ void plot_max_real_part(Plotter& P, const std::string& title, const Eigenvalues&
   FigureData d{"max_real_part.csv", {"largest real part of the eigenvalues per speed"}, {"speed_m_s", "max_re_1_s"}, {}};
   for (const auto& [s, r] : mx) d.rows.push_back({s, r});
   Figure fig{"max_real_part", "max_real_part", title + " - largest real part", "", {}, 1000, 560};
-  FigurePanel p;
-  p.x = {"speed v [m/s]"};
-  p.y = {"largest real part max Re(lambda) [1/s]"};
+  FigurePanel p = panel("", "speed v [m/s]", "largest real part max Re(lambda) [1/s]");
   p.settings = {"set arrow from graph 0, first 0 to graph 1, first 0 nohead lc rgb " + c_red};
   if (std::isfinite(v_cr)) p.settings.push_back(vertical_marker(v_cr, "v_cr = " + fmtg(v_cr, 5) + " m/s"));
-  p.series.push_back(data_series("max_real_part.csv", col("speed_m_s") + ":" + col("max_re_1_s"),
+  p.series.push_back(xy_series("max_real_part.csv", "speed_m_s", "max_re_1_s",
                                  "linespoints pt 7 ps 0.6 lw 1.5 lc rgb " + c_blue, "max Re(lambda)"));
   fig.panels.push_back(p);
   fig.caption = "Largest real part of the eigenvalues against speed: the centred wheelset is linearly stable "
@@ -71,12 +67,10 @@ void plot_floquet(Plotter& P, const std::string& title, const fs::path& file, do
              cv = pick(f, &ForcedScanPoint::converged);
   for (std::size_t i = 0; i < s.size(); ++i) d.rows.push_back({s[i], cv[i] > 0.5 ? m[i] : nan, cv[i]});
   Figure fig{"floquet", "floquet", title, "", {}, 1000, 560};
-  FigurePanel p;
-  p.x = {"speed v [m/s]"};
-  p.y = {"largest Floquet multiplier |mu| [-]"};
+  FigurePanel p = panel("", "speed v [m/s]", "largest Floquet multiplier |mu| [-]");
   p.settings = {"set arrow from graph 0, first 1 to graph 1, first 1 nohead lc rgb " + c_red};
   if (std::isfinite(v_cr_e)) p.settings.push_back(vertical_marker(v_cr_e, "v_cr(e) = " + fmtg(v_cr_e, 5) + " m/s"));
-  p.series.push_back(data_series("floquet.csv", col("speed_m_s") + ":" + col("max_modulus"),
+  p.series.push_back(xy_series("floquet.csv", "speed_m_s", "max_modulus",
                                  "linespoints pt 7 ps 0.6 lw 1.5 lc rgb " + c_blue, "max |mu|"));
   fig.panels.push_back(p);
   fig.caption = "Largest Floquet multiplier of the periodic forced response against speed; it is stable below 1 "
@@ -91,12 +85,10 @@ void plot_branch(Plotter& P, const std::string& title, const fs::path& file) {
       branch_figure_data("branch.csv", "continuation branch of the hunting limit cycle, e = 0; NaN splits stable/unstable",
                          pick(b, &BranchPoint::speed), pick(b, &BranchPoint::amplitude), pick(b, &BranchPoint::stable));
   Figure fig{"branch", "branch", title + " - hunting limit cycle", "", {}, 1000, 600};
-  FigurePanel p;
-  p.x = {"speed v [m/s]"};
-  p.y = {"limit cycle amplitude max y [mm]"};
-  p.series.push_back(data_series("branch.csv", col("speed_m_s") + ":" + col("stable_mm"),
+  FigurePanel p = panel("", "speed v [m/s]", "limit cycle amplitude max y [mm]");
+  p.series.push_back(xy_series("branch.csv", "speed_m_s", "stable_mm",
                                  "lines lw 2.5 lc rgb " + c_blue, "stable cycle"));
-  p.series.push_back(data_series("branch.csv", col("speed_m_s") + ":" + col("unstable_mm"),
+  p.series.push_back(xy_series("branch.csv", "speed_m_s", "unstable_mm",
                                  "lines lw 2 dt 2 lc rgb " + c_red, "unstable cycle"));
   fig.panels.push_back(p);
   fig.caption = "Continuation of the hunting limit cycle from the Hopf point: amplitude against speed, stable "

@@ -49,8 +49,8 @@ void plot_work_polar(Plotter& P, const std::string& title, const FigureData& clo
   for (const auto& r : closed.rows) wmax = std::max({wmax, r[1], r[2]});
   q.y = {std::string("[") + u.name + "]", false, 0.0, wmax > 0.0 ? 1.1 * wmax : 1.0};
   q.settings = {"set key below horizontal maxcols 2"};
-  q.series.push_back(data_series("work_polar.csv", col("sigma_deg") + ":" + col("W_L"), "linespoints pt 7 ps 0.5 lw 2 lc rgb " + c_blue, std::string("left wheel [") + u.name + "]"));
-  q.series.push_back(data_series("work_polar.csv", col("sigma_deg") + ":" + col("W_R"), "linespoints pt 7 ps 0.5 lw 2 dt 2 lc rgb " + c_orange, std::string("right wheel [") + u.name + "]"));
+  q.series.push_back(xy_series("work_polar.csv", "sigma_deg", "W_L", "linespoints pt 7 ps 0.5 lw 2 lc rgb " + c_blue, std::string("left wheel [") + u.name + "]"));
+  q.series.push_back(xy_series("work_polar.csv", "sigma_deg", "W_R", "linespoints pt 7 ps 0.5 lw 2 dt 2 lc rgb " + c_orange, std::string("right wheel [") + u.name + "]"));
   polar.panels.push_back(q);
   polar.caption = std::string("The same frictional work per revolution (first wear step) in polar form: angle = "
                               "wheel-fixed angle sigma of the segment [deg], radius = work [") + u.name + "].";
@@ -162,9 +162,9 @@ void plot_egg(Plotter& P, const std::string& title, const fs::path& dir) {
                     " at screen 0.02, screen 0.015 left"};
   p.series.push_back({"", "1", "lines dt 3 lw 1 lc rgb " + c_grey, "mean radius (circle)"});
   if (!init.empty())
-    p.series.push_back(data_series("egg.csv", col("sigma_deg") + ":" + col("rho_L0"), "lines lw 1 lc rgb " + c_green, "left wheel, initial"));
-  p.series.push_back(data_series("egg.csv", col("sigma_deg") + ":" + col("rho_L"), "linespoints pt 7 ps 0.4 lw 2 lc rgb " + c_blue, "left wheel, worn"));
-  p.series.push_back(data_series("egg.csv", col("sigma_deg") + ":" + col("rho_R"), "lines lw 2 dt 2 lc rgb " + c_orange, "right wheel, worn"));
+    p.series.push_back(xy_series("egg.csv", "sigma_deg", "rho_L0", "lines lw 1 lc rgb " + c_green, "left wheel, initial"));
+  p.series.push_back(xy_series("egg.csv", "sigma_deg", "rho_L", "linespoints pt 7 ps 0.4 lw 2 lc rgb " + c_blue, "left wheel, worn"));
+  p.series.push_back(xy_series("egg.csv", "sigma_deg", "rho_R", "lines lw 2 dt 2 lc rgb " + c_orange, "right wheel, worn"));
   fig.panels.push_back(p);
   fig.caption = "Worn wheel radius around the circumference in polar form (paper Fig. 9b): the deviation from the "
                 "mean radius " + fmtg(e.mean * 1e3, 7) + " mm is magnified " + mag +
@@ -191,10 +191,7 @@ void plot_harmonics(Plotter& P, const std::string& title, const std::vector<Wear
   const char* colours[plotted_orders] = {"'#1f77b4'", "'#ff7f0e'", "'#2ca02c'", "'#d62728'",
                                          "'#9467bd'", "'#8c564b'", "'#e377c2'", "'#7f7f7f'"};
   for (int j = 0; j < 2; ++j) {
-    FigurePanel p;
-    p.title = side_name[j];
-    p.x = {"distance [km]"};
-    p.y = {"harmonic amplitude [um]"};
+    FigurePanel p = panel(side_name[j], "distance [km]", "harmonic amplitude [um]");
     p.settings = {"set key top left opaque box"};
     for (int n = 1; n <= plotted_orders; ++n)
       p.series.push_back(data_series("harmonics.csv", col("distance_km") + ":" + col("H" + std::to_string(n) + "_" + side[j] + "_um"),
@@ -216,18 +213,12 @@ void plot_wear_load(Plotter& P, const std::string& title, const std::vector<Wear
     w.rows.push_back({h.revolutions * 1e-6, h.distance_km, h.work_per_rev[0], h.work_per_rev[1], h.worn_mass[0] * 1e3,
                       h.worn_mass[1] * 1e3});
   Figure wf{"wear_load", "wear_load", title + " - wear load", "", {}, 1000, 800};
-  FigurePanel a;
-  a.title = "frictional work per revolution (wear load)";
-  a.x = {"wheel revolutions [million]"};
-  a.y = {"frictional work per revolution [J]"};
-  a.series.push_back(data_series("wear_load.csv", col("revolutions_1e6") + ":" + col("work_per_rev_L_J"), "linespoints pt 7 ps 0.5 lw 2 lc rgb " + c_blue, "left wheel"));
-  a.series.push_back(data_series("wear_load.csv", col("revolutions_1e6") + ":" + col("work_per_rev_R_J"), "linespoints pt 6 ps 0.7 lw 1.5 dt 2 lc rgb " + c_orange, "right wheel"));
-  FigurePanel b;
-  b.title = "worn mass";
-  b.x = {"wheel revolutions [million]"};
-  b.y = {"worn mass [g]"};
-  b.series.push_back(data_series("wear_load.csv", col("revolutions_1e6") + ":" + col("worn_mass_L_g"), "lines lw 2 lc rgb " + c_blue, "left wheel"));
-  b.series.push_back(data_series("wear_load.csv", col("revolutions_1e6") + ":" + col("worn_mass_R_g"), "lines lw 1.5 dt 2 lc rgb " + c_orange, "right wheel"));
+  FigurePanel a = panel("frictional work per revolution (wear load)", "wheel revolutions [million]", "frictional work per revolution [J]");
+  a.series.push_back(xy_series("wear_load.csv", "revolutions_1e6", "work_per_rev_L_J", "linespoints pt 7 ps 0.5 lw 2 lc rgb " + c_blue, "left wheel"));
+  a.series.push_back(xy_series("wear_load.csv", "revolutions_1e6", "work_per_rev_R_J", "linespoints pt 6 ps 0.7 lw 1.5 dt 2 lc rgb " + c_orange, "right wheel"));
+  FigurePanel b = panel("worn mass", "wheel revolutions [million]", "worn mass [g]");
+  b.series.push_back(xy_series("wear_load.csv", "revolutions_1e6", "worn_mass_L_g", "lines lw 2 lc rgb " + c_blue, "left wheel"));
+  b.series.push_back(xy_series("wear_load.csv", "revolutions_1e6", "worn_mass_R_g", "lines lw 1.5 dt 2 lc rgb " + c_orange, "right wheel"));
   wf.panels = {a, b};
   wf.caption = "Wear load (paper Fig. 9a): the frictional work per wheel revolution at each wear step and the "
                "accumulated worn mass against the number of revolutions.";
