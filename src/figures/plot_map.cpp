@@ -59,7 +59,7 @@ void plot_map(Plotter& P, const fs::path& dir) {
   const std::vector<MapPoint> c = read_map_csv((dir / "map.csv").string());
   const std::vector<double> us = sorted_unique(pick(c, &MapPoint::speed)), ug = sorted_unique(pick(c, &MapPoint::gpe));
   FigureData d{"stability_map.csv", {"class codes: 0 stable, 1 forced_flange, 2 bistable, 3 hunting, 4 derailed; "
-                                     "flag: Y/Q > 0.8, SumY > 10 kN + 2 N0/3 or wheel lift (MODEL.md section 10)"},
+                                     "flag: Y/Q > 0.8, SumY > 10 kN + 2 N0/3 or wheel lift (docs/model.md §10.3, §10.4)"},
                {"speed_m_s", "gpe_mm", "half_dv", "half_de", "class", "flag"}, {}};
   std::vector<bool> present(map_class_count, false);
   for (const MapPoint& q : c) {

@@ -21,7 +21,7 @@ namespace {
 void plot_psd_figure(Plotter& P, const std::string& title, const std::vector<double>& f,
                      const std::vector<std::pair<std::string, std::vector<double>>>& spectra,
                      const std::string& note) {
-  FigureData d{"psd.csv", {"Welch PSD (Hann, 50 % overlap, one-sided, density): MODEL.md section 10", note},
+  FigureData d{"psd.csv", {"Welch PSD (Hann, 50 % overlap, one-sided, density): docs/model.md §10.5", note},
                {"frequency_Hz"}, {}};
   for (const auto& s : spectra) d.columns.push_back(s.first);
   for (std::size_t i = 1; i < f.size(); ++i) {  // DC excluded: a log axis
@@ -84,8 +84,8 @@ void plot_poincare(Plotter& P, const std::string& title, const RunSections& sect
   }
   const bool forced = sections.kind == SectionKind::Stroboscopic;
   FigureData d{"poincare.csv",
-               {forced ? "stroboscopic section at the rotation period (MODEL.md section 10)"
-                       : "section ydot = 0, y > 0 (maxima of y; MODEL.md section 10)"},
+               {forced ? "stroboscopic section at the rotation period (docs/model.md §10.5)"
+                       : "section ydot = 0, y > 0 (maxima of y; docs/model.md §10.5)"},
                {"t_s", "y_mm", "ydot_mm_s"},
                {}};
   for (const SectionPoint& q : sections.points) d.rows.push_back({q.t, q.x[Y] * 1e3, q.x[YDOT] * 1e3});

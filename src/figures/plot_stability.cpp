@@ -22,7 +22,7 @@ struct Eigenvalues {
 };
 
 void plot_root_locus(Plotter& P, const std::string& title, const Eigenvalues& e, double v_cr) {
-  FigureData d{"root_locus.csv", {"eigenvalues of the Jacobian at the centred equilibrium, e = 0 (MODEL.md section 10)"},
+  FigureData d{"root_locus.csv", {"eigenvalues of the Jacobian at the centred equilibrium, e = 0 (docs/model.md §10.1)"},
                {"speed_m_s", "mode", "re_1_s", "im_1_s"}, {}};
   for (std::size_t i = 0; i < e.speed.size(); ++i) d.rows.push_back({e.speed[i], e.mode[i], e.re[i], e.im[i]});
   Figure fig{"root_locus", "root_locus", title + " - root locus", "", {}, 1000, 700};

@@ -67,7 +67,7 @@ void plot_work(Plotter& P, const std::string& title, const fs::path& file) {
   std::sort(steps.begin(), steps.end());
   steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
   FigureData d{"frictional_work.csv", {std::string("frictional work per segment per revolution [") + u.name +
-                                       "], averaged over n_rev revolutions (MODEL.md section 8, paper eqs. 20-22)"},
+                                       "], averaged over n_rev revolutions (docs/model.md §8, paper eqs. 20-22)"},
                {"segment", "sigma_deg", "W_L", "W_R", "step", "distance_km"}, {}};
   long long last_segment = 0;
   for (const FrictionalWorkRow& r : c) {

@@ -115,7 +115,7 @@ std::string head_html(const json& j, const std::string& study) {
   if (j.contains("timings_s") && j["timings_s"].contains("total"))
     h += ", " + g(j["timings_s"]["total"].get<double>(), 3) + " s on " + std::to_string(j.value("threads", 1)) +
          " threads";
-  h += "). It reproduces Figs. 5-9 of the source paper with the model of <code>docs/model.md</code> (MODEL.md) "
+  h += "). It reproduces Figs. 5-9 of the source paper with the model of <code>docs/model.md</code> "
        "and compares every number and claim of the paper with what this model computes. Every figure links to its "
        "SVG, its data (CSV, in the units of its axes) and its gnuplot script; <code>wheelset plot DIR</code> "
        "re-renders all of them from the saved data.</p>\n";
@@ -126,7 +126,7 @@ std::string head_html(const json& j, const std::string& study) {
 }
 
 std::string parameters_html(const json& j) {
-  std::string h = "<section id=\"parameters\">\n<h2>Parameters</h2>\n<p>MODEL.md section 2 (the paper's Table 1 with its "
+  std::string h = "<section id=\"parameters\">\n<h2>Parameters</h2>\n<p>docs/model.md §2 (the paper's Table 1 with its "
        "corrections), SI units. Every run of the study uses these; the eccentricities e_L, e_R and the phase beta "
        "are set per figure as stated in its title.</p>\n<table>\n<tr><th>name</th><th>value</th><th>dimension</th><th>meaning</th></tr>\n";
   const json par = j.value("parameters", json::object());
@@ -173,7 +173,7 @@ std::string paper_figures_html(const fs::path& root, const std::vector<Item>& it
 std::string claims_html(const json& j) {
   std::string h = "<section id=\"comparison\">\n<h2>The paper states / this model computes</h2>\n"
        "<p>Every number and claim of the paper's results section, against this model's value. Where they differ, the "
-       "last column says why, as far as it is known (MODEL.md section 9 lists the paper's errata).</p>\n"
+       "last column says why, as far as it is known (docs/model.md §9 lists the paper's errata).</p>\n"
        "<table>\n<tr><th>quantity</th><th>the paper states</th><th>this model computes</th><th>verdict</th><th>why</th></tr>\n";
   for (const json& c : j.value("claims", json::array())) {
     std::string verdict = c.value("verdict", "");
@@ -196,8 +196,8 @@ std::string choices_html(const json& j, const std::string& study) {
        g(ch.value("fig7_gpe_mm", 0.2), 3) + " mm (the paper does not state them).</li>\n";
   h += "<li>v_cr of e = 0 is the Hopf point of the centred wheelset; for e != 0 the speed at which a Floquet "
        "multiplier of the forced response leaves the unit circle; v_lim by continuation of the hunting cycle and by a "
-       "ramp-down (MODEL.md section 10).</li>\n";
-  h += "<li>The stability map classes and safety flags are those of MODEL.md section 10; the GPE limit is the largest "
+       "ramp-down (docs/model.md §10.1, §10.2).</li>\n";
+  h += "<li>The stability map classes and safety flags are those of docs/model.md §10.3 and §10.4; the GPE limit is the largest "
        "GPE with no instability, no flange contact and no flag.</li>\n";
   h += "<li>The " + esc(study) + " study: " +
        (study == "quick" ? std::string("coarse grids and short runs (<code>wheelset paper --quick</code>); run "
