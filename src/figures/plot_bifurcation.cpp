@@ -87,7 +87,7 @@ std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, c
 
 namespace plot {
 
-void plot_bifurcation(Plotter& P, const fs::path& dir) {
+void plot_bifurcation(Plotter& plotter, const fs::path& dir) {
   const fs::path summary_path = dir / "summary.json";
   const ScenarioInfo info = read_scenario_info(summary_path);
   // bifurcation's summary.json holds no parameters, but it names the section
@@ -106,7 +106,7 @@ void plot_bifurcation(Plotter& P, const fs::path& dir) {
   fig.caption = "Bifurcation diagram: max |y| of the attractor at each speed for the sweep up from rest (filled, blue) "
                 "and down from a hunting state (open, orange), with the Poincare section points (" + section +
                 ", small dots)" + (br ? " and the continuation branch, stable solid, unstable dashed." : ".");
-  P.add(fig, data);
+  plotter.add(fig, data);
 }
 
 }  // namespace plot

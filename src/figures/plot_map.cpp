@@ -55,7 +55,7 @@ FigureData gpe_limit_data(const fs::path& file) {
 
 }  // namespace
 
-void plot_map(Plotter& P, const fs::path& dir) {
+void plot_map(Plotter& plotter, const fs::path& dir) {
   const std::vector<MapPoint> c = read_map_csv((dir / "map.csv").string());
   const std::vector<double> us = sorted_unique(pick(c, &MapPoint::speed)), ug = sorted_unique(pick(c, &MapPoint::gpe));
   FigureData d{"stability_map.csv", {"class codes: 0 stable, 1 forced_flange, 2 bistable, 3 hunting, 4 derailed; "
@@ -96,7 +96,7 @@ void plot_map(Plotter& P, const fs::path& dir) {
   fig.caption = "Stability map: each cell is one (speed, GPE) point classified from a run from rest and one from a "
                 "hunting state; crosses mark safety-limit flags; the black line is the GPE limit, the largest "
                 "eccentricity with no instability, no flange contact and no flag at that speed.";
-  P.add(fig, {d, gpe_limit_data(dir / "gpe_limit.csv")});
+  plotter.add(fig, {d, gpe_limit_data(dir / "gpe_limit.csv")});
 }
 
 }  // namespace wheelset::io::plot

@@ -18,7 +18,7 @@ namespace wheelset::io::plot {
 namespace {
 
 // spectra: (signal column name in the CSV, density); units chosen from the name
-void plot_psd_figure(Plotter& P, const std::string& title, const std::vector<double>& f,
+void plot_psd_figure(Plotter& plotter, const std::string& title, const std::vector<double>& f,
                      const std::vector<std::pair<std::string, std::vector<double>>>& spectra,
                      const std::string& note) {
   FigureData d{"psd.csv", {"Welch PSD (Hann, 50 % overlap, one-sided, density): docs/model.md §10.5", note},
@@ -50,16 +50,16 @@ void plot_psd_figure(Plotter& P, const std::string& title, const std::vector<dou
     names += (names.empty() ? "" : ", ") + what;
   }
   if (fig.panels.empty()) {
-    P.note("psd: every spectrum is zero; nothing to draw on a log scale; figure left out");
+    plotter.note("psd: every spectrum is zero; nothing to draw on a log scale; figure left out");
     return;
   }
   if (fig.panels.size() == 1) fig.panels[0].title.clear(), fig.title += " - PSD of " + names;
   fig.height = 300 + 260 * static_cast<int>(fig.panels.size());
   fig.caption = "Power spectral density (Welch) of " + names + " on a logarithmic scale. " + note;
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
-void plot_phase(Plotter& P, const std::string& title, const std::vector<double>& t, const std::vector<double>& y,
+void plot_phase(Plotter& plotter, const std::string& title, const std::vector<double>& t, const std::vector<double>& y,
                 const std::vector<double>& ydot) {
   FigureData d{"phase_portrait.csv", {"phase portrait of the lateral motion (SI values scaled to mm)"},
                {"t_s", "y_mm", "ydot_mm_s", "start"}, {}};
@@ -74,12 +74,12 @@ void plot_phase(Plotter& P, const std::string& title, const std::vector<double>&
   fig.panels.push_back(p);
   fig.caption = "Phase portrait of the lateral motion (y, dy/dt) from t = " + fmtg(t.front()) + " s to " +
                 fmtg(t.back()) + " s; the red dot marks the start.";
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
-void plot_poincare(Plotter& P, const std::string& title, const RunSections& sections) {
+void plot_poincare(Plotter& plotter, const std::string& title, const RunSections& sections) {
   if (sections.points.empty()) {
-    P.note("poincare: no section points (the motion has come to rest); figure left out");
+    plotter.note("poincare: no section points (the motion has come to rest); figure left out");
     return;
   }
   const bool forced = sections.kind == SectionKind::Stroboscopic;
@@ -100,10 +100,10 @@ void plot_poincare(Plotter& P, const std::string& title, const RunSections& sect
                         : "on the plane dy/dt = 0 with y > 0 (autonomous system, e = 0)") +
                 ": " + std::to_string(sections.points.size()) +
                 " points. A single point is a periodic response, a closed curve quasi-periodic motion.";
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
-void plot_time_series(Plotter& P, const std::string& title, const ScenarioInfo& info, const TimeseriesTable& c) {
+void plot_time_series(Plotter& plotter, const std::string& title, const ScenarioInfo& info, const TimeseriesTable& c) {
   const auto &t = c.column("t"), &y = c.column("y"), &psi = c.column("psi"), &x = c.column("x");
   const auto &yql = c.column("YQ_L"), &yqr = c.column("YQ_R"), &ydd = c.column("yddot");
   FigureData d{"time_series.csv", {"columns from timeseries.csv scaled to the units in their names"},
@@ -129,41 +129,41 @@ void plot_time_series(Plotter& P, const std::string& title, const ScenarioInfo& 
   fig.panels = {a, b, q};
   fig.caption = "Time series of the run: lateral displacement y (flange clearance dashed), yaw angle and "
                 "longitudinal displacement, and the derailment quotients Y/Q of both wheels.";
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
 }  // namespace
 
-void plot_run(Plotter& P, const fs::path& dir) {
+void plot_run(Plotter& plotter, const fs::path& dir) {
   const ScenarioInfo info = read_scenario_info(dir / "summary.json");
   const std::string title = title_of(info, "run");
   const TimeseriesTable c = read_timeseries_csv((dir / "timeseries.csv").string());
   const auto &t = c.column("t"), &y = c.column("y"), &ydot = c.column("ydot");
   if (t.size() < 2) {
-    P.error((dir / "timeseries.csv").string() + ": fewer than 2 rows; nothing to plot");
+    plotter.error((dir / "timeseries.csv").string() + ": fewer than 2 rows; nothing to plot");
     return;
   }
-  plot_time_series(P, title, info, c);
-  plot_phase(P, title, t, y, ydot);
+  plot_time_series(plotter, title, info, c);
+  plot_phase(plotter, title, t, y, ydot);
   if (!file_present(dir / "analysis" / "analysis.json"))
-    P.note("poincare, psd: computed by `wheelset analyze " + dir.string() + "` (figures in its analysis/)");
+    plotter.note("poincare, psd: computed by `wheelset analyze " + dir.string() + "` (figures in its analysis/)");
 }
 
-void plot_analyze(Plotter& P, const fs::path& dir) {
+void plot_analyze(Plotter& plotter, const fs::path& dir) {
   const ScenarioInfo info = read_scenario_info(dir / ".." / "summary.json");
   const std::string title = title_of(info, "analyze");
   if (file_present(dir / "psd.csv")) {
     const PsdTable c = read_psd_csv((dir / "psd.csv").string());
-    if (!c.density.empty()) plot_psd_figure(P, title, c.frequency_hz, c.density, "Computed by wheelset analyze.");
+    if (!c.density.empty()) plot_psd_figure(plotter, title, c.frequency_hz, c.density, "Computed by wheelset analyze.");
   }
   if (file_present(dir / "phase_portrait.csv")) {
     const PhasePortrait c = read_phase_portrait_csv((dir / "phase_portrait.csv").string());
     if (c.t.size() >= 2)
-      plot_phase(P, title, c.t, pick(c.x, [](const State& x) { return x[Y]; }),
+      plot_phase(plotter, title, c.t, pick(c.x, [](const State& x) { return x[Y]; }),
                  pick(c.x, [](const State& x) { return x[YDOT]; }));
   }
   if (file_present(dir / "poincare.csv") && !is_sweep_sections_csv((dir / "poincare.csv").string()))
-    plot_poincare(P, title, read_run_sections_csv((dir / "poincare.csv").string()));
+    plot_poincare(plotter, title, read_run_sections_csv((dir / "poincare.csv").string()));
 }
 
 }  // namespace wheelset::io::plot

@@ -21,7 +21,7 @@ struct Eigenvalues {
   std::vector<double> speed, mode, re, im;
 };
 
-void plot_root_locus(Plotter& P, const std::string& title, const Eigenvalues& e, double v_cr) {
+void plot_root_locus(Plotter& plotter, const std::string& title, const Eigenvalues& e, double v_cr) {
   FigureData d{"root_locus.csv", {"eigenvalues of the Jacobian at the centred equilibrium, e = 0 (docs/model.md §10.1)"},
                {"speed_m_s", "mode", "re_1_s", "im_1_s"}, {}};
   for (std::size_t i = 0; i < e.speed.size(); ++i) d.rows.push_back({e.speed[i], e.mode[i], e.re[i], e.im[i]});
@@ -34,10 +34,10 @@ void plot_root_locus(Plotter& P, const std::string& title, const Eigenvalues& e,
   fig.caption = "Root locus: the eigenvalues of the linearised wheelset (e = 0) for speeds from " + fmtg(e.speed.front()) +
                 " to " + fmtg(e.speed.back()) + " m/s, coloured by speed; the red line is the imaginary axis" +
                 (std::isfinite(v_cr) ? ", crossed at v_cr = " + fmtg(v_cr, 5) + " m/s." : ".");
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
-void plot_max_real_part(Plotter& P, const std::string& title, const Eigenvalues& e, double v_cr) {
+void plot_max_real_part(Plotter& plotter, const std::string& title, const Eigenvalues& e, double v_cr) {
   std::map<double, double> mx;
   for (std::size_t i = 0; i < e.speed.size(); ++i) {
     auto it = mx.find(e.speed[i]);
@@ -56,10 +56,10 @@ void plot_max_real_part(Plotter& P, const std::string& title, const Eigenvalues&
                 "where it is negative" +
                 (std::isfinite(v_cr) ? std::string("; it crosses zero at v_cr = ") + fmtg(v_cr, 5) + " m/s (dashed)."
                                      : std::string("."));
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
-void plot_floquet(Plotter& P, const std::string& title, const fs::path& file, double v_cr_e) {
+void plot_floquet(Plotter& plotter, const std::string& title, const fs::path& file, double v_cr_e) {
   const std::vector<ForcedScanPoint> f = read_floquet_csv(file.string());
   FigureData d{"floquet.csv", {"largest Floquet multiplier modulus of the forced periodic response"},
                {"speed_m_s", "max_modulus", "converged"}, {}};
@@ -75,10 +75,10 @@ void plot_floquet(Plotter& P, const std::string& title, const fs::path& file, do
   fig.panels.push_back(p);
   fig.caption = "Largest Floquet multiplier of the periodic forced response against speed; it is stable below 1 "
                 "(red line).";
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
-void plot_branch(Plotter& P, const std::string& title, const fs::path& file) {
+void plot_branch(Plotter& plotter, const std::string& title, const fs::path& file) {
   const std::vector<BranchPoint> b = read_branch_csv(file.string());
   if (b.empty()) return;
   const FigureData d =
@@ -93,12 +93,12 @@ void plot_branch(Plotter& P, const std::string& title, const fs::path& file) {
   fig.panels.push_back(p);
   fig.caption = "Continuation of the hunting limit cycle from the Hopf point: amplitude against speed, stable "
                 "(solid) and unstable (dashed) parts.";
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
 }  // namespace
 
-void plot_stability(Plotter& P, const fs::path& dir) {
+void plot_stability(Plotter& plotter, const fs::path& dir) {
   const fs::path summary_path = dir / "summary.json";
   const ScenarioInfo info = read_scenario_info(summary_path);
   const nlohmann::json summary = read_optional_json_object(summary_path);
@@ -114,14 +114,14 @@ void plot_stability(Plotter& P, const fs::path& dir) {
       e.re.push_back(pt.modes[k].lambda.real()), e.im.push_back(pt.modes[k].lambda.imag());
     }
   if (e.speed.empty()) {
-    P.error((dir / "eigen.csv").string() + ": no eigenvalues; nothing to plot");
+    plotter.error((dir / "eigen.csv").string() + ": no eigenvalues; nothing to plot");
     return;
   }
-  plot_root_locus(P, title, e, v_cr);
-  plot_max_real_part(P, title, e, v_cr);
+  plot_root_locus(plotter, title, e, v_cr);
+  plot_max_real_part(plotter, title, e, v_cr);
   if (file_present(dir / "floquet.csv"))
-    plot_floquet(P, title_of(info, "forced response stability"), dir / "floquet.csv", v_cr_e);
-  if (file_present(dir / "branch.csv")) plot_branch(P, title, dir / "branch.csv");
+    plot_floquet(plotter, title_of(info, "forced response stability"), dir / "floquet.csv", v_cr_e);
+  if (file_present(dir / "branch.csv")) plot_branch(plotter, title, dir / "branch.csv");
 }
 
 }  // namespace wheelset::io::plot

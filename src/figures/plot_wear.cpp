@@ -40,7 +40,7 @@ FigureData work_polar_data(const std::vector<FrictionalWorkRow>& c, double first
   return closed;
 }
 
-void plot_work_polar(Plotter& P, const std::string& title, const FigureData& closed, const WorkUnit& u) {
+void plot_work_polar(Plotter& plotter, const std::string& title, const FigureData& closed, const WorkUnit& u) {
   Figure polar{"work_polar", "work_polar", title, "", {}, 800, 920};
   FigurePanel q;
   q.title = "frictional work per revolution around the wheel (first wear step)";
@@ -54,10 +54,10 @@ void plot_work_polar(Plotter& P, const std::string& title, const FigureData& clo
   polar.panels.push_back(q);
   polar.caption = std::string("The same frictional work per revolution (first wear step) in polar form: angle = "
                               "wheel-fixed angle sigma of the segment [deg], radius = work [") + u.name + "].";
-  P.add(polar, {closed});
+  plotter.add(polar, {closed});
 }
 
-void plot_work(Plotter& P, const std::string& title, const fs::path& file) {
+void plot_work(Plotter& plotter, const std::string& title, const fs::path& file) {
   const std::vector<FrictionalWorkRow> c = read_frictional_work_csv(file.string());
   if (c.empty()) return;
   double mx = 0.0;
@@ -94,8 +94,8 @@ void plot_work(Plotter& P, const std::string& title, const fs::path& file) {
   }
   bars.caption = "Frictional work per segment per wheel revolution (paper Fig. 8), left and right wheel side by "
                  "side, for the first" + std::string(steps.size() > 1 ? " and the last" : "") + " wear step.";
-  P.add(bars, {d});
-  plot_work_polar(P, title, work_polar_data(c, steps.front(), u), u);
+  plotter.add(bars, {d});
+  plot_work_polar(plotter, title, work_polar_data(c, steps.front(), u), u);
 }
 
 // The worn radius around the wheel, its mean and the scale that makes the deviation visible.
@@ -129,7 +129,7 @@ std::vector<ProfileRow> initial_profile(const fs::path& snapshots, std::size_t s
   return initial;
 }
 
-void plot_egg(Plotter& P, const std::string& title, const fs::path& dir) {
+void plot_egg(Plotter& plotter, const std::string& title, const fs::path& dir) {
   const std::vector<ProfileRow> c = read_profiles_csv((dir / "profiles.csv").string());
   if (c.empty()) return;
   const std::vector<ProfileRow> init = initial_profile(dir / "profile_snapshots.csv", c.size());
@@ -169,12 +169,12 @@ void plot_egg(Plotter& P, const std::string& title, const fs::path& dir) {
   fig.caption = "Worn wheel radius around the circumference in polar form (paper Fig. 9b): the deviation from the "
                 "mean radius " + fmtg(e.mean * 1e3, 7) + " mm is magnified " + mag +
                 " times (one grid ring = " + fmtg(3 * tick, 3) + " um) so that the out-of-roundness is visible.";
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
 constexpr int plotted_orders = 8;  // harmonic orders drawn (1 eccentricity, 2 ovality, ...)
 
-void plot_harmonics(Plotter& P, const std::string& title, const std::vector<WearHistoryRow>& c) {
+void plot_harmonics(Plotter& plotter, const std::string& title, const std::vector<WearHistoryRow>& c) {
   FigureData d{"harmonics.csv", {"out-of-roundness harmonic amplitudes [um] (order 1 eccentricity, 2 ovality)"},
                {"distance_km", "revolutions", "oor_pp_L_um", "oor_pp_R_um"}, {}};
   for (int n = 1; n <= plotted_orders; ++n) d.columns.push_back("H" + std::to_string(n) + "_L_um");
@@ -203,10 +203,10 @@ void plot_harmonics(Plotter& P, const std::string& title, const std::vector<Wear
   }
   fig.caption = "Harmonic amplitudes of the radius deviation (orders 1 to 8) and the peak-to-peak out-of-roundness "
                 "against distance, for both wheels; order 2 is the ovality of the egg form.";
-  P.add(fig, {d});
+  plotter.add(fig, {d});
 }
 
-void plot_wear_load(Plotter& P, const std::string& title, const std::vector<WearHistoryRow>& c) {
+void plot_wear_load(Plotter& plotter, const std::string& title, const std::vector<WearHistoryRow>& c) {
   FigureData w{"wear_load.csv", {"frictional work per revolution summed over the segments [J], per wear step"},
                {"revolutions_1e6", "distance_km", "work_per_rev_L_J", "work_per_rev_R_J", "worn_mass_L_g", "worn_mass_R_g"}, {}};
   for (const WearHistoryRow& h : c)
@@ -222,21 +222,21 @@ void plot_wear_load(Plotter& P, const std::string& title, const std::vector<Wear
   wf.panels = {a, b};
   wf.caption = "Wear load (paper Fig. 9a): the frictional work per wheel revolution at each wear step and the "
                "accumulated worn mass against the number of revolutions.";
-  P.add(wf, {w});
+  plotter.add(wf, {w});
 }
 
 }  // namespace
 
-void plot_wear(Plotter& P, const fs::path& dir) {
+void plot_wear(Plotter& plotter, const fs::path& dir) {
   const ScenarioInfo info = read_scenario_info(dir / "summary.json");
   const std::string title = title_of(info, "wear");
-  if (file_present(dir / "frictional_work.csv")) plot_work(P, title, dir / "frictional_work.csv");
-  if (file_present(dir / "profiles.csv")) plot_egg(P, title, dir);
+  if (file_present(dir / "frictional_work.csv")) plot_work(plotter, title, dir / "frictional_work.csv");
+  if (file_present(dir / "profiles.csv")) plot_egg(plotter, title, dir);
   if (file_present(dir / "wear_history.csv")) {
     const std::vector<WearHistoryRow> c = read_wear_history_csv((dir / "wear_history.csv").string());
     if (!c.empty()) {
-      plot_harmonics(P, title, c);
-      plot_wear_load(P, title, c);
+      plot_harmonics(plotter, title, c);
+      plot_wear_load(plotter, title, c);
     }
   }
 }

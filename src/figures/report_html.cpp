@@ -35,7 +35,8 @@ std::string esc(const std::string& s) {
   return o;
 }
 
-std::string g(double v, int digits = 6) {
+// A number in the report's prose and tables (%.<digits>g).
+std::string number_text(double v, int digits = 6) {
   char b[48];
   std::snprintf(b, sizeof b, "%.*g", digits, v);
   return b;
@@ -113,7 +114,7 @@ std::string head_html(const json& j, const std::string& study) {
   h += "<p>Computed by <code>wheelset paper</code> (wheelset " + esc(j.value("wheelset_version", "")) + ", " +
        esc(study) + " study";
   if (j.contains("timings_s") && j["timings_s"].contains("total"))
-    h += ", " + g(j["timings_s"]["total"].get<double>(), 3) + " s on " + std::to_string(j.value("threads", 1)) +
+    h += ", " + number_text(j["timings_s"]["total"].get<double>(), 3) + " s on " + std::to_string(j.value("threads", 1)) +
          " threads";
   h += "). It reproduces Figs. 5-9 of the source paper with the model of <code>docs/model.md</code> "
        "and compares every number and claim of the paper with what this model computes. Every figure links to its "
@@ -132,7 +133,7 @@ std::string parameters_html(const json& j) {
   const json par = j.value("parameters", json::object());
   for (const ParameterInfo& info : parameter_table()) {
     const std::string k(info.name);
-    const std::string v = par.contains(k) && par[k].is_number() ? g(par[k].get<double>(), 8) : "-";
+    const std::string v = par.contains(k) && par[k].is_number() ? number_text(par[k].get<double>(), 8) : "-";
     h += "<tr><td>" + esc(k) + "</td><td>" + esc(v) + "</td><td>" + esc(std::string(info.dimension)) + "</td><td>" +
          esc(std::string(info.meaning)) + "</td></tr>\n";
   }
@@ -191,9 +192,9 @@ std::string choices_html(const json& j, const std::string& study) {
   std::string h = "<section id=\"choices\">\n<h2>Choices this study makes</h2>\n<ul>\n";
   const json ch = j.value("choices", json::object());
   h += "<li>The paper does not state the phase angle beta of Figs. 5-7: the study uses beta = " +
-       g(ch.value("map_beta_deg", 45.0), 4) + " deg, the case of its Fig. 8.</li>\n";
-  h += "<li>Fig. 6 \"with GPE\" uses e_L = e_R = " + g(ch.value("fig6_gpe_mm", 1.0), 3) + " mm; Fig. 7 uses e_L = e_R = " +
-       g(ch.value("fig7_gpe_mm", 0.2), 3) + " mm (the paper does not state them).</li>\n";
+       number_text(ch.value("map_beta_deg", 45.0), 4) + " deg, the case of its Fig. 8.</li>\n";
+  h += "<li>Fig. 6 \"with GPE\" uses e_L = e_R = " + number_text(ch.value("fig6_gpe_mm", 1.0), 3) + " mm; Fig. 7 uses e_L = e_R = " +
+       number_text(ch.value("fig7_gpe_mm", 0.2), 3) + " mm (the paper does not state them).</li>\n";
   h += "<li>v_cr of e = 0 is the Hopf point of the centred wheelset; for e != 0 the speed at which a Floquet "
        "multiplier of the forced response leaves the unit circle; v_lim by continuation of the hunting cycle and by a "
        "ramp-down (docs/model.md §10.1, §10.2).</li>\n";
