@@ -13,8 +13,12 @@ void CsvRow::separate() {
 }
 
 CsvRow& CsvRow::number(double v) {
-  separate();
-  append_number(line_, v);
+  // separator and digits into one buffer, one append: a long run writes millions of these
+  char buf[1 + number_chars];
+  char* end = buf;
+  if (fields_++ > 0) *end++ = ',';
+  end = write_number(end, buf + sizeof buf, v);
+  line_.append(buf, end);
   return *this;
 }
 

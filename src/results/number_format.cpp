@@ -6,14 +6,17 @@
 
 namespace wheelset::io {
 
-void append_number(std::string& out, double v) {
-  if (std::isnan(v)) {
-    out += "nan";  // to_chars would write "-nan" for a NaN with the sign bit set
-    return;
+char* write_number(char* first, char* last, double v) noexcept {
+  if (std::isnan(v)) {  // to_chars would write "-nan" for a NaN with the sign bit set
+    for (char c : {'n', 'a', 'n'}) *first++ = c;
+    return first;
   }
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, end);
+  return std::to_chars(first, last, v).ptr;
+}
+
+void append_number(std::string& out, double v) {
+  char buf[number_chars];
+  out.append(buf, write_number(buf, buf + sizeof buf, v));
 }
 
 std::string format_number(double v) {

@@ -9,7 +9,12 @@
 
 namespace wheelset::io {
 
-// Appends v to out; -0 keeps its sign, every NaN is written as "nan".
+// The most characters a number takes: shortest round trip of any double ("-2.2250738585072014e-308").
+inline constexpr int number_chars = 32;
+// Writes v into [first, last) (at least number_chars long) and returns the end; -0 keeps
+// its sign, every NaN is written as "nan", infinities as "inf" and "-inf".
+char* write_number(char* first, char* last, double v) noexcept;
+// The same appended to out.
 void append_number(std::string& out, double v);
 std::string format_number(double v);
 
