@@ -13,37 +13,31 @@ function(wheelset_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# --- engine (issue: dynamics engine) ---
+# --- unit tests, by layer (docs/architecture.md) ---
+# model
 wheelset_add_gtest(test_contact unit/test_creep_force.cpp unit/test_flange_force.cpp unit/test_unbalance.cpp)
 wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_profile.cpp unit/test_wheel_angle.cpp)
+# integrate
 wheelset_add_gtest(test_integrate unit/test_integrators.cpp unit/test_dispatch.cpp)
-wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
-wheelset_add_gtest(test_cli unit/test_cli.cpp)
-# result files: number format, CSV reader, one round trip per file kind
-wheelset_add_gtest(test_results unit/test_results.cpp)
-wheelset_add_gtest(test_cli_interrupt unit/test_cli_interrupt.cpp)
-target_link_libraries(test_cli_interrupt PRIVATE nlohmann_json::nlohmann_json)
-# --- wear: add below ---
-wheelset_add_gtest(test_wear unit/test_wear_profile.cpp unit/test_wear_work.cpp unit/test_wear_loop.cpp)
-wheelset_add_gtest(test_wear_resume unit/test_wear_resume.cpp)
-# SciPy reference of the wear issue: frictional work of one steady revolution (Fig. 8
-# case, round wheels), and two wear steps from out-of-round wheels, to 1e-6 relative.
-foreach(case frictional_work wear_loop)
-  add_test(NAME reference.wear_${case}
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/wear_ref.py
-                   --wheelset $<TARGET_FILE:wheelset>
-                   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/wear/ref_${case}.toml
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/reference/wear_${case}
-                   --rtol 1e-6)
-  set_tests_properties(reference.wear_${case} PROPERTIES TIMEOUT 600)
-endforeach()
-# --- stability: add below ---
+# analysis
 wheelset_add_gtest(test_stability unit/test_stability_jacobian.cpp unit/test_stability_linear.cpp
   unit/test_stability_floquet.cpp unit/test_stability_nonlinear.cpp unit/test_stability_lyapunov.cpp)
 wheelset_add_gtest(test_psd unit/test_psd.cpp)
 wheelset_add_gtest(test_safety_envelope unit/test_safety_envelope.cpp)
+# wear (and the wear run of the study layer, killed and resumed)
+wheelset_add_gtest(test_wear unit/test_wear_profile.cpp unit/test_wear_work.cpp unit/test_wear_loop.cpp)
+wheelset_add_gtest(test_wear_resume unit/test_wear_resume.cpp)
+# config and input: units, scenario files
+wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
+# results: number format, CSV reader, one round trip per file kind
+wheelset_add_gtest(test_results unit/test_results.cpp)
+# front end: the command line, its exit codes and signals
+wheelset_add_gtest(test_cli unit/test_cli.cpp)
+wheelset_add_gtest(test_cli_interrupt unit/test_cli_interrupt.cpp)
+target_link_libraries(test_cli_interrupt PRIVATE nlohmann_json::nlohmann_json)
 
-# Independent SciPy reference (tests/reference): its own self-test, then the C++ tool
+# --- independent SciPy reference (tests/reference) ---
+# Its own self-test, then the C++ tool
 # against it on three scenarios, to 1e-6 relative (see tests/reference/README.md).
 set(WHEELSET_PYTHON /usr/bin/python3 CACHE FILEPATH "Debian's python3 with numpy and scipy")
 add_test(NAME reference.selftest
@@ -56,6 +50,18 @@ foreach(case ref_flange_contact ref_gpe_beta ref_large_gpe_high_speed)
                    --workdir ${CMAKE_CURRENT_BINARY_DIR}/reference/${case}
                    --rtol 1e-6)
   set_tests_properties(reference.compare.${case} PROPERTIES TIMEOUT 600)
+endforeach()
+
+# SciPy reference of the wear model: frictional work of one steady revolution (Fig. 8
+# case, round wheels), and two wear steps from out-of-round wheels, to 1e-6 relative.
+foreach(case frictional_work wear_loop)
+  add_test(NAME reference.wear_${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference/wear_ref.py
+                   --wheelset $<TARGET_FILE:wheelset>
+                   --scenario ${CMAKE_CURRENT_SOURCE_DIR}/data/wear/ref_${case}.toml
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/reference/wear_${case}
+                   --rtol 1e-6)
+  set_tests_properties(reference.wear_${case} PROPERTIES TIMEOUT 600)
 endforeach()
 
 # --- packaging: install into a temporary prefix, build a find_package consumer ---
@@ -104,7 +110,7 @@ foreach(example ${example_scenarios})
   set_tests_properties(examples.${example_name} PROPERTIES TIMEOUT 600)
 endforeach()
 
-# --- figures ---
+# --- figures and report ---
 # Figure writer, `wheelset plot`, `wheelset paper` and its report (docs/figures.md).
 wheelset_add_gtest(test_figures unit/test_figures.cpp)
 foreach(check render replot missing-gnuplot bad-results)
@@ -125,7 +131,8 @@ add_test(NAME report.chromium
 set_tests_properties(report.html PROPERTIES FIXTURES_REQUIRED paper_quick TIMEOUT 300)
 set_tests_properties(report.chromium PROPERTIES FIXTURES_REQUIRED paper_quick TIMEOUT 300 SKIP_RETURN_CODE 77)
 
-# --- architecture: no #include runs from a layer to one above it (docs/architecture.md) ---
+# --- architecture (docs/architecture.md): no #include runs from a layer to one above it;
+# no source file over 600 lines, no function over 120 lines ---
 add_test(NAME architecture.layers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layer_rule.sh
                  ${PROJECT_SOURCE_DIR} "${WHEELSET_LAYERS}")
