@@ -176,12 +176,8 @@ void register_analyze(CLI::App& app) {
       ->type_name("QUANTITY")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
-  c->callback([o]() {
-    int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
-    if (code == 0) code = analyze_command(*o);
-    if (code == 0 && o->plot) code = plot_after((o->out.empty() ? (std::filesystem::path(o->dir) / "analysis").string() : o->out), o->quiet);
-    if (code != 0) throw CLI::RuntimeError(code);
-  });
+  run_command_with_figures(c, o->plot, o->quiet, [o] { return analyze_command(*o); },
+                           [o] { return std::string(o->out.empty() ? (std::filesystem::path(o->dir) / "analysis").string() : o->out); });
 }
 
 }  // namespace wheelset::app

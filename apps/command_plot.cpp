@@ -82,6 +82,16 @@ int plot_preflight() {
 
 int plot_after(const std::string& dir, bool quiet) { return plot_directory_command(dir, false, quiet); }
 
+void run_command_with_figures(CLI::App* command, const bool& plot, const bool& quiet,
+                              std::function<int()> run, std::function<std::string()> out_dir) {
+  command->callback([&plot, &quiet, run = std::move(run), out_dir = std::move(out_dir)]() {
+    int code = plot ? plot_preflight() : exit_ok;
+    if (code == exit_ok) code = run();
+    if (code == exit_ok && plot) code = plot_after(out_dir(), quiet);
+    if (code != exit_ok) throw CLI::RuntimeError(code);
+  });
+}
+
 void register_plot(CLI::App& app) {
   auto o = std::make_shared<PlotOptions>();
   CLI::App* c = app.add_subcommand(

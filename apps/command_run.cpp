@@ -102,12 +102,8 @@ void register_run(CLI::App& app) {
   run->add_flag("--quiet,-q", opts->quiet, "Do not print the summary");
   run->add_flag("--no-progress", opts->no_progress, "Never show the progress bar");
   add_plot_flag(run, opts->plot);  // --plot (docs/figures.md)
-  run->callback([opts]() {
-    int code = opts->plot ? plot_preflight() : 0;  // --plot: no gnuplot, no run
-    if (code == 0) code = run_command(*opts);
-    if (code == 0 && opts->plot) code = plot_after(opts->out, opts->quiet);  // --plot (docs/figures.md)
-    if (code != 0) throw CLI::RuntimeError(code);
-  });
+  run_command_with_figures(run, opts->plot, opts->quiet, [opts] { return run_command(*opts); },
+                           [opts] { return std::string(opts->out); });
 }
 
 }  // namespace wheelset::app

@@ -247,12 +247,8 @@ void register_stability(CLI::App& app) {
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
   add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
-  c->callback([o]() {
-    int code = o->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
-    if (code == 0) code = stability_command(*o);
-    if (code == 0 && o->plot) code = plot_after(o->out, o->quiet);
-    if (code != 0) throw CLI::RuntimeError(code);
-  });
+  run_command_with_figures(c, o->plot, o->quiet, [o] { return stability_command(*o); },
+                           [o] { return std::string(o->out); });
 }
 
 }  // namespace wheelset::app

@@ -116,12 +116,8 @@ void register_wear(CLI::App& app) {
   cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success (no summary, no progress bar)");
   cmd->add_flag("--no-progress", opts->no_progress, "Never show the progress bar (distance, rate, time left)");
   add_plot_flag(cmd, opts->plot);  // --plot (docs/figures.md)
-  cmd->callback([opts]() {
-    int code = opts->plot ? plot_preflight() : 0;  // no gnuplot: say so before computing
-    if (code == 0) code = wear_command(*opts);
-    if (code == 0 && opts->plot) code = plot_after((opts->resume.empty() ? (opts->out.empty() ? std::string("out/wear") : opts->out) : opts->resume), opts->quiet);
-    if (code != 0) throw CLI::RuntimeError(code);
-  });
+  run_command_with_figures(cmd, opts->plot, opts->quiet, [opts] { return wear_command(*opts); },
+                           [opts] { return std::string(opts->resume.empty() ? (opts->out.empty() ? std::string("out/wear") : opts->out) : opts->resume); });
 }
 
 }  // namespace wheelset::app
