@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
@@ -13,6 +15,7 @@ namespace wheelset::input {
 namespace {
 
 constexpr double two_pi = 2.0 * std::numbers::pi;
+constexpr std::uintmax_t max_profile_bytes = 64u << 20;
 
 std::string trim(std::string_view s) {
   std::size_t a = 0, b = s.size();
@@ -66,6 +69,12 @@ std::vector<ProfileHarmonic> parse_harmonics(std::string_view text) {
 }
 
 MeasuredProfile read_measured_profile(const std::string& path) {
+  // a device or pipe (/dev/zero) would be read for ever; a measured profile is a small file
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(path + ": not a regular file");
+  if (std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > max_profile_bytes)
+    throw std::runtime_error(path + ": larger than 64 MiB, not a measured profile");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open measured profile");
   std::string line;
