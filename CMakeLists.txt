@@ -83,6 +83,7 @@ wheelset_layer(results
           src/results/summary_json.cpp src/results/wear_checkpoint.cpp src/results/wear_csv.cpp
           src/results/map_csv.cpp src/results/branch_csv.cpp src/results/bifurcation_csv.cpp src/results/poincare_csv.cpp
           src/results/eigen_csv.cpp src/results/floquet_csv.cpp src/results/parameter_study_csv.cpp src/results/sweep_summary_json.cpp src/results/analysis_csv.cpp
+          src/results/scenario_toml.cpp src/results/wear_summary_json.cpp
   PUBLIC wheelset_input nlohmann_json::nlohmann_json)
 # gnuplot figures and the HTML report, from result files
 wheelset_layer(figures

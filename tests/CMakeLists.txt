@@ -20,7 +20,7 @@ wheelset_add_gtest(test_integrate unit/test_integrators.cpp unit/test_dispatch.c
 wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
 wheelset_add_gtest(test_cli unit/test_cli.cpp)
 # result files: number format, CSV reader, one round trip per file kind
-wheelset_add_gtest(test_results unit/test_results.cpp)
+wheelset_add_gtest(test_results unit/test_results.cpp unit/test_results_scenario.cpp)
 wheelset_add_gtest(test_cli_interrupt unit/test_cli_interrupt.cpp)
 target_link_libraries(test_cli_interrupt PRIVATE nlohmann_json::nlohmann_json)
 # --- wear: add below ---

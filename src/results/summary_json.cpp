@@ -39,20 +39,9 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   j["parameters"] = parameters_json(s.parameters);
   j["speed"] = s.speed;
   j["duration"] = s.duration;
-  nlohmann::ordered_json init, fin;
-  for (int i = 0; i < state_size; ++i) {
-    init[std::string(state_names[i])] = s.initial[i];
-    fin[std::string(state_names[i])] = num(r.final_state[i]);
-  }
-  j["initial_state"] = init;
-  j["final_state"] = fin;
-  j["integrator"] = {{"method", to_string(s.integrator.method)},
-                     {"dt", s.integrator.dt},
-                     {"rtol", s.integrator.rtol},
-                     {"atol", s.integrator.atol},
-                     {"max_step", s.integrator.max_step},
-                     {"adaptive", s.integrator.adaptive},
-                     {"locate_events", s.integrator.locate_events}};
+  j["initial_state"] = state_json(s.initial);
+  j["final_state"] = state_json(r.final_state);
+  j["integrator"] = integrator_json(s.integrator);
   j["output_interval"] = s.output_interval;
   j["units"] = "SI (m, s, kg, N, rad)";
   return j.dump(2) + "\n";
@@ -77,12 +66,6 @@ double number(const nlohmann::json& j, const char* key) {
   return v.get<double>();
 }
 
-State state_of(const nlohmann::json& j) {
-  State x;
-  for (int i = 0; i < state_size; ++i) x[i] = number(j, std::string(state_names[i]).c_str());
-  return x;
-}
-
 void read_scenario(const nlohmann::json& j, Scenario& s) {
   s.source = j.at("scenario").at("source").get<std::string>();
   s.name = j.at("scenario").at("name").get<std::string>();
@@ -91,16 +74,8 @@ void read_scenario(const nlohmann::json& j, Scenario& s) {
   s.parameters = parameters_from_json(j.at("parameters"));
   s.speed = number(j, "speed");
   s.duration = number(j, "duration");
-  s.initial = state_of(j.at("initial_state"));
-  const nlohmann::json& in = j.at("integrator");
-  if (!parse_method(in.at("method").get<std::string>(), s.integrator.method))
-    throw std::runtime_error("unknown integrator method");
-  s.integrator.dt = number(in, "dt");
-  s.integrator.rtol = number(in, "rtol");
-  s.integrator.atol = number(in, "atol");
-  s.integrator.max_step = number(in, "max_step");
-  s.integrator.adaptive = in.at("adaptive").get<bool>();
-  s.integrator.locate_events = in.at("locate_events").get<bool>();
+  s.initial = state_from_json(j.at("initial_state"));
+  s.integrator = integrator_from_json(j.at("integrator"));
   s.output_interval = number(j, "output_interval");
 }
 
@@ -121,7 +96,7 @@ void read_results(const nlohmann::json& j, RunSummary& r) {
   r.rhs_evaluations = j.at("rhs_evaluations").get<long>();
   r.samples = j.at("samples").get<long>();
   r.wall_time_s = number(j, "wall_time_s");
-  r.final_state = state_of(j.at("final_state"));
+  r.final_state = state_from_json(j.at("final_state"));
 }
 
 }  // namespace

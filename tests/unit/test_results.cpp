@@ -3,6 +3,9 @@
 // NaN stays NaN, whatever its payload, because text has only one nan).
 #include <gtest/gtest.h>
 
+#include "results_test_support.hpp"
+
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -35,46 +38,7 @@ using namespace wheelset;
 using namespace wheelset::io;
 namespace fs = std::filesystem;
 
-namespace {
-
-constexpr double nan_ = std::numeric_limits<double>::quiet_NaN();
-constexpr double inf_ = std::numeric_limits<double>::infinity();
-constexpr double denormal = std::numeric_limits<double>::denorm_min();
-
-// The values every round trip carries (cycled through the fields).
-const double edge[] = {0.1, -0.0, 0.0, nan_, inf_, -inf_, 1e308, denormal, -denormal, 1.0 / 3.0,
-                       std::numeric_limits<double>::max(), std::numeric_limits<double>::min(), -2.5e-7, 25.0};
-constexpr std::size_t n_edge = sizeof edge / sizeof edge[0];
-
-double value(std::size_t k) { return edge[k % n_edge]; }
-
-// Bit for bit, except that any NaN equals any NaN.
-::testing::AssertionResult same(double a, double b) {
-  if (std::isnan(a) && std::isnan(b)) return ::testing::AssertionSuccess();
-  if (std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << format_number(a) << " != " << format_number(b);
-}
-
-fs::path dir() {
-  const fs::path d = fs::temp_directory_path() / ("wheelset_test_results_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
-std::string file(const char* name) { return (dir() / name).string(); }
-
-void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
-
-State state(std::size_t k) {
-  State x;
-  for (int i = 0; i < state_size; ++i) x[i] = value(k + static_cast<std::size_t>(i));
-  return x;
-}
-
-void expect_same_state(const State& a, const State& b) {
-  for (int i = 0; i < state_size; ++i) EXPECT_TRUE(same(a[i], b[i])) << "state " << i;
-}
-
-}  // namespace
+using namespace wheelset::results_test;
 
 TEST(NumberFormat, EdgeValuesRoundTripExactly) {
   EXPECT_EQ(format_number(0.1), "0.1");
@@ -529,3 +493,4 @@ TEST(ResultRoundTrip, SpeedMarksOfMapAndSweepSummaries) {
   EXPECT_TRUE(same(j.at("grid").at("gpe_to").get<double>(), denormal));
   EXPECT_FALSE(j.contains("threads"));
 }
+

@@ -1,0 +1,42 @@
+#pragma once
+// summary.json of a wear run (docs/wear.md): the distance run, the final and initial
+// profiles of both wheels (mean radius, out-of-roundness, harmonics), the worn mass and
+// frictional work, the statistics of the simulations and the full resolved input. It holds
+// no wall time, so that a resumed run's summary equals an uninterrupted run's bit for bit.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wheelset/config/scenario.hpp"
+#include "wheelset/wear/wear_loop.hpp"
+
+namespace wheelset::io {
+
+// resume_dir: the run was stopped before its end; the summary says "interrupted" and how
+// to go on (`wheelset wear --resume DIR`).
+void write_wear_summary_json(const std::string& path, const Scenario& s, const wear::WearState& st,
+                             const std::optional<std::string>& resume_dir = std::nullopt);
+
+// One wheel's profile in the summary.
+struct WearProfileSummary {
+  double mean_radius = 0.0, oor_pp = 0.0;          // [m]
+  std::vector<double> harmonic_amplitude;           // orders 1..8 [m]
+  std::vector<double> harmonic_phase_deg;           // orders 1..8 [deg]
+  double worn_mass = 0.0, frictional_work = 0.0, max_wear_depth = 0.0;  // final profile only [kg, J, m]
+};
+
+// A wear run's summary.json read back. Throws std::runtime_error("<path>: ...").
+struct WearSummaryFile {
+  Scenario scenario;  // source, name, description, parameters, speed, derail limit, initial
+                      // state, integrator and the wear settings that are numbers
+  std::string status;        // "ok", ... or "interrupted"
+  long wear_steps_done = -1;  // of an interrupted run (-1: not interrupted)
+  double distance_km = 0.0, requested_distance_km = 0.0, revolutions = 0.0;
+  long wear_steps = 0;
+  WearProfileSummary final_profile[2], initial_profile[2];  // L, R
+  wear::SegmentWorkStatistics statistics;
+};
+WearSummaryFile read_wear_summary_json(const std::string& path);
+
+}  // namespace wheelset::io

@@ -1,0 +1,163 @@
+#include "wheelset/results/wear_summary_json.hpp"
+
+#include <algorithm>
+#include <numbers>
+#include <stdexcept>
+
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/parameters_json.hpp"
+#include "wheelset/wear/profile_analysis.hpp"
+
+namespace wheelset::io {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+constexpr double rad2deg = 180.0 / std::numbers::pi;
+
+ojson profile_json(const std::vector<double>& r) {
+  const wear::ProfileStats a = wear::analyse_profile(r);
+  ojson amp = ojson::array(), ph = ojson::array();
+  for (int h = 1; h <= wear::harmonic_orders; ++h) {
+    amp.push_back(a.amplitude[static_cast<std::size_t>(h)]);
+    ph.push_back(a.phase[static_cast<std::size_t>(h)] * rad2deg);
+  }
+  return {{"mean_radius", a.mean}, {"oor_pp", a.oor_pp}, {"harmonic_amplitude", amp}, {"harmonic_phase_deg", ph}};
+}
+
+ojson profiles_json(const wear::WearState& st, bool final_profiles) {
+  const char* side[2] = {"L", "R"};
+  ojson out;
+  for (int w = 0; w < 2; ++w) {
+    const std::size_t ww = static_cast<std::size_t>(w);
+    if (!final_profiles) {
+      out[side[w]] = profile_json(st.initial_radius[ww]);
+      continue;
+    }
+    ojson f = profile_json(st.radius[ww]);
+    f["worn_mass"] = st.worn_mass[w];
+    f["frictional_work"] = st.work[w];
+    double depth = 0.0;
+    for (std::size_t k = 0; k < st.radius[ww].size(); ++k) depth = std::max(depth, st.initial_radius[ww][k] - st.radius[ww][k]);
+    f["max_wear_depth"] = depth;
+    out[side[w]] = f;
+  }
+  return out;
+}
+
+ojson input_json(const Scenario& s, ojson j) {
+  const WearSettings& w = s.wear;
+  j["wear_settings"] = {{"distance", w.distance},
+                        {"max_depth_per_step", w.max_depth},
+                        {"n_rev", w.n_rev},
+                        {"settle_revolutions", w.settle_revolutions},
+                        {"resettle_revolutions", w.resettle_revolutions},
+                        {"output_interval", wear::snapshot_interval(s)},
+                        {"gpe_angle", w.gpe_angle},
+                        {"radius_offset_L", w.radius_offset[0]},
+                        {"radius_offset_R", w.radius_offset[1]},
+                        {"profile_L", w.measured_profile[0]},
+                        {"profile_R", w.measured_profile[1]}};
+  j["parameters"] = parameters_json(s.parameters);
+  j["speed"] = s.speed;
+  j["derail_limit"] = s.derail_limit;
+  j["initial_state"] = state_json(s.initial);
+  j["integrator"] = integrator_json(s.integrator);
+  return j;
+}
+
+}  // namespace
+
+void write_wear_summary_json(const std::string& path, const Scenario& s, const wear::WearState& st,
+                             const std::optional<std::string>& resume_dir) {
+  ojson j;
+  j["wheelset_version"] = WHEELSET_VERSION;
+  j["scenario"] = {{"source", s.source}, {"name", s.name}, {"description", s.description}};
+  j["status"] = resume_dir ? "interrupted" : to_string(st.status);
+  j["distance_km"] = st.distance / 1000.0;
+  j["requested_distance_km"] = s.wear.distance / 1000.0;
+  j["revolutions"] = st.revolutions;
+  j["wear_steps"] = st.step;
+  j["final"] = profiles_json(st, true);
+  j["initial"] = profiles_json(st, false);
+  const wear::SegmentWorkStatistics& t = st.stats;
+  j["statistics"] = {{"simulated_revolutions", t.revolutions}, {"integrator_steps", t.steps},
+                     {"rejected_steps", t.rejected_steps},      {"flange_events", t.flange_events},
+                     {"rhs_evaluations", t.rhs_evaluations},    {"max_abs_y", t.max_abs_y},
+                     {"wheel_lift", t.wheel_lift}};
+  j = input_json(s, std::move(j));
+  j["units"] = "SI (m, kg, J, rad); distance_km in km";
+  if (resume_dir) j["interrupted"] = {{"wear_steps_done", st.step}, {"resume", "wheelset wear --resume " + *resume_dir}};
+  write_json_file(path, j);
+}
+
+namespace {
+
+WearProfileSummary profile_of(const nlohmann::json& j) {
+  WearProfileSummary p;
+  p.mean_radius = number_or_nan(j, "mean_radius");
+  p.oor_pp = number_or_nan(j, "oor_pp");
+  p.harmonic_amplitude = j.at("harmonic_amplitude").get<std::vector<double>>();
+  p.harmonic_phase_deg = j.at("harmonic_phase_deg").get<std::vector<double>>();
+  p.worn_mass = number_or_nan(j, "worn_mass");
+  p.frictional_work = number_or_nan(j, "frictional_work");
+  p.max_wear_depth = number_or_nan(j, "max_wear_depth");
+  return p;
+}
+
+void read_input(const nlohmann::json& j, Scenario& s) {
+  s.source = j.at("scenario").at("source").get<std::string>();
+  s.name = j.at("scenario").at("name").get<std::string>();
+  s.description = j.at("scenario").at("description").get<std::string>();
+  s.parameters = parameters_from_json(j.at("parameters"));
+  s.speed = number_or_nan(j, "speed");
+  s.derail_limit = number_or_nan(j, "derail_limit");
+  s.initial = state_from_json(j.at("initial_state"));
+  s.integrator = integrator_from_json(j.at("integrator"));
+  const nlohmann::json& w = j.at("wear_settings");
+  s.wear.distance = number_or_nan(w, "distance");
+  s.wear.max_depth = number_or_nan(w, "max_depth_per_step");
+  s.wear.n_rev = w.at("n_rev").get<int>();
+  s.wear.settle_revolutions = w.at("settle_revolutions").get<int>();
+  s.wear.resettle_revolutions = w.at("resettle_revolutions").get<int>();
+  s.wear.output_interval = number_or_nan(w, "output_interval");
+  s.wear.gpe_angle = number_or_nan(w, "gpe_angle");
+  s.wear.radius_offset[0] = number_or_nan(w, "radius_offset_L");
+  s.wear.radius_offset[1] = number_or_nan(w, "radius_offset_R");
+  s.wear.measured_profile[0] = w.at("profile_L").get<std::string>();
+  s.wear.measured_profile[1] = w.at("profile_R").get<std::string>();
+}
+
+}  // namespace
+
+WearSummaryFile read_wear_summary_json(const std::string& path) {
+  const nlohmann::json j = read_json_file(path);
+  WearSummaryFile f;
+  try {
+    read_input(j, f.scenario);
+    f.status = j.at("status").get<std::string>();
+    if (j.contains("interrupted")) f.wear_steps_done = j.at("interrupted").at("wear_steps_done").get<long>();
+    f.distance_km = number_or_nan(j, "distance_km");
+    f.requested_distance_km = number_or_nan(j, "requested_distance_km");
+    f.revolutions = number_or_nan(j, "revolutions");
+    f.wear_steps = j.at("wear_steps").get<long>();
+    const char* side[2] = {"L", "R"};
+    for (int w = 0; w < 2; ++w) {
+      f.final_profile[w] = profile_of(j.at("final").at(side[w]));
+      f.initial_profile[w] = profile_of(j.at("initial").at(side[w]));
+    }
+    const nlohmann::json& t = j.at("statistics");
+    f.statistics.revolutions = t.at("simulated_revolutions").get<long>();
+    f.statistics.steps = t.at("integrator_steps").get<long>();
+    f.statistics.rejected_steps = t.at("rejected_steps").get<long>();
+    f.statistics.flange_events = t.at("flange_events").get<long>();
+    f.statistics.rhs_evaluations = t.at("rhs_evaluations").get<long>();
+    f.statistics.max_abs_y = number_or_nan(t, "max_abs_y");
+    f.statistics.wheel_lift = t.at("wheel_lift").get<bool>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not a wear summary: " + e.what());
+  }
+  return f;
+}
+
+}  // namespace wheelset::io
