@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -16,6 +17,8 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "wheelset/study/wear_run.hpp"
 
 namespace fs = std::filesystem;
 
@@ -126,6 +129,42 @@ TEST(WearResume, SigkillAtChosenWearStepsThenResumeGivesIdenticalFiles) {
                                     dir / "u", 3);
   ASSERT_GE(step, 3);
   EXPECT_EQ(wait_exit(spawn({bin, "wear", scen.string(), "--out", (dir / "u").string(), "--quiet"})), 2);
+  fs::remove_all(dir);
+}
+
+// A scenario built in code (as the paper's study builds its wear runs): stopped by its
+// progress callback, then resumed from the checkpoint's TOML copy of it, the run gives the
+// files of an uninterrupted run byte for byte.
+TEST(WearRun, ScenarioObjectStoppedAndResumedGivesIdenticalFiles) {
+  const fs::path dir = fs::temp_directory_path() / "wheelset_test_wear_object" / std::to_string(::getpid());
+  fs::remove_all(dir);
+  wheelset::Scenario s;
+  s.source = "test", s.name = "object", s.description = "e = 0.4123456789 mm";
+  s.parameters.e_L = s.parameters.e_R = 0.4123456789e-3;
+  s.parameters.beta = std::numbers::pi;
+  s.integrator.rtol = 1e-9, s.integrator.atol = 1e-13;
+  s.wear.distance = 40e3, s.wear.max_depth = 0.003e-6, s.wear.n_rev = 20, s.wear.output_interval = 10e3;
+  s.wear.harmonics[0] = {{2, 5e-6, 0.0}};
+  wheelset::wear::WearRunOptions o;
+  o.out_dir = (dir / "ref").string();
+  const auto ref = wheelset::wear::run_wear(s, o);
+  ASSERT_TRUE(ref.complete);
+  ASSERT_GT(ref.steps, 4);
+  o.out_dir = (dir / "stopped").string();
+  int calls = 0;
+  o.progress = [&](double, double) { return ++calls < 3; };
+  const auto first = wheelset::wear::run_wear(s, o);
+  EXPECT_TRUE(first.interrupted);
+  EXPECT_EQ(first.steps, 3);
+  wheelset::wear::WearRunOptions r;
+  r.out_dir = o.out_dir;
+  r.resume = true;
+  const auto resumed = wheelset::wear::run_wear(r);
+  EXPECT_TRUE(resumed.complete);
+  EXPECT_EQ(resumed.resumed_from_step, 3);
+  for (const char* f : result_files) EXPECT_EQ(slurp(dir / "stopped" / f), slurp(dir / "ref" / f)) << f;
+  // the object entry is for fresh runs only
+  EXPECT_THROW(wheelset::wear::run_wear(s, r), std::invalid_argument);
   fs::remove_all(dir);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // A whole `wheelset wear` run in an output directory, with checkpoint and resume.
 //
-// DIR/checkpoint/ holds the run while it goes: scenario.toml (a copy of the scenario),
+// DIR/checkpoint/ holds the run while it goes: scenario.toml (a copy of the scenario file,
+// or of a scenario built in code as written by results/scenario_toml.hpp),
 // state.txt (the checkpoint, replaced atomically after every wear step), history.part
 // and snapshots.part (rows appended and fsync'ed before the checkpoint that counts them;
 // on resume they are cut back to the counted length, so rows of a step that was killed
@@ -14,12 +15,13 @@
 #include <functional>
 #include <string>
 
+#include "wheelset/config/scenario.hpp"
 #include "wheelset/wear/wear_loop.hpp"
 
 namespace wheelset::wear {
 
 struct WearRunOptions {
-  std::string scenario;  // scenario file (fresh run)
+  std::string scenario;  // scenario file (fresh run from a file; empty for a Scenario object)
   std::string out_dir;   // output directory
   bool resume = false;   // continue the run in out_dir (scenario is taken from there)
   // Called after every wear step with (distance done [m], requested distance [m]);
@@ -43,5 +45,10 @@ struct WearRunReport {
 // a directory without a checkpoint) or
 // std::runtime_error (I/O) with a one-line message.
 WearRunReport run_wear(const WearRunOptions& options);
+
+// A fresh run of a scenario built in code (options.scenario empty, no resume); it resumes
+// with run_wear({.out_dir = DIR, .resume = true}) like a run from a file. Throws as above,
+// and std::invalid_argument for a scenario file or resume in options.
+WearRunReport run_wear(const Scenario& scenario, const WearRunOptions& options);
 
 }  // namespace wheelset::wear
