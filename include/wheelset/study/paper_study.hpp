@@ -1,6 +1,7 @@
 #pragma once
-// `wheelset paper`: the journal study (seed paper, MODEL.md) end to end, from the library
-// (no command line is run). It writes into one directory:
+// `wheelset paper`: the journal study (seed paper, docs/model.md) end to end, from the
+// library with config objects (no command line is run, no scenario text is written). One
+// file per stage in src/study/paper/. It writes into one directory:
 //   stability/          root locus, v_cr of e = 0, continuation branch (stability format)
 //   fig5_map/           stability map over speed x GPE 0-3 mm (map format) + v_cr, v_lim
 //   fig6_bifurcation/   e0/ and gpe/: bifurcation sweeps up and down (bifurcation format)
@@ -9,8 +10,8 @@
 //   fig9_wear/          wear run at 25 m/s, e = 0.4 mm, beta = 180 deg (wear format)
 //   figures/            the composite figures (fig6, fig7 comparisons)
 //   study.json          every number computed, the paper's claims against them, timings
-//   report.html         (io/report_html.hpp)
-// and renders every figure (io/plot_dir.hpp). docs/figures.md describes the study and its
+//   report.html         (figures/report_html.hpp)
+// and renders every figure (figures/plot_dir.hpp). docs/figures.md describes the study and its
 // choices (which GPE for Figs. 6-7, beta of the map).
 
 #include <atomic>

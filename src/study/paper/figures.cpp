@@ -1,0 +1,110 @@
+// Stage 7 of the paper's study: the figures of every result directory (`wheelset plot`)
+// and the two composites of the paper, Fig. 6 (both bifurcation diagrams) and Fig. 7
+// (both spectra), in figures/.
+#include <cmath>
+
+#include "stages.hpp"
+#include "wheelset/figures/plot_dir.hpp"
+
+namespace wheelset::paper {
+
+namespace {
+
+// Fig. 6: the diagrams without and with GPE, one panel each.
+void render_fig6(const fs::path& d_fig, const fs::path& d_bif, const StudyStages& s) {
+  const LinearStage& L = s.linear;
+  const BifurcationStage& B = s.bifurcation;
+  std::vector<std::string> files;
+  io::Figure f6{"fig6_bifurcation", "bifurcation", "Fig. 6: bifurcation diagrams without and with GPE", "", {}, 1000, 1100};
+  for (int k = 0; k < 2; ++k) {
+    bool br = false;
+    const std::string prefix = k == 0 ? "fig6_e0" : "fig6_gpe";
+    for (const io::FigureData& d : io::bifurcation_figure_data((d_bif / (k == 0 ? "e0" : "gpe")).string(), prefix, br)) {
+      io::write_figure_data(d_fig.string(), d);
+      files.push_back(d.file);
+    }
+    io::FigurePanel p;
+    p.title = k == 0 ? "without GPE (e = 0)" : "with GPE: " + io::scenario_label(nan, fig6_gpe, fig6_gpe, map_beta);
+    p.x = {"speed v [m/s]", false, B.sweep.front(), B.sweep.back()};
+    p.y = {"lateral displacement y [mm]"};
+    p.settings.push_back("set key top left opaque box");
+    if (k == 0) {
+      p.settings.push_back(io::vertical_marker(L.v_cr0, "v_cr = " + g(L.v_cr0, 5) + " m/s"));
+      if (std::isfinite(L.v_lim0) && std::abs(L.v_lim0 - L.v_cr0) > 0.5)
+        p.settings.push_back(io::vertical_marker(L.v_lim0, "v_lim = " + g(L.v_lim0, 5) + " m/s"));
+    } else {
+      if (std::isfinite(B.v_cr6)) p.settings.push_back(io::vertical_marker(B.v_cr6, "v_cr(e) = " + g(B.v_cr6, 5) + " m/s"));
+      if (std::isfinite(B.v_lim6))
+        p.settings.push_back(io::vertical_marker(B.v_lim6, "v_lim(e) = " + g(B.v_lim6, 5) + " m/s"));
+    }
+    io::add_bifurcation_series(p, prefix, "", br);
+    f6.panels.push_back(p);
+  }
+  f6.caption = "Bifurcation diagrams over speed without GPE (top) and with e_L = e_R = " + g(fig6_gpe * 1e3, 2) +
+               " mm, beta = 45 deg (bottom): max |y| after a sweep up from rest (filled) and down from a hunting "
+               "state (open), Poincare section points (dots) and, for e = 0, the continued limit cycle (stable "
+               "solid, unstable dashed). Dashed verticals: v_cr and v_lim of each case.";
+  io::render_and_record(f6, files, d_fig.string(), true);
+}
+
+// Fig. 7: both spectra in one panel.
+void render_fig7(const fs::path& d_fig, const PsdStage& P) {
+  const std::string at = "at " + g(paper_speed) + " m/s";
+  io::FigureData d{"fig7_psd.csv",
+                   {"Welch PSD of the lateral acceleration " + at + " from t = 2 s (Hann, 50 % overlap, density)",
+                    "without GPE: fig7_psd/e0, with GPE (0.2 mm, beta 45 deg): fig7_psd/gpe"},
+                   {"frequency_Hz", "psd_e0", "psd_gpe"}, {}};
+  for (std::size_t i = 1; i < P.sp0.frequency.size(); ++i)
+    d.rows.push_back({P.sp0.frequency[i], P.sp0.density[i] > 0 ? P.sp0.density[i] : nan,
+                      P.sp1.density[i] > 0 ? P.sp1.density[i] : nan});
+  io::write_figure_data(d_fig.string(), d);
+  io::Figure f7{"fig7_psd", "psd", "Fig. 7: PSD of the lateral acceleration, v = " + g(paper_speed) + " m/s, with and without GPE",
+                "", {}, 1000, 650};
+  io::FigurePanel p;
+  p.x = {"frequency [Hz]", false, 0.0, 100.0};
+  p.y = {"PSD of lateral acceleration [(m/s^2)^2/Hz]", true};
+  p.settings.push_back(io::vertical_marker(P.f_rot, "wheel rotation " + g(P.f_rot, 4) + " Hz"));
+  p.series.push_back({"fig7_psd.csv", "\"frequency_Hz\":\"psd_e0\"", "lines lw 1.5 lc rgb '#1f77b4'", "without GPE (e = 0)"});
+  p.series.push_back({"fig7_psd.csv", "\"frequency_Hz\":\"psd_gpe\"", "lines lw 1.5 lc rgb '#ff7f0e'",
+                      "with GPE: e_L = e_R = 0.2 mm, beta = 45 deg"});
+  f7.panels.push_back(p);
+  f7.caption = "Power spectral density of the lateral acceleration " + at + " from t = 2 s, without GPE (blue) and "
+               "with e_L = e_R = 0.2 mm, beta = 45 deg (orange); RMS " + g(P.rms0, 3) + " and " + g(P.rms1, 3) +
+               " m/s^2. The GPE forces the wheelset at the rotation frequency and its harmonics.";
+  io::render_and_record(f7, {"fig7_psd.csv"}, d_fig.string(), true);
+}
+
+}  // namespace
+
+FigureTally render_figures(const Context& c, const StudyStages& s) {
+  FigureTally t;
+  io::PlotOptions po;
+  po.recursive = false;
+  const fs::path d_bif = c.out / dir_bifurcation, d_psd = c.out / dir_psd;
+  const std::vector<fs::path> dirs = {c.out / dir_linear, c.out / dir_map, d_bif / "e0", d_bif / "gpe",
+                                      d_psd / "e0",       d_psd / "gpe",   c.out / dir_work, c.out / dir_wear};
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    c.progress(7, "figures: " + fs::relative(dirs[i], c.out).string(), double(i) / double(dirs.size() + 1));
+    const io::PlotResult r = io::plot_directory(dirs[i].string(), po);
+    t.figures += static_cast<int>(r.figures.size());
+    t.errors.insert(t.errors.end(), r.errors.begin(), r.errors.end());
+    t.notes.insert(t.notes.end(), r.notes.begin(), r.notes.end());
+  }
+  const fs::path d_fig = c.out / "figures";
+  fresh_dir(d_fig);
+  try {
+    render_fig6(d_fig, d_bif, s);
+    ++t.figures;
+  } catch (const std::exception& e) {
+    t.errors.push_back(std::string("fig6_bifurcation: ") + e.what());
+  }
+  try {
+    render_fig7(d_fig, s.psd);
+    ++t.figures;
+  } catch (const std::exception& e) {
+    t.errors.push_back(std::string("fig7_psd: ") + e.what());
+  }
+  return t;
+}
+
+}  // namespace wheelset::paper

@@ -1,0 +1,87 @@
+// Stage 1 of the paper's study: linear stability of the centred wheelset (e = 0), its
+// hunting branch and v_lim, and v_cr(e) of the forced response for GPEs 0-3 mm
+// (docs/model.md §10). Writes stability/ in the format of `wheelset stability`.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "stages.hpp"
+#include "wheelset/results/branch_csv.hpp"
+#include "wheelset/results/eigen_csv.hpp"
+#include "wheelset/results/json_file.hpp"
+#include "wheelset/results/parameters_json.hpp"
+
+namespace wheelset::paper {
+
+namespace {
+
+// The same files as `wheelset stability` writes (docs/stability.md).
+void write_root_locus(const fs::path& dir, const Parameters& p, const std::vector<double>& speeds,
+                      const LinearCriticalSpeed& lin, const ContinuationResult& cont) {
+  io::write_eigen_csv((dir / "eigen.csv").string(), root_locus(p, speeds));
+  if (!cont.branch.empty()) io::write_branch_csv((dir / "branch.csv").string(), cont.branch);
+  json j;
+  j["wheelset_version"] = WHEELSET_VERSION;
+  j["scenario"] = {{"source", "wheelset paper"}, {"name", "paper-linear-e0"}};
+  j["v_cr"] = lin.found ? json(lin.v_cr) : json(nullptr);
+  j["hunting_frequency_hz"] = lin.found ? json(lin.frequency_hz) : json(nullptr);
+  j["continuation"] = {{"criticality", cont.criticality}, {"v_lim", cont.v_lim}, {"message", cont.message}};
+  j["parameters"] = io::parameters_json(without_eccentricity(p));
+  io::write_json_file((dir / "summary.json").string(), j);
+}
+
+// v_cr(e) of the forced response at beta = map_beta (Floquet, docs/model.md §10).
+bool forced_critical_speeds(Context& c, LinearStage& r) {
+  const bool quick = c.quick;
+  r.e_list = quick ? std::vector<double>{0.3e-3, 1e-3, 3e-3}
+                   : std::vector<double>{0.1e-3, 0.3e-3, 0.5e-3, 1e-3, 1.5e-3, 2e-3, 2.5e-3, 3e-3};
+  json vcr_e = json::array();
+  if (quick) r.shooting.flow.rtol = 1e-9;
+  for (std::size_t i = 0; i < r.e_list.size(); ++i) {
+    c.progress(1, "forced response v_cr(e), e = " + g(r.e_list[i] * 1e3) + " mm", double(i) / double(r.e_list.size()));
+    if (c.stop_requested()) return false;
+    const ForcedCriticalSpeed fc = forced_critical_speed(with_gpe(c.p0, r.e_list[i], map_beta), 10.0, 1.3 * r.v_cr0,
+                                                         quick ? 12 : 30, quick ? 0.5 : 0.05, r.shooting);
+    vcr_e.push_back({{"gpe", r.e_list[i]}, {"found", fc.found}, {"v_cr", fc.found ? json(fc.v_cr) : json(nullptr)},
+                     {"unstable_at_range_start", fc.unstable_at_v_lo}});
+    if (fc.found) {
+      ++r.vcr_e_found;
+      r.vcr_e_min = std::isfinite(r.vcr_e_min) ? std::min(r.vcr_e_min, fc.v_cr) : fc.v_cr;
+      r.vcr_e_max = std::isfinite(r.vcr_e_max) ? std::max(r.vcr_e_max, fc.v_cr) : fc.v_cr;
+    }
+  }
+  c.numbers["v_cr_forced"] = {{"beta", map_beta}, {"search_range", {10.0, 1.3 * r.v_cr0}}, {"points", vcr_e}};
+  return true;
+}
+
+}  // namespace
+
+bool run_linear_stability(Context& c, LinearStage& r) {
+  const bool quick = c.quick;
+  c.progress(1, "linear stability and continuation (e = 0)", 0.0);
+  const fs::path d_lin = c.out / dir_linear;
+  fresh_dir(d_lin);
+  r.lin0 = linear_critical_speed(c.p0, 1.0, 1000.0, 400, 1e-4);
+  if (!r.lin0.found) throw std::runtime_error("paper: no linear critical speed of the e = 0 wheelset below 1000 m/s");
+  r.v_cr0 = r.lin0.v_cr;
+  ContinuationOptions co;
+  co.v_max = 1.3 * r.v_cr0;
+  if (quick) co.max_points = 120;
+  co.stop = c.options.stop;
+  r.cont0 = continue_hunting_cycle(c.p0, r.lin0, co);
+  r.ramp.tol = quick ? 0.5 : 0.05;
+  if (quick) r.ramp.attractor.settle = 1.0, r.ramp.attractor.window = 0.5, r.ramp.start_settle = 3.0;
+  r.ramp.attractor.stop = c.options.stop;
+  r.ramp0 = ramp_down(c.p0, 1.1 * r.v_cr0, r.ramp);
+  if (c.stop_requested()) return false;
+  r.v_lim0 = r.cont0.ok || !r.cont0.branch.empty() ? r.cont0.v_lim : (r.ramp0.found ? r.ramp0.v_lim : nan);
+  write_root_locus(d_lin, c.p0, linspace(5.0, 1.25 * r.v_cr0, quick ? 40 : 120), r.lin0, r.cont0);
+  c.numbers["v_cr_e0"] = r.v_cr0;
+  c.numbers["hunting_frequency_hz_e0"] = r.lin0.frequency_hz;
+  c.numbers["hopf_criticality_e0"] = r.cont0.criticality;
+  c.numbers["v_lim_e0_continuation"] = jnum(r.cont0.v_lim);
+  c.numbers["v_lim_e0_ramp"] = r.ramp0.found ? json(r.ramp0.v_lim) : json(nullptr);
+  return forced_critical_speeds(c, r);
+}
+
+}  // namespace wheelset::paper

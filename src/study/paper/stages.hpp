@@ -1,0 +1,180 @@
+#pragma once
+// The stages of the paper's study (study/paper_study.hpp), one file each, and what they
+// share: the study's fixed choices (docs/figures.md), the context of one study and what
+// each stage found, for the claims, study.json and the composite figures.
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wheelset/analysis/continuation.hpp"
+#include "wheelset/analysis/linear_stability.hpp"
+#include "wheelset/analysis/psd.hpp"
+#include "wheelset/analysis/shooting.hpp"
+#include "wheelset/analysis/speed_ramp.hpp"
+#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/config/scenario.hpp"
+#include "wheelset/results/sweep_summary_json.hpp"
+#include "wheelset/study/paper_study.hpp"
+#include "wheelset/study/wear_run.hpp"
+#include "wheelset/wear/profile_analysis.hpp"
+
+namespace wheelset::paper {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double deg = std::numbers::pi / 180.0;
+
+// The study's fixed choices (docs/figures.md explains them).
+constexpr double paper_speed = 25.0;    // the paper's running speed of Figs. 7-9 [m/s]
+constexpr double map_beta = 45.0 * deg;  // Fig. 5: the paper does not state beta; the Fig. 8 case
+constexpr double fig6_gpe = 1.0e-3;     // Fig. 6 "with GPE" [m], beta = 45 deg
+constexpr double fig7_gpe = 0.2e-3;     // Fig. 7 "with GPE" [m], beta = 45 deg (the Fig. 8 case)
+constexpr double fig8_gpe = 0.2e-3;     // Fig. 8 [m], beta = 45 deg
+constexpr double fig9_gpe = 0.4e-3;     // Fig. 9 [m], beta = 180 deg
+constexpr int stage_count = 7;
+
+// One study as it runs: its options, where it writes, the numbers of study.json so far.
+struct Context {
+  explicit Context(const PaperStudyOptions& o) : options(o), out(o.out_dir), quick(o.quick) {}
+
+  const PaperStudyOptions& options;
+  fs::path out;
+  bool quick = false;
+  int threads = 1;
+  Parameters p0;  // docs/model.md §2 defaults, e = 0
+  json numbers;
+  json timings = json::object();
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+
+  bool stop_requested() const { return options.stop != nullptr && options.stop->load(std::memory_order_relaxed); }
+  void progress(int stage, const std::string& name, double fraction) const {
+    if (options.progress) options.progress(stage, stage_count, name, fraction);
+  }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); }
+};
+
+// Stage 1: linear stability of e = 0, its hunting branch, v_cr(e) of the forced response.
+struct LinearStage {
+  LinearCriticalSpeed lin0;
+  double v_cr0 = nan;
+  ContinuationResult cont0;
+  RampOptions ramp;  // also used by Fig. 6
+  RampResult ramp0;
+  double v_lim0 = nan;
+  ShootingOptions shooting;  // also used by Fig. 6
+  std::vector<double> e_list;
+  double vcr_e_min = nan, vcr_e_max = nan;
+  int vcr_e_found = 0;
+};
+
+// Stage 2: the stability map over speed x GPE.
+struct MapStage {
+  MapOptions options;
+  std::size_t points = 0;
+  double e_lim_25 = nan, e_lim_min = nan, e_lim_min_speed = nan;
+  std::string e_lim_25_by;
+  std::map<std::string, int> class_count;
+};
+
+// Stage 3: bifurcation sweeps without and with GPE.
+struct BifurcationStage {
+  std::vector<double> sweep;
+  double v_cr6 = nan, v_lim6 = nan;
+};
+
+// Stage 4: runs at the paper's speed and their spectra.
+struct PsdStage {
+  Spectrum sp0, sp1;
+  double rms0 = 0.0, rms1 = 0.0, f_rot = 0.0;
+};
+
+// Dominant circumferential order of a per-segment quantity (largest DFT amplitude, n >= 1)
+// and its relative modulation (max - min)/mean.
+struct Periodicity {
+  int order = 0;
+  double amplitude = 0.0;   // of that order [unit of w]
+  double modulation = 0.0;  // (max - min)/mean [-]
+};
+Periodicity periodicity(const std::vector<double>& w);
+
+// Stage 5: frictional work per segment of the Fig. 8 case.
+struct WorkStage {
+  wear::WearRunReport run;
+  Periodicity left;
+};
+
+// Stage 6: wear of the Fig. 9 case.
+struct WearStage {
+  wear::WearRunReport run;
+  wear::ProfileStats profile;  // left wheel at the end
+  int dominant = 1;            // dominant harmonic order of the left wheel
+  double second = 0.0;         // next largest harmonic amplitude [m]
+  double work_first = 0.0, work_last = 0.0;  // left frictional work per revolution [J]
+};
+
+struct StudyStages {
+  LinearStage linear;
+  MapStage map;
+  BifurcationStage bifurcation;
+  PsdStage psd;
+  WorkStage work;
+  WearStage wear;
+};
+
+// Each stage writes its result directory and its numbers; false: stopped before its end.
+bool run_linear_stability(Context& c, LinearStage& r);
+bool run_fig5_map(Context& c, const LinearStage& lin, MapStage& r);
+bool run_fig6_bifurcation(Context& c, const LinearStage& lin, BifurcationStage& r);
+bool run_fig7_psd(Context& c, PsdStage& r);
+bool run_fig8_work(Context& c, WorkStage& r);
+bool run_fig9_wear(Context& c, WearStage& r);
+
+struct Claim {
+  std::string id, quantity, paper, model, verdict, why;
+};
+// The paper's claims against the numbers of the stages.
+std::vector<Claim> paper_claims(const StudyStages& s);
+
+struct FigureTally {
+  int figures = 0;
+  std::vector<std::string> errors, notes;
+};
+// Stage 7: the figures of every result directory and the two composites (Figs. 6, 7).
+FigureTally render_figures(const Context& c, const StudyStages& s);
+
+// The result directories, relative to the study's directory.
+inline const char* const dir_linear = "stability";
+inline const char* const dir_map = "fig5_map";
+inline const char* const dir_bifurcation = "fig6_bifurcation";
+inline const char* const dir_psd = "fig7_psd";
+inline const char* const dir_work = "fig8_work";
+inline const char* const dir_wear = "fig9_wear";
+
+// helpers
+std::string g(double v, int digits = 4);  // %g with `digits` digits; "none" if not finite
+json jnum(double v);                      // v, or null if not finite
+std::vector<double> linspace(double a, double b, int n);
+Parameters with_gpe(Parameters p, double e, double beta);
+void fresh_dir(const fs::path& d);
+// The marks of v_cr of e = 0 and of v_lim where it lies apart from it, labelled "<label> = v m/s".
+std::vector<io::SpeedMark> speed_marks(double v_cr, double v_lim, const std::string& v_cr_label,
+                                       const std::string& v_lim_label);
+// The wear run of Figs. 8 and 9 as a scenario built here (docs/figures.md).
+Scenario paper_wear_scenario(const std::string& name, double e, double beta, double distance, double interval,
+                             bool quick);
+// Stage `stage` of a wear figure: the run of s into a fresh DIR/dir (wear format);
+// false if it was stopped.
+bool run_wear_stage(Context& c, int stage, const std::string& title, const char* dir, const Scenario& s,
+                    wear::WearRunReport& run);
+
+}  // namespace wheelset::paper
