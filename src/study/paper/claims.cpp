@@ -30,7 +30,7 @@ void stability_claims(const StudyStages& s, std::vector<Claim>& out) {
                           g(L.v_cr0, 3) + " m/s. The model is not tuned to the quoted range."});
   }
   out.push_back({"gpe_limit", "GPE limit", "0.3 mm (from operating experience at DSB and BKV)",
-                    "largest admissible GPE (no instability, no flange contact, no safety flag) at 25 m/s: " +
+                    "largest admissible GPE (no instability, no flange contact, no safety flag) at " + g(paper_speed) + " m/s: " +
                         g(M.e_lim_25 * 1e3, 3) + " mm (grid step " + g((M.options.gpes[1] - M.options.gpes[0]) * 1e3, 2) +
                         " mm, next limited by " + M.e_lim_25_by + "); smallest over the map below v_cr: " +
                         g(M.e_lim_min * 1e3, 3) + " mm at " + g(M.e_lim_min_speed, 4) + " m/s",
@@ -48,7 +48,7 @@ void stability_claims(const StudyStages& s, std::vector<Claim>& out) {
                             list += (list.empty() ? "" : ", ") + k + " " + std::to_string(v);
                           return list;
                         }() +
-                        "; the GPE limit falls from " + g(M.e_lim_25 * 1e3, 3) + " mm at 25 m/s (" +
+                        "; the GPE limit falls from " + g(M.e_lim_25 * 1e3, 3) + " mm at " + g(paper_speed) + " m/s (" +
                         (M.e_lim_25_by == "grid_end" ? std::string("the end of the grid") : "limited by " + M.e_lim_25_by) +
                         ") to " + g(M.e_lim_min * 1e3, 3) + " mm at " + g(M.e_lim_min_speed, 4) + " m/s, below v_cr",
                     "not comparable", "The paper gives no number for e_cr; the map shows where each class holds."});
@@ -108,13 +108,13 @@ void response_claims(const StudyStages& s, std::vector<Claim>& out) {
   const PsdStage& P = s.psd;
   const WorkStage& W8 = s.work;
   const WearStage& W9 = s.wear;
-  out.push_back({"psd", "GPE raises the lateral acceleration at 25 m/s (Fig. 7)", "higher lateral acceleration with GPE",
+  out.push_back({"psd", "GPE raises the lateral acceleration at " + g(paper_speed) + " m/s (Fig. 7)", "higher lateral acceleration with GPE",
                     "RMS lateral acceleration from t = 2 s: " + g(P.rms0, 3) + " m/s^2 without, " + g(P.rms1, 3) +
                         " m/s^2 with e = 0.2 mm, beta = 45 deg; PSD peak " + g(peak_frequency(P.sp1), 4) +
                         " Hz (rotation " + g(P.f_rot, 4) + " Hz)",
                     P.rms1 > P.rms0 ? "agrees" : "differs",
-                    "Without GPE the centred wheelset at 25 m/s (far below v_cr) comes to rest; the GPE forces it at the "
-                    "rotation frequency."});
+                    "Without GPE the centred wheelset at " + g(paper_speed) +
+                        " m/s (far below v_cr) comes to rest; the GPE forces it at the rotation frequency."});
   out.push_back({"periodic_load", "periodic wear load around the circumference (Fig. 8)",
                     "periodic frictional power over 60 segments",
                     "frictional work per revolution varies around the wheel with dominant order " +
