@@ -83,6 +83,7 @@ wheelset_layer(results
           src/results/summary_json.cpp src/results/stability_summary_json.cpp src/results/wear_checkpoint.cpp src/results/wear_csv.cpp
           src/results/map_csv.cpp src/results/branch_csv.cpp src/results/bifurcation_csv.cpp src/results/poincare_csv.cpp
           src/results/eigen_csv.cpp src/results/floquet_csv.cpp src/results/parameter_study_csv.cpp src/results/sweep_summary_json.cpp src/results/analysis_csv.cpp
+          src/results/scenario_toml.cpp src/results/wear_summary_json.cpp
   PUBLIC wheelset_input nlohmann_json::nlohmann_json)
 # gnuplot figures and the HTML report, from result files
 wheelset_layer(figures
@@ -93,6 +94,10 @@ wheelset_layer(figures
 # jobs that write result directories: the wear run with checkpoints, the paper's study
 wheelset_layer(study
   SOURCES src/study/wear_run.cpp src/study/paper_study.cpp
+          src/study/paper/common.cpp src/study/paper/linear_stability.cpp src/study/paper/fig5_map.cpp
+          src/study/paper/fig6_bifurcation.cpp src/study/paper/fig7_psd.cpp src/study/paper/wear_scenario.cpp
+          src/study/paper/fig8_work.cpp src/study/paper/fig9_wear.cpp src/study/paper/claims.cpp
+          src/study/paper/figures.cpp
   PUBLIC wheelset_figures PRIVATE nlohmann_json::nlohmann_json)
 
 # The whole library, for front ends, tests and find_package(wheelset) consumers.

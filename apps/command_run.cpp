@@ -1,4 +1,5 @@
 // `wheelset run [SCENARIO.toml] --out DIR`: one time-domain simulation.
+#include <numbers>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -67,7 +68,7 @@ int run_command(const RunOptions& o) {
   if (!o.quiet) {
     const Parameters& p = s.parameters;
     std::printf("wheelset run: %s (v = %g m/s, e_L = %g mm, e_R = %g mm, beta = %g deg)\n", s.name.c_str(),
-                s.speed, p.e_L * 1e3, p.e_R * 1e3, p.beta * 180.0 / 3.14159265358979323846);
+                s.speed, p.e_L * 1e3, p.e_R * 1e3, p.beta * 180.0 / std::numbers::pi);
     std::printf("  status        %s at t = %g s\n", to_string(r.status), r.t_end);
     std::printf("  max |y|       %.4g mm (flange clearance %.4g mm), flange contact %.3g %% of the time\n",
                 r.max_abs_y * 1e3, p.delta * 1e3, 100.0 * r.flange_contact_fraction);

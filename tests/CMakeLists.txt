@@ -30,7 +30,7 @@ wheelset_add_gtest(test_wear_resume unit/test_wear_resume.cpp)
 # config and input: units, scenario files
 wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp)
 # results: number format, CSV reader, one round trip per file kind
-wheelset_add_gtest(test_results unit/test_results.cpp)
+wheelset_add_gtest(test_results unit/test_results.cpp unit/test_results_scenario.cpp)
 # front end: the command line, its exit codes and signals
 wheelset_add_gtest(test_cli unit/test_cli.cpp)
 wheelset_add_gtest(test_cli_interrupt unit/test_cli_interrupt.cpp)
@@ -136,3 +136,5 @@ set_tests_properties(report.chromium PROPERTIES FIXTURES_REQUIRED paper_quick TI
 add_test(NAME architecture.layers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layer_rule.sh
                  ${PROJECT_SOURCE_DIR} "${WHEELSET_LAYERS}")
+add_test(NAME architecture.sizes
+         COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_sizes.py ${PROJECT_SOURCE_DIR})

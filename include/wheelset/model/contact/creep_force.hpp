@@ -7,6 +7,7 @@
 // with g(u) = 1 - u/3 + u^2/27 below saturation, which equals
 // F_R * (xi/h) / xi_R of docs/model.md §4 but has no 0/0 at zero creepage.
 
+#include <numbers>
 #include <cmath>
 
 namespace wheelset {
@@ -27,7 +28,7 @@ struct CreepConstants {
 
 inline CreepConstants make_creep_constants(double G, double a, double b, double h1, double h2,
                                            double mu) noexcept {
-  return {G * 3.14159265358979323846 * a * b, 1.0 / h1, 1.0 / h2, mu};
+  return {G * std::numbers::pi * a * b, 1.0 / h1, 1.0 / h2, mu};
 }
 
 // Creep force of one wheel. A lifted wheel (N <= 0) transmits no creep force.
