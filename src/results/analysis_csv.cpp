@@ -1,6 +1,5 @@
 #include "wheelset/results/analysis_csv.hpp"
 
-#include <ranges>
 
 #include "wheelset/results/csv.hpp"
 
@@ -14,7 +13,7 @@ const int phase_order[] = {Y, YDOT, PSI, PSIDOT, X, XDOT};
 void write_psd_csv(const std::string& path, const PsdTable& psd) {
   std::vector<std::string> columns = {"frequency_hz"};
   for (const auto& d : psd.density) columns.push_back(d.first);
-  write_csv(path, columns, std::views::iota(std::size_t{0}, psd.frequency_hz.size()), [&](CsvRow& r, std::size_t b) {
+  write_csv_rows(path, columns, psd.frequency_hz.size(), [&](CsvRow& r, std::size_t b) {
     r.number(psd.frequency_hz[b]);
     for (const auto& d : psd.density) r.number(d.second[b]);
   });
@@ -32,7 +31,7 @@ PsdTable read_psd_csv(const std::string& path) {
 void write_phase_portrait_csv(const std::string& path, const PhasePortrait& p) {
   std::vector<std::string> columns = {"t"};
   for (int k : phase_order) columns.emplace_back(state_names[k]);
-  write_csv(path, columns, std::views::iota(std::size_t{0}, p.t.size()), [&](CsvRow& r, std::size_t i) {
+  write_csv_rows(path, columns, p.t.size(), [&](CsvRow& r, std::size_t i) {
     r.number(p.t[i]);
     for (int k : phase_order) r.number(p.x[i][k]);
   });

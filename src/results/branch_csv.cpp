@@ -1,6 +1,5 @@
 #include "wheelset/results/branch_csv.hpp"
 
-#include <ranges>
 
 #include "wheelset/results/csv.hpp"
 
@@ -22,7 +21,7 @@ std::vector<std::string> branch_columns() {
 }  // namespace
 
 void write_branch_csv(const std::string& path, const std::vector<BranchPoint>& branch) {
-  write_csv(path, branch_columns(), std::views::iota(std::size_t{0}, branch.size()), [&](CsvRow& r, std::size_t i) {
+  write_csv_rows(path, branch_columns(), branch.size(), [&](CsvRow& r, std::size_t i) {
     const BranchPoint& b = branch[i];
     r.integer(static_cast<long long>(i)).number(b.speed).number(b.period).number(b.amplitude).number(b.arclength);
     r.flag(b.stable).number(b.floquet.max_modulus).text(b.bifurcation.empty() ? "none" : b.bifurcation);

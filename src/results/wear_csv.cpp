@@ -1,7 +1,6 @@
 #include "wheelset/results/wear_csv.hpp"
 
 #include <numbers>
-#include <ranges>
 
 #include "wheelset/results/atomic_file.hpp"
 #include "wheelset/results/csv.hpp"
@@ -123,7 +122,8 @@ std::vector<ProfileRow> read_profile_snapshots_csv(const std::string& path) { re
 
 void write_profiles_csv(const std::string& path, const wear::WearState& st) {
   const int n = static_cast<int>(st.radius[0].size());
-  write_csv(path, profile_columns, std::views::iota(0, n), [&](CsvRow& r, int k) {
+  write_csv_rows(path, profile_columns, static_cast<std::size_t>(n), [&](CsvRow& r, std::size_t row) {
+    const int k = static_cast<int>(row);
     const std::size_t kk = static_cast<std::size_t>(k);
     r.integer(k).number(wear::segment_centre(k, n) * rad2deg).number(st.radius[0][kk]).number(st.radius[1][kk]);
   });

@@ -62,6 +62,19 @@ void write_csv(const std::string& path, std::vector<std::string> columns, const 
   w.commit();
 }
 
+// Writes a whole file of n rows, row i filled by fill(CsvRow&, std::size_t i).
+template <class Fill>
+void write_csv_rows(const std::string& path, std::vector<std::string> columns, std::size_t n, Fill fill) {
+  CsvWriter w(path, std::move(columns));
+  CsvRow r;
+  for (std::size_t i = 0; i < n; ++i) {
+    r.clear();
+    fill(r, i);
+    w.write(r);
+  }
+  w.commit();
+}
+
 // A whole CSV file in memory: the cells of all rows in one buffer.
 class CsvTable {
  public:
