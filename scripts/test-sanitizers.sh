@@ -16,6 +16,10 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_
 cmake --build "$build" -j "$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-# Left out: the install check (it builds a consumer project, nothing of ours is instrumented
-# there) and reference.selftest (the Python reference checked against itself: no C++ runs).
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E '^(install\.|reference\.selftest$)' "$@"
+# Left out, because none of our instrumented code runs in them: the install check (it builds
+# a consumer project), reference.selftest (the Python reference checked against itself), the
+# report checks (Python and chromium reading the sanitized `paper --quick` output, which
+# report.paper_quick has already produced under the sanitizers) and the architecture checks
+# (scripts reading the sources).
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" \
+      -E '^(install\.|reference\.selftest$|report\.(html|chromium|contact_table)$|architecture\.)' "$@"
