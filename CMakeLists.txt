@@ -83,6 +83,7 @@ wheelset_layer(analysis
     src/analysis/parameter_study.cpp
     src/analysis/early_decision.cpp
     src/analysis/lane_step.cpp src/analysis/attractor_lanes.cpp
+    src/analysis/point_searches_in_lanes.cpp
   PUBLIC wheelset_model wheelset_integrate Threads::Threads)
 # The SIMD lanes (docs/performance.md): Highway re-includes lane_step.cpp once per target
 # (from the source root), and no multiply-add may be contracted into an FMA there, so that

@@ -42,6 +42,7 @@ struct ToleranceCliOptions {
   unsigned long long seed = 1;
   SweepRunOptions runs;
   bool quiet = false, no_progress = false;
+  bool scalar = false;  // --scalar: no SIMD lanes (docs/performance.md)
   bool plot = false;
 };
 
@@ -213,6 +214,9 @@ int tolerance_command(const ToleranceCliOptions& o) {
   }
   if (!every_process_accepts(error)) return exit_input_error;
   if (point_distributor().writes()) warn_keys_ignored_by_sweep(s, "tolerance");
+  // the lanes compute a point with the others of its block, which under MPI are another
+  // rank's: there each rank runs its points one by one
+  point.simd_lanes = !o.scalar && point_distributor().processes() == 1;
   install_interrupt_handler();
   point.attractor.stop = &interrupt_flag();
   try {
@@ -264,6 +268,9 @@ void register_tolerance(CLI::App& app) {
   c->add_option("--out,-o", o->out, "Output directory")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
+  c->add_flag("--scalar", o->scalar,
+              "Run the points one by one on the scalar path instead of in SIMD lanes (the same files; "
+              "docs/performance.md)");
   add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
   run_command_with_figures(c, o->plot, o->quiet, [o] { return tolerance_command(*o); },
                            [o] { return sweep_directory(o->runs, o->out); });

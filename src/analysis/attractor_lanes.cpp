@@ -103,4 +103,55 @@ std::vector<AttractorResult> run_attractors_in_lanes(const std::vector<Attractor
   return out;
 }
 
+void run_attractor_queue_in_lanes(AttractorRunQueue& queue, const AttractorOptions& o, int slots) {
+  slots = std::clamp(slots, 1, lanes::max_lanes);
+  std::array<std::optional<Lane>, lanes::max_lanes> lane;
+  lanes::LaneConstants consts{};
+  lanes::LaneBatch batch{};
+  batch.lanes = slots;
+  std::size_t handed_out = 0;
+  // the lane is freed before the queue hears of its end: the queue may then drop the model
+  auto finish = [&](int i) {
+    Lane& l = *lane[i];
+    AttractorResult result = l.observer.finish(l.x0, l.x, l.run.statistics());
+    const std::size_t run = l.job;
+    lane[i].reset();
+    queue.finished(run, std::move(result));
+  };
+  auto refill = [&](int i) {
+    while (std::optional<AttractorJob> job = queue.next()) {
+      // columns without a run compute on the first job's model (finite), and are ignored
+      if (handed_out == 0)
+        for (int c = 0; c < lanes::max_lanes; ++c) lanes::set_lane_model(consts, c, *job->model);
+      lane[i].emplace(*job->model, job->x0, o, handed_out++);
+      if (lane[i]->run.next_trial()) {
+        lanes::set_lane_model(consts, i, *job->model);
+        return;
+      }
+      finish(i);
+    }
+  };
+  for (;;) {
+    // a lane left empty waits for the runs that other lanes' ends add to the queue
+    bool any = false;
+    for (int i = 0; i < slots; ++i) {
+      if (!lane[i]) refill(i);
+      if (!lane[i]) continue;
+      Lane& l = *lane[i];
+      lanes::set_lane_step(batch, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys.branch(),
+                           l.sys.model().p.delta, l.angle);
+      any = true;
+    }
+    if (!any) return;
+    lanes::try_steps(consts, batch);
+    for (int i = 0; i < slots; ++i) {
+      if (!lane[i]) continue;
+      Lane& l = *lane[i];
+      scatter(batch, i, l);
+      auto obs = [&l](const auto& step) { return l.observer.on_step(step); };
+      if (!(l.run.after_trial(obs) && l.run.next_trial())) finish(i);
+    }
+  }
+}
+
 }  // namespace wheelset

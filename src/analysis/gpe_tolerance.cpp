@@ -5,6 +5,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "wheelset/analysis/lane_blocks.hpp"
+#include "wheelset/analysis/point_searches_in_lanes.hpp"
+
 namespace wheelset {
 
 std::string to_string(WorstCase w) { return w == WorstCase::both_wheels ? "both_wheels" : "one_wheel"; }
@@ -35,15 +38,65 @@ struct ToleranceProgress {
   }
 };
 
-// One map point of the search: e on both wheels at the phase beta, or on the left wheel alone.
-MapPoint tolerance_point(const Parameters& p0, double speed, double e, double beta, WorstCase w,
-                         const ToleranceOptions& o) {
+// The parameters of one map point of the search: e on both wheels at the phase beta, or on
+// the left wheel alone.
+Parameters tolerance_parameters(const Parameters& p0, double e, double beta, WorstCase w) {
   Parameters p = p0;
   p.e_L = e;
   p.e_R = w == WorstCase::both_wheels ? e : 0.0;
   p.beta = w == WorstCase::both_wheels ? beta : 0.0;
-  return assess_point(p, speed, o.point);
+  return p;
 }
+
+MapPoint tolerance_point(const Parameters& p0, double speed, double e, double beta, WorstCase w,
+                         const ToleranceOptions& o) {
+  return assess_point(tolerance_parameters(p0, e, beta, w), speed, o.point);
+}
+
+// The bisection of one phase limit as a sequence of points, so that the scalar path runs it
+// in a loop and the lanes interleave the bisections of several phases: e = gpe_max first
+// (admissible: the search ends there), then the midpoint of [lo, hi] until the bracket is
+// no wider than the resolution; e = 0 is admissible (checked before).
+class PhaseBisection {
+ public:
+  PhaseBisection(double beta, WorstCase w, const ToleranceOptions& o) : hi_(o.gpe_max), resolution_(o.gpe_resolution) {
+    limit_.beta = beta;
+    limit_.worst_case = w;
+  }
+  // The eccentricity of the next point [m]; std::nullopt once the limit is found.
+  std::optional<double> trial() const {
+    if (done_) return std::nullopt;
+    return limit_.points == 0 ? hi_ : 0.5 * (lo_ + hi_);
+  }
+  // The assessed point at trial().
+  void record(const MapPoint& q) {
+    const double e = *trial();
+    if (limit_.points++ == 0 && q.admissible) {
+      limit_.e_lim = e;
+      limit_.limited_by = "search_end";
+      done_ = true;
+      return;
+    }
+    if (q.admissible) {
+      lo_ = e;
+    } else {
+      hi_ = e;
+      at_hi_ = limiting_criterion(q);
+    }
+    if (hi_ - lo_ > resolution_) return;
+    limit_.e_lim = lo_;
+    limit_.next_gpe = hi_;
+    limit_.limited_by = at_hi_;
+    done_ = true;
+  }
+  const PhaseLimit& limit() const { return limit_; }
+
+ private:
+  PhaseLimit limit_;
+  double lo_ = 0.0, hi_, resolution_;
+  std::string at_hi_;
+  bool done_ = false;
+};
 
 // Whether the reference phase is a point of the first grid (else it is searched besides).
 bool reference_on_grid(const ToleranceOptions& o, double spacing) {
@@ -72,13 +125,44 @@ void add_refinement(const std::vector<PhaseLimit>& done, double spacing, std::si
   }
 }
 
-// Runs the tasks as one batch of the runner; appends each finished limit to its speed.
-// Returns false if stopped.
-bool run_phase_tasks(const Parameters& p, const ToleranceOptions& o, const std::vector<PhaseTask>& tasks,
+// The bisections of the tasks `index` side by side in SIMD lanes
+// (analysis/point_searches_in_lanes.hpp); limits[k] stays empty where a point was stopped.
+void phase_limits_in_lanes(const Parameters& p, const ToleranceOptions& o, const std::vector<PhaseTask>& tasks,
+                           const std::vector<ToleranceResult>& results, const std::vector<std::size_t>& index,
+                           std::vector<std::optional<PhaseLimit>>& limits) {
+  std::vector<PhaseBisection> searches;
+  for (std::size_t i : index) searches.emplace_back(tasks[i].beta, tasks[i].worst_case, o);
+  std::vector<char> stopped(index.size(), 0);
+  run_point_searches_in_lanes(index.size(), [&](std::size_t k, const MapPoint* last) -> std::optional<PointTrial> {
+    const PhaseTask& t = tasks[index[k]];
+    if (last != nullptr && last->cls.empty()) {
+      stopped[k] = 1;
+      return std::nullopt;
+    }
+    if (last != nullptr) searches[k].record(*last);
+    const std::optional<double> e = searches[k].trial();
+    if (!e) return std::nullopt;
+    return PointTrial{tolerance_parameters(p, *e, t.beta, t.worst_case), results[t.speed_index].speed};
+  }, o.point);
+  for (std::size_t k = 0; k < index.size(); ++k)
+    if (!stopped[k]) limits[k] = searches[k].limit();
+}
+
+// Runs the tasks as one batch of the runner, in SIMD lanes if `lanes`; appends each finished
+// limit to its speed. Returns false if stopped.
+bool run_phase_tasks(const Parameters& p, const ToleranceOptions& o, bool lanes, const std::vector<PhaseTask>& tasks,
                      std::vector<ToleranceResult>& results, PointRunner<PhaseLimit>& runner,
                      ToleranceProgress& progress) {
+  // at least 4 bisections a block (8 runs queued for 8 lanes), at most 16 (32 runs)
+  std::optional<LaneBlocks<PhaseLimit>> blocks;
+  if (lanes)
+    blocks.emplace(tasks.size(), o.point.threads, lane_block_points(tasks.size(), o.point.threads, 4, 16),
+                   [&](const std::vector<std::size_t>& index, std::vector<std::optional<PhaseLimit>>& limits) {
+                     phase_limits_in_lanes(p, o, tasks, results, index, limits);
+                   });
   std::vector<std::optional<PhaseLimit>> limits;
   runner.run(tasks.size(), [&](std::size_t i) -> std::optional<PhaseLimit> {
+    if (blocks) return blocks->point(i);
     bool stopped = false;
     PhaseLimit l = phase_limit(p, results[tasks[i].speed_index].speed, tasks[i].beta, tasks[i].worst_case, o, stopped);
     if (stopped) return std::nullopt;
@@ -93,6 +177,36 @@ bool run_phase_tasks(const Parameters& p, const ToleranceOptions& o, const std::
     results[tasks[i].speed_index].phases.push_back(*limits[i]);
   }
   return all;
+}
+
+// The record of the point e = 0 of a speed: its criterion ("" if admissible); std::nullopt
+// if it was stopped.
+std::optional<PhaseLimit> zero_gpe_record(const MapPoint& q) {
+  if (q.cls.empty()) return std::nullopt;
+  PhaseLimit l;
+  l.limited_by = limiting_criterion(q);
+  l.points = 1;
+  return l;
+}
+
+// The first batch: the wheelset without eccentricity at each speed (where it is not
+// admissible, no GPE is). Returns the number of speeds finished.
+std::size_t run_zero_gpe_points(const Parameters& p, const ToleranceOptions& o, bool lanes,
+                                PointRunner<PhaseLimit>& runner, std::vector<std::optional<PhaseLimit>>& at_zero) {
+  const Parameters centred = tolerance_parameters(p, 0.0, 0.0, WorstCase::both_wheels);
+  std::optional<LaneBlocks<PhaseLimit>> blocks;
+  if (lanes)
+    blocks.emplace(o.speeds.size(), o.point.threads, lane_block_points(o.speeds.size(), o.point.threads, 1, 32),
+                   [&](const std::vector<std::size_t>& index, std::vector<std::optional<PhaseLimit>>& records) {
+                     std::vector<PointTrial> points;
+                     for (std::size_t i : index) points.push_back({centred, o.speeds[i]});
+                     const std::vector<MapPoint> q = assess_points_in_lanes(points, o.point);
+                     for (std::size_t k = 0; k < index.size(); ++k) records[k] = zero_gpe_record(q[k]);
+                   });
+  return runner.run(o.speeds.size(), [&](std::size_t i) -> std::optional<PhaseLimit> {
+    if (blocks) return blocks->point(i);
+    return zero_gpe_record(assess_point(centred, o.speeds[i], o.point));
+  }, at_zero, {});
 }
 
 void summarise(ToleranceResult& r, const ToleranceOptions& o) {
@@ -119,36 +233,14 @@ void summarise(ToleranceResult& r, const ToleranceOptions& o) {
 
 PhaseLimit phase_limit(const Parameters& p, double speed, double beta, WorstCase worst_case,
                        const ToleranceOptions& o, bool& stopped) {
-  PhaseLimit l;
-  l.beta = beta;
-  l.worst_case = worst_case;
+  PhaseBisection search(beta, worst_case, o);
   stopped = false;
-  double lo = 0.0, hi = o.gpe_max;
-  MapPoint q = tolerance_point(p, speed, hi, beta, worst_case, o);
-  ++l.points;
-  if (q.cls.empty()) return stopped = true, l;
-  if (q.admissible) {
-    l.e_lim = hi;
-    l.limited_by = "search_end";
-    return l;
+  while (const std::optional<double> e = search.trial()) {
+    const MapPoint q = tolerance_point(p, speed, *e, beta, worst_case, o);
+    if (q.cls.empty()) return stopped = true, search.limit();
+    search.record(q);
   }
-  std::string at_hi = limiting_criterion(q);
-  while (hi - lo > o.gpe_resolution) {
-    const double mid = 0.5 * (lo + hi);
-    q = tolerance_point(p, speed, mid, beta, worst_case, o);
-    ++l.points;
-    if (q.cls.empty()) return stopped = true, l;
-    if (q.admissible) {
-      lo = mid;
-    } else {
-      hi = mid;
-      at_hi = limiting_criterion(q);
-    }
-  }
-  l.e_lim = lo;
-  l.next_gpe = hi;
-  l.limited_by = at_hi;
-  return l;
+  return search.limit();
 }
 
 std::vector<ToleranceResult> gpe_tolerance(const Parameters& p, const ToleranceOptions& o,
@@ -162,16 +254,9 @@ std::vector<ToleranceResult> gpe_tolerance(const Parameters& p, const ToleranceO
   PointRunner<PhaseLimit>& points = runner != nullptr ? *runner : threads;
   const std::size_t ns = o.speeds.size();
   std::vector<ToleranceResult> results(ns);
-  // The wheelset without eccentricity at each speed: where it is not admissible, no GPE is.
+  const bool lanes = ns > 0 && sweep_uses_lanes(p, o.speeds[0], o.point);
   std::vector<std::optional<PhaseLimit>> at_zero;
-  const std::size_t zero_done = points.run(ns, [&](std::size_t i) -> std::optional<PhaseLimit> {
-    const MapPoint q = tolerance_point(p, o.speeds[i], 0.0, 0.0, WorstCase::both_wheels, o);
-    if (q.cls.empty()) return std::nullopt;
-    PhaseLimit l;
-    l.limited_by = limiting_criterion(q);
-    l.points = 1;
-    return l;
-  }, at_zero, {});
+  const std::size_t zero_done = run_zero_gpe_points(p, o, lanes, points, at_zero);
   const double reference = fold_phase(o.reference_beta);
   ToleranceProgress tracker{progress, ns * static_cast<std::size_t>(o.beta_points + 2 + 2 * o.refine_levels)};
   std::vector<PhaseTask> tasks;
@@ -191,13 +276,13 @@ std::vector<ToleranceResult> gpe_tolerance(const Parameters& p, const ToleranceO
     if (!reference_on_grid(o, spacing)) tasks.push_back({i, reference, WorstCase::both_wheels});
     tasks.push_back({i, 0.0, WorstCase::one_wheel});
   }
-  bool complete = zero_done == ns && run_phase_tasks(p, o, tasks, results, points, tracker);
+  bool complete = zero_done == ns && run_phase_tasks(p, o, lanes, tasks, results, points, tracker);
   double h = spacing;
   for (int level = 0; complete && level < o.refine_levels; ++level) {
     tasks.clear();
     for (std::size_t i = 0; i < ns; ++i)
       if (results[i].any) add_refinement(results[i].phases, h, i, tasks);
-    complete = run_phase_tasks(p, o, tasks, results, points, tracker);
+    complete = run_phase_tasks(p, o, lanes, tasks, results, points, tracker);
     h *= 0.5;
   }
   if (!complete) return {};

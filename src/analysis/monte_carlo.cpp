@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "wheelset/analysis/counter_random.hpp"
+#include "wheelset/analysis/lane_blocks.hpp"
+#include "wheelset/analysis/point_searches_in_lanes.hpp"
 
 namespace wheelset {
 
@@ -45,6 +47,46 @@ ProportionInterval wilson_interval(std::uint64_t k, std::uint64_t n, double z) {
   return {p, k == 0 ? 0.0 : std::max(0.0, centre - half), k == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
+namespace {
+
+// Sample i of the sweep (speed-major) before its point is assessed, and that point's parameters.
+MonteCarloSample sample_of(const Parameters& p0, const MonteCarloOptions& o, std::size_t i, Parameters& p) {
+  const std::size_t n = o.samples;
+  MonteCarloSample s;
+  s.speed = o.speeds[i / n];
+  s.sample = i % n;
+  s.gpe = draw_gpe(o, s.sample);
+  p = p0;
+  p.e_L = s.gpe.e_L;
+  p.e_R = s.gpe.e_R;
+  p.beta = s.gpe.beta;
+  return s;
+}
+
+// The sample with its assessed point; std::nullopt if the point was stopped.
+std::optional<MonteCarloSample> assessed(MonteCarloSample s, const MapPoint& q) {
+  if (q.cls.empty()) return std::nullopt;
+  s.admissible = q.admissible;
+  s.limited_by = limiting_criterion(q);
+  return s;
+}
+
+// The samples of a block in SIMD lanes (analysis/point_searches_in_lanes.hpp), as the
+// scalar path computes them one by one.
+void assess_samples_in_lanes(const Parameters& p0, const MonteCarloOptions& o, const std::vector<std::size_t>& index,
+                             std::vector<std::optional<MonteCarloSample>>& records) {
+  std::vector<MonteCarloSample> samples;
+  std::vector<PointTrial> points(index.size());
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    samples.push_back(sample_of(p0, o, index[k], points[k].p));
+    points[k].speed = samples[k].speed;
+  }
+  const std::vector<MapPoint> q = assess_points_in_lanes(points, o.point);
+  for (std::size_t k = 0; k < index.size(); ++k) records[k] = assessed(samples[k], q[k]);
+}
+
+}  // namespace
+
 std::vector<MonteCarloSample> monte_carlo(const Parameters& p0, const MonteCarloOptions& o,
                                           const PointProgress& progress, PointRunner<MonteCarloSample>* runner) {
   if (o.samples < 1) throw std::invalid_argument("the sample count must be >= 1");
@@ -52,23 +94,21 @@ std::vector<MonteCarloSample> monte_carlo(const Parameters& p0, const MonteCarlo
     throw std::invalid_argument("the uniform distribution needs e_tol > 0");
   if (o.distribution == GpeDistribution::rayleigh && !(o.sigma > 0.0))
     throw std::invalid_argument("the rayleigh distribution needs sigma > 0");
-  const std::size_t n = o.samples, total = o.speeds.size() * n;
+  const std::size_t total = o.speeds.size() * o.samples;
   ThreadPointRunner<MonteCarloSample> threads(o.point.threads, o.point.attractor.stop);
+  std::optional<LaneBlocks<MonteCarloSample>> blocks;
+  // blocks of up to 32 samples (64 runs for 8 lanes), as the map's
+  if (total > 0 && sweep_uses_lanes(p0, o.speeds[0], o.point))
+    blocks.emplace(total, o.point.threads, lane_block_points(total, o.point.threads, 1, 32),
+                   [&](const std::vector<std::size_t>& index, std::vector<std::optional<MonteCarloSample>>& records) {
+                     assess_samples_in_lanes(p0, o, index, records);
+                   });
   std::vector<std::optional<MonteCarloSample>> records;
   (runner != nullptr ? *runner : threads).run(total, [&](std::size_t i) -> std::optional<MonteCarloSample> {
-    MonteCarloSample s;
-    s.speed = o.speeds[i / n];
-    s.sample = i % n;
-    s.gpe = draw_gpe(o, s.sample);
-    Parameters p = p0;
-    p.e_L = s.gpe.e_L;
-    p.e_R = s.gpe.e_R;
-    p.beta = s.gpe.beta;
-    const MapPoint q = assess_point(p, s.speed, o.point);
-    if (q.cls.empty()) return std::nullopt;
-    s.admissible = q.admissible;
-    s.limited_by = limiting_criterion(q);
-    return s;
+    if (blocks) return blocks->point(i);
+    Parameters p;
+    const MonteCarloSample s = sample_of(p0, o, i, p);
+    return assessed(s, assess_point(p, s.speed, o.point));
   }, records, progress);
   std::vector<MonteCarloSample> kept;
   kept.reserve(total);

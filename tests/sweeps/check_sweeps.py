@@ -9,6 +9,9 @@
   check_sweeps.py --wheelset BIN --workdir DIR interrupt [--ranks N]
                                                                   Ctrl-C in the middle of a map: the finished points
                                                                   written, then --resume: byte-identical files
+  check_sweeps.py --wheelset BIN --workdir DIR scalar SWEEP      the SIMD lanes on 1 and 2 threads give the
+                                                                  scalar path's files byte for byte (and on
+                                                                  1 thread its summary.json)
   check_sweeps.py --wheelset BIN --workdir DIR refuse             --resume of another scenario's, setting's or
                                                                   sweep kind's directory: one line, exit 2,
                                                                   nothing changed
@@ -81,6 +84,18 @@ def ranks(a, sweep):
         run(mpirun(n) + [a.wheelset] + args + runs_of(sweep) + ["--out", out])
         same_files(threaded, out, files)
         print(f"{sweep}: {n} rank(s) give the threaded files byte for byte")
+
+
+def scalar(a, sweep):
+    args, files = SWEEPS[sweep]
+    runs = [r for r in runs_of(sweep) if r not in ("-j", "1")]
+    reference = os.path.join(a.workdir, "scalar")
+    run([a.wheelset] + args + runs + ["-j", "1", "--scalar", "--out", reference])
+    for threads in ("1", "2"):
+        out = os.path.join(a.workdir, f"lanes{threads}")
+        run([a.wheelset] + args + runs + ["-j", threads, "--out", out])
+        same_files(reference, out, files + (["summary.json"] if threads == "1" else []))
+        print(f"{sweep}: the lanes on {threads} thread(s) give the scalar path's files byte for byte")
 
 
 def checkpoint_lines(out):
@@ -255,7 +270,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--wheelset", required=True)
     ap.add_argument("--workdir", required=True)
-    ap.add_argument("mode", choices=["ranks", "resume", "interrupt", "refuse", "too-many-ranks"])
+    ap.add_argument("mode", choices=["ranks", "resume", "interrupt", "scalar", "refuse", "too-many-ranks"])
     ap.add_argument("sweep", nargs="?", choices=sorted(SWEEPS))
     ap.add_argument("--ranks", type=int, default=0)
     a = ap.parse_args()
@@ -267,6 +282,8 @@ def main():
         resume(a, a.sweep)
     elif a.mode == "interrupt":
         interrupt(a)
+    elif a.mode == "scalar":
+        scalar(a, a.sweep)
     elif a.mode == "refuse":
         refuse(a)
     else:

@@ -6,6 +6,7 @@
 // lane for the next job of the queue. Each result equals run_attractor's bit for bit
 // (docs/performance.md, "SIMD lanes").
 
+#include <optional>
 #include <vector>
 
 #include "wheelset/analysis/attractor.hpp"
@@ -26,5 +27,22 @@ bool lanes_apply(const Model& m, const AttractorOptions& o);
 // in `slots` lanes (1 .. lanes::max_lanes) in flight.
 std::vector<AttractorResult> run_attractors_in_lanes(const std::vector<AttractorJob>& jobs, const AttractorOptions& o,
                                                      int slots);
+
+// A queue of runs that grows while the lanes run: a sweep whose next point depends on the
+// last one (the tolerance's bisections) adds that point's runs once the last one's have
+// ended. The lanes number the runs in the order next() hands them out, from 0.
+class AttractorRunQueue {
+ public:
+  virtual ~AttractorRunQueue() = default;
+  // The next run to start; std::nullopt if none is ready now (a finished run may add more).
+  // The job's model must outlive its run.
+  virtual std::optional<AttractorJob> next() = 0;
+  // Run `run` ended with `result` (run_attractor's result for its job, bit for bit).
+  virtual void finished(std::size_t run, AttractorResult result) = 0;
+};
+
+// Every run of the queue in `slots` lanes (1 .. lanes::max_lanes); returns once no lane
+// runs and the queue has nothing ready.
+void run_attractor_queue_in_lanes(AttractorRunQueue& queue, const AttractorOptions& o, int slots);
 
 }  // namespace wheelset
