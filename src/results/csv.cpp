@@ -1,7 +1,9 @@
 #include "wheelset/results/csv.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <charconv>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -63,7 +65,7 @@ constexpr std::size_t writer_buffer_size = std::size_t{1} << 20;  // [characters
 }  // namespace
 
 CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns, const std::vector<std::string>& comments)
-    : file_(path), columns_(std::move(columns)), buffer_(new char[writer_buffer_size]) {
+    : file_(path), columns_(std::move(columns)), buffer_(new char[writer_buffer_size]), last_(columns_.size()) {
   std::string head;
   for (const std::string& c : comments) head += "# " + c + "\n";
   head += csv_header(columns_) + "\n";
@@ -100,7 +102,16 @@ void CsvWriter::write_numbers(std::span<const double> values) {
   // every number with its separator (or the line break after the last) fits number_chars + 1
   char* out = reserve(values.size() * (number_chars + 1));
   for (std::size_t i = 0; i < values.size(); ++i) {
-    out = write_number(out, out + number_chars, values[i]);
+    NumberText& last = last_[i];
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(values[i]);
+    if (bits != last.bits) {
+      last.bits = bits;
+      last.size = static_cast<std::size_t>(write_number(last.text, last.text + number_chars, values[i]) - last.text);
+    }
+    // a fixed-size copy (two vector moves): the reserved room holds number_chars after each
+    // number's start, and the next number or the separator overwrites what is past its end
+    std::memcpy(out, last.text, number_chars);
+    out += last.size;
     *out++ = i + 1 < values.size() ? ',' : '\n';
   }
   used_ = static_cast<std::size_t>(out - buffer_.get());

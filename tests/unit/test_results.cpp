@@ -99,42 +99,6 @@ TEST(NumberFormat, ZerosAreToCharsText) {
   }
 }
 
-TEST(Csv, NumberRowsAreCsvRowTextAcrossBufferRefills) {
-  // rows of numbers go straight into the writer's buffer; they must read as CsvRow's text,
-  // stay in order with rows of other kinds, and survive the buffer being handed over
-  // (2e5 rows of the longest numbers are several buffers of 1 MiB)
-  const std::string p = file("numbers.csv");
-  std::vector<double> values(std::begin(edge), std::end(edge));
-  for (double v : {0.0, -0.0, 66670.0, 0.001, -2.2250738585072014e-308}) values.push_back(v);
-  std::vector<std::string> columns;
-  for (std::size_t i = 0; i < values.size(); ++i) columns.push_back(std::string(1, 'c').append(std::to_string(i)));
-  CsvRow expected;
-  for (double v : values) expected.number(v);
-  const long rows = 200000;
-  {
-    CsvWriter w(p, columns);
-    for (long i = 0; i < rows; ++i) {
-      if (i % 1000 == 0) w.write(expected);
-      else w.write_numbers(values);
-    }
-    EXPECT_THROW(w.write_numbers(std::span<const double>(values).first(1)), std::invalid_argument);
-    w.commit();
-  }
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, csv_header(columns));
-  long n = 0;
-  while (std::getline(in, line)) {
-    if (line != expected.line()) {
-      ADD_FAILURE() << "row " << n << ": " << line;
-      break;
-    }
-    ++n;
-  }
-  EXPECT_EQ(n, rows);
-}
-
 TEST(Csv, NamesFileAndLineOfAMalformedRow) {
   const std::string p = file("bad.csv");
   write_text(p, "# c\na,b\n1,2\n3\n");

@@ -4,9 +4,11 @@
 // rows into an AtomicFile, so a file appears complete or not at all; read_csv reads any of
 // them back and names the file and line of a malformed row. A row of numbers alone
 // (write_numbers) is formatted straight into the writer's buffer: a run with fine output
-// writes hundreds of thousands of numbers, and no string per row or per field is built.
+// writes hundreds of thousands of numbers, and no string per row or per field is built; a
+// number equal (bit for bit) to the one above it in its column copies that one's text.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/number_format.hpp"
 
 namespace wheelset::io {
 
@@ -60,6 +63,15 @@ class CsvWriter {
   // Rows not yet handed to the file: one large fwrite per buffer instead of two per row.
   std::unique_ptr<char[]> buffer_;
   std::size_t used_ = 0;
+  // The last number of each column written by write_numbers and its text: the same bits
+  // give the same text, so a repeated value (a constant load, the zeros of a run at rest)
+  // is copied instead of formatted again (std::to_chars: some 400 instructions).
+  struct NumberText {
+    std::uint64_t bits = 0;  // of +0.0
+    std::size_t size = 1;
+    char text[number_chars] = {'0'};
+  };
+  std::vector<NumberText> last_;
 };
 
 // Writes a whole file: one row per item, filled by fill(CsvRow&, const Item&).
