@@ -105,7 +105,7 @@ wheelset_layer(input
   PUBLIC wheelset_config PRIVATE tomlplusplus::tomlplusplus)
 # every result file: writers, readers, checkpoints
 wheelset_layer(results
-  SOURCES src/results/atomic_file.cpp src/results/number_format.cpp src/results/csv.cpp
+  SOURCES src/results/atomic_file.cpp src/results/number_format.cpp src/results/csv.cpp src/results/background_csv_writer.cpp
           src/results/json_file.cpp src/results/parameters_json.cpp src/results/timeseries_csv.cpp
           src/results/summary_json.cpp src/results/stability_summary_json.cpp src/results/wear_checkpoint.cpp src/results/wear_csv.cpp
           src/results/growth_csv.cpp src/results/reprofiling_csv.cpp src/results/life_csv.cpp

@@ -1,23 +1,31 @@
 // CsvWriter's rows of numbers: the same text as CsvRow (which formats every field on its
 // own) across buffer refills, with rows of other kinds in between, and with values that
 // repeat in their column (copied from the text above them) or change only in their bits
-// (0 and -0, NaN payloads).
+// (0 and -0, NaN payloads); BackgroundCsvWriter: the same bytes as CsvWriter, no file
+// without commit, and a write error of its thread reaching the caller.
 #include <gtest/gtest.h>
 
 #include "results_test_support.hpp"
 
 #include <bit>
+#include <csignal>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <span>
 #include <string>
 #include <vector>
 
+#include <sys/resource.h>
+
+#include "wheelset/results/background_csv_writer.hpp"
 #include "wheelset/results/csv.hpp"
 
 using namespace wheelset;
 using namespace wheelset::io;
 using namespace wheelset::results_test;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -92,4 +100,82 @@ TEST(Csv, RepeatedAndChangedNumbersAreCsvRowText) {
   const std::vector<std::string> lines = data_lines(p, columns);
   ASSERT_EQ(lines.size(), expected.size());
   for (std::size_t i = 0; i < lines.size(); ++i) ASSERT_EQ(lines[i], expected[i]) << "row " << i;
+}
+
+namespace {
+
+// n rows of 24 numbers that change from row to row (long texts) with a few repeats.
+std::vector<std::vector<double>> varied_rows(std::size_t n) {
+  std::vector<std::vector<double>> rows(n, std::vector<double>(24));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t c = 0; c < 24; ++c) rows[i][c] = c % 7 == 0 ? value(i / 3 + c) : (1.0 + double(c)) / 3.0 * double(i);
+  return rows;
+}
+
+std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST(BackgroundCsv, SameBytesAsCsvWriter) {
+  // 2049 and 5000 rows end in a block that is not full, after the ring of 8 x 256 rows has
+  // been refilled; 0 and 1 rows end before the first block is
+  const std::vector<std::string> columns = numbered_columns(24);
+  for (std::size_t n : {0u, 1u, 256u, 2049u, 5000u}) {
+    const std::vector<std::vector<double>> rows = varied_rows(n);
+    const std::string direct = file("direct.csv"), background = file("background.csv");
+    {
+      CsvWriter w(direct, columns, {"units: SI"});
+      for (const auto& r : rows) w.write_numbers(r);
+      w.commit();
+    }
+    {
+      BackgroundCsvWriter w(background, columns, {"units: SI"});
+      for (const auto& r : rows) w.write_numbers(r);
+      EXPECT_EQ(w.rows(), static_cast<long>(n));
+      const std::vector<double> short_row(23, 0.0);
+      EXPECT_THROW(w.write_numbers(short_row), std::invalid_argument);
+      w.commit();
+    }
+    EXPECT_EQ(file_text(background), file_text(direct)) << n << " rows";
+  }
+}
+
+TEST(BackgroundCsv, NoFileWithoutCommit) {
+  const std::string p = file("abandoned.csv");
+  fs::remove(p);
+  {
+    BackgroundCsvWriter w(p, numbered_columns(24));
+    for (const auto& r : varied_rows(3000)) w.write_numbers(r);
+  }
+  EXPECT_FALSE(fs::exists(p));
+  for (const auto& entry : fs::directory_iterator(dir()))
+    EXPECT_EQ(entry.path().filename().string().rfind("abandoned.csv.tmp", 0), std::string::npos) << entry.path();
+}
+
+TEST(BackgroundCsv, AWriteErrorOnTheThreadReachesTheCaller) {
+  // a file size limit of 64 kB makes the thread's first write of a full 1 MiB buffer fail
+  // (EFBIG; SIGXFSZ ignored), and commit must say so and leave no file
+  const std::string p = file("too_large.csv");
+  fs::remove(p);
+  rlimit old{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = old;
+  small.rlim_cur = 1 << 16;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string error;
+  try {
+    BackgroundCsvWriter w(p, numbered_columns(24));
+    for (const auto& r : varied_rows(20000)) w.write_numbers(r);
+    w.commit();
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(error.find(p + ": write failed"), std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(p));
 }

@@ -52,11 +52,14 @@ class CsvWriter {
   void write_numbers(std::span<const double> values);
   void commit();
   long rows() const noexcept { return rows_; }
+  const std::string& path() const noexcept { return file_.path(); }
+  std::size_t column_count() const noexcept { return columns_.size(); }
+  // Throws std::invalid_argument("<path>: a row has n values for m columns") unless n = m.
+  void check_fields(std::size_t n) const;
 
  private:
   // Makes room for n more characters, handing the buffer to the file when it would overflow.
   char* reserve(std::size_t n);
-  void check_fields(std::size_t n) const;
   AtomicFile file_;
   std::vector<std::string> columns_;
   long rows_ = 0;

@@ -1,7 +1,8 @@
 #pragma once
 // timeseries.csv of a run: one row per output sample, SI units, columns t, the state, then
 // the derived outputs (docs/model.md §4). The writer streams, so that a long run never holds
-// its history in memory; the file appears only when complete.
+// its history in memory, and formats on a thread of its own (BackgroundCsvWriter), so that
+// the formatting of a fine output overlaps the run; the file appears only when complete.
 
 #include <array>
 #include <span>
@@ -10,7 +11,7 @@
 #include <vector>
 
 #include "wheelset/model/equations_of_motion.hpp"
-#include "wheelset/results/csv.hpp"
+#include "wheelset/results/background_csv_writer.hpp"
 
 namespace wheelset::io {
 
@@ -38,7 +39,8 @@ class TimeseriesWriter {
  public:
   // vertical: also write the track model's columns (the rigid model's file is unchanged)
   explicit TimeseriesWriter(const std::string& path, bool vertical = false);
-  // Appends a row; every value must be finite (the simulation checks before).
+  // Appends a row; every value must be finite (the simulation checks before). A write
+  // error of the formatting thread is thrown by a later write or by commit.
   void write(double t, const State& x, const Outputs& o);
   void write(const TimeseriesValues& values);
   // A whole row of either model, in the order of timeseries_columns_of(vertical) [SI].
@@ -48,7 +50,7 @@ class TimeseriesWriter {
 
  private:
   bool vertical_;
-  CsvWriter file_;
+  BackgroundCsvWriter file_;
 };
 
 // The file read back by column (column-major: a PSD or section takes whole columns).

@@ -1,0 +1,66 @@
+#pragma once
+// A CSV file of number rows formatted and written on a thread of its own, so that the
+// formatting (std::to_chars, most of the cost of a run's fine output) overlaps the
+// computation that produces the rows. write_numbers copies the row's doubles into a bounded
+// ring of blocks of rows; the thread formats every full block through a CsvWriter and hands
+// it back, so the file is byte for byte what a CsvWriter given the same rows writes, in the
+// same order, whatever the timing. A write error on the thread is thrown by a later
+// write_numbers or by commit; a writer destroyed without commit() leaves no file
+// (AtomicFile), so a failed run never leaves half a file behind.
+
+#include <condition_variable>
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <span>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "wheelset/results/csv.hpp"
+
+namespace wheelset::io {
+
+class BackgroundCsvWriter {
+ public:
+  // Writes the comment lines and the header at once (on the calling thread: a file that
+  // cannot be created throws here), then starts the thread.
+  BackgroundCsvWriter(const std::string& path, std::vector<std::string> columns,
+                      const std::vector<std::string>& comments = {});
+  ~BackgroundCsvWriter();  // stops the thread; without commit() no file appears
+  BackgroundCsvWriter(const BackgroundCsvWriter&) = delete;
+  BackgroundCsvWriter& operator=(const BackgroundCsvWriter&) = delete;
+
+  // Appends a row of numbers; throws std::invalid_argument if it has not one value per
+  // column, and what the thread threw if it failed. Waits only while every block is full.
+  void write_numbers(std::span<const double> values);
+  // Waits until the thread has written every row, then commits the file; throws what the
+  // thread or the commit threw.
+  void commit();
+  long rows() const noexcept { return rows_; }
+
+ private:
+  // Hands the block being filled to the thread and waits for a free one.
+  void publish_block();
+  void format_blocks();  // the thread's loop
+  double* block(std::size_t counter) noexcept;
+
+  CsvWriter file_;  // only the thread touches it between the constructor and commit
+  std::size_t columns_;
+  std::vector<double> ring_;             // ring_blocks blocks of block_rows rows [the rows' units]
+  std::vector<std::size_t> block_size_;  // rows in each published block
+  // the calling thread's side
+  std::size_t filling_ = 0;    // blocks published so far = the counter of the block being filled
+  std::size_t fill_rows_ = 0;  // rows in the block being filled
+  long rows_ = 0;
+  // shared, under mutex_
+  std::mutex mutex_;
+  std::condition_variable work_, space_;
+  std::size_t published_ = 0, formatted_ = 0;  // block counters
+  bool closing_ = false;   // commit: write what is published, then end
+  bool abandon_ = false;   // destroyed without commit: end now
+  std::exception_ptr failure_;
+  std::thread thread_;
+};
+
+}  // namespace wheelset::io
