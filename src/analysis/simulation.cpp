@@ -27,9 +27,11 @@ namespace {
 bool all_finite(const Outputs& o) {
   const double v[] = {o.N[0], o.N[1], o.Fx[0], o.Fx[1], o.Fy[0], o.Fy[1], o.F_flange, o.YQ[0],
                       o.YQ[1], o.SumY, o.P[0], o.P[1], o.yddot, o.xi_x[0], o.xi_x[1], o.xi_y[0], o.xi_y[1]};
-  for (double x : v)
-    if (!std::isfinite(x)) return false;
-  return true;
+  // v * 0 is +-0 for a finite v and NaN for an infinite or NaN one, and a sum with a NaN in
+  // it is NaN: one branch instead of 17 (this runs at every step end and every sample)
+  double zero_unless_non_finite = 0.0;
+  for (double x : v) zero_unless_non_finite += x * 0.0;
+  return zero_unless_non_finite == 0.0;
 }
 
 // Safety monitoring at every step end, and sampling for the sink; Vec is the state of

@@ -5,13 +5,6 @@
 
 namespace wheelset::io {
 
-namespace {
-// 8 blocks of 256 rows: the thread is woken once per 256 rows, and the calling thread waits
-// only when it is 2048 rows ahead (400 kB of rows of 24 doubles).
-constexpr std::size_t block_rows = 256;
-constexpr std::size_t ring_blocks = 8;
-}  // namespace
-
 BackgroundCsvWriter::BackgroundCsvWriter(const std::string& path, std::vector<std::string> columns,
                                          const std::vector<std::string>& comments)
     : file_(path, std::move(columns), comments),
@@ -30,15 +23,9 @@ BackgroundCsvWriter::~BackgroundCsvWriter() {
   thread_.join();
 }
 
-double* BackgroundCsvWriter::block(std::size_t counter) noexcept {
-  return ring_.data() + (counter % ring_blocks) * block_rows * columns_;
-}
-
 void BackgroundCsvWriter::write_numbers(std::span<const double> values) {
   file_.check_fields(values.size());  // reads only the column names, which stay unchanged
-  std::copy(values.begin(), values.end(), block(filling_) + fill_rows_ * columns_);
-  ++rows_;
-  if (++fill_rows_ == block_rows) publish_block();
+  append_row([values](std::span<double> row) { std::copy(values.begin(), values.end(), row.begin()); });
 }
 
 void BackgroundCsvWriter::publish_block() {

@@ -44,16 +44,15 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path, bool vertical)
 }
 
 void TimeseriesWriter::write(double t, const State& x, const Outputs& o) {
-  if (!vertical_) {
-    write(timeseries_values(t, x, o));
-    return;
-  }
-  std::array<double, timeseries_column_count + timeseries_vertical_column_count> row;
-  const TimeseriesValues lateral = timeseries_values(t, x, o);
-  const TimeseriesVerticalValues vertical = timeseries_vertical_values(o);
-  std::copy(lateral.begin(), lateral.end(), row.begin());
-  std::copy(vertical.begin(), vertical.end(), row.begin() + timeseries_column_count);
-  file_.write_numbers(row);
+  // straight into the writer's ring: this runs once per sample on the run's thread
+  file_.append_row([&](std::span<double> row) {
+    const TimeseriesValues lateral = timeseries_values(t, x, o);
+    std::copy(lateral.begin(), lateral.end(), row.begin());
+    if (vertical_) {
+      const TimeseriesVerticalValues vertical = timeseries_vertical_values(o);
+      std::copy(vertical.begin(), vertical.end(), row.begin() + timeseries_column_count);
+    }
+  });
 }
 
 TimeseriesValues timeseries_values(double t, const State& x, const Outputs& o) {

@@ -34,16 +34,29 @@ class BackgroundCsvWriter {
   // Appends a row of numbers; throws std::invalid_argument if it has not one value per
   // column, and what the thread threw if it failed. Waits only while every block is full.
   void write_numbers(std::span<const double> values);
+  // The same with the row filled in place by fill(std::span<double>) (one value per column).
+  template <class Fill>
+  void append_row(Fill fill) {
+    fill(std::span<double>(block(filling_) + fill_rows_ * columns_, columns_));
+    ++rows_;
+    if (++fill_rows_ == block_rows) publish_block();
+  }
   // Waits until the thread has written every row, then commits the file; throws what the
   // thread or the commit threw.
   void commit();
   long rows() const noexcept { return rows_; }
 
  private:
+  // 8 blocks of 256 rows: the thread is woken once per 256 rows, and the calling thread
+  // waits only when it is 2048 rows ahead (400 kB of rows of 24 doubles).
+  static constexpr std::size_t block_rows = 256;
+  static constexpr std::size_t ring_blocks = 8;
   // Hands the block being filled to the thread and waits for a free one.
   void publish_block();
   void format_blocks();  // the thread's loop
-  double* block(std::size_t counter) noexcept;
+  double* block(std::size_t counter) noexcept {
+    return ring_.data() + (counter % ring_blocks) * block_rows * columns_;
+  }
 
   CsvWriter file_;  // only the thread touches it between the constructor and commit
   std::size_t columns_;
