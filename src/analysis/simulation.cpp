@@ -85,14 +85,24 @@ class Monitor {
 
   double next_sample_time() const { return double(next_sample_) * s_.output_interval; }
   bool samples_left() const { return next_sample_ <= last_sample_; }
-  void sample(double t, const Vec& x) {
-    if (!x.allFinite()) return;
+  // False (nothing written) when the sampled state or its outputs are not finite.
+  bool sample(double t, const Vec& x) {
+    if (!x.allFinite()) return false;
     const Outputs o = outputs(x, t);
-    if (!all_finite(o)) return;
+    if (!all_finite(o)) return false;
     if (sink_) sink_(t, lateral(x), o);
     ++r_.samples;
     ++next_sample_;
     last_written_t_ = t;
+    return true;
+  }
+  // A sample on the output grid that is not finite ends the run as a blow-up: the grid
+  // point cannot be skipped (the file would miss a row) nor retried (it would not move on).
+  bool grid_sample(double t, const Vec& x) {
+    if (sample(t, x)) return true;
+    r_.status = RunStatus::BlowUp;
+    r_.status_time = t;
+    return false;
   }
   // A run that stopped early also reports its last good state.
   void final_sample(double t, const Vec& x) {
@@ -137,12 +147,12 @@ integrate::Statistics run(const Model& model, const RunSpec& s, Monitor<Vec>& mo
         const double ts = mon.next_sample_time();
         if (ts == t1) xs = step.state_end();
         else step.dense(ts, xs);
-        mon.sample(ts, xs);
+        if (!mon.grid_sample(ts, xs)) return false;
       }
       return mon.step_end(step.t_begin(), t1, step.state_end());
     } else {
       if (!mon.step_end(step.t_begin(), t1, step.state_end())) return false;
-      if (++i % every == 0 && mon.samples_left()) mon.sample(t1, step.state_end());
+      if (++i % every == 0 && mon.samples_left()) return mon.grid_sample(t1, step.state_end());
       return true;
     }
   });
