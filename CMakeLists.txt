@@ -77,7 +77,8 @@ wheelset_layer(analysis
     src/analysis/simulation.cpp src/analysis/linear_stability.cpp src/analysis/variational.cpp
     src/analysis/floquet.cpp src/analysis/shooting.cpp src/analysis/psd.cpp
     src/analysis/poincare.cpp src/analysis/attractor.cpp src/analysis/continuation.cpp
-    src/analysis/speed_ramp.cpp src/analysis/stability_map.cpp src/analysis/gpe_tolerance.cpp
+    src/analysis/speed_ramp.cpp src/analysis/stability_map.cpp src/analysis/map_refinement.cpp
+    src/analysis/gpe_tolerance.cpp
     src/analysis/monte_carlo.cpp src/analysis/bifurcation.cpp src/analysis/vertical_modes.cpp src/analysis/vertical_response.cpp
     src/analysis/lyapunov.cpp src/analysis/creep_curve.cpp src/analysis/nonlinear_critical_speed.cpp
     src/analysis/parameter_study.cpp

@@ -1,11 +1,13 @@
 // `wheelset map SCENARIO --speeds A:B:n --gpe A:B:n [--beta "45 deg"]`: stability map over speed and
 // GPE (e_L = e_R = gpe), each point classified from rest and from a hunting state, with the
 // safety flags; and the GPE limit per speed. docs/model.md §10; docs/stability.md.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -14,6 +16,7 @@
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "sweep_runs.hpp"
+#include "wheelset/analysis/map_refinement.hpp"
 #include "wheelset/analysis/stability_map.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/results/atomic_file.hpp"
@@ -36,6 +39,7 @@ struct MapCliOptions {
   bool no_early_decisions = false;  // every run integrates its whole window (docs/model.md §20)
   bool plot = false;  // --plot (docs/figures.md)
   bool scalar = false;  // --scalar: no SIMD lanes (docs/performance.md)
+  std::optional<int> refine;  // --refine L: adaptive refinement from the grid subsampled by 2^L (docs/model.md §24)
 };
 
 // After an interruption: the finished points (for map.csv), and the speeds whose points are
@@ -64,6 +68,10 @@ FinishedPart finished_part(const std::vector<MapPoint>& all, const MapOptions& m
   return f;
 }
 
+std::size_t inferred_points(const std::vector<MapPoint>& map) {
+  return static_cast<std::size_t>(std::count_if(map.begin(), map.end(), [](const MapPoint& q) { return q.inferred; }));
+}
+
 // The sweep's identity beyond the scenario: the grid, the phase and the point runs.
 std::string map_settings_text(const MapOptions& mo) {
   std::string t = "speeds";
@@ -72,7 +80,8 @@ std::string map_settings_text(const MapOptions& mo) {
   for (double g : mo.gpes) t += " " + io::format_number(g);
   t += "\nbeta " + io::format_number(mo.beta) + "\n" + point_settings_text(mo);
   // without early decisions the settings of the maps from before they existed (same checkpoint)
-  return mo.attractor.early_decisions ? t + "early_decisions on\n" : t;
+  if (mo.attractor.early_decisions) t += "early_decisions on\n";
+  return mo.refine_levels >= 0 ? t + "refine " + std::to_string(mo.refine_levels) + "\n" : t;
 }
 
 int map_command(const MapCliOptions& o) {
@@ -91,6 +100,10 @@ int map_command(const MapCliOptions& o) {
       if (!(g >= 0.0)) throw std::invalid_argument("--gpe: every value must be >= 0");
     mo.beta = o.beta.empty() ? s.parameters.beta : parse_value(o.beta, "angle", "--beta");
     mo.attractor.early_decisions = !o.no_early_decisions;
+    if (o.refine) {
+      check_refine_levels(*o.refine, mo.speeds.size(), mo.gpes.size(), "--refine");
+      mo.refine_levels = *o.refine;
+    }
     checkpoint = open_sweep(o.runs, out, s, "map", map_settings_text(mo), mo.speeds.size() * mo.gpes.size());
   } catch (const std::exception& e) {
     error = e.what();
@@ -108,9 +121,10 @@ int map_command(const MapCliOptions& o) {
   try {
     ProgressBar bar("map", !o.no_progress && stderr_is_terminal());
     std::mutex mtx;
-    // share = false: the map is one batch, and only rank 0 needs its records; a map whose
-    // later batches were planned from earlier ones would need every rank to have them (true).
-    study::SweepRunner<MapPoint> runner(where, mo.threads, mo.attractor.stop, checkpoint.get(), false);
+    // A map of every point is one batch, and only rank 0 needs its records; a refined map's
+    // levels are planned from the levels before, so every rank needs them (share).
+    const bool refined = mo.refine_levels >= 0;
+    study::SweepRunner<MapPoint> runner(where, mo.threads, mo.attractor.stop, checkpoint.get(), refined);
     const auto grid = stability_map(s.parameters, mo, [&](std::size_t done, std::size_t total) {
       std::lock_guard<std::mutex> lock(mtx);
       const std::string what = std::to_string(done) + "/" + std::to_string(total) + " points";
@@ -122,12 +136,18 @@ int map_command(const MapCliOptions& o) {
     const FinishedPart finished = finished_part(grid, mo);
     points_done = finished.points.size();
     const bool stopped = points_done < grid.size();  // a signal after the last point stops nothing
+    if (refined && stopped) {
+      // a refined map cut off within a level is no map: its checkpoint continues it
+      std::fprintf(stderr, "wheelset: interrupted; a refined map writes no result file before its last level "
+                   "(continue with --resume %s)\n", out.c_str());
+      return exit_interrupted;
+    }
     const auto& map = finished.points;
     const auto limits = gpe_limits(finished.whole_speeds, finished.whole_speeds_grid);
     io::write_map_csv((dir / "map.csv").string(), map);
     io::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
     io::MapSummary summary{s.source, s.name, {stopped, "points", points_done, grid.size(), ""}, mo,
-                           sumy_limit(s.parameters), mo.threads, limits, std::nullopt};
+                           sumy_limit(s.parameters), mo.threads, limits, std::nullopt, inferred_points(map)};
     io::write_map_summary_json((dir / "summary.json").string(), summary);
     if (stopped) {
       std::fprintf(stderr, "wheelset: interrupted after %zu of %zu points; wrote the finished ones to %s "
@@ -139,6 +159,9 @@ int map_command(const MapCliOptions& o) {
       std::printf("wheelset map: %zu points (%zu speeds x %zu GPEs, beta = %g deg) on %d process(es) x %d threads\n",
                   map.size(), mo.speeds.size(), mo.gpes.size(), mo.beta * 180.0 / std::numbers::pi, where.processes(),
                   mo.threads);
+      if (refined)
+        std::printf("  refined from 2^%d: %zu points run, %zu inferred from their cells' corners\n", mo.refine_levels,
+                    map.size() - summary.points_inferred, summary.points_inferred);
       for (const GpeLimit& g : limits) {
         if (g.any)
           std::printf("  v = %8.3f m/s: GPE limit %.4g mm (next %s)\n", g.speed, g.gpe_limit * 1e3, g.limited_by.c_str());
@@ -181,6 +204,11 @@ void register_map(CLI::App& app) {
   c->add_flag("--scalar", o->scalar,
               "Run the points one by one on the scalar path instead of in SIMD lanes (the same map.csv; "
               "docs/performance.md)");
+  c->add_option("--refine", o->refine,
+                 "Adaptive refinement: run the grid subsampled by 2^L (0 <= L, its last speed and GPE included),\n"
+                 "then only the cells whose corners differ in class or flags, level by level; the other points\n"
+                 "are inferred from their cells' corners (map.csv column `inferred`; docs/model.md §24)")
+      ->type_name("L");
   add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
   run_command_with_figures(c, o->plot, o->quiet, [o] { return map_command(*o); },
                            [o] { return sweep_directory(o->runs, o->out); });

@@ -33,6 +33,7 @@ wheelset_add_gtest(test_stability unit/test_stability_jacobian.cpp unit/test_sta
   unit/test_stability_floquet.cpp unit/test_stability_nonlinear.cpp unit/test_stability_lyapunov.cpp
   unit/test_stability_map_lift.cpp)
 wheelset_add_gtest(test_early_decision unit/test_early_decision.cpp)
+wheelset_add_gtest(test_map_refinement unit/test_map_refinement.cpp)
 wheelset_add_gtest(test_attractor_lanes unit/test_attractor_lanes.cpp)
 wheelset_add_gtest(test_psd unit/test_psd.cpp)
 wheelset_add_gtest(test_safety_envelope unit/test_safety_envelope.cpp)
@@ -142,6 +143,9 @@ set(bad_cli_cases
   "wear_resume_missing_directory|wear --resume {dir}/nothing-here|nothing-here"
   "map_resume_without_checkpoint|map ${PROJECT_SOURCE_DIR}/examples/stability_gpe_map.toml --speeds 20:30:2 --gpe 0:1e-3:2 --resume {dir}|no sweep checkpoint"
   "tolerance_resume_missing_directory|tolerance ${PROJECT_SOURCE_DIR}/examples/stability_gpe_map.toml --speeds 20:30:2 --resume {dir}/nothing-here|no sweep checkpoint"
+  "map_refine_negative|map ${PROJECT_SOURCE_DIR}/examples/stability_gpe_map.toml --speeds 20:30:2 --gpe 0:1e-3:2 --refine -1 --out {out}|--refine: must be >= 0"
+  "map_refine_too_large|map ${PROJECT_SOURCE_DIR}/examples/stability_gpe_map.toml --speeds 20:30:3 --gpe 0:1e-3:3 --refine 2 --out {out}|--refine: at most 1 for a grid of 3 x 3 points"
+  "map_refine_not_integer|map ${PROJECT_SOURCE_DIR}/examples/stability_gpe_map.toml --speeds 20:30:2 --gpe 0:1e-3:2 --refine 1.5 --out {out}|--refine"
   "bare_angle_on_command_line|map ${PROJECT_SOURCE_DIR}/examples/stability_gpe_map.toml --speeds 20:30:2 --gpe 0:1e-3:2 --beta 45 --out {out}|--beta: '45': a bare number is ambiguous for an angle"
   "unit_mismatch_on_command_line|stability ${PROJECT_SOURCE_DIR}/examples/stability_paper_defaults.toml --vcr-min 150kg --out {out}|--vcr-min: '150kg': '150kg' is not a speed"
   "wear_with_track_model|wear ${PROJECT_SOURCE_DIR}/examples/vertical_track_resonance.toml --out {out}|model.vertical: the wear model runs the rigid vertical model only"

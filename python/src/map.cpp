@@ -1,7 +1,10 @@
 // wheelset.map: the stability map over speed and GPE (`wheelset map`, docs/model.md §10,
 // docs/stability.md), its points on worker threads as in the CLI, and the GPE limit per speed.
+#include <algorithm>
+
 #include "common.hpp"
 #include "wheelset/input/range_text.hpp"
+#include "wheelset/analysis/map_refinement.hpp"
 #include "wheelset/analysis/stability_map.hpp"
 #include "wheelset/results/map_csv.hpp"
 #include "wheelset/results/sweep_summary_json.hpp"
@@ -12,7 +15,8 @@ namespace {
 
 std::shared_ptr<FileResult> stability_map_result(py::object scenario, py::object speeds, py::object gpe,
                                                  py::object beta, int threads, py::object settle,
-                                                 py::object window, py::object hunting_y0, bool early_decisions) {
+                                                 py::object window, py::object hunting_y0, bool early_decisions,
+                                                 py::object refine) {
   const Scenario& s = as_scenario(scenario);
   MapOptions mo;
   mo.speeds = quantity_list(speeds, "speed", "speeds");
@@ -25,6 +29,12 @@ std::shared_ptr<FileResult> stability_map_result(py::object scenario, py::object
   mo.hunting_y0 = hunting_y0.is_none() ? -1.0 : quantity(hunting_y0, "length", "hunting_y0");
   mo.attractor = attractor_runs(s, settle, window);
   mo.attractor.early_decisions = early_decisions;
+  if (!refine.is_none()) {
+    if (!py::isinstance<py::int_>(refine) || py::isinstance<py::bool_>(refine))
+      throw std::invalid_argument("refine: must be a whole number of levels or None");
+    mo.refine_levels = refine.cast<int>();
+    check_refine_levels(mo.refine_levels, mo.speeds.size(), mo.gpes.size(), "refine");
+  }
 
   std::vector<MapPoint> grid;
   run_interruptible([&](const std::atomic<bool>& stop) {
@@ -42,13 +52,15 @@ std::shared_ptr<FileResult> stability_map_result(py::object scenario, py::object
     summary.progress.done = summary.progress.total = grid.size();
     summary.options = mo, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = mo.threads;
     summary.gpe_limits = limits;
+    summary.points_inferred = static_cast<std::size_t>(
+        std::count_if(grid.begin(), grid.end(), [](const MapPoint& q) { return q.inferred; }));
     io::write_map_summary_json((dir / "summary.json").string(), summary);
   });
 }
 
 const char* map_doc =
     "map(scenario, speeds, gpe, beta=None, threads=0, settle='3 s', window='2 s', hunting_y0=None,\n"
-    "    early_decisions=True) -> FileResult\n\n"
+    "    early_decisions=True, refine=None) -> FileResult\n\n"
     "Stability map over speed and GPE (e_L = e_R = gpe) at the phase angle beta, as `wheelset map`\n"
     "(docs/model.md §10, docs/stability.md). Each point is run from rest and from a hunting state\n"
     "and classified stable / forced_flange / bistable / hunting / derailed, with the safety flags.\n\n"
@@ -60,7 +72,9 @@ const char* map_doc =
     "settle      settling time per run [s], window: observation window per run [s]\n"
     "hunting_y0  lateral offset of the hunting start state [m]; None: the flange clearance\n"
     "early_decisions  stop each run once its class is decided (docs/model.md §20); False: as\n"
-    "            `--no-early-decisions`, every run over its whole window\n\n"
+    "            `--no-early-decisions`, every run over its whole window\n"
+    "refine      None: every point; L: as `--refine L` (docs/model.md §24), the grid subsampled by 2^L,\n"
+    "            then only the cells whose corners differ; column `inferred` marks the points not run\n\n"
     "result['map'] has the columns of map.csv (speed [m/s], gpe [m], beta [rad], class, max_abs_y,\n"
     "..., admissible), result['gpe_limit'] those of gpe_limit.csv; result.summary is\n"
     "summary.json; result.save(dir) writes the files of `wheelset map --out dir`. The GIL is\n"
@@ -71,7 +85,8 @@ const char* map_doc =
 void bind_map(py::module_& m) {
   m.def("map", &stability_map_result, py::arg("scenario"), py::arg("speeds"), py::arg("gpe"),
         py::arg("beta") = py::none(), py::arg("threads") = 0, py::arg("settle") = "3 s", py::arg("window") = "2 s",
-        py::arg("hunting_y0") = py::none(), py::arg("early_decisions") = true, map_doc);
+        py::arg("hunting_y0") = py::none(), py::arg("early_decisions") = true, py::arg("refine") = py::none(),
+        map_doc);
 }
 
 }  // namespace wheelset::python

@@ -103,6 +103,23 @@ def test_map(scenario_file, tmp_path):
     # the option has an effect: runs stopped early report the numbers of their last period
     assert (tmp_path / "True" / "py" / "map.csv").read_bytes() != (tmp_path / "False" / "py" / "map.csv").read_bytes()
     assert len(m["map"]["speed"]) == 9
+
+
+def test_refined_map(scenario_file, tmp_path):
+    # 5 x 5 from its corners (--refine 2): a wheel lifts at 1 mm above ~170 m/s (e = N0 r0^2 /
+    # (m_w v^2), docs/stability.md §8), so the corners differ: some cells are refined, others inferred
+    path = scenario_file(RUN_TOML)
+    args = dict(speeds="150:200:5", gpe="0 mm:1 mm:5", beta="45 deg", settle="2 s", window="0.5 s", threads=2)
+    run_cli("map", path, "--out", tmp_path / "cli", "--quiet", "--no-progress", "--speeds", args["speeds"],
+            "--gpe", args["gpe"], "--beta", args["beta"], "--settle", args["settle"], "--window", args["window"],
+            "--threads", "2", "--refine", "2")
+    m = wheelset.map(wheelset.Scenario(path), refine=2, **args)
+    m.save(str(tmp_path / "py"))
+    assert_same_files(tmp_path / "py", tmp_path / "cli", ["map.csv", "gpe_limit.csv", "summary.json"])
+    inferred = list(m["map"]["inferred"])
+    assert 0 < sum(inferred) < 25
+    with pytest.raises(ValueError, match="refine: at most 2"):
+        wheelset.map(wheelset.Scenario(path), refine=3, **args)
     assert set(m["map"]["class"]) <= {"stable", "forced_flange", "bistable", "hunting", "derailed"}
 
 

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <mutex>
+#include <numeric>
 #include <optional>
 
 #include "wheelset/analysis/attractor_lanes.hpp"
 #include "wheelset/analysis/lane_step.hpp"
+#include "wheelset/analysis/map_refinement.hpp"
 #include "wheelset/analysis/point_pool.hpp"
 
 #include "wheelset/model/wheelset_model.hpp"
@@ -86,8 +88,8 @@ std::string limiting_criterion(const MapPoint& q) {
 namespace {
 
 // The map's points in SIMD lanes (analysis/attractor_lanes.hpp). The point runner hands
-// out one point at a time, in index order, while the lanes want many runs in flight: so the
-// points are cut into groups of B T consecutive points (T threads, B points a block), and
+// out one point of the batch (position i in the list of grid points) at a time, in index
+// order, while the lanes want many runs in flight: so the points are cut into groups of B T consecutive points (T threads, B points a block), and
 // point i is computed with the others of its block {g + j, g + j + T, g + j + 2T, ...} (g the
 // group's first point, j = (i - g) mod T) by the first thread that asks for one of them; the
 // others are then looked up. Consecutive points fall into different blocks, so the T
@@ -95,10 +97,10 @@ namespace {
 // group by group. Every run is independent, so the map does not depend on the blocks.
 class LaneBlocks {
  public:
-  LaneBlocks(const Parameters& p, const MapOptions& o, std::size_t total)
-      : p_(p), o_(o), points_(total), threads_(static_cast<std::size_t>(std::max(o.threads, 1))),
-        block_points_(block_points(total, threads_)), group_(block_points_ * threads_),
-        done_((total + group_ - 1) / group_ * threads_) {}
+  LaneBlocks(const Parameters& p, const MapOptions& o, const std::vector<std::size_t>& grid_indices)
+      : p_(p), o_(o), grid_(grid_indices), points_(grid_indices.size()), threads_(static_cast<std::size_t>(std::max(o.threads, 1))),
+        block_points_(block_points(points_.size(), threads_)), group_(block_points_ * threads_),
+        done_((points_.size() + group_ - 1) / group_ * threads_) {}
 
   MapPoint point(std::size_t i) {
     const std::size_t first = i / group_ * group_, j = (i - first) % threads_;
@@ -120,8 +122,8 @@ class LaneBlocks {
     std::vector<Model> models;
     models.reserve(index.size());
     for (std::size_t i : index) {
-      params.push_back(point_parameters(p_, o_.gpes[i % ng], o_));
-      models.push_back(make_model(params.back(), o_.speeds[i / ng]));
+      params.push_back(point_parameters(p_, o_.gpes[grid_[i] % ng], o_));
+      models.push_back(make_model(params.back(), o_.speeds[grid_[i] / ng]));
     }
     std::vector<AttractorJob> jobs;
     for (std::size_t k = 0; k < index.size(); ++k) {
@@ -130,11 +132,12 @@ class LaneBlocks {
     }
     const std::vector<AttractorResult> runs = run_attractors_in_lanes(jobs, o_.attractor, lanes::max_lanes);
     for (std::size_t k = 0; k < index.size(); ++k)
-      points_[index[k]] = map_point_from_runs(params[k], o_.speeds[index[k] / ng], runs[2 * k], runs[2 * k + 1]);
+      points_[index[k]] = map_point_from_runs(params[k], o_.speeds[grid_[index[k]] / ng], runs[2 * k], runs[2 * k + 1]);
   }
 
   const Parameters& p_;
   const MapOptions& o_;
+  const std::vector<std::size_t>& grid_;
   std::vector<MapPoint> points_;
   std::size_t threads_, block_points_, group_;
   std::vector<std::once_flag> done_;
@@ -150,13 +153,24 @@ bool map_uses_lanes(const Parameters& p, const MapOptions& o) {
 std::vector<MapPoint> stability_map(const Parameters& p, const MapOptions& o,
                                     const std::function<void(std::size_t, std::size_t)>& progress,
                                     PointRunner<MapPoint>* runner) {
-  const std::size_t ng = o.gpes.size(), total = o.speeds.size() * ng;
+  if (o.refine_levels >= 0) return refined_stability_map(p, o, progress, runner);
+  std::vector<std::size_t> every_point(o.speeds.size() * o.gpes.size());
+  std::iota(every_point.begin(), every_point.end(), std::size_t{0});
+  return stability_map_points(p, o, every_point, progress, runner);
+}
+
+std::vector<MapPoint> stability_map_points(const Parameters& p, const MapOptions& o,
+                                           const std::vector<std::size_t>& grid_indices,
+                                           const std::function<void(std::size_t, std::size_t)>& progress,
+                                           PointRunner<MapPoint>* runner) {
+  const std::size_t ng = o.gpes.size(), total = grid_indices.size();
   ThreadPointRunner<MapPoint> threads(o.threads, o.attractor.stop);
   std::vector<std::optional<MapPoint>> records;
   std::optional<LaneBlocks> blocks;
-  if (map_uses_lanes(p, o)) blocks.emplace(p, o, total);
-  (runner != nullptr ? *runner : threads).run(total, [&](std::size_t i) -> std::optional<MapPoint> {
-    MapPoint q = blocks ? blocks->point(i) : classify_point(p, o.speeds[i / ng], o.gpes[i % ng], o);
+  if (map_uses_lanes(p, o)) blocks.emplace(p, o, grid_indices);
+  (runner != nullptr ? *runner : threads).run(total, [&](std::size_t k) -> std::optional<MapPoint> {
+    const std::size_t i = grid_indices[k];
+    MapPoint q = blocks ? blocks->point(k) : classify_point(p, o.speeds[i / ng], o.gpes[i % ng], o);
     if (q.cls.empty()) return std::nullopt;
     return q;
   }, records, progress);

@@ -17,9 +17,15 @@ const std::vector<std::string> map_columns = {
 // model's map.csv keeps the columns above.
 const std::vector<std::string> unloading_columns = {"max_unloading", "flag_unloading"};
 
-std::vector<std::string> map_columns_of(bool unloading) {
+// A refined map (docs/model.md §24) adds, last, whether a point was inferred from its
+// cell's corners instead of run (its numbers are then nan); a map of every point keeps the
+// columns above. A sweep's record is a run point's row without it.
+const std::string inferred_column = "inferred";
+
+std::vector<std::string> map_columns_of(bool unloading, bool refined = false) {
   std::vector<std::string> c = map_columns;
   if (unloading) c.insert(c.end(), unloading_columns.begin(), unloading_columns.end());
+  if (refined) c.push_back(inferred_column);
   return c;
 }
 
@@ -57,13 +63,25 @@ std::vector<MapPoint> map_points_from(const CsvTable& c) {
       map[i].flag_unloading = c.flag(i, u[1]);
     }
   }
+  if (c.has(inferred_column)) {
+    const std::size_t k_inferred = c.column(inferred_column);
+    for (std::size_t i = 0; i < c.rows(); ++i) {
+      map[i].in_refined_map = true;
+      map[i].inferred = c.flag(i, k_inferred);
+    }
+  }
   return map;
 }
 
 }  // namespace
 
 void write_map_csv(const std::string& path, const std::vector<MapPoint>& map) {
-  write_csv(path, map_columns_of(!map.empty() && map.front().has_unloading), map, fill_map_row);
+  const bool refined = !map.empty() && map.front().in_refined_map;
+  write_csv(path, map_columns_of(!map.empty() && map.front().has_unloading, refined), map,
+            [refined](CsvRow& r, const MapPoint& q) {
+              fill_map_row(r, q);
+              if (refined) r.flag(q.inferred);
+            });
 }
 
 std::vector<MapPoint> read_map_csv(const std::string& path) { return map_points_from(read_csv(path)); }

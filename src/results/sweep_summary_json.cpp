@@ -37,6 +37,11 @@ void write_map_summary_json(const std::string& path, const MapSummary& s) {
   j["settle"] = mo.attractor.settle;
   j["window"] = mo.attractor.window;
   if (s.threads) j["threads"] = *s.threads;
+  if (mo.refine_levels >= 0) {
+    const std::size_t points = mo.speeds.size() * mo.gpes.size();
+    j["refine"] = {{"levels", mo.refine_levels}, {"points_run", points - s.points_inferred},
+                   {"points_inferred", s.points_inferred}};
+  }
   j["limits"] = {{"YQ", yq_limit}, {"SumY", s.sumy_limit}};
   if (s.gpe_limits) {
     json jl = json::array();

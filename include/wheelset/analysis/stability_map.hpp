@@ -34,6 +34,9 @@ struct MapOptions {
   // (analysis/attractor_lanes.hpp, docs/performance.md); false: one by one on the scalar
   // path. Both give the same map bit for bit.
   bool simd_lanes = true;
+  // map --refine L (analysis/map_refinement.hpp, docs/model.md §24): run the grid subsampled
+  // by 2^L and refine only the cells whose corners differ; -1: run every point.
+  int refine_levels = -1;
 };
 
 struct MapPoint {
@@ -53,6 +56,11 @@ struct MapPoint {
   double max_unloading = 0.0;   // max (N0 - N)/N0 over both wheels and both runs [-]
   bool flag_unloading = false;  // max_unloading > unloading_limit
   bool admissible = false;      // stable, no flange contact, no flag (also from the hunting state)
+  // a refined map (docs/model.md §24): in_refined_map is set on each of its points (map.csv
+  // then has the column `inferred`); inferred marks a point that was not run: its class and
+  // flags are those of the corners of its cell, and its numbers are nan (not computed)
+  bool in_refined_map = false;
+  bool inferred = false;
 };
 
 // Safety limits of docs/model.md §10.
@@ -82,10 +90,18 @@ std::string limiting_criterion(const MapPoint& q);
 // called from the worker threads with (done, total); it must be thread-safe. When
 // o.attractor.stop is set the workers stop within the point they run; the points not
 // finished keep an empty cls. The points run on runner (one batch; default: o.threads
-// threads of this process).
+// threads of this process). With o.refine_levels >= 0 the map is refined
+// (refined_stability_map, analysis/map_refinement.hpp): several batches, one per level.
 std::vector<MapPoint> stability_map(const Parameters& p, const MapOptions& o,
                                     const std::function<void(std::size_t, std::size_t)>& progress = {},
                                     PointRunner<MapPoint>* runner = nullptr);
+
+// The points of the grid with the given indices (speed-major, as in stability_map), as
+// one batch of runner, in SIMD lanes where o allows it: element k is point grid_indices[k].
+std::vector<MapPoint> stability_map_points(const Parameters& p, const MapOptions& o,
+                                           const std::vector<std::size_t>& grid_indices,
+                                           const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                           PointRunner<MapPoint>* runner = nullptr);
 
 struct GpeLimit {
   double speed = 0.0;       // [m/s]

@@ -1,6 +1,10 @@
 #pragma once
 // map.csv (one row per point of a stability map, docs/stability.md) and gpe_limit.csv (the
 // largest admissible GPE per speed) of `wheelset map` and the paper's Fig. 5. SI units.
+// A refined map (`map --refine`, docs/model.md §24; MapPoint::in_refined_map) has a last
+// column `inferred` (0/1): 1 for a point that was not run, whose class and flags are its
+// cell's corners' and whose numeric columns (max_abs_y ... h_max_SumY, max_unloading) are
+// nan, as they were not computed; speed, gpe and beta are the grid's.
 
 #include <string>
 #include <string_view>
@@ -13,7 +17,7 @@ namespace wheelset::io {
 void write_map_csv(const std::string& path, const std::vector<MapPoint>& map);
 std::vector<MapPoint> read_map_csv(const std::string& path);
 
-// A point as its map.csv row (without the line break): the record a sweep sends from a
+// A point as its map.csv row (without the line break and the column `inferred`): the record a sweep sends from a
 // worker rank to the writer and keeps in its checkpoint (study/sweep_run.hpp); exact, as
 // every number is in the shortest round-trip form. The records back from rows joined by
 // line breaks; throws std::runtime_error naming `where` on a malformed one.

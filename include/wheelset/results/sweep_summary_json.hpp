@@ -40,6 +40,7 @@ struct MapSummary {
   std::optional<int> threads;        // worker threads used
   std::optional<std::vector<GpeLimit>> gpe_limits;
   std::optional<std::vector<SpeedMark>> marks;
+  std::size_t points_inferred = 0;   // of a refined map (options.refine_levels >= 0, docs/model.md §24)
 };
 void write_map_summary_json(const std::string& path, const MapSummary& s);
 
