@@ -37,6 +37,9 @@ RUNS = ["--settle", "1 s", "--window", "1 s", "-j", "1", "--quiet", "--no-progre
 SWEEPS = {
     "map": (["map", SCENARIO, "--speeds", "60:200:6", "--gpe", "0 mm:1 mm:4", "--beta", "45 deg"],
             ["map.csv", "gpe_limit.csv"]),
+    # refined (docs/model.md §24): several batches, each planned from the records before
+    "map_refined": (["map", SCENARIO, "--speeds", "60:220:17", "--gpe", "0 mm:1 mm:5", "--beta", "45 deg",
+                     "--refine", "2"], ["map.csv", "gpe_limit.csv"]),
     "tolerance": (["tolerance", SCENARIO, "--speeds", "120:150:2", "--beta-points", "3", "--refine", "1",
                    "--gpe-max", "3 mm", "--gpe-resolution", "0.1 mm"], ["tolerance.csv", "tolerance_phases.csv"]),
     "monte_carlo": (["tolerance", SCENARIO, "--speeds", "120:150:2", "--monte-carlo", "12", "--e-tol", "1.5 mm"],
@@ -215,6 +218,9 @@ def refuse(a):
     # a map with early decisions (docs/model.md §20) does not continue as one without them
     expect_one_line_refusal([a.wheelset] + args + RUNS + ["--no-early-decisions", "--resume", done],
                             "another scenario or other settings")
+    # nor as a refined map (docs/model.md §24)
+    expect_one_line_refusal([a.wheelset] + args + RUNS + ["--refine", "1", "--resume", done],
+                            "another scenario or other settings")
     other = os.path.join(a.workdir, "other.toml")
     with open(SCENARIO) as f:
         text = f.read()
@@ -227,7 +233,7 @@ def refuse(a):
     expect_one_line_refusal([a.wheelset] + SWEEPS["monte_carlo"][0] + RUNS + ["--resume", done], "not a monte_carlo")
     if digest(done) != before:
         sys.exit("a refused resume changed the directory")
-    print("refused: resume of another setting (phase, early decisions), scenario and sweep kind")
+    print("refused: resume of another setting (phase, early decisions, refinement), scenario and sweep kind")
 
 
 def too_many_ranks(a):
