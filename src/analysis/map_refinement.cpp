@@ -99,6 +99,7 @@ void sort_unique(std::vector<std::size_t>& v) {
 std::optional<GridRefinement> refine_grid(std::size_t n_rows, std::size_t n_cols, int levels,
                                           const RunGridPoints& run, const SameGridPoints& same) {
   check_refine_levels(levels, n_rows, n_cols, "refine_grid");
+  if (n_rows == 0 || n_cols == 0) return GridRefinement{};
   Grid grid(n_rows, n_cols);
   const std::size_t step = std::size_t{1} << levels;
   const std::vector<std::size_t> rows = coarse_axis(n_rows, step), cols = coarse_axis(n_cols, step);
