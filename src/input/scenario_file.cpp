@@ -91,6 +91,8 @@ Section wear_section() {
                          [](Scenario& s, double v) { s.wear.output_interval = v; }, {}, non_negative});
   wear.fields.push_back({"max_steps", Field::Integer, "count",
                          [](Scenario& s, double v) { s.wear.max_steps = static_cast<long>(v); }, {}, at_least(1)});
+  wear.fields.push_back({"checkpoint_interval", Field::Quantity, "time",
+                         [](Scenario& s, double v) { s.wear.checkpoint_interval = v; }, {}, non_negative});
   // reprofiling limits (docs/model.md §15); their admissible range against the validity
   // guard is checked by validate()
   wear.fields.push_back({"limits", Field::Boolean, "", [](Scenario& s, double v) { s.wear.limits.enabled = v != 0.0; }, {}, {}});

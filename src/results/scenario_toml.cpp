@@ -97,6 +97,7 @@ void write_wear(Writer& w, const WearSettings& ws) {
   w.number("output_interval", ws.output_interval, "distance");
   w.number("gpe_angle", ws.gpe_angle, "angle");
   w.integer("max_steps", ws.max_steps);
+  w.number("checkpoint_interval", ws.checkpoint_interval, "time");
   w.boolean("contact_filter", ws.contact_filter);
   w.boolean("limits", ws.limits.enabled);
   w.number("limit_oor", ws.limits.oor, "length");

@@ -2,6 +2,7 @@
 #include "wheelset/input/scenario_file.hpp"
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -181,7 +182,20 @@ void start_checkpoint(const Paths& P, const std::string& out_dir, const Scenario
   io::write_file_atomically(P.state(), checkpoint_text(st, meta));
 }
 
-// The wear steps from the checkpoint on, each checkpointed, then the result files.
+// Writes the checkpoint: first the rows appended since the last one are made durable, then
+// state.txt, which counts them, is replaced (docs/wear.md §5).
+void write_checkpoint(const Paths& P, const WearState& st, CheckpointMeta& meta, AppendLog& hist, AppendLog& snaps) {
+  hist.sync();
+  snaps.sync();
+  meta.history_bytes = hist.length();
+  meta.snapshot_bytes = snaps.length();
+  io::write_file_atomically(P.state(), checkpoint_text(st, meta));
+}
+
+// The wear steps from the checkpoint on, then the result files. A checkpoint is written
+// when wear.checkpoint_interval of wall time has passed since the last one, after a
+// reprofiling, before an interruption and at the end; the steps in between are recomputed
+// bit for bit by a resumed run, so where the checkpoints fall changes no result.
 void run_steps(const Paths& P, const WearRunOptions& o, const Scenario& s, WearState& st, CheckpointMeta& meta,
                WearRunReport& rep) {
   if (meta.finished) {
@@ -190,25 +204,31 @@ void run_steps(const Paths& P, const WearRunOptions& o, const Scenario& s, WearS
   }
   AppendLog hist(P.history(), meta.history_bytes);
   AppendLog snaps(P.snapshots(), meta.snapshot_bytes);
+  using Clock = std::chrono::steady_clock;
+  const auto interval = std::chrono::duration<double>(s.wear.checkpoint_interval);
+  auto last_checkpoint = Clock::now();
   while (!wear_finished(s, st)) {
+    const std::size_t turnings = st.reprofilings.size();
     const WearStepResult r = wear_step(s, st);
     if (st.status == SimulationStatus::Ok) {
       hist.append(io::wear_history_row(st));
       if (r.on_snapshot) snaps.append(io::profile_snapshot_rows(st, st.distance));
-      hist.sync();
-      snaps.sync();
     }
-    meta.history_bytes = hist.length();
-    meta.snapshot_bytes = snaps.length();
-    io::write_file_atomically(P.state(), checkpoint_text(st, meta));
     ++rep.steps_this_session;
     if (o.on_step) o.on_step(st);
-    if (o.progress && !o.progress(st.distance, s.wear.distance) && !wear_finished(s, st)) {
+    const bool stop = o.progress && !o.progress(st.distance, s.wear.distance) && !wear_finished(s, st);
+    const auto now = Clock::now();
+    if (stop || st.reprofilings.size() != turnings || now - last_checkpoint >= interval) {
+      write_checkpoint(P, st, meta, hist, snaps);
+      last_checkpoint = now;
+    }
+    if (stop) {
       rep.interrupted = true;
       write_results(P, s, st, meta, o.out_dir);  // what is finished, in the result files' own format
       return;
     }
   }
+  write_checkpoint(P, st, meta, hist, snaps);
   write_results(P, s, st, meta);
   meta.finished = true;
   io::write_file_atomically(P.state(), checkpoint_text(st, meta));

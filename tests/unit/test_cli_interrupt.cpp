@@ -197,14 +197,14 @@ TEST(CliInterrupt, WearKeepsTheFinishedStepsAndResumesToTheSameFiles) {
   const fs::path scen = d / "scenario.toml";
   std::ofstream(scen) << "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
                          "[wear]\ndistance = \"400 km\"\nmax_depth_per_step = \"0.003 um\"\nn_rev = 20\n"
-                         "output_interval = \"100 km\"\nharmonics_L = \"2: 5 um\"\n";
+                         "output_interval = \"100 km\"\nharmonics_L = \"2: 5 um\"\ncheckpoint_interval = \"0 s\"\n";
   const fs::path ref = d / "ref", out = d / "out";
   {
     Child r({"wear", scen.string(), "--quiet", "--out", ref.string()});
     ASSERT_EQ(r.finish(), 0) << r.stderr_text();
   }
   Child c({"wear", scen.string(), "--quiet", "--out", out.string()});
-  // the checkpoint's step count tells how far the child is
+  // the checkpoint's step count tells how far the child is (it checkpoints every step)
   for (;;) {
     std::ifstream in(out / "checkpoint" / "state.txt");
     std::string key;

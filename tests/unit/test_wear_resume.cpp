@@ -1,7 +1,9 @@
-// Checkpoint and resume (docs/wear.md): a `wheelset wear` child process is killed with
-// SIGKILL at chosen wear steps, observed through its checkpoint (not at wall-clock moments,
-// which a loaded machine shifts), and resumed; the result files must equal those of an
-// uninterrupted run byte for byte, and no result file may ever be half-written.
+// Checkpoint and resume (docs/wear.md §5): a `wheelset wear` child process is killed with
+// SIGKILL at chosen wear steps, observed through its checkpoint or the rows it has appended
+// (not at wall-clock moments, which a loaded machine shifts), and resumed; the result files
+// must equal those of an uninterrupted run byte for byte, and no result file may ever be
+// half-written. The runs checkpoint after every step (checkpoint_interval = 0 s), or only at
+// reprofilings and the end (an interval far beyond the run's wall time).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -81,18 +83,47 @@ long kill_after_step(pid_t pid, const fs::path& dir, long step) {
   return by_signal ? checkpoint_step(dir) : -1;
 }
 
+// The wear steps whose rows the child has appended to its history, checkpointed or not.
+long appended_rows(const fs::path& dir) {
+  std::ifstream in(dir / "checkpoint" / "history.part");
+  long rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  return rows;
+}
+
+// Kills the child with SIGKILL once it has appended `rows` history rows; returns the step
+// its checkpoint held then, or -1 if it ended first.
+long kill_after_rows(pid_t pid, const fs::path& dir, long rows) {
+  for (;;) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return -1;
+    if (appended_rows(dir) >= rows) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ::kill(pid, SIGKILL);
+  bool by_signal = false;
+  wait_exit(pid, &by_signal);
+  return by_signal ? checkpoint_step(dir) : -1;
+}
+
+// The test scenario of ~75 wear steps of 20 revolutions each (about 1-3 s in Release),
+// checkpointed every `interval`.
+std::string resume_scenario(const char* interval) {
+  return std::string("[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
+                     "[integrator]\nrtol = 1e-9\natol = 1e-13\n"
+                     "[wear]\ndistance = \"400 km\"\nmax_depth_per_step = \"0.003 um\"\nn_rev = 20\n"
+                     "output_interval = \"100 km\"\nharmonics_L = \"2: 5 um\"\ncheckpoint_interval = \"") +
+         interval + "\"\n";
+}
+
 }  // namespace
 
 TEST(WearResume, SigkillAtChosenWearStepsThenResumeGivesIdenticalFiles) {
   const fs::path dir = fs::temp_directory_path() / "wheelset_test_wear_resume" / std::to_string(::getpid());
   fs::remove_all(dir);
   fs::create_directories(dir);
-  // ~75 wear steps of 20 revolutions each, about 1-3 s in Release
   const fs::path scen = dir / "scenario.toml";
-  std::ofstream(scen) << "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
-                         "[integrator]\nrtol = 1e-9\natol = 1e-13\n"
-                         "[wear]\ndistance = \"400 km\"\nmax_depth_per_step = \"0.003 um\"\nn_rev = 20\n"
-                         "output_interval = \"100 km\"\nharmonics_L = \"2: 5 um\"\n";
+  std::ofstream(scen) << resume_scenario("0 s");
   const std::string bin = WHEELSET_BINARY;
   const fs::path ref = dir / "ref";
   ASSERT_EQ(wait_exit(spawn({bin, "wear", scen.string(), "--out", ref.string(), "--quiet"})), 0);
@@ -129,12 +160,28 @@ TEST(WearResume, SigkillAtChosenWearStepsThenResumeGivesIdenticalFiles) {
                                     dir / "u", 3);
   ASSERT_GE(step, 3);
   EXPECT_EQ(wait_exit(spawn({bin, "wear", scen.string(), "--out", (dir / "u").string(), "--quiet"})), 2);
+
+  // checkpoints only at the start and the end: killed after 20 appended but uncounted rows,
+  // the resume cuts them off, recomputes them and ends with the files of the run that was
+  // checkpointed after every step (the interval changes no result; summary.json names the
+  // scenario file, so it is compared in the per-step test above)
+  fs::create_directories(dir / "sparse");
+  const fs::path sparse_scen = dir / "sparse" / "scenario.toml";
+  std::ofstream(sparse_scen) << resume_scenario("1e6 s");
+  const fs::path sparse = dir / "sparse" / "out";
+  EXPECT_EQ(kill_after_rows(spawn({bin, "wear", sparse_scen.string(), "--out", sparse.string(), "--quiet"}), sparse, 20),
+            0);
+  ASSERT_EQ(wait_exit(spawn({bin, "wear", "--resume", sparse.string(), "--quiet"})), 0);
+  for (const char* f : {"wear_history.csv", "profiles.csv", "profile_snapshots.csv", "frictional_work.csv"})
+    EXPECT_EQ(slurp(sparse / f), slurp(ref / f)) << "sparse checkpoints: " << f;
   fs::remove_all(dir);
 }
 
 // Reprofiling cycles (docs/model.md §19): kills before, at and after turnings of the
 // wheelset; the checkpoint carries the turned profiles and the list of turnings, so the
-// resumed run ends with the same files, reprofiling.csv among them.
+// resumed run ends with the same files, reprofiling.csv among them. The run checkpoints only
+// at its turnings and its end, so each kill lands after a turning's checkpoint, with the
+// steps since then appended but not counted.
 TEST(WearResume, SigkillAcrossReprofilingsThenResumeGivesIdenticalFiles) {
   const fs::path dir = fs::temp_directory_path() / "wheelset_test_wear_resume_cycles" / std::to_string(::getpid());
   fs::remove_all(dir);
@@ -144,7 +191,8 @@ TEST(WearResume, SigkillAcrossReprofilingsThenResumeGivesIdenticalFiles) {
   std::ofstream(scen) << "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
                          "[integrator]\nrtol = 1e-9\natol = 1e-13\n"
                          "[wear]\ndistance = \"1000000 km\"\nmax_depth_per_step = \"1 um\"\nlimit_oor = \"8 um\"\n"
-                         "limit_radius_loss = \"40 um\"\nmachining_allowance = \"3 um\"\nreprofile = true\n";
+                         "limit_radius_loss = \"40 um\"\nmachining_allowance = \"3 um\"\nreprofile = true\n"
+                         "checkpoint_interval = \"1e6 s\"\n";
   const std::string bin = WHEELSET_BINARY;
   const fs::path ref = dir / "ref";
   ASSERT_EQ(wait_exit(spawn({bin, "wear", scen.string(), "--out", ref.string(), "--quiet"})), 0);

@@ -3,8 +3,9 @@
 //
 // DIR/checkpoint/ holds the run while it goes: scenario.toml (a copy of the scenario file,
 // or of a scenario built in code as written by results/scenario_toml.hpp),
-// state.txt (the checkpoint, replaced atomically after every wear step), history.part
-// and snapshots.part (rows appended and fsync'ed before the checkpoint that counts them;
+// state.txt (the checkpoint, replaced atomically every [wear] checkpoint_interval of wall
+// time, at every reprofiling and at the end), history.part and snapshots.part (rows
+// appended after every step and fsync'ed before the checkpoint that counts them;
 // on resume they are cut back to the counted length, so rows of a step that was killed
 // before its checkpoint are recomputed, identically). The result files
 //   wear_history.csv, profiles.csv, profile_snapshots.csv, frictional_work.csv, growth.csv,
@@ -26,9 +27,9 @@ struct WearRunOptions {
   std::string out_dir;   // output directory
   bool resume = false;   // continue the run in out_dir (scenario is taken from there)
   // Called after every wear step with (distance done [m], requested distance [m]);
-  // returning false stops the run cleanly after that step's checkpoint.
+  // returning false stops the run cleanly: a checkpoint of that step, then the result files.
   std::function<bool(double, double)> progress;
-  // Called after every wear step's checkpoint (before `progress`) with the state reached,
+  // Called after every wear step (before `progress`) with the state reached,
   // for a progress line that shows more than the distance (for example the OOR).
   std::function<void(const WearState&)> on_step;
 };

@@ -43,6 +43,10 @@ struct WearSettings {
   bool newton_resettle = false;
   double output_interval = 0.0;    // distance between profile snapshots [m]; 0: distance/10
   long max_steps = 100000;         // wear-step budget; the validity guard ends a run that would need more [-]
+  // wall time between two checkpoints of `wheelset wear` [s]; 0: after every wear step. A
+  // checkpoint is also written at every reprofiling and at the end; it changes no result
+  // (docs/wear.md §5 has the default's reason).
+  double checkpoint_interval = 1.0;
   WearLimits limits;
   bool contact_filter = false;     // spread each passage's wear over the contact length 2a (docs/model.md §15)
   // Reprofiling cycles (docs/model.md §19): at limit_oor or limit_harmonic both wheels are
