@@ -30,17 +30,27 @@ void WheelProfile::build() {
   if (round_) return;
   // Periodic cubic spline on a uniform grid (unit spacing in segment coordinates):
   // M_{k-1} + 4 M_k + M_{k+1} = 6 (r_{k-1} - 2 r_k + r_{k+1}), cyclic.
-  // Solved once per profile change (a wear step), never in the step loop.
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  // Solved once per profile change (a wear step), never in the step loop. The matrix
+  // depends on n only, so its factorization is kept per thread for the last n: a wear step
+  // then costs two triangular solves instead of a factorization (the same numbers).
+  thread_local int factored_n = 0;
+  thread_local Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  if (factored_n != n) {
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+    for (int k = 0; k < n; ++k) {
+      A(k, (k + n - 1) % n) += 1.0;
+      A(k, k) += 4.0;
+      A(k, (k + 1) % n) += 1.0;
+    }
+    lu.compute(A);
+    factored_n = n;
+  }
   Eigen::VectorXd rhs(n);
   for (int k = 0; k < n; ++k) {
     const int km = (k + n - 1) % n, kp = (k + 1) % n;
-    A(k, km) += 1.0;
-    A(k, k) += 4.0;
-    A(k, kp) += 1.0;
     rhs(k) = 6.0 * (radii_[km] - 2.0 * radii_[k] + radii_[kp]);
   }
-  const Eigen::VectorXd M = A.partialPivLu().solve(rhs);
+  const Eigen::VectorXd M = lu.solve(rhs);
   for (int k = 0; k < n; ++k) curvature_[k] = M(k);
 }
 

@@ -21,14 +21,29 @@ ProfileStats analyse_profile(const std::vector<double>& radii) {
   s.mean = sum / n;
   const auto [lo, hi] = std::minmax_element(radii.begin(), radii.end());
   s.oor_pp = *hi - *lo;
-  // plain DFT: O(n * 8), fine for a few hundred segments once per wear step
+  // plain DFT: O(n * 8), once per limit check of a wear step; the cosines and sines of the
+  // segment centres are kept per thread for the last n (the same numbers, no sincos per call)
+  thread_local std::vector<double> cos_table, sin_table;
+  const std::size_t entries = static_cast<std::size_t>(harmonic_orders) * static_cast<std::size_t>(n);
+  if (cos_table.size() != entries) {
+    cos_table.resize(entries);
+    sin_table.resize(entries);
+    for (int order = 1; order <= harmonic_orders; ++order)
+      for (int k = 0; k < n; ++k) {
+        const double a = order * segment_centre(k, n);
+        const std::size_t i = static_cast<std::size_t>((order - 1) * n + k);
+        cos_table[i] = std::cos(a);
+        sin_table[i] = std::sin(a);
+      }
+  }
   for (int order = 1; order <= harmonic_orders; ++order) {
+    const double* c = &cos_table[static_cast<std::size_t>((order - 1) * n)];
+    const double* sn = &sin_table[static_cast<std::size_t>((order - 1) * n)];
     double re = 0.0, im = 0.0;
     for (int k = 0; k < n; ++k) {
       const double d = radii[static_cast<std::size_t>(k)] - s.mean;
-      const double a = order * segment_centre(k, n);
-      re += d * std::cos(a);
-      im -= d * std::sin(a);
+      re += d * c[k];
+      im -= d * sn[k];
     }
     s.amplitude[order] = 2.0 * std::hypot(re, im) / n;
     s.phase[order] = -std::atan2(im, re);
