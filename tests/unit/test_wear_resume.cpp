@@ -66,23 +66,6 @@ long checkpoint_step(const fs::path& dir) {
   return -1;
 }
 
-// Polls the child's checkpoint until it has written wear step `step` (or a later one), then
-// kills it with SIGKILL. The kill lands inside the run whatever the machine's speed: the
-// child is past that checkpoint and still busy with the next step. Returns the step the
-// checkpoint held after the kill, or -1 if the child ended before reaching `step`.
-long kill_after_step(pid_t pid, const fs::path& dir, long step) {
-  for (;;) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) return -1;  // ended on its own
-    if (checkpoint_step(dir) >= step) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  ::kill(pid, SIGKILL);
-  bool by_signal = false;
-  wait_exit(pid, &by_signal);
-  return by_signal ? checkpoint_step(dir) : -1;
-}
-
 // The wear steps whose rows the child has appended to its history, checkpointed or not.
 long appended_rows(const fs::path& dir) {
   std::ifstream in(dir / "checkpoint" / "history.part");
@@ -91,13 +74,16 @@ long appended_rows(const fs::path& dir) {
   return rows;
 }
 
-// Kills the child with SIGKILL once it has appended `rows` history rows; returns the step
-// its checkpoint held then, or -1 if it ended first.
-long kill_after_rows(pid_t pid, const fs::path& dir, long rows) {
+// Polls the child's output directory until `progress(dir)` (its checkpoint's step, or the
+// rows it has appended) reaches `at`, then kills it with SIGKILL. The kill lands inside the
+// run whatever the machine's speed: the child is past that point and still busy with the
+// next step. Returns the step the checkpoint held after the kill, or -1 if the child ended
+// before reaching `at`.
+long kill_when(pid_t pid, const fs::path& dir, long at, long (*progress)(const fs::path&)) {
   for (;;) {
     int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) return -1;
-    if (appended_rows(dir) >= rows) break;
+    if (::waitpid(pid, &status, WNOHANG) == pid) return -1;  // ended on its own
+    if (progress(dir) >= at) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   ::kill(pid, SIGKILL);
@@ -105,6 +91,9 @@ long kill_after_rows(pid_t pid, const fs::path& dir, long rows) {
   wait_exit(pid, &by_signal);
   return by_signal ? checkpoint_step(dir) : -1;
 }
+
+long kill_after_step(pid_t pid, const fs::path& dir, long step) { return kill_when(pid, dir, step, checkpoint_step); }
+long kill_after_rows(pid_t pid, const fs::path& dir, long rows) { return kill_when(pid, dir, rows, appended_rows); }
 
 // The test scenario of ~75 wear steps of 20 revolutions each (about 1-3 s in Release),
 // checkpointed every `interval`.
