@@ -72,7 +72,7 @@ std::string map_settings_text(const MapOptions& mo) {
   for (double g : mo.gpes) t += " " + io::format_number(g);
   t += "\nbeta " + io::format_number(mo.beta) + "\n" + point_settings_text(mo);
   // without early decisions the settings of the maps from before they existed (same checkpoint)
-  return mo.attractor.early_decisions ? t + "early_decisions on\n" : t;
+  return mo.attractor.early_decisions ? t + "early_decisions decayed hunting\n" : t;
 }
 
 int map_command(const MapCliOptions& o) {

@@ -27,3 +27,6 @@ target_link_libraries(bench_vertical PRIVATE wheelset_core benchmark::benchmark 
 # The stability map on the scalar path and in SIMD lanes per Highway target (docs/performance.md)
 add_executable(bench_lanes lanes_bench.cpp)
 target_link_libraries(bench_lanes PRIVATE wheelset_core)
+# The map's runs one by one with their step counts, by how each ended (docs/performance.md)
+add_executable(bench_map_profile map_profile.cpp)
+target_link_libraries(bench_map_profile PRIVATE wheelset_core)

@@ -184,6 +184,27 @@ TEST(AttractorLanes, RunsEqualScalarRunsWithRefills) {
   EXPECT_TRUE(full_length);
 }
 
+// With early decisions (docs/model.md §20) a run stops at a step that depends on its own
+// trajectory only: in lanes as alone, with runs decided "decayed" and "hunting" among them.
+TEST(AttractorLanes, EarlyDecisionsEqualScalarRuns) {
+  const JobSet s = map_jobs();
+  AttractorOptions o;
+  o.settle = 1.0;
+  o.window = 0.6;
+  o.early_decisions = true;
+  const std::vector<AttractorResult> lane = run_attractors_in_lanes(s.jobs, o, 3);
+  bool decayed = false, hunting = false;
+  for (std::size_t i = 0; i < s.jobs.size(); ++i) {
+    const AttractorResult scalar = run_attractor(*s.jobs[i].model, s.jobs[i].x0, o);
+    expect_same_result(lane[i], scalar, "job " + std::to_string(i));
+    EXPECT_EQ(lane[i].early, scalar.early) << i;
+    decayed = decayed || scalar.early == EarlyClass::decayed;
+    hunting = hunting || scalar.early == EarlyClass::hunting;
+  }
+  EXPECT_TRUE(decayed);
+  EXPECT_TRUE(hunting);
+}
+
 TEST(AttractorLanes, EveryTargetGivesTheSameRuns) {
   const JobSet s = map_jobs();
   AttractorOptions o = short_runs();

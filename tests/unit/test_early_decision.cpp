@@ -1,6 +1,7 @@
 // Early decisions of the stability map (docs/model.md §20): the state machine on its own, and
 // a subset of the 32 x 32 map of examples/stability_gpe_map.toml (every third speed and GPE)
-// run with and without early decisions: every point must get the same class and flags.
+// run with and without early decisions: every point must get the same class and flags, with
+// runs decided "decayed" and "hunting" among them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "wheelset/analysis/attractor.hpp"
 #include "wheelset/analysis/early_decision.hpp"
 #include "wheelset/analysis/stability_map.hpp"
 #include "wheelset/model/wheelset_model.hpp"
@@ -41,6 +43,94 @@ TEST(EarlyDecision, OscillationAndNaNAreNeverDecided) {
   EXPECT_EQ(interrupted.add_strobe(1e-6), EarlyClass::undecided);
   for (int k = 0; k < 7; ++k) EXPECT_EQ(interrupted.add_strobe(1e-6), EarlyClass::undecided);
   EXPECT_EQ(interrupted.add_strobe(1e-6), EarlyClass::decayed);
+}
+
+// A synthetic run: y(t) = amplitude(t) sin(2 pi f t), its step ends every 0.5 ms and its
+// stroboscopic points every T = 14 ms (the rotation period at ~200 m/s) fed as the observer
+// feeds them; returns the decision and its time (or the end time).
+struct Synthetic {
+  EarlyClass decision;
+  double at;
+};
+template <class Amplitude>
+Synthetic feed(EarlyDecision& d, double f, Amplitude amplitude, double t_end) {
+  const double h = 0.5e-3;
+  auto y = [&](double t) { return amplitude(t) * std::sin(2.0 * std::numbers::pi * f * t); };
+  for (long i = 1; double(i) * h <= t_end; ++i) {
+    const double t1 = double(i) * h;
+    while (d.decision() == EarlyClass::undecided && d.next_strobe_time() <= t1) d.add_strobe(y(d.next_strobe_time()));
+    if (d.add_step_end(t1, y(t1)) != EarlyClass::undecided) return {d.decision(), d.decided_at()};
+  }
+  return {d.decision(), t_end};
+}
+
+HuntingDecisionBounds bounds_of(const AttractorOptions& o) {
+  return {o.window, 2.0 * o.hunting_spread, 1.0 - 0.5 * (1.0 - o.decay_ratio)};
+}
+
+TEST(EarlyDecision, SettledLimitCycleIsHuntingAfterOneWindow) {
+  AttractorOptions o;  // window 1 s, hunting_spread 0.1 mm, decay_ratio 0.95
+  EarlyDecision d(0.014, EarlyDecisionRules{}, bounds_of(o));
+  const Synthetic r = feed(d, 10.0, [](double) { return 5e-3; }, 5.0);
+  EXPECT_EQ(r.decision, EarlyClass::hunting);
+  // the cycles kept must reach back over one window before the cycle that decides (the first
+  // cycle begins at the first step): at the end of the 11th cycle, 1.1 s
+  EXPECT_GE(r.at, 1.1);
+  EXPECT_LE(r.at, 1.21);
+  // 4 cycles of 0.1 s, each measured between step ends (0.5 ms apart)
+  EXPECT_NEAR(d.record_after(), 0.4, 4 * 0.5e-3);
+}
+
+TEST(EarlyDecision, HuntingNeedsTheCriterionsMarginsOverTheLastWindow) {
+  AttractorOptions o;
+  o.window = 2.0;
+  const EarlyDecisionRules rules;
+  // a flat envelope after a step down of 4 % at 0.7 s: at 2 s, the first chance, the halves of
+  // the last window would keep hunting (0.96 > 0.95), but the rule's margin (0.975) waits
+  // until the higher cycles have left the window looked back over, 2 s after the step
+  EarlyDecision step_down(0.014, rules, bounds_of(o));
+  const Synthetic a = feed(step_down, 10.0, [](double t) { return t < 0.7 ? 5e-3 : 4.8e-3; }, 6.0);
+  EXPECT_EQ(a.decision, EarlyClass::hunting);
+  EXPECT_GE(a.at, 0.7 + o.window);
+  EXPECT_LE(a.at, 0.7 + o.window + 0.2);
+  // an envelope decaying by 2 % per 8 cycles is never settled
+  EarlyDecision decaying(0.014, rules, bounds_of(o));
+  EXPECT_EQ(feed(decaying, 10.0, [](double t) { return 5e-3 * std::exp(-0.025 * t); }, 6.0).decision,
+            EarlyClass::undecided);
+  // a cycle whose stroboscopic steps (2 A sin(pi f T) = 0.17 mm) are below twice
+  // hunting_spread is left to the whole window
+  EarlyDecision small(0.014, rules, bounds_of(o));
+  EXPECT_EQ(feed(small, 10.0, [](double) { return 0.2e-3; }, 6.0).decision, EarlyClass::undecided);
+  // and so is one whose last window holds more cycles than the machine keeps (40 Hz x 2 s)
+  EarlyDecision fast(0.014, rules, bounds_of(o));
+  EXPECT_EQ(feed(fast, 40.0, [](double) { return 5e-3; }, 6.0).decision, EarlyClass::undecided);
+}
+
+// A point of the map's hunting region (225.8 m/s, e = 0: a limit cycle with flange contact from
+// both starts) with the map's runs (settle 3 s, window 2 s): both runs are decided hunting before
+// the end, with the whole window's class and flags and its max |y| to the envelope tolerance.
+TEST(EarlyDecision, HuntingRunsStopEarlyWithTheWholeWindowsClassAndFlags) {
+  const Parameters p;
+  const Model m = make_model(p, 20.0 + 220.0 * 29 / 31);
+  AttractorOptions o;
+  o.settle = 3.0;
+  o.window = 2.0;
+  for (const State& x0 : {rest_state(), hunting_state(p)}) {
+    o.early_decisions = false;
+    const AttractorResult whole = run_attractor(m, x0, o);
+    o.early_decisions = true;
+    const AttractorResult early = run_attractor(m, x0, o);
+    EXPECT_EQ(early.early, EarlyClass::hunting);
+    EXPECT_LT(early.t_end, 0.8 * (o.settle + o.window));
+    EXPECT_TRUE(whole.hunting);
+    EXPECT_TRUE(early.hunting);
+    EXPECT_FALSE(early.derailed);
+    EXPECT_EQ(early.max_YQ > yq_limit, whole.max_YQ > yq_limit);
+    EXPECT_EQ(early.max_SumY > sumy_limit(p), whole.max_SumY > sumy_limit(p));
+    EXPECT_EQ(early.wheel_lift, whole.wheel_lift);
+    EXPECT_GT(early.flange_fraction, 0.0);
+    EXPECT_NEAR(early.max_abs_y, whole.max_abs_y, o.early_rules.hunting_envelope_tol * whole.max_abs_y);
+  }
 }
 
 // examples/stability_gpe_map.toml with the CLI's point runs (settle 3 s, window 2 s): 20-240

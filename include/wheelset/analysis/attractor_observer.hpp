@@ -34,7 +34,7 @@ class BasicAttractorObserver {
  public:
   BasicAttractorObserver(const Model& m, const AttractorOptions& o)
       : m_(&m), o_(&o), T_(rotation_period(m)), tw0_(o.settle), t_stop_(o.settle + o.window),
-        early_(T_, o.early_rules), envelope_(m.p.delta) {
+        early_(T_, o.early_rules, hunting_decision_bounds(o)), envelope_(m.p.delta) {
     if constexpr (track) track_constants_ = make_track_constants(m.p);
     k_strobe_ = std::ceil(tw0_ / T_ - 1e-12);
     next_strobe_ = k_strobe_ * T_;
@@ -58,7 +58,7 @@ class BasicAttractorObserver {
       r_.derailed = true;
       return false;
     }
-    if (o.early_decisions) feed_early_decision(step);
+    if (o.early_decisions) feed_early_decision(step, t1, x1[Y]);
     if (t1 <= tw0_) return true;
     const double tm = 0.5 * (t0 + t1);
     Vec xs;
@@ -87,20 +87,35 @@ class BasicAttractorObserver {
   AttractorResult finish(const State& x0, const Vec& x_end, const integrate::Statistics& st);
 
  private:
-  // Feeds the early decision the stroboscopic points in the step (t0, t1]. On the decision
-  // at t_k, the window starts at t_k if it had not started yet, and the recorded part ends
-  // at least one period after its start (docs/model.md §20).
+  // Feeds the early decision the stroboscopic points in the step (t0, t1] and its end y1 [m].
+  // On a decision at t_d, the window starts at t_d if it had not started yet, and the
+  // recorded part ends once it covers the decision's record_after() (docs/model.md §20).
   template <class Step>
-  void feed_early_decision(const Step& step) {
+  void feed_early_decision(const Step& step, double t1, double y1) {
     Vec z;
-    while (early_.decision() == EarlyClass::undecided && early_.next_strobe_time() <= step.t_end()) {
+    while (early_.decision() == EarlyClass::undecided && early_.next_strobe_time() <= t1) {
       const double ts = early_.next_strobe_time();
-      if (ts >= step.t_end()) z = step.state_end();
+      if (ts >= t1) z = step.state_end();
       else step.dense(ts, z);
-      if (early_.add_strobe(z[Y]) == EarlyClass::undecided) continue;
-      tw0_ = std::min(tw0_, ts);
-      t_stop_ = std::max(ts, tw0_ + T_);
+      early_.add_strobe(z[Y]);
     }
+    if (early_.decision() == EarlyClass::undecided && early_.add_step_end(t1, y1) == EarlyClass::undecided) return;
+    if (decision_seen_) return;
+    decision_seen_ = true;
+    const double td = early_.decided_at();
+    tw0_ = std::min(tw0_, td);
+    t_stop_ = std::max(td, tw0_ + early_.record_after());
+  }
+
+  // What the hunting decision needs to keep the hunting criterion's class (docs/model.md §20):
+  // over the last window, a stroboscopic step twice hunting_spread in the late half, and the
+  // halves' peaks within half of the allowed 1 - decay_ratio.
+  static HuntingDecisionBounds hunting_decision_bounds(const AttractorOptions& o) noexcept {
+    HuntingDecisionBounds b;
+    b.window = o.window;
+    b.spread_min = 2.0 * o.hunting_spread;
+    b.ratio_min = 1.0 - 0.5 * (1.0 - o.decay_ratio);
+    return b;
   }
 
   // stroboscopic points t = k T inside the step (docs/model.md §10)
@@ -140,6 +155,7 @@ class BasicAttractorObserver {
   double tw0_;     // start of the observation window [s]
   double t_stop_;  // end of its recorded part [s]: settle + window, or earlier once decided
   EarlyDecision early_;
+  bool decision_seen_ = false;  // the window was fitted to the early decision
   double next_strobe_ = 0.0, k_strobe_ = 0.0;
   SafetyEnvelopeAccumulator envelope_;
   TrackConstants track_constants_{};  // the track model's (unused for the rigid one)

@@ -1,16 +1,26 @@
 #pragma once
 // Early decision of an attractor run of the stability map (docs/model.md §20): a state
-// machine fed with the stroboscopic points y(kT) of a run, from t = 0, that answers whether
-// the class of the run is already decided, so that the run can stop before the end of its
-// observation window.
+// machine fed with the stroboscopic points y(kT) of a run, from t = 0, and with the end of
+// every accepted step, that answers whether the class of the run is already decided, so that
+// the run can stop before the end of its observation window.
 //
-// The one decision: "decayed". The stroboscopic map of a forced periodic response has a
-// fixed point; once the step between consecutive points |y_k - y_(k-1)| has stayed below
-// decayed_step for decayed_periods periods, the transient has died out and the motion is
-// the periodic response: not hunting by either criterion of AttractorOptions (the spread
-// stays far below hunting_spread and growth_floor), and the window's maxima and flange share
-// are those of one period of the orbit. Derailment and blow-up already end a run at once.
+// Two decisions:
+// - "decayed": the stroboscopic map of a forced periodic response has a fixed point; once the
+//   step between consecutive points |y_k - y_(k-1)| has stayed below decayed_step for
+//   decayed_periods periods, the transient has died out and the motion is the periodic
+//   response: not hunting by either criterion of AttractorOptions (the spread stays far below
+//   hunting_spread and growth_floor), and the window's maxima and flange share are those of
+//   one period of the orbit.
+// - "hunting": a settled limit cycle. The hunting cycles are the intervals between upward
+//   zero crossings of y, each with its peak max |y| and its largest stroboscopic step. The
+//   run is decided hunting at the end of a cycle when the peaks of the last hunting_cycles
+//   cycles agree to hunting_envelope_tol (relative), and the first hunting criterion holds
+//   with margins over the last window of the run (the cycles that began in it, in two
+//   halves): a stroboscopic step above spread_min in the late half, and the late half's
+//   largest peak at least ratio_min times the early half's.
+// Derailment and blow-up already end a run at once.
 
+#include <array>
 #include <cstddef>
 
 namespace wheelset {
@@ -18,6 +28,7 @@ namespace wheelset {
 enum class EarlyClass {
   undecided,  // run on
   decayed,    // forced periodic response (or equilibrium) reached: not hunting
+  hunting,    // settled hunting limit cycle: hunting
 };
 
 const char* to_string(EarlyClass c) noexcept;
@@ -29,12 +40,30 @@ struct EarlyDecisionRules {
   double decayed_step = 1e-9;
   // Consecutive converged steps needed [periods of the wheel rotation].
   std::size_t decayed_periods = 8;
+  // Hunting cycles whose peaks must agree, and to what relative tolerance [-], for a settled
+  // limit cycle (docs/model.md §20).
+  std::size_t hunting_cycles = 8;
+  double hunting_envelope_tol = 0.01;
+  // Cycles kept for the look back over one window (64: hunting below 32 Hz in a 2 s window).
+  static constexpr std::size_t cycle_capacity = 64;
+  // Hunting cycles recorded as the window after the decision [cycles].
+  std::size_t hunting_record_cycles = 4;
+  // false: only the "decayed" decision.
+  bool decide_hunting = true;
+};
+
+// What the hunting decision needs of the run's hunting criterion (AttractorOptions).
+struct HuntingDecisionBounds {
+  double window = 0.0;      // the observation window looked back over [s]
+  double spread_min = 0.0;  // stroboscopic step the late half must show [m]
+  double ratio_min = 1.0;   // late half's peak / early half's peak, at least [-]
 };
 
 class EarlyDecision {
  public:
   // period: the stroboscopic period T [s] (the wheel's rotation period).
-  EarlyDecision(double period, const EarlyDecisionRules& rules) noexcept : period_(period), rules_(rules) {}
+  EarlyDecision(double period, const EarlyDecisionRules& rules, const HuntingDecisionBounds& bounds = {}) noexcept
+      : period_(period), rules_(rules), bounds_(bounds) {}
 
   // The time [s] of the next stroboscopic point the machine wants (0, T, 2T, ...).
   double next_strobe_time() const noexcept { return double(count_) * period_; }
@@ -42,18 +71,39 @@ class EarlyDecision {
   // The lateral displacement y [m] at next_strobe_time(); returns the decision so far.
   EarlyClass add_strobe(double y) noexcept;
 
+  // The end (t [s], y [m]) of an accepted step, in time order; returns the decision so far.
+  EarlyClass add_step_end(double t, double y) noexcept;
+
   EarlyClass decision() const noexcept { return decision_; }
-  // Time of the stroboscopic point that decided [s] (valid once decided).
+  // Time of the stroboscopic point or step end that decided [s] (valid once decided).
   double decided_at() const noexcept { return decided_at_; }
+  // Length [s] the run records as its window after the decision (valid once decided).
+  double record_after() const noexcept { return record_after_; }
 
  private:
+  void close_cycle(double t) noexcept;
+  bool settled_hunting(double t) const noexcept;
+
   double period_;
   EarlyDecisionRules rules_;
+  HuntingDecisionBounds bounds_;
   std::size_t count_ = 0;      // stroboscopic points seen
   std::size_t converged_ = 0;  // consecutive converged steps
   double last_y_ = 0.0;        // [m]
   double decided_at_ = 0.0;    // [s]
+  double record_after_ = 0.0;  // [s]
   EarlyClass decision_ = EarlyClass::undecided;
+  // hunting cycles: the one in progress, and the last hunting_cycles closed ones (a ring)
+  struct Cycle {
+    double start = 0.0;        // [s]
+    double peak = 0.0;         // max |y| [m]
+    double strobe_step = 0.0;  // max stroboscopic step inside [m]
+  };
+  double last_step_y_ = 0.0;   // [m]
+  bool cycle_open_ = false;    // an upward zero crossing has been seen
+  Cycle open_;
+  std::array<Cycle, EarlyDecisionRules::cycle_capacity> closed_{};
+  std::size_t n_closed_ = 0;
 };
 
 }  // namespace wheelset
