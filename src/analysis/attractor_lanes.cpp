@@ -61,14 +61,18 @@ std::vector<AttractorResult> run_attractors_in_lanes(const std::vector<Attractor
   batch.lanes = slots;
   // columns without a run compute on the first job's model (finite), and are ignored
   for (int i = 0; i < lanes::max_lanes; ++i) lanes::set_lane_model(consts, i, *jobs[0].model);
-  std::size_t next = 0;
+  // The queue is taken from its end: the map's blocks list their points by increasing speed
+  // and GPE, and the last ones (near and above v_cr, lifting a wheel) run longest, so started
+  // first they do not leave the other lanes idle at the end of the block (lane occupancy on
+  // the 32 x 32 map, from bench_map_profile's step counts: 97.7 % against 91.7 % in order).
+  std::size_t left = jobs.size();
   auto finish = [&](Lane& l) { out[l.job] = l.observer.finish(l.x0, l.x, l.run.statistics()); };
   // the next job that still has a step to take into lane i (a job may end at its start)
   auto refill = [&](int i) {
     lane[i].reset();
-    while (next < jobs.size()) {
-      const AttractorJob& job = jobs[next];
-      lane[i].emplace(*job.model, job.x0, o, next++);
+    while (left > 0) {
+      const AttractorJob& job = jobs[--left];
+      lane[i].emplace(*job.model, job.x0, o, left);
       if (lane[i]->run.next_trial()) {
         lanes::set_lane_model(consts, i, *job.model);
         return;
