@@ -80,7 +80,7 @@ std::string map_settings_text(const MapOptions& mo) {
   for (double g : mo.gpes) t += " " + io::format_number(g);
   t += "\nbeta " + io::format_number(mo.beta) + "\n" + point_settings_text(mo);
   // without early decisions the settings of the maps from before they existed (same checkpoint)
-  if (mo.attractor.early_decisions) t += "early_decisions on\n";
+  if (mo.attractor.early_decisions) t += "early_decisions decayed hunting\n";
   return mo.refine_levels >= 0 ? t + "refine " + std::to_string(mo.refine_levels) + "\n" : t;
 }
 
