@@ -3,6 +3,8 @@
 // (which adds SciPy's solve_ivp rows from the Python reference model).
 //
 //   bench_compare [--t-end S] [--target E] [--json FILE]
+//   bench_compare --once RTOL [--t-end S]   one dopri5 run at RTOL (atol = 1e-4 RTOL) in
+//       run_dopri5_once(), for instruction counts per step: bench/callgrind-step
 //
 // Scenario: default parameters (docs/model.md §2) with e_L = e_R = 0.2 mm, beta = 45 deg, v = 25 m/s,
 // y(0) = 1 mm (the paper's Fig. 8 case; smooth, no flange contact, so every method,
@@ -75,6 +77,18 @@ double seconds_per_run(const std::function<void()>& f) {
 
 using Arr = std::array<double, 6>;
 
+// One dopri5 run of the scenario with flange events, as the table's "wheelset dopri5" row;
+// returns the accepted steps. Not inlined, so callgrind can count it alone
+// (--toggle-collect=*run_dopri5_once*).
+[[gnu::noinline]] long run_dopri5_once(const Model& model, State& x, double t_end, double tol) {
+  integrate::DormandPrince54<State> dp;
+  WheelsetSystem sys(model);
+  integrate::AdaptiveOptions o;
+  o.rtol = tol;
+  o.atol = 1e-4 * tol;
+  return integrate::integrate_adaptive(dp, sys, x, 0.0, t_end, o, [](const auto&) { return true; }).accepted;
+}
+
 // The table as JSON for bench/compare's report.
 bool write_json(const std::string& path, double t_end, double target, const State& x0, const State& ref,
                 const State& scale, const Parameters& p, const std::vector<Row>& rows) {
@@ -101,19 +115,27 @@ bool write_json(const std::string& path, double t_end, double target, const Stat
 
 int main(int argc, char** argv) {
   double t_end = 2.0, target = 1e-7;
+  double once_rtol = 0.0;
   std::string json_path;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--t-end") && i + 1 < argc) t_end = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--target") && i + 1 < argc) target = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--json") && i + 1 < argc) json_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--once") && i + 1 < argc) once_rtol = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: bench_compare [--t-end S] [--target E] [--json FILE]\n");
+      std::fprintf(stderr, "usage: bench_compare [--t-end S] [--target E] [--json FILE] | --once RTOL [--t-end S]\n");
       return 2;
     }
   }
   const Parameters p = case_parameters();
   const Model model = make_model(p, speed);
   const State x0 = case_start();
+  if (once_rtol > 0.0) {
+    State x = x0;
+    const long steps = run_dopri5_once(model, x, t_end, once_rtol);
+    std::printf("dopri5 rtol=%g: %ld accepted steps, y(t_end) = %.17g m\n", once_rtol, steps, x[Y]);
+    return 0;
+  }
 
   // Tight reference, and the scale of each component over the trajectory.
   State ref = x0, scale = x0.cwiseAbs();
@@ -165,13 +187,8 @@ int main(int argc, char** argv) {
     return x;
   });
   tune_adaptive("wheelset dopri5", [&](double tol, long& steps) {
-    integrate::DormandPrince54<State> dp;
-    WheelsetSystem sys(model);
-    integrate::AdaptiveOptions o;
-    o.rtol = tol;
-    o.atol = 1e-4 * tol;
     State x = x0;
-    steps = integrate::integrate_adaptive(dp, sys, x, 0.0, t_end, o, [](const auto&) { return true; }).accepted;
+    steps = run_dopri5_once(model, x, t_end, tol);
     return x;
   });
   // Boost.Odeint driving the same right-hand side (std::array state, mapped to Eigen).
