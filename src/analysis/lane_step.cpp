@@ -46,15 +46,17 @@ HWY_INLINE V sin_yaw(V psi) {
 // Creep force of one wheel, creep_force() of contact/creep_force.hpp: (Fx, Fy) [N].
 HWY_INLINE void creep_force(const LaneConstants& c, std::size_t base, V xi_x, V xi_y, V N, V& Fx, V& Fy) {
   const D d;
+  const V c_u = hn::Div(load(c.Gpiab_over_mu, base), N);
+  const V k_linear_c = hn::Mul(load(c.Gpiab_third, base), c_u);
+  const V k_quadratic_c = hn::Mul(hn::Mul(load(c.Gpiab_27th, base), c_u), c_u);
   const V qx = hn::Mul(xi_x, load(c.inv_h1, base));
   const V qy = hn::Mul(xi_y, load(c.inv_h2, base));
-  const V xi_R = hn::Sqrt(hn::Add(hn::Mul(qx, qx), hn::Mul(qy, qy)));
-  const V muN = hn::Mul(load(c.mu, base), N);
-  const V Gpiab = load(c.Gpiab, base);
-  const V u = hn::Div(hn::Mul(Gpiab, xi_R), muN);
-  const V k_linear = hn::Mul(
-      Gpiab, hn::Add(hn::Set(d, 1.0), hn::Mul(u, hn::Add(hn::Set(d, -1.0 / 3.0), hn::Mul(u, hn::Set(d, 1.0 / 27.0))))));
-  const V k_saturated = hn::Div(muN, xi_R);
+  const V xi_R2 = hn::Add(hn::Mul(qx, qx), hn::Mul(qy, qy));
+  const V xi_R = hn::Sqrt(xi_R2);
+  const V u = hn::Mul(c_u, xi_R);
+  const V k_linear =
+      hn::Sub(hn::Add(load(c.Gpiab, base), hn::Mul(k_quadratic_c, xi_R2)), hn::Mul(k_linear_c, xi_R));
+  const V k_saturated = hn::Div(hn::Mul(load(c.mu, base), N), xi_R);
   const V k = hn::IfThenElse(hn::Lt(u, hn::Set(d, 3.0)), k_linear, k_saturated);
   const auto loaded = hn::Gt(N, hn::Zero(d));  // a lifted wheel transmits no creep force
   Fx = hn::IfThenElseZero(loaded, hn::Mul(hn::Neg(k), qx));
@@ -91,18 +93,18 @@ HWY_INLINE void rhs(const LaneConstants& c, const LaneBatch& b, std::size_t base
   const V inv_m = load(c.inv_m, base);
   const V xddot = hn::Mul(hn::Add(hn::Add(hn::Sub(hn::Mul(load(c.neg_two_s_x, base), x[X]),
                                                   hn::Mul(load(c.two_k_x, base), x[XDOT])),
-                                          hn::Add(Fx[LEFT], Fx[RIGHT])),
-                                  Fcx_sum),
+                                          Fcx_sum),
+                                  hn::Add(Fx[LEFT], Fx[RIGHT])),
                           inv_m);
   const V yaw_moment = hn::Add(hn::Add(hn::Sub(hn::Mul(load(c.neg_yaw_stiffness, base), x[PSI]),
                                                hn::Mul(load(c.yaw_damping, base), x[PSIDOT])),
-                                       hn::Mul(b0, hn::Sub(Fx[RIGHT], Fx[LEFT]))),
-                               hn::Mul(b0, hn::Sub(Fcx[RIGHT], Fcx[LEFT])));
+                                       hn::Mul(b0, hn::Sub(Fcx[RIGHT], Fcx[LEFT]))),
+                               hn::Mul(b0, hn::Sub(Fx[RIGHT], Fx[LEFT])));
   const V yddot = hn::Mul(
       hn::Add(hn::Add(hn::Add(hn::Sub(hn::Mul(load(c.neg_two_s_y, base), y), hn::Mul(load(c.two_k_y, base), x[YDOT])),
-                              hn::Add(Fy[LEFT], Fy[RIGHT])),
-                      F_flange),
-              hn::Mul(sin_yaw(x[PSI]), Fcx_sum)),
+                              F_flange),
+                      hn::Mul(sin_yaw(x[PSI]), Fcx_sum)),
+              hn::Add(Fy[LEFT], Fy[RIGHT])),
       inv_m);
   f[X] = x[XDOT];
   f[Y] = x[YDOT];
@@ -300,6 +302,9 @@ void set_lane_model(LaneConstants& c, int lane, const Model& m) {
   c.inv_h2[lane] = m.creep.inv_h2;
   c.Gpiab[lane] = m.creep.Gpiab;
   c.mu[lane] = m.creep.mu;
+  c.Gpiab_over_mu[lane] = m.creep.Gpiab_over_mu;
+  c.Gpiab_third[lane] = m.creep.Gpiab_third;
+  c.Gpiab_27th[lane] = m.creep.Gpiab_27th;
   c.neg_k0[lane] = -p.k0;
   c.neg_two_s_x[lane] = -m.two_s_x;
   c.two_k_x[lane] = m.two_k_x;

@@ -30,6 +30,7 @@ struct LaneConstants {
   alignas(64) double neg_Fc[2][max_lanes], Fc[2][max_lanes];  // unbalance magnitudes [N]
   alignas(64) double N0[max_lanes], cos_beta[max_lanes], sin_beta[max_lanes];
   alignas(64) double inv_h1[max_lanes], inv_h2[max_lanes], Gpiab[max_lanes], mu[max_lanes];
+  alignas(64) double Gpiab_over_mu[max_lanes], Gpiab_third[max_lanes], Gpiab_27th[max_lanes];
   alignas(64) double neg_k0[max_lanes];
   alignas(64) double neg_two_s_x[max_lanes], two_k_x[max_lanes], neg_two_s_y[max_lanes], two_k_y[max_lanes];
   alignas(64) double neg_yaw_stiffness[max_lanes], yaw_damping[max_lanes], inv_m[max_lanes], inv_I[max_lanes];

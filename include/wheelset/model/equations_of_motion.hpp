@@ -187,18 +187,19 @@ inline Accelerations accelerations_on(const Model& m, const State& x, const Forc
   const WheelContact& L = f.wheel[LEFT];
   const WheelContact& R = f.wheel[RIGHT];
   // left/right pairs are summed first so that mirroring the state mirrors the result
-  // bit for bit (floating-point addition is commutative but not associative)
+  // bit for bit (floating-point addition is commutative but not associative); the creep
+  // forces, the last to be known in a right-hand side, are added last, so that the stages
+  // wait for one add after them instead of three
   const double Fcx_sum = L.Fcx + R.Fcx;
   Accelerations a;
-  a.xddot = (-m.two_s_x * x[X] - m.two_k_x * x[XDOT] + (L.Fx + R.Fx) + Fcx_sum) * m.inv_m;
-  double yaw_moment = -m.yaw_stiffness * x[PSI] - m.yaw_damping * x[PSIDOT] +
-                      m.p.b0 * (R.Fx - L.Fx) + m.p.b0 * (R.Fcx - L.Fcx);  // [N m]
+  a.xddot = ((-m.two_s_x * x[X] - m.two_k_x * x[XDOT] + Fcx_sum) + (L.Fx + R.Fx)) * m.inv_m;
+  double yaw_moment = (-m.yaw_stiffness * x[PSI] - m.yaw_damping * x[PSIDOT] + m.p.b0 * (R.Fcx - L.Fcx)) +
+                      m.p.b0 * (R.Fx - L.Fx);  // [N m]
   // the spin moments enter only with spin (docs/model.md §14): otherwise the sum of §7
   if constexpr (path == ContactPath::general)
     if (m.contact.spin) yaw_moment += L.Mz + R.Mz;
   a.psiddot = yaw_moment * m.inv_I;
-  a.yddot = (-m.two_s_y * x[Y] - m.two_k_y * x[YDOT] + (L.Fy + R.Fy) + f.F_flange +
-             sin_yaw(x[PSI]) * Fcx_sum) *
+  a.yddot = ((-m.two_s_y * x[Y] - m.two_k_y * x[YDOT] + f.F_flange + sin_yaw(x[PSI]) * Fcx_sum) + (L.Fy + R.Fy)) *
             m.inv_m;
   return a;
 }

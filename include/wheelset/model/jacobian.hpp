@@ -43,7 +43,7 @@ inline CreepDerivative creep_force_derivative(const CreepConstants& c, double xi
   const double qy = xi_y * c.inv_h2;
   const double xi_R = std::sqrt(qx * qx + qy * qy);
   const double muN = c.mu * N;
-  const double u = c.Gpiab * xi_R / muN;
+  const double u = c.Gpiab_over_mu / N * xi_R;  // as creep_force()
   double axx, axy, ayy;  // dF/dq, with q = (xi_x/h1, xi_y/h2) [N]
   if (u < 3.0) {
     const double C = c.Gpiab;

@@ -18,6 +18,13 @@ class WheelAngle {
   explicit WheelAngle(double Omega = 0.0, double phase = 0.0) noexcept : Omega_(Omega), phase_(phase) {}
 
   void sincos(double t, double& s, double& c) noexcept {
+    // the last two stages of a Dormand-Prince step (and the next step's first, FSAL) are
+    // at one time: the same t gives the same values, so they are reused
+    if (t == t_) {
+      s = s_;
+      c = c_;
+      return;
+    }
     constexpr double cell = 2.0 * std::numbers::pi / 16.0;
     constexpr double inv_cell = 16.0 / (2.0 * std::numbers::pi);
     const double theta = Omega_ * t + phase_;
@@ -40,6 +47,9 @@ class WheelAngle {
         1.0 + d2 * (-0.5 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 + d2 * (1.0 / 479001600))))));
     s = sa_ * cd + ca_ * sd;
     c = ca_ * cd - sa_ * sd;
+    t_ = t;
+    s_ = s;
+    c_ = c;
   }
 
  private:
@@ -47,6 +57,8 @@ class WheelAngle {
   double phase_;  // [rad]
   double k_ = std::numeric_limits<double>::quiet_NaN();  // NaN: nothing cached yet
   double a_ = 0.0, sa_ = 0.0, ca_ = 1.0;
+  double t_ = std::numeric_limits<double>::quiet_NaN();  // time of the last call [s] (NaN: none)
+  double s_ = 0.0, c_ = 1.0;                              // its sin and cos
 };
 
 }  // namespace wheelset

@@ -60,9 +60,7 @@ inline WheelCreepForce wheel_creep_force(const ContactConstants& c, double xi_x,
   switch (c.settings.law) {
     case CreepLaw::vermeulen_johnson: {
       // G pi a b scales with k^2; h1, h2 depend on a/b only, which the Hertz scaling keeps
-      CreepConstants vj = c.vj;
-      vj.Gpiab *= k * k;
-      const CreepForce cf = creep_force(vj, xi_x, xi_y, N);
+      const CreepForce cf = creep_force(scaled_creep_constants(c.vj, k * k), xi_x, xi_y, N);
       f.Fx = cf.Fx;
       f.Fy = cf.Fy;
       f.u = cf.u;
