@@ -50,60 +50,37 @@ void scatter(const lanes::LaneBatch& b, int i, Lane& l) {
 
 }  // namespace
 
+namespace {
+
+// The map's jobs as a queue taken from its end: the map's blocks list their points by
+// increasing speed and GPE, and the last ones (near and above v_cr, lifting a wheel) run
+// longest, so started first they do not leave the other lanes idle at the end of the block
+// (lane occupancy on the 32 x 32 map, from bench_map_profile's step counts: 97.7 % against
+// 91.7 % in order).
+class JobListQueue final : public AttractorRunQueue {
+ public:
+  JobListQueue(const std::vector<AttractorJob>& jobs, std::vector<AttractorResult>& out)
+      : jobs_(jobs), out_(out), left_(jobs.size()) {}
+  std::optional<AttractorJob> next() override {
+    if (left_ == 0) return std::nullopt;
+    return jobs_[--left_];
+  }
+  // the queue hands out runs 0, 1, ... from the last job on
+  void finished(std::size_t run, AttractorResult result) override { out_[jobs_.size() - 1 - run] = std::move(result); }
+
+ private:
+  const std::vector<AttractorJob>& jobs_;
+  std::vector<AttractorResult>& out_;
+  std::size_t left_;
+};
+
+}  // namespace
+
 std::vector<AttractorResult> run_attractors_in_lanes(const std::vector<AttractorJob>& jobs, const AttractorOptions& o,
                                                      int slots) {
   std::vector<AttractorResult> out(jobs.size());
-  if (jobs.empty()) return out;
-  slots = std::clamp(slots, 1, lanes::max_lanes);
-  std::array<std::optional<Lane>, lanes::max_lanes> lane;
-  lanes::LaneConstants consts{};
-  lanes::LaneBatch batch{};
-  batch.lanes = slots;
-  // columns without a run compute on the first job's model (finite), and are ignored
-  for (int i = 0; i < lanes::max_lanes; ++i) lanes::set_lane_model(consts, i, *jobs[0].model);
-  // The queue is taken from its end: the map's blocks list their points by increasing speed
-  // and GPE, and the last ones (near and above v_cr, lifting a wheel) run longest, so started
-  // first they do not leave the other lanes idle at the end of the block (lane occupancy on
-  // the 32 x 32 map, from bench_map_profile's step counts: 97.7 % against 91.7 % in order).
-  std::size_t left = jobs.size();
-  auto finish = [&](Lane& l) { out[l.job] = l.observer.finish(l.x0, l.x, l.run.statistics()); };
-  // the next job that still has a step to take into lane i (a job may end at its start)
-  auto refill = [&](int i) {
-    lane[i].reset();
-    while (left > 0) {
-      const AttractorJob& job = jobs[--left];
-      lane[i].emplace(*job.model, job.x0, o, left);
-      if (lane[i]->run.next_trial()) {
-        lanes::set_lane_model(consts, i, *job.model);
-        return;
-      }
-      finish(*lane[i]);
-      lane[i].reset();
-    }
-  };
-  for (int i = 0; i < slots; ++i) refill(i);
-  for (;;) {
-    bool any = false;
-    for (int i = 0; i < slots; ++i)
-      if (lane[i]) {
-        Lane& l = *lane[i];
-        // the branch is locked by the event locator for the whole step
-        lanes::set_lane_step(batch, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys.branch(),
-                             l.sys.model().p.delta, l.angle);
-        any = true;
-      }
-    if (!any) break;
-    lanes::try_steps(consts, batch);
-    for (int i = 0; i < slots; ++i) {
-      if (!lane[i]) continue;
-      Lane& l = *lane[i];
-      scatter(batch, i, l);
-      auto obs = [&l](const auto& step) { return l.observer.on_step(step); };
-      if (l.run.after_trial(obs) && l.run.next_trial()) continue;
-      finish(l);
-      refill(i);
-    }
-  }
+  JobListQueue queue(jobs, out);
+  run_attractor_queue_in_lanes(queue, o, slots);
   return out;
 }
 
