@@ -1,11 +1,11 @@
 #include "wheelset/analysis/stability_map.hpp"
 
 #include <algorithm>
-#include <mutex>
 #include <numeric>
 #include <optional>
 
 #include "wheelset/analysis/attractor_lanes.hpp"
+#include "wheelset/analysis/lane_blocks.hpp"
 #include "wheelset/analysis/lane_step.hpp"
 #include "wheelset/analysis/map_refinement.hpp"
 #include "wheelset/analysis/point_pool.hpp"
@@ -87,61 +87,29 @@ std::string limiting_criterion(const MapPoint& q) {
 
 namespace {
 
-// The map's points in SIMD lanes (analysis/attractor_lanes.hpp). The point runner hands
-// out one point of the batch (position i in the list of grid points) at a time, in index
-// order, while the lanes want many runs in flight: so the points are cut into groups of B T consecutive points (T threads, B points a block), and
-// point i is computed with the others of its block {g + j, g + j + T, g + j + 2T, ...} (g the
-// group's first point, j = (i - g) mod T) by the first thread that asks for one of them; the
-// others are then looked up. Consecutive points fall into different blocks, so the T
-// threads compute T blocks side by side, and the records (the checkpoint) still advance
-// group by group. Every run is independent, so the map does not depend on the blocks.
-class LaneBlocks {
- public:
-  LaneBlocks(const Parameters& p, const MapOptions& o, const std::vector<std::size_t>& grid_indices)
-      : p_(p), o_(o), grid_(grid_indices), points_(grid_indices.size()), threads_(static_cast<std::size_t>(std::max(o.threads, 1))),
-        block_points_(block_points(points_.size(), threads_)), group_(block_points_ * threads_),
-        done_((points_.size() + group_ - 1) / group_ * threads_) {}
-
-  MapPoint point(std::size_t i) {
-    const std::size_t first = i / group_ * group_, j = (i - first) % threads_;
-    std::call_once(done_[first / group_ * threads_ + j], [&] { compute_block(first + j); });
-    return points_[i];
+// The map's points of one lane block (analysis/lane_blocks.hpp): both runs of every point in
+// SIMD lanes (analysis/attractor_lanes.hpp); `index` are positions in grid_indices.
+void map_block_in_lanes(const Parameters& p, const MapOptions& o, const std::vector<std::size_t>& grid_indices,
+                        const std::vector<std::size_t>& index, std::vector<std::optional<MapPoint>>& records) {
+  const std::size_t ng = o.gpes.size();
+  std::vector<Parameters> params;
+  std::vector<Model> models;
+  models.reserve(index.size());
+  for (std::size_t i : index) {
+    params.push_back(point_parameters(p, o.gpes[grid_indices[i] % ng], o));
+    models.push_back(make_model(params.back(), o.speeds[grid_indices[i] / ng]));
   }
-
- private:
-  // up to 32 points (64 runs for 8 lanes), but at least 4 groups
-  static std::size_t block_points(std::size_t total, std::size_t threads) {
-    return std::clamp<std::size_t>(total / (4 * threads), 1, 32);
+  std::vector<AttractorJob> jobs;
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    jobs.push_back({&models[k], rest_state()});
+    jobs.push_back({&models[k], hunting_state(params[k], o.hunting_y0)});
   }
-
-  void compute_block(std::size_t start) {
-    const std::size_t ng = o_.gpes.size();
-    std::vector<std::size_t> index;
-    for (std::size_t k = 0, i = start; k < block_points_ && i < points_.size(); ++k, i += threads_) index.push_back(i);
-    std::vector<Parameters> params;
-    std::vector<Model> models;
-    models.reserve(index.size());
-    for (std::size_t i : index) {
-      params.push_back(point_parameters(p_, o_.gpes[grid_[i] % ng], o_));
-      models.push_back(make_model(params.back(), o_.speeds[grid_[i] / ng]));
-    }
-    std::vector<AttractorJob> jobs;
-    for (std::size_t k = 0; k < index.size(); ++k) {
-      jobs.push_back({&models[k], rest_state()});
-      jobs.push_back({&models[k], hunting_state(params[k], o_.hunting_y0)});
-    }
-    const std::vector<AttractorResult> runs = run_attractors_in_lanes(jobs, o_.attractor, lanes::max_lanes);
-    for (std::size_t k = 0; k < index.size(); ++k)
-      points_[index[k]] = map_point_from_runs(params[k], o_.speeds[grid_[index[k]] / ng], runs[2 * k], runs[2 * k + 1]);
+  const std::vector<AttractorResult> runs = run_attractors_in_lanes(jobs, o.attractor, lanes::max_lanes);
+  for (std::size_t k = 0; k < index.size(); ++k) {
+    MapPoint q = map_point_from_runs(params[k], o.speeds[grid_indices[index[k]] / ng], runs[2 * k], runs[2 * k + 1]);
+    if (!q.cls.empty()) records[k] = std::move(q);  // empty class: a run was stopped
   }
-
-  const Parameters& p_;
-  const MapOptions& o_;
-  const std::vector<std::size_t>& grid_;
-  std::vector<MapPoint> points_;
-  std::size_t threads_, block_points_, group_;
-  std::vector<std::once_flag> done_;
-};
+}
 
 bool map_uses_lanes(const Parameters& p, const MapOptions& o) {
   if (!o.simd_lanes || o.speeds.empty() || o.gpes.empty()) return false;
@@ -166,11 +134,16 @@ std::vector<MapPoint> stability_map_points(const Parameters& p, const MapOptions
   const std::size_t ng = o.gpes.size(), total = grid_indices.size();
   ThreadPointRunner<MapPoint> threads(o.threads, o.attractor.stop);
   std::vector<std::optional<MapPoint>> records;
-  std::optional<LaneBlocks> blocks;
-  if (map_uses_lanes(p, o)) blocks.emplace(p, o, grid_indices);
+  std::optional<LaneBlocks<MapPoint>> blocks;
+  if (map_uses_lanes(p, o))  // up to 32 points (64 runs for 8 lanes) a block
+    blocks.emplace(total, o.threads, lane_block_points(total, o.threads, 1, 32),
+                   [&](const std::vector<std::size_t>& index, std::vector<std::optional<MapPoint>>& block) {
+                     map_block_in_lanes(p, o, grid_indices, index, block);
+                   });
   (runner != nullptr ? *runner : threads).run(total, [&](std::size_t k) -> std::optional<MapPoint> {
+    if (blocks) return blocks->point(k);
     const std::size_t i = grid_indices[k];
-    MapPoint q = blocks ? blocks->point(k) : classify_point(p, o.speeds[i / ng], o.gpes[i % ng], o);
+    MapPoint q = classify_point(p, o.speeds[i / ng], o.gpes[i % ng], o);
     if (q.cls.empty()) return std::nullopt;
     return q;
   }, records, progress);
