@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 #include <vector>
+#include <unistd.h>
 
 #include "wheelset/analysis/attractor.hpp"
 #include "wheelset/analysis/attractor_lanes.hpp"
@@ -222,7 +223,7 @@ TEST(AttractorLanes, EveryTargetGivesTheSameRuns) {
 }
 
 std::string map_csv_text(const std::vector<MapPoint>& map, const std::string& name) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  const auto path = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
   io::write_map_csv(path.string(), map);
   std::ifstream in(path);
   std::stringstream text;

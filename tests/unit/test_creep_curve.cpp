@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "wheelset/analysis/creep_curve.hpp"
 #include "wheelset/input/creep_sweep_text.hpp"
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 
 fs::path fresh_dir(const char* name) {
   const fs::path d = fs::temp_directory_path() / ("wheelset_test_creep_" + std::string(name) + "_" +
-                                                  std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+                                                  std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include "wheelset/config/scenario.hpp"
 #include "wheelset/study/sweep_run.hpp"
@@ -24,7 +25,7 @@ using namespace wheelset;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("wheelset_test_sweep_run_" + name);
+  const fs::path d = fs::temp_directory_path() / ("wheelset_test_sweep_run_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

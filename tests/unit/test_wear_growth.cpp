@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <numbers>
 #include <vector>
+#include <unistd.h>
 
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/results/growth_csv.hpp"
@@ -85,7 +86,7 @@ TEST(WearGrowth, ExponentialSeriesIsRecoveredAndItsOnsetIsWhereDefined) {
 TEST(WearGrowth, GrowthCsvReadsBack) {
   const Series s = sample([](double d) { return 1e-7 * std::exp(1e-4 * d); }, 1000, 60000, 1000);
   std::vector<io::GrowthRow> rows = {{0, 0, fit_growth(s.d, s.y, 0.0)}, {1, 3, fit_growth({1, 2}, {1, 2}, 0.0)}};
-  const auto path = (std::filesystem::temp_directory_path() / "wheelset_growth_test.csv").string();
+  const auto path = (std::filesystem::temp_directory_path() / ("wheelset_growth_test_" + std::to_string(::getpid()) + ".csv")).string();
   io::write_growth_csv(path, rows);
   const std::vector<io::GrowthRow> back = io::read_growth_csv(path);
   ASSERT_EQ(back.size(), 2u);
@@ -108,7 +109,7 @@ TEST(WearGrowth, EggCaseOorRunsAwayAfterItsSteadyGrowth) {
       "[integrator]\nrtol = 1e-9\natol = 1e-13\n[wear]\ndistance = \"1000000 km\"\noutput_interval = \"100000 km\"\n"
       "max_depth_per_step = \"4 um\"\nlimits = false\n",
       "egg.toml");
-  const auto dir = std::filesystem::temp_directory_path() / "wheelset_growth_egg";
+  const auto dir = std::filesystem::temp_directory_path() / ("wheelset_growth_egg_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   WearRunOptions o;
   o.out_dir = dir.string();
