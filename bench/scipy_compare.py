@@ -54,13 +54,16 @@ def main():
                               "steps": 0, "error": -1, "wall_s": -1}))
             continue
         rtol, sol, err = found
-        best = 1e300
-        for _ in range(3):
+        # Best of 7 (as the C++ rows take the best of their batches): a run's time swings by
+        # up to 1.6x between invocations on the shared machine; the median says by how much.
+        times = []
+        for _ in range(7):
             t0 = time.perf_counter()
             run(method, rtol)
-            best = min(best, time.perf_counter() - t0)
+            times.append(time.perf_counter() - t0)
         print(json.dumps({"method": "scipy solve_ivp " + method, "setting": "rtol=%.3g" % rtol,
-                          "steps": int(len(sol.t) - 1), "error": err, "wall_s": best}))
+                          "steps": int(len(sol.t) - 1), "error": err, "wall_s": min(times),
+                          "wall_median_s": float(np.median(times))}))
 
 
 if __name__ == "__main__":
