@@ -14,7 +14,7 @@
 #include "wheelset/results/atomic_file.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/results/summary_json.hpp"
-#include "wheelset/results/timeseries_csv.hpp"
+#include "wheelset/study/timeseries_run.hpp"
 
 namespace wheelset::app {
 
@@ -49,16 +49,12 @@ int run_command(const RunOptions& o) {
   RunSummary r;
   install_interrupt_handler();
   try {
-    io::TimeseriesWriter writer(csv_path, s.parameters.vertical.model == VerticalModel::Track);
     ProgressBar bar("run", !o.no_progress && stderr_is_terminal());
-    r = simulate(
-        s, [&](double t, const State& x, const Outputs& out) { writer.write(t, x, out); },
-        [&](double f) {
-          bar.update(f, "t = " + std::to_string(f * s.duration).substr(0, 6) + " s");
-          return !interrupted();
-        });
+    r = run_to_timeseries(s, csv_path, [&](double f) {
+      bar.update(f, "t = " + std::to_string(f * s.duration).substr(0, 6) + " s");
+      return !interrupted();
+    });
     bar.finish();
-    writer.commit();
     io::write_file_atomically(json_path, io::summary_json(s, r));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());

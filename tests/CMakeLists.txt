@@ -53,6 +53,7 @@ wheelset_add_gtest(test_results unit/test_results.cpp unit/test_csv_writer.cpp u
 wheelset_add_gtest(test_sweep_run unit/test_sweep_run.cpp unit/test_parameter_study.cpp)
 # front end: the command line, its exit codes and signals
 wheelset_add_gtest(test_cli unit/test_cli.cpp)
+wheelset_add_gtest(test_timeseries_run unit/test_timeseries_run.cpp)
 wheelset_add_gtest(test_cli_interrupt unit/test_cli_interrupt.cpp)
 target_link_libraries(test_cli_interrupt PRIVATE nlohmann_json::nlohmann_json)
 

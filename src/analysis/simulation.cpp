@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <span>
 
 #include <type_traits>
 
@@ -41,8 +42,11 @@ class Monitor {
  public:
   static constexpr bool track = std::is_same_v<Vec, TrackState>;
 
-  Monitor(const Model& m, const RunSpec& s, const SampleSink& sink, const ProgressFn& progress, RunSummary& r)
-      : m_(m), s_(s), sink_(sink), progress_(progress), r_(r), envelope_(m.p.delta),
+  // Samples go to sink with their outputs, or, when state_sink is set, to state_sink
+  // without them (simulate_states).
+  Monitor(const Model& m, const RunSpec& s, const SampleSink& sink, const StateSink& state_sink,
+          const ProgressFn& progress, RunSummary& r)
+      : m_(m), s_(s), sink_(sink), state_sink_(state_sink), progress_(progress), r_(r), envelope_(m.p.delta),
         track_(make_track_constants(m.p)) {}
 
   Outputs outputs(const Vec& x, double t) const {
@@ -85,12 +89,17 @@ class Monitor {
 
   double next_sample_time() const { return double(next_sample_) * s_.output_interval; }
   bool samples_left() const { return next_sample_ <= last_sample_; }
-  // False (nothing written) when the sampled state or its outputs are not finite.
+  // False (nothing written) when the sampled state or its outputs are not finite; the
+  // outputs of a state handed to the state sink are the receiver's to evaluate and check.
   bool sample(double t, const Vec& x) {
     if (!x.allFinite()) return false;
-    const Outputs o = outputs(x, t);
-    if (!all_finite(o)) return false;
-    if (sink_) sink_(t, lateral(x), o);
+    if (state_sink_) {
+      state_sink_(t, std::span<const double>(x.data(), std::size_t(x.size())));
+    } else {
+      const Outputs o = outputs(x, t);
+      if (!all_finite(o)) return false;
+      if (sink_) sink_(t, lateral(x), o);
+    }
     ++r_.samples;
     ++next_sample_;
     last_written_t_ = t;
@@ -119,6 +128,7 @@ class Monitor {
   const Model& m_;
   const RunSpec& s_;
   const SampleSink& sink_;
+  const StateSink& state_sink_;
   const ProgressFn& progress_;
   RunSummary& r_;
   SafetyEnvelopeAccumulator envelope_;
@@ -161,10 +171,10 @@ integrate::Statistics run(const Model& model, const RunSpec& s, Monitor<Vec>& mo
 // One run with the system Sys of the chosen vertical model, from the lateral initial
 // state (the track model starts at its static equilibrium, docs/model.md §17).
 template <class Sys>
-void simulate_with(const Model& model, const RunSpec& s, const SampleSink& sink, const ProgressFn& progress,
-                   RunSummary& r) {
+void simulate_with(const Model& model, const RunSpec& s, const SampleSink& sink, const StateSink& state_sink,
+                   const ProgressFn& progress, RunSummary& r) {
   using Vec = typename Sys::state_type;
-  Monitor<Vec> mon(model, s, sink, progress, r);
+  Monitor<Vec> mon(model, s, sink, state_sink, progress, r);
   // samples at k * interval for k = 0..n with n * interval <= duration (+ round-off)
   mon.set_last_sample(static_cast<long>(std::floor(s.duration / s.output_interval * (1.0 + 1e-12))));
   Vec x = Vec::Zero();
@@ -203,16 +213,48 @@ void simulate_with(const Model& model, const RunSpec& s, const SampleSink& sink,
   r.contact_loss_time = e.contact_loss_time;
 }
 
-}  // namespace
-
-RunSummary simulate(const RunSpec& s, const SampleSink& sink, const ProgressFn& progress) {
+RunSummary simulate_to(const RunSpec& s, const SampleSink& sink, const StateSink& state_sink,
+                       const ProgressFn& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunSummary r;
   const Model model = make_model(s.parameters, s.speed);
-  if (model.p.vertical.model == VerticalModel::Track) simulate_with<TrackWheelsetSystem>(model, s, sink, progress, r);
-  else simulate_with<WheelsetSystem>(model, s, sink, progress, r);
+  if (model.p.vertical.model == VerticalModel::Track)
+    simulate_with<TrackWheelsetSystem>(model, s, sink, state_sink, progress, r);
+  else simulate_with<WheelsetSystem>(model, s, sink, state_sink, progress, r);
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return r;
+}
+
+}  // namespace
+
+RunSummary simulate(const RunSpec& s, const SampleSink& sink, const ProgressFn& progress) {
+  return simulate_to(s, sink, {}, progress);
+}
+
+RunSummary simulate_states(const RunSpec& s, const StateSink& sink, const ProgressFn& progress) {
+  // an empty state sink would make the run evaluate the outputs: hand them to nobody instead
+  static const StateSink nobody = [](double, std::span<const double>) {};
+  return simulate_to(s, {}, sink ? sink : nobody, progress);
+}
+
+SampleOutputs::SampleOutputs(const RunSpec& run)
+    : model_(make_model(run.parameters, run.speed)), track_(make_track_constants(model_.p)) {}
+
+std::size_t SampleOutputs::state_size() const noexcept {
+  return model_.p.vertical.model == VerticalModel::Track ? std::size_t(track_state_size) : std::size_t(wheelset::state_size);
+}
+
+bool SampleOutputs::evaluate(double t, std::span<const double> state, State& lateral, Outputs& o) const noexcept {
+  // the monitor's evaluation (Monitor::outputs), so the bits of simulate's rows
+  if (model_.p.vertical.model == VerticalModel::Track) {
+    const TrackState x = Eigen::Map<const TrackState>(state.data());
+    o = evaluate_track_outputs(model_, track_, x, t);
+    lateral = lateral_state(x);
+  } else {
+    lateral = Eigen::Map<const State>(state.data());
+    o = evaluate_outputs(model_, lateral, t);
+  }
+  return all_finite(o);
 }
 
 }  // namespace wheelset

@@ -1,6 +1,7 @@
 #include "wheelset/results/background_csv_writer.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 namespace wheelset::io {
@@ -9,7 +10,21 @@ BackgroundCsvWriter::BackgroundCsvWriter(const std::string& path, std::vector<st
                                          const std::vector<std::string>& comments)
     : file_(path, std::move(columns), comments),
       columns_(file_.column_count()),
-      ring_(ring_blocks * block_rows * columns_),
+      record_width_(columns_),
+      stride_(columns_),
+      ring_(ring_blocks * block_rows * stride_),
+      block_size_(ring_blocks, 0),
+      thread_([this] { format_blocks(); }) {}
+
+BackgroundCsvWriter::BackgroundCsvWriter(const std::string& path, std::vector<std::string> columns,
+                                         RowTransform transform, std::size_t record_width)
+    : file_(path, std::move(columns)),
+      columns_(file_.column_count()),
+      transform_(std::move(transform)),
+      record_width_(record_width),
+      stride_(std::max(columns_, record_width)),
+      row_(columns_),
+      ring_(ring_blocks * block_rows * stride_),
       block_size_(ring_blocks, 0),
       thread_([this] { format_blocks(); }) {}
 
@@ -24,6 +39,7 @@ BackgroundCsvWriter::~BackgroundCsvWriter() {
 }
 
 void BackgroundCsvWriter::write_numbers(std::span<const double> values) {
+  if (transform_) throw std::logic_error("BackgroundCsvWriter: write_numbers with a RowTransform");
   file_.check_fields(values.size());  // reads only the column names, which stay unchanged
   append_row([values](std::span<double> row) { std::copy(values.begin(), values.end(), row.begin()); });
 }
@@ -47,7 +63,8 @@ void BackgroundCsvWriter::format_blocks() {
     const std::size_t n = block_size_[formatted_ % ring_blocks];
     lock.unlock();
     try {
-      for (std::size_t r = 0; r < n; ++r) file_.write_numbers(std::span<const double>(rows + r * columns_, columns_));
+      // after a rejected row the blocks are only handed back, so that the caller goes on
+      if (!rejected_) rejected_ = !format_rows(rows, n);
     } catch (...) {
       lock.lock();
       failure_ = std::current_exception();
@@ -60,7 +77,20 @@ void BackgroundCsvWriter::format_blocks() {
   }
 }
 
-void BackgroundCsvWriter::commit() {
+bool BackgroundCsvWriter::format_rows(const double* rows, std::size_t n) {
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::span<const double> record(rows + r * stride_, record_width_);
+    if (!transform_) {
+      file_.write_numbers(record);
+      continue;
+    }
+    if (!transform_(record, row_)) return false;
+    file_.write_numbers(row_);
+  }
+  return true;
+}
+
+bool BackgroundCsvWriter::commit() {
   {
     const std::lock_guard lock(mutex_);
     if (fill_rows_ > 0) {
@@ -73,7 +103,9 @@ void BackgroundCsvWriter::commit() {
   work_.notify_one();
   thread_.join();
   if (failure_) std::rethrow_exception(failure_);
+  if (rejected_) return false;
   file_.commit();
+  return true;
 }
 
 }  // namespace wheelset::io

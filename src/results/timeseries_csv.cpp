@@ -43,16 +43,32 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path, bool vertical)
     throw std::logic_error("timeseries: column count");
 }
 
+TimeseriesWriter::TimeseriesWriter(const std::string& path, bool vertical, SampleOutputsFn outputs,
+                                   std::size_t state_size)
+    : vertical_(vertical),
+      file_(
+          path, timeseries_columns_of(vertical),
+          [vertical, outputs = std::move(outputs)](std::span<const double> record, std::span<double> row) {
+            State x;
+            Outputs o;
+            if (!outputs(record[0], record.subspan(1), x, o)) return false;
+            fill_row(row, record[0], x, o, vertical);
+            return true;
+          },
+          1 + state_size) {}
+
+void TimeseriesWriter::fill_row(std::span<double> row, double t, const State& x, const Outputs& o, bool vertical) {
+  const TimeseriesValues lateral = timeseries_values(t, x, o);
+  std::copy(lateral.begin(), lateral.end(), row.begin());
+  if (vertical) {
+    const TimeseriesVerticalValues v = timeseries_vertical_values(o);
+    std::copy(v.begin(), v.end(), row.begin() + timeseries_column_count);
+  }
+}
+
 void TimeseriesWriter::write(double t, const State& x, const Outputs& o) {
   // straight into the writer's ring: this runs once per sample on the run's thread
-  file_.append_row([&](std::span<double> row) {
-    const TimeseriesValues lateral = timeseries_values(t, x, o);
-    std::copy(lateral.begin(), lateral.end(), row.begin());
-    if (vertical_) {
-      const TimeseriesVerticalValues vertical = timeseries_vertical_values(o);
-      std::copy(vertical.begin(), vertical.end(), row.begin() + timeseries_column_count);
-    }
-  });
+  file_.append_row([&](std::span<double> row) { fill_row(row, t, x, o, vertical_); });
 }
 
 TimeseriesValues timeseries_values(double t, const State& x, const Outputs& o) {

@@ -1,12 +1,14 @@
 // CsvWriter's rows of numbers: the same text as CsvRow (which formats every field on its
 // own) across buffer refills, with rows of other kinds in between, and with values that
 // repeat in their column (copied from the text above them) or change only in their bits
-// (0 and -0, NaN payloads); BackgroundCsvWriter: the same bytes as CsvWriter, no file
-// without commit, and a write error of its thread reaching the caller.
+// (0 and -0, NaN payloads); BackgroundCsvWriter: the same bytes as CsvWriter, also with
+// rows computed on its thread from records (RowTransform), no file without commit or after
+// a rejected row, and a write error of its thread reaching the caller.
 #include <gtest/gtest.h>
 
 #include "results_test_support.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <csignal>
 #include <cstdint>
@@ -14,6 +16,7 @@
 #include <fstream>
 #include <iterator>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -143,6 +146,74 @@ TEST(BackgroundCsv, SameBytesAsCsvWriter) {
   }
 }
 
+namespace {
+
+// A row of 24 values from a record of any width: every value depends on the record.
+void row_of_record(std::span<const double> record, std::span<double> row) {
+  for (std::size_t c = 0; c < row.size(); ++c) row[c] = record[c % record.size()] * double(c + 1) - double(c) / 7.0;
+}
+
+}  // namespace
+
+TEST(BackgroundCsv, RowsComputedOnTheThreadAreTheRowsOfTheCaller) {
+  // records narrower (7) and wider (30) than the 24 columns: the ring holds the wider
+  const std::vector<std::string> columns = numbered_columns(24);
+  for (std::size_t width : {7u, 30u}) {
+    for (std::size_t n : {0u, 1u, 2049u, 5000u}) {
+      std::vector<std::vector<double>> records = varied_rows(n);
+      for (auto& r : records) r.resize(width, 0.5);
+      const std::string direct = file("direct.csv"), background = file("background.csv");
+      {
+        CsvWriter w(direct, columns);
+        std::vector<double> row(columns.size());
+        for (const auto& r : records) {
+          row_of_record(r, row);
+          w.write_numbers(row);
+        }
+        w.commit();
+      }
+      {
+        BackgroundCsvWriter w(
+            background, columns,
+            [](std::span<const double> record, std::span<double> row) {
+              row_of_record(record, row);
+              return true;
+            },
+            width);
+        for (const auto& r : records)
+          w.append_row([&](std::span<double> record) { std::copy(r.begin(), r.end(), record.begin()); });
+        EXPECT_THROW(w.write_numbers(records.empty() ? std::vector<double>(24) : records[0]), std::logic_error);
+        EXPECT_TRUE(w.commit());
+      }
+      EXPECT_EQ(file_text(background), file_text(direct)) << n << " records of " << width;
+    }
+  }
+}
+
+TEST(BackgroundCsv, ARejectedRowCommitsNoFile) {
+  // row 1000 of 3000 rejected: the caller goes on past the ring of 2048 rows (the thread
+  // keeps handing blocks back), and commit writes nothing
+  const std::string p = file("rejected.csv");
+  fs::remove(p);
+  {
+    long transformed = 0;
+    BackgroundCsvWriter w(
+        p, numbered_columns(24),
+        [&transformed](std::span<const double> record, std::span<double> row) {
+          ++transformed;
+          row_of_record(record, row);
+          return record[0] != 1000.0;
+        },
+        1);
+    for (int i = 0; i < 3000; ++i) w.append_row([i](std::span<double> record) { record[0] = double(i); });
+    EXPECT_FALSE(w.commit());
+    EXPECT_EQ(transformed, 1001);  // none after the rejected one
+  }
+  EXPECT_FALSE(fs::exists(p));
+  for (const auto& entry : fs::directory_iterator(dir()))
+    EXPECT_EQ(entry.path().filename().string().rfind("rejected.csv.tmp", 0), std::string::npos) << entry.path();
+}
+
 TEST(BackgroundCsv, NoFileWithoutCommit) {
   const std::string p = file("abandoned.csv");
   fs::remove(p);
@@ -166,7 +237,8 @@ TEST(BackgroundCsv, AWriteErrorOnTheThreadReachesTheCaller) {
   rlimit small = old;
   small.rlim_cur = 1 << 16;
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
-  std::string error;
+  // rows given, and rows computed on the thread from records
+  std::string error, error_of_records;
   try {
     BackgroundCsvWriter w(p, numbered_columns(24));
     for (const auto& r : varied_rows(20000)) w.write_numbers(r);
@@ -174,8 +246,23 @@ TEST(BackgroundCsv, AWriteErrorOnTheThreadReachesTheCaller) {
   } catch (const std::runtime_error& e) {
     error = e.what();
   }
+  try {
+    BackgroundCsvWriter w(
+        p, numbered_columns(24),
+        [](std::span<const double> record, std::span<double> row) {
+          row_of_record(record, row);
+          return true;
+        },
+        24);
+    for (const auto& r : varied_rows(20000))
+      w.append_row([&](std::span<double> record) { std::copy(r.begin(), r.end(), record.begin()); });
+    w.commit();
+  } catch (const std::runtime_error& e) {
+    error_of_records = e.what();
+  }
   setrlimit(RLIMIT_FSIZE, &old);
   std::signal(SIGXFSZ, old_handler);
   EXPECT_NE(error.find(p + ": write failed"), std::string::npos) << error;
+  EXPECT_NE(error_of_records.find(p + ": write failed"), std::string::npos) << error_of_records;
   EXPECT_FALSE(fs::exists(p));
 }

@@ -3,12 +3,15 @@
 // quantities at every step, and hands uniformly spaced samples to a sink as it goes.
 // Derailment, wheel lift and numerical blow-up are results, reported in RunSummary.
 
+#include <cstddef>
 #include <functional>
+#include <span>
 #include <string>
 
 #include "wheelset/integrate/system.hpp"
 #include "wheelset/analysis/run_spec.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
+#include "wheelset/model/track_system.hpp"
 
 namespace wheelset {
 
@@ -42,5 +45,31 @@ using SampleSink = std::function<void(double t, const State& x, const Outputs& o
 using ProgressFn = std::function<bool(double fraction)>;
 
 RunSummary simulate(const RunSpec& run, const SampleSink& sink, const ProgressFn& progress = {});
+
+// Receives the whole state of the run's system at each sample instead of its outputs, for
+// a receiver that evaluates them elsewhere (on a thread of its own) with SampleOutputs:
+// state_size() values, t = k * output_interval as for a SampleSink; only finite states.
+using StateSink = std::function<void(double t, std::span<const double> state)>;
+// The same run as simulate, except that the outputs of a sample are not evaluated on the
+// run's thread. A state can be finite where its outputs are not (an overflow inside them):
+// simulate ends the run there as a blow-up, this one cannot know and goes on. So its
+// summary equals simulate's exactly when SampleOutputs::evaluate accepts every sample
+// handed on; otherwise the caller runs simulate (deterministic: the same run up to there).
+RunSummary simulate_states(const RunSpec& run, const StateSink& sink, const ProgressFn& progress = {});
+
+// The outputs of a sample from what a StateSink got: the same evaluation and the same
+// finiteness check as simulate's, so the same bits. Const, so usable from any one thread.
+class SampleOutputs {
+ public:
+  explicit SampleOutputs(const RunSpec& run);
+  std::size_t state_size() const noexcept;  // values per state: 6, more with the track model
+  // The lateral state and the outputs; false when an output is not finite (simulate's
+  // blow-up).
+  bool evaluate(double t, std::span<const double> state, State& lateral, Outputs& o) const noexcept;
+
+ private:
+  Model model_;
+  TrackConstants track_;
+};
 
 }  // namespace wheelset

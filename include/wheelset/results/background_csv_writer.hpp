@@ -7,10 +7,14 @@
 // same order, whatever the timing. A write error on the thread is thrown by a later
 // write_numbers or by commit; a writer destroyed without commit() leaves no file
 // (AtomicFile), so a failed run never leaves half a file behind.
+// With a RowTransform the ring holds records (what the rows are computed from) instead of
+// rows, and the thread turns each into its row before formatting it: so the computation of
+// the row moves off the calling thread too.
 
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <span>
 #include <string>
@@ -23,10 +27,18 @@ namespace wheelset::io {
 
 class BackgroundCsvWriter {
  public:
+  // Fills row (one value per column) from record; false rejects the row: the thread then
+  // formats no more rows and commit() commits no file. Called on the thread, in row order.
+  using RowTransform = std::function<bool(std::span<const double> record, std::span<double> row)>;
+
   // Writes the comment lines and the header at once (on the calling thread: a file that
   // cannot be created throws here), then starts the thread.
   BackgroundCsvWriter(const std::string& path, std::vector<std::string> columns,
                       const std::vector<std::string>& comments = {});
+  // Rows computed on the thread: append_row fills records of record_width values, which
+  // transform turns into rows.
+  BackgroundCsvWriter(const std::string& path, std::vector<std::string> columns, RowTransform transform,
+                      std::size_t record_width);
   ~BackgroundCsvWriter();  // stops the thread; without commit() no file appears
   BackgroundCsvWriter(const BackgroundCsvWriter&) = delete;
   BackgroundCsvWriter& operator=(const BackgroundCsvWriter&) = delete;
@@ -34,16 +46,18 @@ class BackgroundCsvWriter {
   // Appends a row of numbers; throws std::invalid_argument if it has not one value per
   // column, and what the thread threw if it failed. Waits only while every block is full.
   void write_numbers(std::span<const double> values);
-  // The same with the row filled in place by fill(std::span<double>) (one value per column).
+  // The same with the row filled in place by fill(std::span<double>) (one value per column;
+  // with a RowTransform, one record of record_width values).
   template <class Fill>
   void append_row(Fill fill) {
-    fill(std::span<double>(block(filling_) + fill_rows_ * columns_, columns_));
+    fill(std::span<double>(block(filling_) + fill_rows_ * stride_, record_width_));
     ++rows_;
     if (++fill_rows_ == block_rows) publish_block();
   }
-  // Waits until the thread has written every row, then commits the file; throws what the
+  // Waits until the thread has written every row, then commits the file and returns true;
+  // returns false, committing nothing, if the RowTransform rejected a row. Throws what the
   // thread or the commit threw.
-  void commit();
+  bool commit();
   long rows() const noexcept { return rows_; }
 
  private:
@@ -54,12 +68,19 @@ class BackgroundCsvWriter {
   // Hands the block being filled to the thread and waits for a free one.
   void publish_block();
   void format_blocks();  // the thread's loop
+  // Formats the n rows (or records) from rows; false when the transform rejected one.
+  bool format_rows(const double* rows, std::size_t n);
   double* block(std::size_t counter) noexcept {
-    return ring_.data() + (counter % ring_blocks) * block_rows * columns_;
+    return ring_.data() + (counter % ring_blocks) * block_rows * stride_;
   }
 
   CsvWriter file_;  // only the thread touches it between the constructor and commit
   std::size_t columns_;
+  RowTransform transform_;     // empty: the ring holds the rows themselves
+  std::size_t record_width_;   // values per row or record in the ring
+  std::size_t stride_;         // ring slots per row or record (the larger of the two widths)
+  std::vector<double> row_;    // the thread's row computed from a record
+  bool rejected_ = false;      // the thread's: the transform rejected a row
   std::vector<double> ring_;             // ring_blocks blocks of block_rows rows [the rows' units]
   std::vector<std::size_t> block_size_;  // rows in each published block
   // the calling thread's side

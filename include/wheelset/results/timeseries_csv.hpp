@@ -3,8 +3,12 @@
 // the derived outputs (docs/model.md §4). The writer streams, so that a long run never holds
 // its history in memory, and formats on a thread of its own (BackgroundCsvWriter), so that
 // the formatting of a fine output overlaps the run; the file appears only when complete.
+// Given the outputs' evaluation (SampleOutputsFn), the writer's thread also evaluates each
+// sample's outputs from its state, which the run then hands over alone (write_state).
 
+#include <algorithm>
 #include <array>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -35,20 +39,40 @@ TimeseriesVerticalValues timeseries_vertical_values(const Outputs& o);
 // The file's columns: timeseries_columns(), and with the track model its vertical ones.
 std::vector<std::string> timeseries_columns_of(bool vertical);
 
+// A sample's lateral state x and outputs o from t and the whole state of the run's system
+// (its vertical model's: 6 values, or more with the track model); false when they are not
+// all finite (the run then has no such sample). Called on the writer's thread.
+using SampleOutputsFn =
+    std::function<bool(double t, std::span<const double> state, State& x, Outputs& o)>;
+
 class TimeseriesWriter {
  public:
   // vertical: also write the track model's columns (the rigid model's file is unchanged)
   explicit TimeseriesWriter(const std::string& path, bool vertical = false);
+  // Rows from states (write_state) of state_size values, their outputs evaluated by outputs
+  // on the writer's thread.
+  TimeseriesWriter(const std::string& path, bool vertical, SampleOutputsFn outputs, std::size_t state_size);
   // Appends a row; every value must be finite (the simulation checks before). A write
   // error of the formatting thread is thrown by a later write or by commit.
   void write(double t, const State& x, const Outputs& o);
   void write(const TimeseriesValues& values);
+  // Appends the sample at t of the whole state (only with a SampleOutputsFn); its row is
+  // computed on the writer's thread.
+  void write_state(double t, std::span<const double> state) {
+    file_.append_row([&](std::span<double> record) {
+      record[0] = t;
+      std::copy(state.begin(), state.end(), record.begin() + 1);
+    });
+  }
   // A whole row of either model, in the order of timeseries_columns_of(vertical) [SI].
   void write_row(std::span<const double> values) { file_.write_numbers(values); }
-  void commit() { file_.commit(); }
+  // Commits the file once every row is written; false (no file) if a SampleOutputsFn
+  // found a sample not finite: the rows from there on are not written.
+  bool commit() { return file_.commit(); }
   long rows() const noexcept { return file_.rows(); }
 
  private:
+  static void fill_row(std::span<double> row, double t, const State& x, const Outputs& o, bool vertical);
   bool vertical_;
   BackgroundCsvWriter file_;
 };
