@@ -13,6 +13,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "run_scenarios.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -92,15 +94,7 @@ TEST(Cli, DefaultRunWritesTheDocumentedFiles) {
 
 TEST(Cli, DerailmentIsAReportedResult) {
   const fs::path d = scratch("derail");
-  const fs::path f = write(d, R"(
-[run]
-speed = "30 m/s"
-duration = "1 s"
-derail_limit = "10 mm"
-[initial]
-y = "8 mm"
-ydot = "1.5 m/s"
-)");
+  const fs::path f = write(d, wheelset::run_scenarios::derailment);
   const Result r = run("run " + f.string() + " --out " + (d / "out").string());
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string json = read(d / "out" / "summary.json");
@@ -161,24 +155,8 @@ TEST(Cli, UnwritableOutputIsReported) {
 }
 
 TEST(Cli, NumericalBlowUpIsAReportedResultWithoutNaN) {
-  // Explicit Euler with h = 50 ms on the lateral spring-mass (omega = sqrt(2 s_y / m) =
-  // 84 rad/s, omega*h = 4.2): each step multiplies the amplitude by about 4, so the state
-  // overflows to inf/NaN within a few hundred steps. The derailment limit is set out of the
-  // way so that the blow-up itself is what gets detected.
   const fs::path d = scratch("blowup");
-  const fs::path f = write(d, R"(
-[run]
-speed = "25 m/s"
-duration = "100 s"
-derail_limit = "1.7e308 m"
-[initial]
-y = "1 mm"
-[integrator]
-method = "euler"
-dt = "50 ms"
-[output]
-interval = "50 ms"
-)");
+  const fs::path f = write(d, wheelset::run_scenarios::euler_blow_up);
   const Result r = run("run " + f.string() + " --out " + (d / "out").string());
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string json = read(d / "out" / "summary.json");

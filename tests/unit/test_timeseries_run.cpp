@@ -13,6 +13,8 @@
 
 #include <unistd.h>
 
+#include "run_scenarios.hpp"
+
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/results/summary_json.hpp"
@@ -74,31 +76,10 @@ TEST(TimeseriesRun, PaperCaseTrackModelAndFixedStepFlangeContact) {
 }
 
 TEST(TimeseriesRun, BlowUpAndDerailment) {
-  // explicit Euler far beyond its stability limit (test_cli's NumericalBlowUp...)
-  const RunSummary blow_up = expect_same_as_simulate(scenario(R"(
-[run]
-speed = "25 m/s"
-duration = "100 s"
-derail_limit = "1.7e308 m"
-[initial]
-y = "1 mm"
-[integrator]
-method = "euler"
-dt = "50 ms"
-[output]
-interval = "50 ms"
-)"), "blow_up");
+  const RunSummary blow_up = expect_same_as_simulate(scenario(run_scenarios::euler_blow_up), "blow_up");
   EXPECT_EQ(blow_up.status, RunStatus::BlowUp);
   EXPECT_GT(blow_up.samples, 1);
-  const RunSummary derailed = expect_same_as_simulate(scenario(R"(
-[run]
-speed = "30 m/s"
-duration = "1 s"
-derail_limit = "10 mm"
-[initial]
-y = "8 mm"
-ydot = "1.5 m/s"
-)"), "derailed");
+  const RunSummary derailed = expect_same_as_simulate(scenario(run_scenarios::derailment), "derailed");
   EXPECT_EQ(derailed.status, RunStatus::Derailed);
 }
 
