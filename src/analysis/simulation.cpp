@@ -241,7 +241,8 @@ SampleOutputs::SampleOutputs(const RunSpec& run)
     : model_(make_model(run.parameters, run.speed)), track_(make_track_constants(model_.p)) {}
 
 std::size_t SampleOutputs::state_size() const noexcept {
-  return model_.p.vertical.model == VerticalModel::Track ? std::size_t(track_state_size) : std::size_t(wheelset::state_size);
+  const bool track_model = model_.p.vertical.model == VerticalModel::Track;
+  return std::size_t(track_model ? track_state_size : wheelset::state_size);
 }
 
 bool SampleOutputs::evaluate(double t, std::span<const double> state, State& lateral, Outputs& o) const noexcept {

@@ -64,7 +64,8 @@ RunSummary expect_same_as_simulate(const Scenario& s, const char* name) {
 
 TEST(TimeseriesRun, AtRestAcrossTheWritersRing) {
   // 3001 rows: past the writer's ring of 2048
-  const RunSummary r = expect_same_as_simulate(scenario("[run]\nduration = \"3 s\"\n[output]\ninterval = \"1 ms\"\n"), "rest");
+  const Scenario at_rest = scenario("[run]\nduration = \"3 s\"\n[output]\ninterval = \"1 ms\"\n");
+  const RunSummary r = expect_same_as_simulate(at_rest, "rest");
   EXPECT_EQ(r.samples, 3001);
   EXPECT_EQ(r.status, RunStatus::Completed);
 }
