@@ -18,7 +18,7 @@ endfunction()
 wheelset_add_gtest(test_contact unit/test_creep_force.cpp unit/test_flange_force.cpp unit/test_unbalance.cpp
   unit/test_kalker_table.cpp unit/test_kalker_linear.cpp unit/test_shen_hedrick_elkins.cpp
   unit/test_fastsim.cpp unit/test_polach.cpp)
-wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_profile.cpp unit/test_wheel_angle.cpp
+wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_profile.cpp unit/test_wheel_angle.cpp unit/test_lift_times.cpp
   unit/test_contact_model.cpp)
 # the track variant of the vertical model, against tests/reference/vertical_ref.py
 wheelset_add_gtest(test_vertical unit/test_vertical.cpp)
@@ -27,7 +27,7 @@ target_link_libraries(test_vertical PRIVATE nlohmann_json::nlohmann_json)
 wheelset_add_gtest(test_track_map unit/test_track_map.cpp)
 target_link_libraries(test_track_map PRIVATE nlohmann_json::nlohmann_json)
 # integrate
-wheelset_add_gtest(test_integrate unit/test_integrators.cpp unit/test_dispatch.cpp)
+wheelset_add_gtest(test_integrate unit/test_integrators.cpp unit/test_dispatch.cpp unit/test_breakpoints.cpp)
 # analysis
 wheelset_add_gtest(test_stability unit/test_stability_jacobian.cpp unit/test_stability_linear.cpp
   unit/test_stability_floquet.cpp unit/test_stability_nonlinear.cpp unit/test_stability_lyapunov.cpp

@@ -142,8 +142,9 @@ AttractorOptions short_runs() {
 }
 
 // Runs of the map (rest and hunting state) at points with flange contact, hunting and
-// a derailment (the derail limit just above the clearance), in 3 lanes for 10 jobs: lanes
-// finish at different times and are refilled.
+// a derailment (the derail limit just above the clearance), and lifting a wheel once per
+// revolution (their steps land on the lift times, docs/model.md §25), in 3 lanes for 10
+// jobs: lanes finish at different times and are refilled.
 struct JobSet {
   std::vector<Model> models;
   std::vector<AttractorJob> jobs;
@@ -163,7 +164,7 @@ JobSet map_jobs() {
 
 TEST(AttractorLanes, RunsEqualScalarRunsWithRefills) {
   const JobSet s = map_jobs();
-  bool derailed = false, flange = false, full_length = false;
+  bool derailed = false, flange = false, full_length = false, lift = false;
   // the map's derail limit (30 mm), then one just above the flange clearance (9.1 mm)
   for (double derail_limit : {30e-3, 9.6e-3}) {
     AttractorOptions o = short_runs();
@@ -176,12 +177,14 @@ TEST(AttractorLanes, RunsEqualScalarRunsWithRefills) {
       derailed = derailed || scalar.derailed;
       flange = flange || (!scalar.derailed && scalar.flange_fraction > 0.0);
       full_length = full_length || scalar.t_end == o.settle + o.window;
+      lift = lift || (scalar.wheel_lift && WheelsetSystem(*s.jobs[i].model).next_breakpoint(0.0) < o.settle);
     }
   }
   // the cases the test is meant to cover did occur
   EXPECT_TRUE(derailed);
   EXPECT_TRUE(flange);
   EXPECT_TRUE(full_length);
+  EXPECT_TRUE(lift);
 }
 
 // With early decisions (docs/model.md §20) a run stops at a step that depends on its own

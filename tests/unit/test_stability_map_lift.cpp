@@ -4,6 +4,7 @@
 // ones. Re-run with a 20 s window at rtol 1e-10 and with Lyapunov exponents, those cells
 // are forced periodic responses (largest exponent about -7 to -8 1/s, stroboscopic
 // spread below 1 um without growth); here the map's own settings must class them so.
+// A lift point's class does not depend on the tolerance its lift times are resolved to.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -57,6 +58,31 @@ TEST(StabilityMapLift, CellsAboveTheLiftLimitAreForcedResponses) {
     EXPECT_TRUE(q.flag_lift);
     EXPECT_FALSE(q.admissible);
   }
+}
+
+// A point that lifts both wheels once per revolution (220 m/s, 1 mm, beta = 45 deg, the
+// map's default run settings): its steps land on the lift times (docs/model.md §25); its
+// class and flags are those of the same point at a 100 times tighter tolerance, and its
+// largest offset agrees to a tolerance far above the integration error (1e-8 relative, the
+// rtol: the offset is a maximum over steps that differ between the two tolerances, so the
+// bound is 1e-4 relative, the size of a step's interpolation error of the maximum).
+TEST(StabilityMapLift, LiftPointClassedAsAtATightTolerance) {
+  MapOptions o;
+  o.beta = std::numbers::pi / 4;
+  MapOptions tight = o;
+  tight.attractor.flow.rtol *= 1e-2;
+  tight.attractor.flow.atol *= 1e-2;
+  const MapPoint a = classify_point(Parameters{}, 220.0, 1e-3, o);
+  const MapPoint b = classify_point(Parameters{}, 220.0, 1e-3, tight);
+  ASSERT_TRUE(a.flag_lift);
+  EXPECT_EQ(a.cls, b.cls);
+  EXPECT_EQ(a.flag_YQ, b.flag_YQ);
+  EXPECT_EQ(a.flag_SumY, b.flag_SumY);
+  EXPECT_EQ(a.flag_lift, b.flag_lift);
+  EXPECT_EQ(a.h_hunting, b.h_hunting);
+  EXPECT_EQ(a.admissible, b.admissible);
+  EXPECT_NEAR(a.max_abs_y, b.max_abs_y, 1e-4 * b.max_abs_y);
+  EXPECT_NEAR(a.h_max_abs_y, b.h_max_abs_y, 1e-4 * b.h_max_abs_y);
 }
 
 }  // namespace

@@ -1,6 +1,15 @@
 #pragma once
 // Error-controlled integration with the Dormand-Prince 5(4) pair and dense output; the
-// switching events of a SwitchedSystem are located by integrate/event_location.hpp.
+// switching events of a SwitchedSystem are located by integrate/event_location.hpp, and
+// the steps of a system with TimeBreakpoints end exactly on each breakpoint.
+//
+// Why breakpoints: a kink of the right-hand side in t inside a step breaks the method's
+// order there, and the step-size control finds it only by rejecting steps around it. A
+// kink at a known time costs nothing of the kind: the trial step that would pass it is
+// shortened to end on it (as the last step is shortened to end on t1), and the step after
+// it resumes with the size the controller had chosen before the shortening, not with the
+// at most fac_max-fold growth of the short step. The right-hand side stays continuous
+// across a kink, so the stepper's first stage (FSAL) stays valid and no restart is needed.
 
 #include <algorithm>
 #include <cmath>
@@ -52,6 +61,7 @@ template <class Vec, class Sys>
 class AdaptiveRun {
  public:
   static constexpr bool switched = SwitchedSystem<Sys, Vec>;
+  static constexpr bool has_breakpoints = TimeBreakpoints<Sys>;
 
   // x is the state, updated after every accepted step; dp, sys and x must outlive the run.
   AdaptiveRun(DormandPrince54<Vec>& dp, Sys& sys, Vec& x, const AdaptiveOptions& opt) noexcept
@@ -73,6 +83,8 @@ class AdaptiveRun {
     fac_max_ = opt.fac_max;
     h_ = opt.h_initial;
     if (!(h_ > 0.0)) h_ = initial_step();
+    // a constant-step run (convergence studies) keeps its steps
+    breakpoint_ = opt.adaptive ? next_breakpoint_after(t0) : std::numeric_limits<double>::infinity();
   }
 
   // Prepares the next trial step (its size h()); false when the run is over: the end time
@@ -85,9 +97,14 @@ class AdaptiveRun {
       return false;
     }
     last_ = false;
+    on_breakpoint_ = false;
     if (t_ + h_ >= t1_ || t1_ - (t_ + h_) <= 1e-12 * h_) {
       h_ = t1_ - t_;
       last_ = true;
+    } else if (t_ + h_ >= breakpoint_) {  // never true without breakpoints (+infinity)
+      h_resume_ = h_;
+      h_ = breakpoint_ - t_;
+      on_breakpoint_ = true;
     }
     if (h_ <= 16.0 * eps * std::max(std::abs(t_), 1.0)) {
       st_.stop = Stop::StepUnderflow;
@@ -129,9 +146,10 @@ class AdaptiveRun {
         double theta = 1.0;
         const EventOutcome ev = locator_.check(*sys_, *dp_, x, t_, h_, x1_, err_, theta, st_);
         if (ev == EventOutcome::Retry) return true;
-        if (ev == EventOutcome::Retaken) {
+        if (ev == EventOutcome::Retaken) {  // ends before t1 and before the breakpoint
           crossed = true;
           last_ = false;
+          on_breakpoint_ = false;
           factor /= theta;  // resume with the step size the controller chose
         }
       }
@@ -140,7 +158,7 @@ class AdaptiveRun {
     dp_->accept();
     ++st_.accepted;
     x = x1_;
-    t_ = last_ ? t1_ : t_ + h_;
+    t_ = last_ ? t1_ : (on_breakpoint_ ? breakpoint_ : t_ + h_);
     st_.t = t_;
     if (!x.allFinite()) {
       st_.stop = Stop::NonFinite;
@@ -154,7 +172,12 @@ class AdaptiveRun {
       st_.stop = Stop::Observer;
       return false;
     }
-    if (opt.adaptive) {
+    if (on_breakpoint_) {
+      // the step the controller chose before the shortening, or the growth the short step
+      // itself allows if that is more (h_resume_ <= h_max: it was a trial step's size)
+      h_ = std::min(std::max(h_ * factor, h_resume_), opt.h_max);
+      breakpoint_ = next_breakpoint_after(t_);
+    } else if (opt.adaptive) {
       h_ = std::min(h_ * factor, opt.h_max);
     } else {
       h_ = opt.h_initial;
@@ -193,6 +216,19 @@ class AdaptiveRun {
     return std::min({100.0 * h0, h1, opt.h_max});
   }
 
+  // The first breakpoint after t that a step can resolve: one within a few ulp of t (two
+  // coinciding kinks, or a kink the previous step landed on) is passed over.
+  double next_breakpoint_after(double t) const {
+    if constexpr (has_breakpoints) {
+      constexpr double eps = std::numeric_limits<double>::epsilon();
+      double b = sys_->next_breakpoint(t);
+      while (b - t <= 64.0 * eps * std::max(std::abs(t), 1.0)) b = sys_->next_breakpoint(b);
+      return b;
+    } else {
+      return std::numeric_limits<double>::infinity();
+    }
+  }
+
   DormandPrince54<Vec>* dp_;
   Sys* sys_;
   Vec* x_;
@@ -201,7 +237,9 @@ class AdaptiveRun {
   Statistics st_;
   Vec x1_, err_;
   double t_ = 0.0, t1_ = 0.0, h_ = 0.0, fac_max_ = 0.0;
-  bool events_ = false, last_ = false;
+  double breakpoint_ = std::numeric_limits<double>::infinity();  // next breakpoint [s]
+  double h_resume_ = 0.0;  // the controller's step before it was shortened to the breakpoint [s]
+  bool events_ = false, last_ = false, on_breakpoint_ = false;
 };
 
 // Integrates x from t0 to t1 [s]. After every accepted step the observer is called as

@@ -3,6 +3,8 @@
 // callable sys(x, dxdt, t) on a fixed-size Eigen vector. A system may in addition be
 // *switched*: it then offers continuous switching functions whose signs select a smooth
 // branch of its right-hand side, and lets the integrator lock that branch for a step.
+// A system may also name *time breakpoints*: known times at which its right-hand side has
+// a kink in t alone; the adaptive integrator then ends a step exactly on each of them.
 
 #include <array>
 #include <concepts>
@@ -19,6 +21,14 @@ concept SwitchedSystem = System<Sys, Vec> && requires(Sys& sys, const Vec& x, do
   { Sys::n_switching } -> std::convertible_to<int>;
   { sys.switching_functions(x, t) } -> std::same_as<std::array<double, Sys::n_switching>>;
   { sys.set_region(std::array<int, Sys::n_switching>{}) };
+};
+
+// sys.next_breakpoint(t): the first time > t [s] at which the right-hand side has a kink
+// in t (a break in its derivative with respect to t), +infinity when there is none. It
+// must depend on t alone (not on the order of calls), so that runs stay reproducible.
+template <class Sys>
+concept TimeBreakpoints = requires(const Sys& sys, double t) {
+  { sys.next_breakpoint(t) } -> std::convertible_to<double>;
 };
 
 // Why an integration stopped.

@@ -10,6 +10,7 @@
 
 #include "wheelset/model/contact/creep_force.hpp"
 #include "wheelset/model/contact/flange_force.hpp"
+#include "wheelset/model/lift_times.hpp"
 #include "wheelset/model/state.hpp"
 #include "wheelset/model/unbalance.hpp"
 #include "wheelset/model/wheel_angle.hpp"
@@ -302,12 +303,15 @@ inline Outputs evaluate_outputs(const Model& m, const State& x, double t) noexce
 // g0 = y - delta and g1 = y + delta define the flange regions; set_region() locks the
 // branch to the region given by their signs, so that within a step the right-hand side
 // is the smooth extension of one branch.
+// Time breakpoints: the lift-off and landing times of the wheels (docs/model.md §25), where
+// the rigid contact's normal load, a function of t alone, has its kink at N = 0.
 class WheelsetSystem {
  public:
   using state_type = State;
   static constexpr int n_switching = 2;
 
-  explicit WheelsetSystem(const Model& model) noexcept : m_(&model), angle_(model.Omega, model.p.sigma_L) {}
+  explicit WheelsetSystem(const Model& model) noexcept
+      : m_(&model), angle_(model.Omega, model.p.sigma_L), lift_(model) {}
 
   void operator()(const State& x, State& dxdt, double t) const noexcept {
     if (m_->contact.general) [[unlikely]] {
@@ -339,6 +343,8 @@ class WheelsetSystem {
   }
   void unlock() noexcept { locked_ = false; }
   bool locked() const noexcept { return locked_; }
+  // the first lift-off or landing time after t [s] (+infinity when no wheel lifts)
+  double next_breakpoint(double t) const noexcept { return lift_.next_after(t); }
   FlangeBranch branch() const noexcept { return branch_; }
   const Model& model() const noexcept { return *m_; }
 
@@ -362,6 +368,7 @@ class WheelsetSystem {
 
   const Model* m_;
   mutable WheelAngle angle_;  // workspace: cached sin/cos of the wheel angle grid
+  LiftTimes lift_;
   bool locked_ = false;
   FlangeBranch branch_ = FlangeBranch::Free;
 };

@@ -19,8 +19,8 @@ inline constexpr int W_L = state_size;
 inline constexpr int W_R = state_size + 1;
 
 // The wheelset system with the work appended: its right-hand side is WheelsetSystem's,
-// whose forces also give the frictional powers, and it delegates the switching functions
-// and the branch locking to it, so the event-locating integrator treats both alike.
+// whose forces also give the frictional powers, and it delegates the switching functions,
+// the branch locking and the time breakpoints to it, so the integrator treats both alike.
 class FrictionalWorkSystem {
  public:
   using state_type = WorkState;
@@ -42,6 +42,8 @@ class FrictionalWorkSystem {
   }
   void set_region(const std::array<int, n_switching>& signs) noexcept { sys_.set_region(signs); }
   void unlock() noexcept { sys_.unlock(); }
+  // the lift times (docs/model.md §25): the powers P_j kink there with the creep forces
+  double next_breakpoint(double t) const noexcept { return sys_.next_breakpoint(t); }
   const Model& model() const noexcept { return sys_.model(); }
 
  private:
