@@ -74,11 +74,18 @@ KinkRun integrate_clipped_cosine(double t1, const AdaptiveOptions& o) {
   return r;
 }
 
-TEST(Breakpoints, StepsLandExactlyOnEachBreakpoint) {
+// the map's tolerances, over 30 s: ten kinks
+AdaptiveOptions kink_options() {
   AdaptiveOptions o;
   o.rtol = 1e-8;
   o.atol = 1e-12;
-  const double t1 = 30.0;
+  return o;
+}
+constexpr double kink_t1 = 30.0;
+
+TEST(Breakpoints, StepsLandExactlyOnEachBreakpoint) {
+  const AdaptiveOptions o = kink_options();
+  const double t1 = kink_t1;
   const KinkRun r = integrate_clipped_cosine<ClippedCosineWithBreakpoints>(t1, o);
   ASSERT_EQ(r.st.stop, Stop::Completed);
   const ClippedCosineWithBreakpoints sys;
@@ -98,10 +105,8 @@ TEST(Breakpoints, StepsLandExactlyOnEachBreakpoint) {
 // atol + rtol |x| by the error control (the 4th-order estimate bounds the 5th-order
 // solution's error), so |error| <= accepted steps * (atol + rtol max|x|).
 TEST(Breakpoints, KinkInTimeCostsNoRejectionsAndMeetsTheTolerance) {
-  AdaptiveOptions o;
-  o.rtol = 1e-8;
-  o.atol = 1e-12;
-  const double t1 = 30.0;
+  const AdaptiveOptions o = kink_options();
+  const double t1 = kink_t1;
   const KinkRun plain = integrate_clipped_cosine<ClippedCosine>(t1, o);
   const KinkRun broken = integrate_clipped_cosine<ClippedCosineWithBreakpoints>(t1, o);
   const double exact = clipped_cosine_integral(t1);

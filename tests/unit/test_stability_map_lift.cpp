@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <numbers>
+#include <tuple>
 #include <vector>
 
 #include "wheelset/analysis/attractor.hpp"
@@ -75,12 +76,10 @@ TEST(StabilityMapLift, LiftPointClassedAsAtATightTolerance) {
   const MapPoint a = classify_point(Parameters{}, 220.0, 1e-3, o);
   const MapPoint b = classify_point(Parameters{}, 220.0, 1e-3, tight);
   ASSERT_TRUE(a.flag_lift);
-  EXPECT_EQ(a.cls, b.cls);
-  EXPECT_EQ(a.flag_YQ, b.flag_YQ);
-  EXPECT_EQ(a.flag_SumY, b.flag_SumY);
-  EXPECT_EQ(a.flag_lift, b.flag_lift);
-  EXPECT_EQ(a.h_hunting, b.h_hunting);
-  EXPECT_EQ(a.admissible, b.admissible);
+  auto class_and_flags = [](const MapPoint& q) {
+    return std::make_tuple(q.cls, q.lift, q.h_lift, q.h_hunting, q.flag_YQ, q.flag_SumY, q.flag_lift, q.admissible);
+  };
+  EXPECT_EQ(class_and_flags(a), class_and_flags(b));
   EXPECT_NEAR(a.max_abs_y, b.max_abs_y, 1e-4 * b.max_abs_y);
   EXPECT_NEAR(a.h_max_abs_y, b.h_max_abs_y, 1e-4 * b.h_max_abs_y);
 }
