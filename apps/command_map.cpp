@@ -16,6 +16,7 @@
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "sweep_runs.hpp"
+#include "wheelset/analysis/early_decision.hpp"
 #include "wheelset/analysis/map_refinement.hpp"
 #include "wheelset/analysis/stability_map.hpp"
 #include "wheelset/input/scenario_file.hpp"
@@ -80,7 +81,11 @@ std::string map_settings_text(const MapOptions& mo) {
   for (double g : mo.gpes) t += " " + io::format_number(g);
   t += "\nbeta " + io::format_number(mo.beta) + "\n" + point_settings_text(mo);
   // without early decisions the settings of the maps from before they existed (same checkpoint)
-  if (mo.attractor.early_decisions) t += "early_decisions decayed hunting\n";
+  if (mo.attractor.early_decisions) {
+    t += "early_decisions";
+    for (EarlyClass c : early_decisions_in_use(mo.attractor.early_rules)) t += std::string(" ") + to_string(c);
+    t += "\n";
+  }
   return mo.refine_levels >= 0 ? t + "refine " + std::to_string(mo.refine_levels) + "\n" : t;
 }
 

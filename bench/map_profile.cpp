@@ -3,7 +3,7 @@
 // window 2 s, early decisions as `wheelset map`) on the scalar path, with its integrator
 // statistics. The cost of a run is its trial steps (accepted + rejected), on the scalar path
 // and in the lanes alike, so the table splits the map's steps by how the runs ended:
-//   derailed / blown up, decayed (the early decision of docs/model.md §20), decided hunting,
+//   derailed / blown up, decayed and decaying (early decisions of docs/model.md §20), decided hunting,
 //   hunting over the whole window, and not hunting over the whole window (slow decay near v_cr
 //   or a forced response that has not settled to the decayed rule's step)
 // with the flange-contact share and a histogram of run lengths in rotation periods.
@@ -26,12 +26,13 @@ namespace {
 
 using namespace wheelset;
 
-enum class RunEnd { derailed, decayed, hunting_decided, hunting_whole, slow_whole, count };
+enum class RunEnd { derailed, decayed, decaying, hunting_decided, hunting_whole, slow_whole, count };
 
 const char* to_string(RunEnd e) {
   switch (e) {
     case RunEnd::derailed: return "derailed/blow-up";
     case RunEnd::decayed: return "decayed (early)";
+    case RunEnd::decaying: return "decaying (early)";
     case RunEnd::hunting_decided: return "hunting (early)";
     case RunEnd::hunting_whole: return "hunting (whole window)";
     case RunEnd::slow_whole: return "not hunting (whole window)";
@@ -77,6 +78,7 @@ RunRecord profile_run(const Parameters& p, double speed, bool from_rest, const A
   rec.max_y_late = r.max_abs_y_late;
   if (r.derailed || r.blow_up) rec.end = RunEnd::derailed;
   else if (r.early == EarlyClass::decayed) rec.end = RunEnd::decayed;
+  else if (r.early == EarlyClass::decaying) rec.end = RunEnd::decaying;
   else if (r.early != EarlyClass::undecided) rec.end = RunEnd::hunting_decided;
   else rec.end = r.hunting ? RunEnd::hunting_whole : RunEnd::slow_whole;
   return rec;

@@ -10,8 +10,16 @@ const char* to_string(EarlyClass c) noexcept {
     case EarlyClass::undecided: return "undecided";
     case EarlyClass::decayed: return "decayed";
     case EarlyClass::hunting: return "hunting";
+    case EarlyClass::decaying: return "decaying";
   }
   return "undecided";
+}
+
+std::vector<EarlyClass> early_decisions_in_use(const EarlyDecisionRules& rules) {
+  std::vector<EarlyClass> in_use{EarlyClass::decayed};
+  if (rules.decide_hunting) in_use.push_back(EarlyClass::hunting);
+  if (rules.decide_decaying) in_use.push_back(EarlyClass::decaying);
+  return in_use;
 }
 
 EarlyClass EarlyDecision::add_strobe(double y) noexcept {
@@ -22,10 +30,15 @@ EarlyClass EarlyDecision::add_strobe(double y) noexcept {
     if (step < rules_.decayed_step) ++converged_;
     else converged_ = 0;
     if (cycle_open_) open_.strobe_step = std::max(open_.strobe_step, step);
+    steps_[count_ % steps_.size()] = step;
     if (converged_ >= rules_.decayed_periods) {
       decision_ = EarlyClass::decayed;
       decided_at_ = t;
       record_after_ = period_;
+    } else if (rules_.decide_decaying && decaying_steadily(t)) {
+      decision_ = EarlyClass::decaying;
+      decided_at_ = t;
+      record_after_ = 0.0;  // the window's maxima are in its part already recorded
     }
   }
   last_y_ = y;
@@ -83,6 +96,23 @@ bool EarlyDecision::settled_hunting(double t) const noexcept {
   }
   return reached_back && hi - lo <= rules_.hunting_envelope_tol * hi && late_step > bounds_.spread_min &&
          late >= bounds_.ratio_min * early && early > 0.0;
+}
+
+// The rule of docs/model.md §20 on the stroboscopic steps of the last window, the last one
+// ending at the point t = count_ T [s]; written so that NaN never decides.
+bool EarlyDecision::decaying_steadily(double t) const noexcept {
+  const auto n = static_cast<std::size_t>(decaying_.window / period_);  // steps in the look back
+  if (!(t >= decaying_.earliest) || n < 8 || n > steps_.size() || count_ < n) return false;
+  std::array<double, 4> quarter{};  // largest step of each quarter of the look back, oldest first [m]
+  for (std::size_t j = 0; j < n; ++j) {
+    const double s = steps_[(count_ + 1 - n + j) % steps_.size()];
+    if (!(s >= 0.0)) return false;
+    double& q = quarter[4 * j / n];
+    q = std::max(q, s);
+  }
+  return quarter[1] <= quarter[0] && quarter[2] <= quarter[1] && quarter[3] <= quarter[2] &&
+         quarter[2] <= decaying_.spread_max && quarter[2] <= decaying_.late_over_early_max * quarter[0] &&
+         quarter[0] > 0.0;
 }
 
 }  // namespace wheelset

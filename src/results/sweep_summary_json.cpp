@@ -1,5 +1,6 @@
 #include "wheelset/results/sweep_summary_json.hpp"
 
+#include "wheelset/analysis/early_decision.hpp"
 #include "wheelset/results/json_file.hpp"
 #include "wheelset/results/parameters_json.hpp"
 
@@ -36,6 +37,13 @@ void write_map_summary_json(const std::string& path, const MapSummary& s) {
                {"beta", mo.beta}};
   j["settle"] = mo.attractor.settle;
   j["window"] = mo.attractor.window;
+  // the early decisions the runs were stopped by (docs/model.md §20); absent: every run
+  // integrated its whole window (the file as it was before early decisions)
+  if (mo.attractor.early_decisions) {
+    json names = json::array();
+    for (EarlyClass c : early_decisions_in_use(mo.attractor.early_rules)) names.push_back(to_string(c));
+    j["early_decisions"] = names;
+  }
   if (s.threads) j["threads"] = *s.threads;
   if (mo.refine_levels >= 0) {
     const std::size_t points = mo.speeds.size() * mo.gpes.size();

@@ -185,7 +185,8 @@ TEST(AttractorLanes, RunsEqualScalarRunsWithRefills) {
 }
 
 // With early decisions (docs/model.md §20) a run stops at a step that depends on its own
-// trajectory only: in lanes as alone, with runs decided "decayed" and "hunting" among them.
+// trajectory only: in lanes as alone, with runs decided "decayed", "hunting" and "decaying"
+// among them.
 TEST(AttractorLanes, EarlyDecisionsEqualScalarRuns) {
   const JobSet s = map_jobs();
   AttractorOptions o;
@@ -193,16 +194,18 @@ TEST(AttractorLanes, EarlyDecisionsEqualScalarRuns) {
   o.window = 0.6;
   o.early_decisions = true;
   const std::vector<AttractorResult> lane = run_attractors_in_lanes(s.jobs, o, 3);
-  bool decayed = false, hunting = false;
+  bool decayed = false, hunting = false, decaying = false;
   for (std::size_t i = 0; i < s.jobs.size(); ++i) {
     const AttractorResult scalar = run_attractor(*s.jobs[i].model, s.jobs[i].x0, o);
     expect_same_result(lane[i], scalar, "job " + std::to_string(i));
     EXPECT_EQ(lane[i].early, scalar.early) << i;
     decayed = decayed || scalar.early == EarlyClass::decayed;
     hunting = hunting || scalar.early == EarlyClass::hunting;
+    decaying = decaying || scalar.early == EarlyClass::decaying;
   }
   EXPECT_TRUE(decayed);
   EXPECT_TRUE(hunting);
+  EXPECT_TRUE(decaying);
 }
 
 TEST(AttractorLanes, EveryTargetGivesTheSameRuns) {

@@ -106,6 +106,73 @@ TEST(EarlyDecision, HuntingNeedsTheCriterionsMarginsOverTheLastWindow) {
   EXPECT_EQ(feed(fast, 40.0, [](double) { return 5e-3; }, 6.0).decision, EarlyClass::undecided);
 }
 
+DecayingDecisionBounds decaying_bounds_of(const AttractorOptions& o) {
+  return {o.window, o.settle + 0.25 * o.window, 0.5 * o.hunting_spread, 1.0 / (1.0 + 2.0 * (o.growth_ratio - 1.0))};
+}
+
+// The map's runs: settle 3 s, window 2 s; hunting_spread 0.1 mm, growth_ratio 1.1.
+AttractorOptions map_run_options() {
+  AttractorOptions o;
+  o.settle = 3.0;
+  o.window = 2.0;
+  return o;
+}
+
+TEST(EarlyDecision, SteadyDecayIsDecidedAQuarterWindowIntoTheWindow) {
+  const AttractorOptions o = map_run_options();
+  // a 7 Hz oscillation of 0.1 mm decaying at 0.3 /s (its envelope falls by e^-0.3 = 0.74 per
+  // half window, within the rule's 1/1.2 = 0.83): stroboscopic steps of 2 A sin(pi f T) =
+  // 0.6 A, below spread_max (0.05 mm) over the whole look back; decided at the first
+  // stroboscopic point a quarter window into the window (3.5 s), not before
+  EarlyDecision d(0.014, EarlyDecisionRules{}, bounds_of(o), decaying_bounds_of(o));
+  const Synthetic r = feed(d, 7.0, [](double t) { return 1e-4 * std::exp(-0.3 * t); }, 5.0);
+  EXPECT_EQ(r.decision, EarlyClass::decaying);
+  EXPECT_GE(r.at, o.settle + 0.25 * o.window);
+  EXPECT_LE(r.at, o.settle + 0.25 * o.window + 0.014);
+  EXPECT_EQ(d.record_after(), 0.0);
+  // off, or with steps above spread_max (1 mm: the window's criterion (a) could still hold
+  // on its spread), or decaying more slowly than the margin (e^-0.1 = 0.90 per half
+  // window), the run is left to the whole window
+  EarlyDecisionRules off;
+  off.decide_decaying = false;
+  EarlyDecision d_off(0.014, off, bounds_of(o), decaying_bounds_of(o));
+  EXPECT_EQ(feed(d_off, 7.0, [](double t) { return 1e-4 * std::exp(-0.3 * t); }, 5.0).decision,
+            EarlyClass::undecided);
+  EarlyDecision large(0.014, EarlyDecisionRules{}, bounds_of(o), decaying_bounds_of(o));
+  EXPECT_EQ(feed(large, 7.0, [](double t) { return 1e-3 * std::exp(-0.3 * t); }, 5.0).decision,
+            EarlyClass::undecided);
+  EarlyDecision slow(0.014, EarlyDecisionRules{}, bounds_of(o), decaying_bounds_of(o));
+  EXPECT_EQ(feed(slow, 7.0, [](double t) { return 1e-4 * std::exp(-0.1 * t); }, 5.0).decision,
+            EarlyClass::undecided);
+}
+
+TEST(EarlyDecision, BeatsAndDecayOntoAHuntingCycleAreNotDecaying) {
+  const AttractorOptions o = map_run_options();
+  // beats of period 1 s (below a half window): every quarter of the look back holds a peak
+  // of the beat, so the late half's steps are not below the early half's by the margin
+  EarlyDecision beats(0.014, EarlyDecisionRules{}, bounds_of(o), decaying_bounds_of(o));
+  EXPECT_EQ(feed(beats, 7.0, [](double t) { return 5e-5 * (1.0 + 0.5 * std::cos(2.0 * std::numbers::pi * t)); },
+                 5.0)
+                .decision,
+            EarlyClass::undecided);
+  // a decay from 2.3 mm onto a 0.3 mm cycle (steps 0.18 mm: hunting by criterion (a)):
+  // the steps never fall below spread_max
+  EarlyDecision onto_cycle(0.014, EarlyDecisionRules{}, bounds_of(o), decaying_bounds_of(o));
+  const Synthetic c = feed(onto_cycle, 7.0, [](double t) { return 3e-4 + 2e-3 * std::exp(-1.5 * t); }, 5.0);
+  EXPECT_NE(c.decision, EarlyClass::decaying);
+  // stroboscopic points 1e-5 e^(-0.01 k) m, fed at T = 14 ms: decided once 3.5 s are reached
+  // (k = 250); with a NaN every 50 points the look back always holds one and nothing decides
+  EarlyDecision clean(0.014, EarlyDecisionRules{}, bounds_of(o), decaying_bounds_of(o));
+  EarlyDecision nan(0.014, EarlyDecisionRules{}, bounds_of(o), decaying_bounds_of(o));
+  for (int k = 0; k < 400; ++k) {
+    const double y = 1e-5 * std::exp(-0.01 * k);
+    clean.add_strobe(y);
+    EXPECT_EQ(nan.add_strobe(k % 50 == 0 ? std::numeric_limits<double>::quiet_NaN() : y), EarlyClass::undecided);
+  }
+  EXPECT_EQ(clean.decision(), EarlyClass::decaying);
+  EXPECT_NEAR(clean.decided_at(), o.settle + 0.25 * o.window, 0.014);
+}
+
 // A point of the map's hunting region (225.8 m/s, e = 0: a limit cycle with flange contact from
 // both starts) with the map's runs (settle 3 s, window 2 s): both runs are decided hunting before
 // the end, with the whole window's class and flags and its max |y| to the envelope tolerance.
@@ -131,6 +198,32 @@ TEST(EarlyDecision, HuntingRunsStopEarlyWithTheWholeWindowsClassAndFlags) {
     EXPECT_GT(early.flange_fraction, 0.0);
     EXPECT_NEAR(early.max_abs_y, whole.max_abs_y, o.early_rules.hunting_envelope_tol * whole.max_abs_y);
   }
+}
+
+// A point of the map above v_cr where the GPE suppresses hunting (204.5 m/s, 0.55 mm, from the
+// hunting state: the oscillation's stroboscopic steps fall from 5e-5 to 1.3e-5 m between the
+// window's halves): decided decaying 1 s into the window (steps below 0.05 mm, falling
+// steadily over the look back from 2 s on), not hunting like the
+// whole window, with the whole window's maxima, which a falling envelope reaches in the part
+// recorded before the decision (the same trajectory up to there).
+TEST(EarlyDecision, DecayingRunStopsEarlyWithTheWholeWindowsMaxima) {
+  Parameters p;
+  p.e_L = p.e_R = 1e-3 * 17 / 31;
+  p.beta = std::numbers::pi / 4;
+  const Model m = make_model(p, 20.0 + 220.0 * 26 / 31);
+  AttractorOptions o = map_run_options();
+  const AttractorResult whole = run_attractor(m, hunting_state(p), o);
+  o.early_decisions = true;
+  const AttractorResult early = run_attractor(m, hunting_state(p), o);
+  EXPECT_EQ(early.early, EarlyClass::decaying);
+  EXPECT_LT(early.t_end, 0.85 * (o.settle + o.window));
+  EXPECT_FALSE(whole.hunting);
+  EXPECT_FALSE(early.hunting);
+  EXPECT_EQ(early.max_abs_y, whole.max_abs_y);
+  EXPECT_EQ(early.max_YQ, whole.max_YQ);
+  EXPECT_EQ(early.max_SumY, whole.max_SumY);
+  EXPECT_EQ(early.wheel_lift, whole.wheel_lift);
+  EXPECT_EQ(early.flange_fraction > 0.0, whole.flange_fraction > 0.0);
 }
 
 // examples/stability_gpe_map.toml with the CLI's point runs (settle 3 s, window 2 s): 20-240

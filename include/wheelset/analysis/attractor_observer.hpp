@@ -34,7 +34,7 @@ class BasicAttractorObserver {
  public:
   BasicAttractorObserver(const Model& m, const AttractorOptions& o)
       : m_(&m), o_(&o), T_(rotation_period(m)), tw0_(o.settle), t_stop_(o.settle + o.window),
-        early_(T_, o.early_rules, hunting_decision_bounds(o)), envelope_(m.p.delta) {
+        early_(T_, o.early_rules, hunting_decision_bounds(o), decaying_decision_bounds(o)), envelope_(m.p.delta) {
     if constexpr (track) track_constants_ = make_track_constants(m.p);
     k_strobe_ = std::ceil(tw0_ / T_ - 1e-12);
     next_strobe_ = k_strobe_ * T_;
@@ -115,6 +115,19 @@ class BasicAttractorObserver {
     b.window = o.window;
     b.spread_min = 2.0 * o.hunting_spread;
     b.ratio_min = 1.0 - 0.5 * (1.0 - o.decay_ratio);
+    return b;
+  }
+
+  // What the decaying decision needs to keep the window's class and maxima (docs/model.md
+  // §20): a look back over one window, decisions from a quarter window into the window, and
+  // the late half's steps below half of hunting_spread and not above 1 / (1 + 2 (growth_ratio
+  // - 1)) times the early half's (twice the growth criterion (b) allows, the other way).
+  static DecayingDecisionBounds decaying_decision_bounds(const AttractorOptions& o) noexcept {
+    DecayingDecisionBounds b;
+    b.window = o.window;
+    b.earliest = o.settle + 0.25 * o.window;
+    b.spread_max = 0.5 * o.hunting_spread;
+    b.late_over_early_max = 1.0 / (1.0 + 2.0 * (o.growth_ratio - 1.0));
     return b;
   }
 

@@ -18,10 +18,16 @@
 //   with margins over the last window of the run (the cycles that began in it, in two
 //   halves): a stroboscopic step above spread_min in the late half, and the late half's
 //   largest peak at least ratio_min times the early half's.
+// - "decaying": an oscillation that is not hunting and decays too slowly for "decayed". At a
+//   stroboscopic point inside the observation window (a quarter window into it at least), the
+//   steps |y_k - y_(k-1)| of the last window, in four quarters, have non-increasing maxima, the
+//   late half's largest step is at most spread_max and at most late_over_early_max times the
+//   early half's: neither hunting criterion can then hold over the window (docs/model.md §20).
 // Derailment and blow-up already end a run at once.
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 namespace wheelset {
 
@@ -29,6 +35,7 @@ enum class EarlyClass {
   undecided,  // run on
   decayed,    // forced periodic response (or equilibrium) reached: not hunting
   hunting,    // settled hunting limit cycle: hunting
+  decaying,   // oscillation decaying steadily inside the window: not hunting
 };
 
 const char* to_string(EarlyClass c) noexcept;
@@ -48,9 +55,18 @@ struct EarlyDecisionRules {
   static constexpr std::size_t cycle_capacity = 64;
   // Hunting cycles recorded as the window after the decision [cycles].
   std::size_t hunting_record_cycles = 4;
-  // false: only the "decayed" decision.
+  // false: no "hunting" decision.
   bool decide_hunting = true;
+  // false: no "decaying" decision.
+  bool decide_decaying = true;
+  // Stroboscopic steps kept for the look back over one window (256: a 2 s window at rotation
+  // periods down to 7.8 ms, i.e. up to 360 m/s for the default wheel radius).
+  static constexpr std::size_t strobe_capacity = 256;
 };
+
+// The decisions that rules can take, in the order of docs/model.md §20 (the derailed and
+// blown-up stops are not among them: every run has those).
+std::vector<EarlyClass> early_decisions_in_use(const EarlyDecisionRules& rules);
 
 // What the hunting decision needs of the run's hunting criterion (AttractorOptions).
 struct HuntingDecisionBounds {
@@ -59,11 +75,20 @@ struct HuntingDecisionBounds {
   double ratio_min = 1.0;   // late half's peak / early half's peak, at least [-]
 };
 
+// What the decaying decision needs of the run's window and hunting criterion (AttractorOptions).
+struct DecayingDecisionBounds {
+  double window = 0.0;               // the observation window looked back over [s]; 0: never decided
+  double earliest = 0.0;             // no decision before this time [s]
+  double spread_max = 0.0;           // largest stroboscopic step the late half may show [m]
+  double late_over_early_max = 0.0;  // late half's largest step / early half's, at most [-]
+};
+
 class EarlyDecision {
  public:
   // period: the stroboscopic period T [s] (the wheel's rotation period).
-  EarlyDecision(double period, const EarlyDecisionRules& rules, const HuntingDecisionBounds& bounds = {}) noexcept
-      : period_(period), rules_(rules), bounds_(bounds) {}
+  EarlyDecision(double period, const EarlyDecisionRules& rules, const HuntingDecisionBounds& bounds = {},
+                const DecayingDecisionBounds& decaying = {}) noexcept
+      : period_(period), rules_(rules), bounds_(bounds), decaying_(decaying) {}
 
   // The time [s] of the next stroboscopic point the machine wants (0, T, 2T, ...).
   double next_strobe_time() const noexcept { return double(count_) * period_; }
@@ -83,10 +108,12 @@ class EarlyDecision {
  private:
   void close_cycle(double t) noexcept;
   bool settled_hunting(double t) const noexcept;
+  bool decaying_steadily(double t) const noexcept;
 
   double period_;
   EarlyDecisionRules rules_;
   HuntingDecisionBounds bounds_;
+  DecayingDecisionBounds decaying_;
   std::size_t count_ = 0;      // stroboscopic points seen
   std::size_t converged_ = 0;  // consecutive converged steps
   double last_y_ = 0.0;        // [m]
@@ -104,6 +131,8 @@ class EarlyDecision {
   Cycle open_;
   std::array<Cycle, EarlyDecisionRules::cycle_capacity> closed_{};
   std::size_t n_closed_ = 0;
+  // the stroboscopic steps, step k (from point k-1 to k) at k % strobe_capacity (a ring)
+  std::array<double, EarlyDecisionRules::strobe_capacity> steps_{};
 };
 
 }  // namespace wheelset
