@@ -505,6 +505,19 @@ TEST(ResultRoundTrip, SpeedMarksOfMapAndSweepSummaries) {
   const nlohmann::json j = read_json_file(file("map_summary.json"));
   EXPECT_TRUE(same(j.at("grid").at("gpe_to").get<double>(), denormal));
   EXPECT_FALSE(j.contains("threads"));
+  // early decisions off (the default of AttractorOptions): the file as before they existed
+  EXPECT_FALSE(j.contains("early_decisions"));
+}
+
+// summary.json of a map names the early decisions its runs were stopped by (docs/model.md §20).
+TEST(ResultRoundTrip, MapSummaryNamesTheEarlyDecisions) {
+  MapSummary m;
+  m.options.speeds = {20.0}, m.options.gpes = {0.0};
+  m.options.attractor.early_decisions = true;
+  m.options.attractor.early_rules.decide_hunting = false;
+  write_map_summary_json(file("map_summary_early.json"), m);
+  const nlohmann::json j = read_json_file(file("map_summary_early.json"));
+  EXPECT_EQ(j.at("early_decisions"), nlohmann::json::parse(R"(["decayed", "decaying"])"));
 }
 
 
