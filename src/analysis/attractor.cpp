@@ -75,7 +75,7 @@ AttractorResult BasicAttractorObserver<Vec>::finish(const State& x0, const Vec& 
               (r.spread_late > std::max(o.growth_floor, o.growth_floor_relative * r.max_abs_y_late) &&
                r.spread_late > o.growth_ratio * r.spread_early);
   if (r.derailed) r.hunting = true;  // the motion left the track: certainly not a decaying one
-  // decided: the periodic response or a settled hunting cycle was reached (docs/model.md §20)
+  // decided: periodic response, settled hunting cycle or steady decay (docs/model.md §20)
   if (decided) r.hunting = r.early == EarlyClass::hunting;
   return r;
 }

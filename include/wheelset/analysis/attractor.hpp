@@ -60,7 +60,7 @@ struct AttractorResult {
   bool blow_up = false;            // non-finite state or integrator failure
   bool stopped = false;            // ended early by AttractorOptions::stop
   // Ended by an early decision (docs/model.md §20): the statistics below then cover the
-  // recorded part of the window, at least one rotation period of the periodic response.
+  // recorded part of the window (a period, 4 hunting cycles, or up to a decaying decision).
   EarlyClass early = EarlyClass::undecided;
   double window_recorded = 0.0;    // length of the window the statistics cover [s]
   // over the observation window:
