@@ -22,7 +22,7 @@ namespace {
 struct Lane {
   Lane(const Model& m, const State& start, const AttractorOptions& o, std::size_t job_index)
       : job(job_index), x0(start), sys(m), x(start), opt(integrate::adaptive_options(o.flow)), run(dp, sys, x, opt),
-        observer(m, o), angle(m.Omega, m.p.sigma_L) {
+        observer(m, o) {
     run.start(0.0, observer.t_end());
   }
   std::size_t job;
@@ -33,7 +33,6 @@ struct Lane {
   integrate::AdaptiveOptions opt;
   integrate::AdaptiveRun<State, WheelsetSystem> run;
   AttractorObserver observer;
-  WheelAngle angle;  // the wheel angle's sin/cos at the stage times, as sys computes them
 };
 
 // The trial step of column i into lane l's stepper, as if try_step had computed it.
@@ -120,7 +119,7 @@ void run_attractor_queue_in_lanes(AttractorRunQueue& queue, const AttractorOptio
       if (!lane[i]) continue;
       Lane& l = *lane[i];
       lanes::set_lane_step(batch, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys.branch(),
-                           l.sys.model().p.delta, l.angle);
+                           l.sys.model().p.delta);
       any = true;
     }
     if (!any) return;

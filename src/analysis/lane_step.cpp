@@ -12,9 +12,11 @@
 #include <cpuid.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <iterator>
 
 #include "wheelset/analysis/lane_step.hpp"
+#include "wheelset/model/wheel_angle.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace wheelset::lanes {
@@ -43,6 +45,35 @@ HWY_INLINE V sin_yaw(V psi) {
   return hn::Load(d, s);
 }
 
+// sin and cos of each lane's wheel angle at times t: WheelAngle::sincos's operations in its
+// order (model/wheel_angle.hpp), with the grid point's sin/cos from the lane's cached cell.
+HWY_INLINE void wheel_angle(const LaneConstants& c, LaneAngleCells& cells, std::size_t base, V t, V& s, V& co) {
+  const D d;
+  const V theta = hn::Add(hn::Mul(load(c.Omega, base), t), load(c.phase, base));
+  const V q = hn::Mul(theta, hn::Set(d, WheelAngle::inv_cell));
+  const V half = hn::IfThenElse(hn::Ge(q, hn::Zero(d)), hn::Set(d, 0.5), hn::Set(d, -0.5));
+  // WheelAngle rounds through an integer cast, which never gives -0: + 0 turns Trunc's -0 to +0
+  const V k = hn::Add(hn::Trunc(hn::Add(q, half)), hn::Zero(d));
+  if (!hn::AllTrue(d, hn::Eq(k, load(cells.k, base)))) {
+    alignas(64) double k_lane[max_lanes];
+    hn::Store(k, d, k_lane);
+    for (std::size_t i = 0; i < hn::Lanes(d); ++i)
+      if (k_lane[i] != cells.k[base + i]) cells.refresh(base + i, k_lane[i]);
+  }
+  const V sa = load(cells.sin_a, base), ca = load(cells.cos_a, base);
+  const V dd = hn::Sub(theta, load(cells.a, base));
+  const V d2 = hn::Mul(dd, dd);
+  auto horner = [&](V p, std::initializer_list<double> coefficients) {
+    for (double a : coefficients) p = hn::Add(hn::Set(d, a), hn::Mul(d2, p));
+    return p;
+  };
+  const V sd = hn::Mul(dd, horner(hn::Set(d, -1.0 / 39916800), {1.0 / 362880, -1.0 / 5040, 1.0 / 120, -1.0 / 6, 1.0}));
+  const V cd = horner(hn::Set(d, 1.0 / 479001600),
+                      {-1.0 / 3628800, 1.0 / 40320, -1.0 / 720, 1.0 / 24, -0.5, 1.0});
+  s = hn::Add(hn::Mul(sa, cd), hn::Mul(ca, sd));
+  co = hn::Sub(hn::Mul(ca, cd), hn::Mul(sa, sd));
+}
+
 // Creep force of one wheel, creep_force() of contact/creep_force.hpp: (Fx, Fy) [N].
 HWY_INLINE void creep_force(const LaneConstants& c, std::size_t base, V xi_x, V xi_y, V N, V& Fx, V& Fy) {
   const D d;
@@ -64,10 +95,10 @@ HWY_INLINE void creep_force(const LaneConstants& c, std::size_t base, V xi_x, V 
 }
 
 // WheelsetSystem's right-hand side on the paper's path (equations_of_motion.hpp,
-// evaluate_forces_on<ContactPath::paper> and accelerations_on) at stage `stage`.
-HWY_INLINE void rhs(const LaneConstants& c, const LaneBatch& b, std::size_t base, int stage, const V x[n_state],
+// evaluate_forces_on<ContactPath::paper> and accelerations_on) at a stage whose wheel angle
+// has sine s_th and cosine c_th.
+HWY_INLINE void rhs(const LaneConstants& c, const LaneBatch& b, std::size_t base, V s_th, V c_th, const V x[n_state],
                     V f[n_state]) {
-  const V s_th = load(b.sin_th[stage], base), c_th = load(b.cos_th[stage], base);
   const V cos_beta = load(c.cos_beta, base), sin_beta = load(c.sin_beta, base);
   const V sin_v[2] = {s_th, hn::Add(hn::Mul(s_th, cos_beta), hn::Mul(c_th, sin_beta))};
   const V cos_v[2] = {c_th, hn::Sub(hn::Mul(c_th, cos_beta), hn::Mul(s_th, sin_beta))};
@@ -133,7 +164,10 @@ HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t
   constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
   constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                    e6 = 22.0 / 525, e7 = -1.0 / 40;
-  const V h = load(b.h, base);
+  const V h = load(b.h, base), t0 = load(b.t0, base);
+  // the wheel angle at try_step's stage time t0 + c_i h (stages 6 and 7: t0 + h)
+  V s_th, c_th;
+  auto angle_at = [&](double c_i) { wheel_angle(c, b.cells, base, hn::Add(t0, hn::Mul(hn::Set(d, c_i), h)), s_th, c_th); };
   // try_step's first stage is x0 + (h * a21) * k1: the product of the scalars comes first
   const V h_a21 = hn::Mul(h, hn::Set(d, 1.0 / 5));
   V x0[n_state], k[8][n_state], tmp[n_state];
@@ -142,21 +176,26 @@ HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t
     k[1][i] = load(b.k[1][i], base);
     tmp[i] = hn::Add(x0[i], hn::Mul(h_a21, k[1][i]));
   }
-  rhs(c, b, base, 2, tmp, k[2]);
+  angle_at(1.0 / 5);
+  rhs(c, b, base, s_th, c_th, tmp, k[2]);
   for (int i = 0; i < n_state; ++i) tmp[i] = combine<2>(x0[i], h, {a31, a32}, {k[1][i], k[2][i]});
-  rhs(c, b, base, 3, tmp, k[3]);
+  angle_at(3.0 / 10);
+  rhs(c, b, base, s_th, c_th, tmp, k[3]);
   for (int i = 0; i < n_state; ++i) tmp[i] = combine<3>(x0[i], h, {a41, a42, a43}, {k[1][i], k[2][i], k[3][i]});
-  rhs(c, b, base, 4, tmp, k[4]);
+  angle_at(4.0 / 5);
+  rhs(c, b, base, s_th, c_th, tmp, k[4]);
   for (int i = 0; i < n_state; ++i)
     tmp[i] = combine<4>(x0[i], h, {a51, a52, a53, a54}, {k[1][i], k[2][i], k[3][i], k[4][i]});
-  rhs(c, b, base, 5, tmp, k[5]);
+  angle_at(8.0 / 9);
+  rhs(c, b, base, s_th, c_th, tmp, k[5]);
   for (int i = 0; i < n_state; ++i)
     tmp[i] = combine<5>(x0[i], h, {a61, a62, a63, a64, a65}, {k[1][i], k[2][i], k[3][i], k[4][i], k[5][i]});
-  rhs(c, b, base, 6, tmp, k[6]);
+  wheel_angle(c, b.cells, base, hn::Add(t0, h), s_th, c_th);
+  rhs(c, b, base, s_th, c_th, tmp, k[6]);
   V x1[n_state];
   for (int i = 0; i < n_state; ++i)
     x1[i] = combine<5>(x0[i], h, {b1, b3, b4, b5, b6}, {k[1][i], k[3][i], k[4][i], k[5][i], k[6][i]});
-  rhs(c, b, base, 7, x1, k[7]);
+  rhs(c, b, base, s_th, c_th, x1, k[7]);  // at stage 6's time
   for (int i = 0; i < n_state; ++i) {
     const double e[] = {e1, e3, e4, e5, e6, e7};
     const V ks[] = {k[1][i], k[3][i], k[4][i], k[5][i], k[6][i], k[7][i]};
@@ -270,16 +309,19 @@ void force_target(std::int64_t target) { forced = (supported_targets() & target)
 
 const char* target_name(std::int64_t target) { return hwy::TargetName(target); }
 
+void LaneAngleCells::refresh(std::size_t lane, double cell_k) noexcept {
+  k[lane] = cell_k;
+  WheelAngle::grid_point(cell_k, a[lane], sin_a[lane], cos_a[lane]);
+}
+
 void set_lane_step(LaneBatch& b, int lane, const State& x0, const State& k1, double t0, double h,
-                   FlangeBranch branch, double delta, WheelAngle& angle) {
-  // stage times t0 + c_i h of DormandPrince54::try_step (stages 2..7)
-  constexpr double c[8] = {0.0, 0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
+                   FlangeBranch branch, double delta) {
+  b.t0[lane] = t0;
   b.h[lane] = h;
   for (int r = 0; r < n_state; ++r) {
     b.x0[r][lane] = x0[r];
     b.k[1][r][lane] = k1[r];
   }
-  for (int s = 2; s <= 7; ++s) angle.sincos(t0 + c[s] * h, b.sin_th[s][lane], b.cos_th[s][lane]);
   b.flange_on[lane] = branch == FlangeBranch::Free ? 0.0 : 1.0;
   b.flange_offset[lane] = branch == FlangeBranch::Left ? delta : (branch == FlangeBranch::Right ? -delta : 0.0);
 }
@@ -314,6 +356,8 @@ void set_lane_model(LaneConstants& c, int lane, const Model& m) {
   c.yaw_damping[lane] = m.yaw_damping;
   c.inv_m[lane] = m.inv_m;
   c.inv_I[lane] = m.inv_I;
+  c.Omega[lane] = m.Omega;
+  c.phase[lane] = m.p.sigma_L;
 }
 
 }  // namespace wheelset::lanes

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstdio>
 #include <cstdint>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "wheelset/analysis/stability_map.hpp"
 #include "wheelset/integrate/dispatch.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
+#include "wheelset/model/wheel_angle.hpp"
 #include "wheelset/results/map_csv.hpp"
 
 namespace wheelset {
@@ -98,38 +100,54 @@ TEST(AttractorLanes, TrialStepEqualsScalarOnEveryTarget) {
   const auto all = targets();
   ASSERT_FALSE(all.empty());
   for (std::int64_t target : all) std::printf("Highway target: %s\n", lanes::target_name(target));
+  // Three trial steps on one batch: the lanes' cached wheel-angle cells are hit, missed in
+  // the middle of a step (a stage in the next grid cell) and missed going back in time (a
+  // retried step), as in a run.
+  const double starts[] = {0.0, 1.0, -2.0};  // t0 + starts[n] h
+  bool crossed = false;
+  for (int i = 0; i < lanes::max_lanes; ++i)
+    for (double n : starts) {
+      const Case& c = cases[i];
+      const auto cell = [&](double t) {
+        return std::lround((models[i].Omega * t + models[i].p.sigma_L) * WheelAngle::inv_cell);
+      };
+      crossed = crossed || cell(c.t0 + n * c.h + 0.2 * c.h) != cell(c.t0 + n * c.h + c.h);
+    }
+  EXPECT_TRUE(crossed);
   for (std::int64_t target : all) {
     ForcedTarget forced(target);
     lanes::LaneConstants consts{};
     lanes::LaneBatch batch{};
     batch.lanes = lanes::max_lanes;
-    std::vector<integrate::DormandPrince54<State>> scalar(cases.size());
-    std::vector<State> x1(cases.size()), err(cases.size());
-    for (int i = 0; i < lanes::max_lanes; ++i) {
-      const Case& c = cases[i];
-      WheelsetSystem sys(models[i]);
-      const int left = c.branch == FlangeBranch::Left ? 1 : -1, right = c.branch == FlangeBranch::Right ? -1 : 1;
-      sys.set_region({left, right});
-      ASSERT_EQ(sys.branch(), c.branch);
-      scalar[i].init(sys, c.x, c.t0);
-      lanes::set_lane_model(consts, i, models[i]);
-      WheelAngle angle(models[i].Omega, models[i].p.sigma_L);
-      lanes::set_lane_step(batch, i, c.x, scalar[i].derivative_begin(), c.t0, c.h, c.branch, models[i].p.delta, angle);
-      scalar[i].try_step(sys, c.x, c.t0, c.h, x1[i], err[i]);
-    }
-    lanes::try_steps(consts, batch);
     const std::string name = lanes::target_name(target);
-    for (int i = 0; i < lanes::max_lanes; ++i) {
-      State lx1, lerr;
-      for (int r = 0; r < state_size; ++r) {
-        lx1[r] = batch.x1[r][i];
-        lerr[r] = batch.err[r][i];
+    for (int i = 0; i < lanes::max_lanes; ++i) lanes::set_lane_model(consts, i, models[i]);
+    for (double n : starts) {
+      std::vector<integrate::DormandPrince54<State>> scalar(cases.size());
+      std::vector<State> x1(cases.size()), err(cases.size());
+      for (int i = 0; i < lanes::max_lanes; ++i) {
+        const Case& c = cases[i];
+        WheelsetSystem sys(models[i]);
+        const int left = c.branch == FlangeBranch::Left ? 1 : -1, right = c.branch == FlangeBranch::Right ? -1 : 1;
+        sys.set_region({left, right});
+        ASSERT_EQ(sys.branch(), c.branch);
+        const double t0 = c.t0 + n * c.h;
+        scalar[i].init(sys, c.x, t0);
+        lanes::set_lane_step(batch, i, c.x, scalar[i].derivative_begin(), t0, c.h, c.branch, models[i].p.delta);
+        scalar[i].try_step(sys, c.x, t0, c.h, x1[i], err[i]);
       }
-      expect_same_bits(lx1, x1[i], name + " x1, lane " + std::to_string(i));
-      expect_same_bits(lerr, err[i], name + " err, lane " + std::to_string(i));
-      State k7;
-      for (int r = 0; r < state_size; ++r) k7[r] = batch.k[7][r][i];
-      expect_same_bits(k7, scalar[i].derivative_end(), name + " k7, lane " + std::to_string(i));
+      lanes::try_steps(consts, batch);
+      for (int i = 0; i < lanes::max_lanes; ++i) {
+        const std::string lane = name + ", trial from t0 + " + std::to_string(n) + " h, lane " + std::to_string(i);
+        State lx1, lerr, k7;
+        for (int r = 0; r < state_size; ++r) {
+          lx1[r] = batch.x1[r][i];
+          lerr[r] = batch.err[r][i];
+          k7[r] = batch.k[7][r][i];
+        }
+        expect_same_bits(lx1, x1[i], lane + " x1");
+        expect_same_bits(lerr, err[i], lane + " err");
+        expect_same_bits(k7, scalar[i].derivative_end(), lane + " k7");
+      }
     }
   }
 }

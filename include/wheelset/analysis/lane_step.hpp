@@ -8,11 +8,12 @@
 // stages equal the scalar path's bit for bit (docs/performance.md, "SIMD lanes").
 // Inputs and outputs are structures of arrays, lane index last.
 
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "wheelset/model/contact/flange_force.hpp"
 #include "wheelset/model/state.hpp"
-#include "wheelset/model/wheel_angle.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset::lanes {
@@ -34,21 +35,39 @@ struct LaneConstants {
   alignas(64) double neg_k0[max_lanes];
   alignas(64) double neg_two_s_x[max_lanes], two_k_x[max_lanes], neg_two_s_y[max_lanes], two_k_y[max_lanes];
   alignas(64) double neg_yaw_stiffness[max_lanes], yaw_damping[max_lanes], inv_m[max_lanes], inv_I[max_lanes];
+  alignas(64) double Omega[max_lanes], phase[max_lanes];  // the wheel angle Omega t + phase [rad/s], [rad]
 };
 
 // Copies the constants of model m into lane `lane`.
 void set_lane_model(LaneConstants& c, int lane, const Model& m);
 
-// One trial step per lane: from x0 at t0 with step h, first stage k[1] given; the sines and
-// cosines of the left mass angle at the stage times t0 + c_i h (stages 2..7, as
-// WheelsetSystem's WheelAngle gives them) and the locked flange branch of each lane.
+// The grid cell of each lane's wheel angle last used and its sin/cos (WheelAngle's cache,
+// model/wheel_angle.hpp): sin/cos(k 2 pi/16) depend on k only, so the cache never goes stale,
+// whichever run a lane holds; a lane whose stage falls into another cell recomputes it.
+struct LaneAngleCells {
+  alignas(64) double k[max_lanes];  // grid index (NaN: none yet)
+  alignas(64) double a[max_lanes], sin_a[max_lanes], cos_a[max_lanes];  // a = k 2 pi/16 [rad]
+  LaneAngleCells() noexcept {
+    for (int i = 0; i < max_lanes; ++i) {
+      k[i] = std::numeric_limits<double>::quiet_NaN();
+      a[i] = sin_a[i] = 0.0;
+      cos_a[i] = 1.0;
+    }
+  }
+  void refresh(std::size_t lane, double cell_k) noexcept;  // makes k[lane] = cell_k
+};
+
+// One trial step per lane: from x0 at t0 with step h, first stage k[1] given, on the locked
+// flange branch of each lane. The sines and cosines of the left mass angle at the stage times
+// t0 + c_i h (stages 2..7) are computed in the vectors with WheelAngle's operations.
 // Writes stages k[2..7], the 5th-order result x1 and the error estimate err.
 struct LaneBatch {
   int lanes = 0;  // lanes in use, 1..max_lanes
+  alignas(64) double t0[max_lanes];
   alignas(64) double h[max_lanes];
   alignas(64) double x0[n_state][max_lanes];
   alignas(64) double k[8][n_state][max_lanes];  // k[1] .. k[7]; k[0] unused
-  alignas(64) double sin_th[8][max_lanes], cos_th[8][max_lanes];  // per stage 2..7
+  LaneAngleCells cells;
   alignas(64) double flange_offset[max_lanes];  // delta on the left branch, -delta on the right [m]
   alignas(64) double flange_on[max_lanes];      // 1: a flange branch, 0: free
   alignas(64) double x1[n_state][max_lanes];
@@ -58,10 +77,9 @@ struct LaneBatch {
 void try_steps(const LaneConstants& c, LaneBatch& b);
 
 // The inputs of lane `lane`: the trial step (x0, t0 [s], h [s]) with first stage k1, on the
-// flange branch `branch` (clearance delta [m]); the wheel angle's sin/cos at the stage times
-// come from `angle` (the run's WheelAngle: WheelsetSystem computes them so).
+// flange branch `branch` (clearance delta [m]).
 void set_lane_step(LaneBatch& b, int lane, const State& x0, const State& k1, double t0, double h,
-                   FlangeBranch branch, double delta, WheelAngle& angle);
+                   FlangeBranch branch, double delta);
 
 // Doubles per vector of the target the dispatcher chose (1 on the scalar target).
 int vector_lanes();

@@ -15,7 +15,18 @@ namespace wheelset {
 
 class WheelAngle {
  public:
+  static constexpr double cell = 2.0 * std::numbers::pi / 16.0;      // grid spacing [rad]
+  static constexpr double inv_cell = 16.0 / (2.0 * std::numbers::pi);  // [1/rad]
+
   explicit WheelAngle(double Omega = 0.0, double phase = 0.0) noexcept : Omega_(Omega), phase_(phase) {}
+
+  // The grid point a = k cell of index k and its sin/cos from the library (also the SIMD
+  // lanes' cache, analysis/lane_step.cpp, so both take them from one place).
+  static void grid_point(double k, double& a, double& sin_a, double& cos_a) noexcept {
+    a = k * cell;
+    sin_a = std::sin(a);
+    cos_a = std::cos(a);
+  }
 
   void sincos(double t, double& s, double& c) noexcept {
     // the last two stages of a Dormand-Prince step (and the next step's first, FSAL) are
@@ -25,17 +36,13 @@ class WheelAngle {
       c = c_;
       return;
     }
-    constexpr double cell = 2.0 * std::numbers::pi / 16.0;
-    constexpr double inv_cell = 16.0 / (2.0 * std::numbers::pi);
     const double theta = Omega_ * t + phase_;
     // nearest grid index; a cast instead of nearbyint() keeps it inline (|theta| < 2^62)
     const double q = theta * inv_cell;
     const double kf = static_cast<double>(static_cast<long long>(q + (q >= 0.0 ? 0.5 : -0.5)));
     if (kf != k_) {
       k_ = kf;
-      a_ = kf * cell;
-      sa_ = std::sin(a_);
-      ca_ = std::cos(a_);
+      grid_point(kf, a_, sa_, ca_);
     }
     const double d = theta - a_;  // exact (Sterbenz) for |theta| >= cell/2
     const double d2 = d * d;
