@@ -116,7 +116,10 @@ void run_attractor_queue_in_lanes(AttractorRunQueue& queue, const AttractorOptio
     bool any = false;
     for (int i = 0; i < slots; ++i) {
       if (!lane[i]) refill(i);
-      if (!lane[i]) continue;
+      if (!lane[i]) {
+        lanes::park_lane(batch, i);
+        continue;
+      }
       Lane& l = *lane[i];
       lanes::set_lane_step(batch, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys.branch(),
                            l.sys.model().p.delta);

@@ -81,6 +81,11 @@ void try_steps(const LaneConstants& c, LaneBatch& b);
 void set_lane_step(LaneBatch& b, int lane, const State& x0, const State& k1, double t0, double h,
                    FlangeBranch branch, double delta);
 
+// Lane `lane` holds no run: its column keeps its last state and takes steps of size 0, so
+// its stage times stay in one grid cell of the wheel angle (a column left with a step that
+// crosses a cell would recompute a grid point's sin/cos at two stages of every trial).
+inline void park_lane(LaneBatch& b, int lane) noexcept { b.h[lane] = 0.0; }
+
 // Doubles per vector of the target the dispatcher chose (1 on the scalar target).
 int vector_lanes();
 
