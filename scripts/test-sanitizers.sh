@@ -20,6 +20,8 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # a consumer project), reference.selftest (the Python reference checked against itself), the
 # report checks (Python and chromium reading the sanitized `paper --quick` output, which
 # report.paper_quick has already produced under the sanitizers) and the architecture checks
-# (scripts reading the sources).
+# (scripts reading the sources). Also sweeps.interrupt.map: a map killed and resumed through
+# the Python driver, 111 s under the sanitizers against 6 s without; the same interrupt and
+# resume code runs instrumented in CliInterrupt.MapKeepsTheFinishedPoints (1.2 s).
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" \
-      -E '^(install\.|reference\.selftest$|report\.(html|chromium|contact_table)$|architecture\.)' "$@"
+      -E '^(install\.|reference\.selftest$|report\.(html|chromium|contact_table)$|architecture\.|sweeps\.interrupt\.map$)' "$@"
