@@ -52,8 +52,14 @@ void warn_keys_ignored_by_attractor_runs(const Scenario& s, const std::string& c
                                          const std::string& duration_from, const std::string& initial_from,
                                          bool track_model_runs) {
   std::vector<IgnoredKeys> groups = keys_ignored_by_grid_commands("--speeds", duration_from, initial_from);
-  groups.push_back({{"integrator.method", "integrator.dt", "integrator.adaptive", "integrator.locate_events"},
-                    "the runs use dopri5 with [integrator] rtol, atol and max_step"});
+  // a key set to what the runs use anyway (method = "dopri5", adaptive = true, ...) is not ignored
+  const IntegratorSettings& in = s.integrator;
+  std::vector<std::string> integrator_keys;
+  if (in.method != Method::DormandPrince) integrator_keys.push_back("integrator.method");
+  if (in.dt_given) integrator_keys.push_back("integrator.dt");
+  if (!in.adaptive) integrator_keys.push_back("integrator.adaptive");
+  if (!in.locate_events) integrator_keys.push_back("integrator.locate_events");
+  groups.push_back({integrator_keys, "the runs use dopri5 with [integrator] rtol, atol and max_step"});
   // `run`, the sweeps and the vertical modes of `stability` have the track model (docs/model.md §17)
   if (s.parameters.vertical.model == VerticalModel::Track && !track_model_runs)
     groups.push_back({{"model.vertical", "vertical.*"},

@@ -243,6 +243,24 @@ TEST(Cli, ToleranceWritesTheDocumentedFiles) {
   EXPECT_NE(read(d / "mc" / "mc_probability.csv").find("wilson_lo"), std::string::npos);
 }
 
+// The attractor runs of `map` use dopri5 with the scenario's tolerances: an [integrator] key
+// is named as ignored only when its value is not what the runs use.
+TEST(Cli, MapNamesOnlyTheIntegratorKeysItOverrides) {
+  const fs::path d = scratch("map_ignored_keys");
+  const std::string runs = " --speeds 50:60:2 --gpe \"0 mm:0.2 mm:2\" --settle 0.2s --window 0.2s --no-progress --quiet";
+  const auto scenario = [&](const std::string& integrator) {
+    return write(d, "[integrator]\n" + integrator + "rtol = 1e-8\n").string();
+  };
+  Result r = run("map " + scenario("method = \"dopri5\"\nadaptive = true\nlocate_events = true\n") + runs +
+                 " --out " + (d / "same").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(r.output.find("ignoring [integrator]"), std::string::npos) << r.output;
+  r = run("map " + scenario("method = \"rk4\"\ndt = \"1 ms\"\n") + runs + " --out " + (d / "other").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("ignoring [integrator] dt, [integrator] method (the runs use dopri5"), std::string::npos)
+      << r.output;
+}
+
 TEST(Cli, ToleranceBadOptionsAreOneLineAndWriteNothing) {
   const std::string scenario = std::string(WHEELSET_SOURCE_DIR) + "/examples/stability_gpe_map.toml";
   struct Case { const char* name; const char* options; const char* expected; };
