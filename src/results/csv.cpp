@@ -61,11 +61,20 @@ std::string csv_header(const std::vector<std::string>& columns) {
 }
 
 namespace {
-constexpr std::size_t writer_buffer_size = std::size_t{1} << 20;  // [characters]
+// 64 KiB, the size of the file's stdio buffer: a buffer that stays in the L2 cache and whose
+// pages are touched once, then reused. A 1 MiB buffer cost the writer's thread of a 20,001-row
+// run 3.3 ms more CPU (7.2 against 3.9 ms), most of it first-touch page faults, which are
+// expensive on the project's VM (docs/performance.md "Output").
+constexpr std::size_t writer_buffer_size = std::size_t{1} << 16;  // [characters]
 }  // namespace
 
 CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns, const std::vector<std::string>& comments)
-    : file_(path), columns_(std::move(columns)), buffer_(new char[writer_buffer_size]), last_(columns_.size()) {
+    : file_(path),
+      columns_(std::move(columns)),
+      // a row of numbers always fits (write_numbers reserves number_chars + 1 per value)
+      buffer_size_(std::max(writer_buffer_size, columns_.size() * (number_chars + 1))),
+      buffer_(new char[buffer_size_]),
+      last_(columns_.size()) {
   std::string head;
   for (const std::string& c : comments) head += "# " + c + "\n";
   head += csv_header(columns_) + "\n";
@@ -78,18 +87,26 @@ void CsvWriter::check_fields(std::size_t n) const {
                                 std::to_string(columns_.size()) + " columns");
 }
 
+void CsvWriter::flush_buffer() {
+  file_.write(std::string_view(buffer_.get(), used_));
+  used_ = 0;
+}
+
 char* CsvWriter::reserve(std::size_t n) {
-  if (used_ + n > writer_buffer_size) {
-    file_.write(std::string_view(buffer_.get(), used_));
-    used_ = 0;
-  }
-  if (n > writer_buffer_size) throw std::invalid_argument(file_.path() + ": a CSV row longer than the buffer");
+  if (used_ + n > buffer_size_) flush_buffer();
   return buffer_.get() + used_;
 }
 
 void CsvWriter::write(const CsvRow& row) {
   check_fields(row.fields());
   const std::string& line = row.line();
+  if (line.size() + 1 > buffer_size_) {  // a line longer than the buffer goes to the file as it is
+    flush_buffer();
+    file_.write(line);
+    file_.write("\n");
+    ++rows_;
+    return;
+  }
   char* out = reserve(line.size() + 1);
   out = std::copy(line.begin(), line.end(), out);
   *out++ = '\n';
@@ -119,8 +136,7 @@ void CsvWriter::write_numbers(std::span<const double> values) {
 }
 
 void CsvWriter::commit() {
-  file_.write(std::string_view(buffer_.get(), used_));
-  used_ = 0;
+  flush_buffer();
   file_.commit();
 }
 

@@ -54,7 +54,7 @@ std::vector<std::string> data_lines(const std::string& path, const std::vector<s
 TEST(Csv, NumberRowsAreCsvRowTextAcrossBufferRefills) {
   // rows of numbers go straight into the writer's buffer; they must read as CsvRow's text,
   // stay in order with rows of other kinds, and survive the buffer being handed over
-  // (2e5 rows of the longest numbers are several buffers of 1 MiB)
+  // (2e5 rows of the longest numbers are many buffers of 64 KiB)
   const std::string p = file("numbers.csv");
   std::vector<double> values(std::begin(edge), std::end(edge));
   for (double v : {0.0, -0.0, 66670.0, 0.001, -2.2250738585072014e-308}) values.push_back(v);
@@ -74,6 +74,40 @@ TEST(Csv, NumberRowsAreCsvRowTextAcrossBufferRefills) {
   const std::vector<std::string> lines = data_lines(p, columns);
   ASSERT_EQ(lines.size(), static_cast<std::size_t>(rows));
   for (std::size_t i = 0; i < lines.size(); ++i) ASSERT_EQ(lines[i], expected.line()) << "row " << i;
+}
+
+TEST(Csv, RowsLongerThanTheBufferAreWrittenWhole) {
+  // the writer's buffer is 64 KiB: a row of 3000 numbers (up to 99 kB) and a row of 4000
+  // words of 20 characters (84 kB) must still be whole lines, in order, between short rows
+  const std::vector<std::string> wide = numbered_columns(3000);
+  std::vector<double> values(wide.size());
+  for (std::size_t i = 0; i < values.size(); ++i) values[i] = edge[i % std::size(edge)] * (1.0 + 1e-15 * double(i));
+  CsvRow numbers;
+  for (double v : values) numbers.number(v);
+  const std::string p = file("wide.csv");
+  {
+    CsvWriter w(p, wide);
+    for (int i = 0; i < 3; ++i) w.write_numbers(values);
+    w.commit();
+  }
+  const std::vector<std::string> lines = data_lines(p, wide);
+  ASSERT_EQ(lines.size(), 3u);
+  for (const std::string& line : lines) EXPECT_EQ(line, numbers.line());
+
+  const std::vector<std::string> columns = numbered_columns(4000);
+  CsvRow words, short_row;
+  for (std::size_t i = 0; i < columns.size(); ++i) words.text("abcdefghijklmnopqrs" + std::to_string(i % 10));
+  for (std::size_t i = 0; i < columns.size(); ++i) short_row.flag(i % 2 == 0);
+  const std::string q = file("long_words.csv");
+  {
+    CsvWriter w(q, columns);
+    for (int i = 0; i < 40; ++i) w.write(i % 4 == 1 ? words : short_row);
+    w.commit();
+  }
+  const std::vector<std::string> word_lines = data_lines(q, columns);
+  ASSERT_EQ(word_lines.size(), 40u);
+  for (std::size_t i = 0; i < word_lines.size(); ++i)
+    ASSERT_EQ(word_lines[i], i % 4 == 1 ? words.line() : short_row.line()) << "row " << i;
 }
 
 TEST(Csv, RepeatedAndChangedNumbersAreCsvRowText) {
@@ -227,7 +261,7 @@ TEST(BackgroundCsv, NoFileWithoutCommit) {
 }
 
 TEST(BackgroundCsv, AWriteErrorOnTheThreadReachesTheCaller) {
-  // a file size limit of 64 kB makes the thread's first write of a full 1 MiB buffer fail
+  // a file size limit of 64 kB makes one of the thread's writes of a full buffer fail
   // (EFBIG; SIGXFSZ ignored), and commit must say so and leave no file
   const std::string p = file("too_large.csv");
   fs::remove(p);

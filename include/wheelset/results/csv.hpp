@@ -58,12 +58,15 @@ class CsvWriter {
   void check_fields(std::size_t n) const;
 
  private:
-  // Makes room for n more characters, handing the buffer to the file when it would overflow.
+  // Makes room for n more characters (at most buffer_size_), handing the buffer to the file
+  // when it would overflow.
   char* reserve(std::size_t n);
+  void flush_buffer();  // hands the buffer's rows to the file
   AtomicFile file_;
   std::vector<std::string> columns_;
   long rows_ = 0;
   // Rows not yet handed to the file: one large fwrite per buffer instead of two per row.
+  std::size_t buffer_size_;  // [characters]
   std::unique_ptr<char[]> buffer_;
   std::size_t used_ = 0;
   // The last number of each column written by write_numbers and its text: the same bits
