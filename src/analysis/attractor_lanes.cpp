@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <optional>
 
 #include "wheelset/analysis/attractor_observer.hpp"
@@ -35,15 +36,27 @@ struct Lane {
   AttractorObserver observer;
 };
 
-// The trial step of column i into lane l's stepper, as if try_step had computed it.
+// Column i of rows (one state vector of the batch) into out, two components per 16-byte
+// store: the stepper reads the state 16 bytes at a time right after, and a load that spans
+// two 8-byte stores still in flight is not forwarded from them but waits for both (that
+// stall was 45 % of this copy, perf on AVX-512).
+using Pair = double __attribute__((vector_size(16)));
+static_assert(lanes::n_state % 2 == 0);
+void copy_column(const double (&rows)[lanes::n_state][lanes::max_lanes], int i, State& out) {
+  for (int r = 0; r < lanes::n_state; r += 2) {
+    const Pair p = {rows[r][i], rows[r + 1][i]};
+    std::memcpy(out.data() + r, &p, sizeof p);
+  }
+}
+
+// The accepted trial step of column i into lane l's stepper, as if try_step had computed
+// it, with what is read after it: x1, and the stages of the dense output (k1, k3..k7) and
+// of the next step (k7). Stage 2 and the error estimate are not read again (the error norm
+// came with the batch; an event's retaken step is the stepper's own try_step).
 void scatter(const lanes::LaneBatch& b, int i, Lane& l) {
   State& x1 = l.run.trial_end();
-  State& err = l.run.trial_error();
-  for (int r = 0; r < lanes::n_state; ++r) {
-    for (int s = 2; s <= 7; ++s) l.dp.stage(s)[r] = b.k[s][r][i];
-    x1[r] = b.x1[r][i];
-    err[r] = b.err[r][i];
-  }
+  copy_column(b.x1, i, x1);
+  for (int s = 3; s <= 7; ++s) copy_column(b.k[s], i, l.dp.stage(s));
   l.dp.loaded_trial(l.x, l.run.t(), b.h[i], x1);
 }
 
@@ -89,6 +102,9 @@ void run_attractor_queue_in_lanes(AttractorRunQueue& queue, const AttractorOptio
   lanes::LaneConstants consts{};
   lanes::LaneBatch batch{};
   batch.lanes = slots;
+  const integrate::AdaptiveOptions adaptive = integrate::adaptive_options(o.flow);
+  batch.rtol = adaptive.rtol;
+  batch.atol = adaptive.atol;
   std::size_t handed_out = 0;
   // the lane is freed before the queue hears of its end: the queue may then drop the model
   auto finish = [&](int i) {
@@ -130,9 +146,9 @@ void run_attractor_queue_in_lanes(AttractorRunQueue& queue, const AttractorOptio
     for (int i = 0; i < slots; ++i) {
       if (!lane[i]) continue;
       Lane& l = *lane[i];
-      scatter(batch, i, l);
       auto obs = [&l](const auto& step) { return l.observer.on_step(step); };
-      if (!(l.run.after_trial(obs) && l.run.next_trial())) finish(i);
+      auto load = [&batch, i, &l] { scatter(batch, i, l); };
+      if (!(l.run.after_trial(obs, batch.err_norm[i], load) && l.run.next_trial())) finish(i);
     }
   }
 }

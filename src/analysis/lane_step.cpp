@@ -196,15 +196,25 @@ HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t
   for (int i = 0; i < n_state; ++i)
     x1[i] = combine<5>(x0[i], h, {b1, b3, b4, b5, b6}, {k[1][i], k[3][i], k[4][i], k[5][i], k[6][i]});
   rhs(c, b, base, s_th, c_th, x1, k[7]);  // at stage 6's time
+  const V rtol = hn::Set(d, b.rtol), atol = hn::Set(d, b.atol);
+  V q[n_state];  // squares of the scaled error
   for (int i = 0; i < n_state; ++i) {
     const double e[] = {e1, e3, e4, e5, e6, e7};
     const V ks[] = {k[1][i], k[3][i], k[4][i], k[5][i], k[6][i], k[7][i]};
     V sum = hn::Mul(hn::Set(d, e[0]), ks[0]);
     for (int j = 1; j < 6; ++j) sum = hn::Add(sum, hn::Mul(hn::Set(d, e[j]), ks[j]));
-    hn::StoreU(hn::Mul(h, sum), d, b.err[i] + base);
+    const V err = hn::Mul(h, sum);
+    hn::StoreU(err, d, b.err[i] + base);
     hn::StoreU(x1[i], d, b.x1[i] + base);
     for (int s = 2; s <= 7; ++s) hn::StoreU(k[s][i], d, b.k[s][i] + base);
+    // error_norm's scale atol + rtol std::max(|x0|, |x1|), std::max's NaN rule included
+    const V a0 = hn::Abs(x0[i]), a1 = hn::Abs(x1[i]);
+    const V r = hn::Div(err, hn::Add(atol, hn::Mul(rtol, hn::IfThenElse(hn::Lt(a0, a1), a1, a0))));
+    q[i] = hn::Mul(r, r);
   }
+  // error_norm's order of the sum of squares (integrate/adaptive.hpp)
+  const V sum_q = hn::Add(hn::Add(q[0], hn::Add(q[2], q[4])), hn::Add(q[1], hn::Add(q[3], q[5])));
+  hn::StoreU(hn::Sqrt(hn::Div(sum_q, hn::Set(d, 6.0))), d, b.err_norm + base);
 }
 
 void TrySteps(const LaneConstants& c, LaneBatch& b) {

@@ -115,11 +115,15 @@ TEST(AttractorLanes, TrialStepEqualsScalarOnEveryTarget) {
       crossed = crossed || cell(c.t0 + n * c.h + 0.2 * c.h) != cell(c.t0 + n * c.h + c.h);
     }
   EXPECT_TRUE(crossed);
+  bool rejected = false, accepted = false;  // both outcomes of the error norm occurred
   for (std::int64_t target : all) {
     ForcedTarget forced(target);
     lanes::LaneConstants consts{};
     lanes::LaneBatch batch{};
     batch.lanes = lanes::max_lanes;
+    // the map's tolerances, and ones under which some of the trial steps are rejected
+    const integrate::AdaptiveOptions tolerances[] = {integrate::adaptive_options(AttractorOptions{}.flow),
+                                                     integrate::AdaptiveOptions{1e-13, 1e-16}};
     const std::string name = lanes::target_name(target);
     for (int i = 0; i < lanes::max_lanes; ++i) lanes::set_lane_model(consts, i, models[i]);
     for (double n : starts) {
@@ -149,8 +153,22 @@ TEST(AttractorLanes, TrialStepEqualsScalarOnEveryTarget) {
         expect_same_bits(lerr, err[i], lane + " err");
         expect_same_bits(k7, scalar[i].derivative_end(), lane + " k7");
       }
+      // the error norm the run's after_trial decides on, bit for bit error_norm's
+      for (const integrate::AdaptiveOptions& tol : tolerances) {
+        batch.rtol = tol.rtol;
+        batch.atol = tol.atol;
+        lanes::try_steps(consts, batch);
+        for (int i = 0; i < lanes::max_lanes; ++i) {
+          const double e = integrate::detail::error_norm(err[i], cases[i].x, x1[i], tol.rtol, tol.atol);
+          EXPECT_EQ(bits(batch.err_norm[i]), bits(e)) << name << " lane " << i << " rtol " << tol.rtol;
+          rejected = rejected || !(e <= 1.0);
+          accepted = accepted || e <= 1.0;
+        }
+      }
     }
   }
+  EXPECT_TRUE(rejected);
+  EXPECT_TRUE(accepted);
 }
 
 AttractorOptions short_runs() {

@@ -37,10 +37,25 @@ struct AdaptiveOptions {
 
 namespace detail {
 
+// The RMS of err scaled by atol + rtol max(|x0|, |x1|). For a 6-vector (the rigid model's
+// State) the sum of squares is written out in a fixed order, the one Eigen's reduction takes
+// on the x86-64 baseline (packets of 2: (q0 + (q2 + q4)) + (q1 + (q3 + q5))), so the bits
+// do not depend on Eigen's vectorisation and the SIMD lanes (analysis/lane_step.cpp)
+// compute the same norm in their vectors; the max is std::max (a < b ? b : a), as Eigen's.
 template <class Vec>
 double error_norm(const Vec& err, const Vec& x0, const Vec& x1, double rtol, double atol) {
-  const Vec scale = (atol + rtol * x0.cwiseAbs().cwiseMax(x1.cwiseAbs()).array()).matrix();
-  return std::sqrt((err.cwiseQuotient(scale)).squaredNorm() / static_cast<double>(err.size()));
+  if constexpr (Vec::SizeAtCompileTime == 6) {
+    double q[6];
+    for (int i = 0; i < 6; ++i) {
+      const double a0 = std::abs(x0[i]), a1 = std::abs(x1[i]);
+      const double r = err[i] / (atol + rtol * std::max(a0, a1));
+      q[i] = r * r;
+    }
+    return std::sqrt(((q[0] + (q[2] + q[4])) + (q[1] + (q[3] + q[5]))) / 6.0);
+  } else {
+    const Vec scale = (atol + rtol * x0.cwiseAbs().cwiseMax(x1.cwiseAbs()).array()).matrix();
+    return std::sqrt((err.cwiseQuotient(scale)).squaredNorm() / static_cast<double>(err.size()));
+  }
 }
 
 // e^(-1/5) for the step-size controller, via log2/exp2 (cheaper than pow; the factor is
@@ -121,11 +136,21 @@ class AdaptiveRun {
   template <class Observer>
   bool after_trial(Observer& obs) {
     const AdaptiveOptions& opt = *opt_;
+    const double e = opt.adaptive ? detail::error_norm(err_, *x_, x1_, opt.rtol, opt.atol) : 0.0;
+    return after_trial(obs, e, [] {});
+  }
+
+  // after_trial for a trial computed elsewhere (SIMD lanes) that also computed its error
+  // norm e, bit for bit detail::error_norm's (unused by a constant-step run); load() puts
+  // the trial into trial_end() and the stepper, and is called only if the step is accepted
+  // (a rejected trial is not read).
+  template <class Observer, class LoadTrial>
+  bool after_trial(Observer& obs, double e, LoadTrial&& load) {
+    const AdaptiveOptions& opt = *opt_;
     Vec& x = *x_;
     st_.rhs_evaluations += DormandPrince54<Vec>::stages;
     double factor = 1.0;
     if (opt.adaptive) {
-      const double e = detail::error_norm(err_, x, x1_, opt.rtol, opt.atol);
       if (!(e <= 1.0)) {  // also catches NaN
         ++st_.rejected;
         factor = std::isfinite(e) ? std::max(opt.fac_min, opt.safety * detail::inverse_fifth_root(e)) : opt.fac_min;
@@ -135,9 +160,13 @@ class AdaptiveRun {
       }
       factor = e == 0.0 ? fac_max_ : std::clamp(opt.safety * detail::inverse_fifth_root(e), opt.fac_min, fac_max_);
       fac_max_ = opt.fac_max;
-    } else if (!x1_.allFinite()) {
-      st_.stop = Stop::NonFinite;
-      return false;
+      load();
+    } else {
+      load();
+      if (!x1_.allFinite()) {
+        st_.stop = Stop::NonFinite;
+        return false;
+      }
     }
 
     bool crossed = false;
