@@ -68,7 +68,7 @@ endfunction()
 wheelset_layer(model
   SOURCES src/model/parameters.cpp src/model/wheel_profile.cpp src/model/wheelset_model.cpp
           src/model/kalker_table.cpp src/model/contact_settings.cpp src/model/vertical.cpp
-          src/model/lift_times.cpp
+          src/model/lift_times.cpp src/model/wheel_angle.cpp
   PUBLIC Eigen3::Eigen)
 # steppers, error control, dense output, event location; know nothing of the model
 wheelset_layer(integrate PUBLIC Eigen3::Eigen)

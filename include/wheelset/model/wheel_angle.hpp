@@ -21,12 +21,14 @@ class WheelAngle {
   explicit WheelAngle(double Omega = 0.0, double phase = 0.0) noexcept : Omega_(Omega), phase_(phase) {}
 
   // The grid point a = k cell of index k and its sin/cos from the library (also the SIMD
-  // lanes' cache, analysis/lane_step.cpp, so both take them from one place).
-  static void grid_point(double k, double& a, double& sin_a, double& cos_a) noexcept {
-    a = k * cell;
-    sin_a = std::sin(a);
-    cos_a = std::cos(a);
-  }
+  // lanes' cache, analysis/lane_step.cpp, so both take them from one place). The grid
+  // points first_tabulated <= k < first_tabulated + tabulated_points come from a table of
+  // the same library values, computed once per process: a fast run crosses several cells
+  // per step (at 240 m/s about 3), and the library's sin/cos per cell cost more than the
+  // polynomials (src/model/wheel_angle.cpp).
+  static void grid_point(double k, double& a, double& sin_a, double& cos_a) noexcept;
+  static constexpr long first_tabulated = -64;
+  static constexpr long tabulated_points = 16448;  // up to theta = 16383 cell = 6433 rad
 
   void sincos(double t, double& s, double& c) noexcept {
     // the last two stages of a Dormand-Prince step (and the next step's first, FSAL) are
