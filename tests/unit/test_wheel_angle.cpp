@@ -42,3 +42,18 @@ TEST(WheelAngle, DependsOnTimeOnlyNotOnCallHistory) {
     EXPECT_EQ(s1, s0);
   }
 }
+
+// The grid points come from a table inside its range and from the library outside it: both
+// must give the library's values bit for bit (the SIMD lanes and the scalar path take them
+// from grid_point, and map.csv is compared byte for byte between them).
+TEST(WheelAngle, GridPointsAreTheLibrarysValues) {
+  const long first = WheelAngle::first_tabulated, end = first + WheelAngle::tabulated_points;
+  for (long k : {first - 3, first - 1, first, first + 1, -1L, 0L, 1L, 7L, 1000L, 6789L, end - 1, end, end + 5, 100000L}) {
+    double a, s, c;
+    WheelAngle::grid_point(static_cast<double>(k), a, s, c);
+    const double a_ref = static_cast<double>(k) * WheelAngle::cell;
+    EXPECT_EQ(a, a_ref) << k;
+    EXPECT_EQ(s, std::sin(a_ref)) << k;
+    EXPECT_EQ(c, std::cos(a_ref)) << k;
+  }
+}
