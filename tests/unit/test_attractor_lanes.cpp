@@ -248,19 +248,29 @@ TEST(AttractorLanes, EarlyDecisionsEqualScalarRuns) {
   EXPECT_TRUE(decaying);
 }
 
+// Every lane width stops the runs at the same steps too: with whole windows and with the
+// early decisions of docs/model.md §20 (the options of EarlyDecisionsEqualScalarRuns).
 TEST(AttractorLanes, EveryTargetGivesTheSameRuns) {
   const JobSet s = map_jobs();
-  AttractorOptions o = short_runs();
-  std::vector<AttractorResult> first;
-  for (std::int64_t target : targets()) {
-    ForcedTarget forced(target);
-    const std::vector<AttractorResult> r = run_attractors_in_lanes(s.jobs, o, lanes::max_lanes);
-    if (first.empty()) {
-      first = r;
-      continue;
+  AttractorOptions early;
+  early.settle = 1.0;
+  early.window = 0.6;
+  early.early_decisions = true;
+  for (const AttractorOptions& o : {short_runs(), early}) {
+    std::vector<AttractorResult> first;
+    for (std::int64_t target : targets()) {
+      ForcedTarget forced(target);
+      const std::vector<AttractorResult> r = run_attractors_in_lanes(s.jobs, o, lanes::max_lanes);
+      if (first.empty()) {
+        first = r;
+        continue;
+      }
+      const std::string what = std::string(lanes::target_name(target)) + (o.early_decisions ? " early" : "");
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        expect_same_result(r[i], first[i], what + " job " + std::to_string(i));
+        EXPECT_EQ(r[i].early, first[i].early) << what << " job " << i;
+      }
     }
-    for (std::size_t i = 0; i < r.size(); ++i)
-      expect_same_result(r[i], first[i], std::string(lanes::target_name(target)) + " job " + std::to_string(i));
   }
 }
 
