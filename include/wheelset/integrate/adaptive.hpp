@@ -220,9 +220,8 @@ class AdaptiveRun {
   const Statistics& statistics() const noexcept { return st_; }
   DormandPrince54<Vec>& stepper() noexcept { return *dp_; }
   Sys& system() noexcept { return *sys_; }
-  // where a trial computed elsewhere puts its result and error estimate
+  // where a trial computed elsewhere puts its result (its error norm goes to after_trial)
   Vec& trial_end() noexcept { return x1_; }
-  Vec& trial_error() noexcept { return err_; }
 
  private:
   // First step (Hairer, Norsett & Wanner, section II.4, algorithm for the starting step).
