@@ -40,19 +40,32 @@ class DormandPrince54 {
                      b5 = -2187.0 / 6784, b6 = 11.0 / 84;
     constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
                      e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
-    tmp_ = x0 + h * a21 * k1_;
-    sys(tmp_, k2_, t0 + c2 * h);
-    tmp_ = x0 + h * (a31 * k1_ + a32 * k2_);
-    sys(tmp_, k3_, t0 + c3 * h);
-    tmp_ = x0 + h * (a41 * k1_ + a42 * k2_ + a43 * k3_);
-    sys(tmp_, k4_, t0 + c4 * h);
-    tmp_ = x0 + h * (a51 * k1_ + a52 * k2_ + a53 * k3_ + a54 * k4_);
-    sys(tmp_, k5_, t0 + c5 * h);
-    tmp_ = x0 + h * (a61 * k1_ + a62 * k2_ + a63 * k3_ + a64 * k4_ + a65 * k5_);
-    sys(tmp_, k6_, t0 + h);
-    x1 = x0 + h * (b1 * k1_ + b3 * k3_ + b4 * k4_ + b5 * k5_ + b6 * k6_);
-    sys(x1, k7_, t0 + h);
-    err = h * (e1 * k1_ + e3 * k3_ + e4 * k4_ + e5 * k5_ + e6 * k6_ + e7 * k7_);
+    // The stages are locals, stored into the members once at the end: with sys inlined they
+    // stay in registers, whereas a member written by one stage and read by the next goes
+    // through memory, and every stage then waits for the store to be forwarded to the load
+    // (about 9 cycles each way on the project's machine; docs/performance.md).
+    const Vec k1 = k1_;
+    Vec k2, k3, k4, k5, k6, k7, tmp;
+    tmp = x0 + h * a21 * k1;
+    sys(tmp, k2, t0 + c2 * h);
+    tmp = x0 + h * (a31 * k1 + a32 * k2);
+    sys(tmp, k3, t0 + c3 * h);
+    tmp = x0 + h * (a41 * k1 + a42 * k2 + a43 * k3);
+    sys(tmp, k4, t0 + c4 * h);
+    tmp = x0 + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
+    sys(tmp, k5, t0 + c5 * h);
+    tmp = x0 + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
+    sys(tmp, k6, t0 + h);
+    const Vec x5 = x0 + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+    sys(x5, k7, t0 + h);
+    x1 = x5;
+    err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+    k2_ = k2;
+    k3_ = k3;
+    k4_ = k4;
+    k5_ = k5;
+    k6_ = k6;
+    k7_ = k7;
     loaded_trial(x0, t0, h, x1);
   }
 
@@ -114,7 +127,7 @@ class DormandPrince54 {
   const Vec& derivative_end() const noexcept { return k7_; }
 
  private:
-  Vec k1_, k2_, k3_, k4_, k5_, k6_, k7_, tmp_;
+  Vec k1_, k2_, k3_, k4_, k5_, k6_, k7_;
   Vec k1_prev_;  // first stage of the accepted step (k1_ already holds the next one)
   Vec x0_, x1_;
   mutable Vec r1_, r2_, r3_, r4_, r5_;

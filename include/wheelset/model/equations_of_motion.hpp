@@ -141,8 +141,10 @@ template <ContactPath path, class NormalLoadOf>
 }
 
 // The paper's model: the normal load follows the unbalance directly (docs/model.md §5).
+// Always inlined: left to the compiler, it was called out of line once the function grew,
+// and the forces then went through memory.
 template <ContactPath path>
-inline void evaluate_forces_on(const Model& m, const State& x, double t, double s_th, double c_th,
+[[gnu::always_inline]] inline void evaluate_forces_on(const Model& m, const State& x, double t, double s_th, double c_th,
                                FlangeBranch branch, Forces& f) noexcept {
   evaluate_forces_on<path>(m, x, t, s_th, c_th, branch, f,
                            [&m](int, const UnbalanceForce& ub) noexcept { return normal_load(m, ub); });
@@ -313,7 +315,9 @@ class WheelsetSystem {
   explicit WheelsetSystem(const Model& model) noexcept
       : m_(&model), angle_(model.Omega, model.p.sigma_L), lift_(model) {}
 
-  void operator()(const State& x, State& dxdt, double t) const noexcept {
+  // Always inlined, like the force evaluation below it: a stepper's stages then keep the
+  // state and the slopes in registers (DormandPrince54::try_step).
+  [[gnu::always_inline]] inline void operator()(const State& x, State& dxdt, double t) const noexcept {
     if (m_->contact.general) [[unlikely]] {
       general_rhs(x, dxdt, t);
       return;
