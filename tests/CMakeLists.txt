@@ -27,7 +27,8 @@ target_link_libraries(test_vertical PRIVATE nlohmann_json::nlohmann_json)
 wheelset_add_gtest(test_track_map unit/test_track_map.cpp)
 target_link_libraries(test_track_map PRIVATE nlohmann_json::nlohmann_json)
 # integrate
-wheelset_add_gtest(test_integrate unit/test_integrators.cpp unit/test_dispatch.cpp unit/test_breakpoints.cpp)
+wheelset_add_gtest(test_integrate unit/test_integrators.cpp unit/test_dispatch.cpp unit/test_breakpoints.cpp
+                   unit/test_step_size_factor.cpp)
 # analysis
 wheelset_add_gtest(test_stability unit/test_stability_jacobian.cpp unit/test_stability_linear.cpp
   unit/test_stability_floquet.cpp unit/test_stability_nonlinear.cpp unit/test_stability_lyapunov.cpp

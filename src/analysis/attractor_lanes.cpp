@@ -148,7 +148,7 @@ void run_attractor_queue_in_lanes(AttractorRunQueue& queue, const AttractorOptio
       Lane& l = *lane[i];
       auto obs = [&l](const auto& step) { return l.observer.on_step(step); };
       auto load = [&batch, i, &l] { scatter(batch, i, l); };
-      if (!(l.run.after_trial(obs, batch.err_norm[i], load) && l.run.next_trial())) finish(i);
+      if (!(l.run.after_trial(obs, batch.err_mean_square[i], load) && l.run.next_trial())) finish(i);
     }
   }
 }

@@ -12,7 +12,6 @@
 #include <cpuid.h>
 
 #include <cmath>
-#include <initializer_list>
 #include <iterator>
 
 #include "wheelset/analysis/lane_step.hpp"
@@ -62,14 +61,13 @@ HWY_INLINE void wheel_angle(const LaneConstants& c, LaneAngleCells& cells, std::
   }
   const V sa = load(cells.sin_a, base), ca = load(cells.cos_a, base);
   const V dd = hn::Sub(theta, load(cells.a, base));
-  const V d2 = hn::Mul(dd, dd);
-  auto horner = [&](V p, std::initializer_list<double> coefficients) {
-    for (double a : coefficients) p = hn::Add(hn::Set(d, a), hn::Mul(d2, p));
-    return p;
-  };
-  const V sd = hn::Mul(dd, horner(hn::Set(d, -1.0 / 39916800), {1.0 / 362880, -1.0 / 5040, 1.0 / 120, -1.0 / 6, 1.0}));
-  const V cd = horner(hn::Set(d, 1.0 / 479001600),
-                      {-1.0 / 3628800, 1.0 / 40320, -1.0 / 720, 1.0 / 24, -0.5, 1.0});
+  // WheelAngle's polynomials in z = d^2, Estrin's scheme: a - z b for a pair of coefficients
+  const V z = hn::Mul(dd, dd), z2 = hn::Mul(z, z), z4 = hn::Mul(z2, z2);
+  auto pair = [&](double a, double b) { return hn::Sub(hn::Set(d, a), hn::Mul(z, hn::Set(d, b))); };
+  const V sd = hn::Mul(dd, hn::Add(hn::Add(pair(1.0, 1.0 / 6), hn::Mul(z2, pair(1.0 / 120, 1.0 / 5040))),
+                                   hn::Mul(z4, pair(1.0 / 362880, 1.0 / 39916800))));
+  const V cd = hn::Add(hn::Add(pair(1.0, 0.5), hn::Mul(z2, pair(1.0 / 24, 1.0 / 720))),
+                       hn::Mul(z4, hn::Add(pair(1.0 / 40320, 1.0 / 3628800), hn::Mul(z2, hn::Set(d, 1.0 / 479001600)))));
   s = hn::Add(hn::Mul(sa, cd), hn::Mul(ca, sd));
   co = hn::Sub(hn::Mul(ca, cd), hn::Mul(sa, sd));
 }
@@ -145,12 +143,14 @@ HWY_INLINE void rhs(const LaneConstants& c, const LaneBatch& b, std::size_t base
   f[PSIDOT] = hn::Mul(yaw_moment, load(c.inv_I, base));
 }
 
-// x0 + h * sum_i a_i k_i, summed left to right as Eigen evaluates try_step's expressions.
+// try_step's stage sum (x0 + h * sum_{i < n-1} a_i k_i) + (h a_n-1) k_n-1: the sum left to
+// right as Eigen evaluates it, the newest slope added last.
 template <int n>
 HWY_INLINE V combine(V x0, V h, const double (&a)[n], const V (&k)[n]) {
+  static_assert(n >= 2);
   V sum = hn::Mul(hn::Set(D(), a[0]), k[0]);
-  for (int i = 1; i < n; ++i) sum = hn::Add(sum, hn::Mul(hn::Set(D(), a[i]), k[i]));
-  return hn::Add(x0, hn::Mul(h, sum));
+  for (int i = 1; i < n - 1; ++i) sum = hn::Add(sum, hn::Mul(hn::Set(D(), a[i]), k[i]));
+  return hn::Add(hn::Add(x0, hn::Mul(h, sum)), hn::Mul(hn::Mul(h, hn::Set(D(), a[n - 1])), k[n - 1]));
 }
 
 // The trial step of DormandPrince54::try_step for the lanes [base, base + Lanes).
@@ -202,19 +202,20 @@ HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t
     const double e[] = {e1, e3, e4, e5, e6, e7};
     const V ks[] = {k[1][i], k[3][i], k[4][i], k[5][i], k[6][i], k[7][i]};
     V sum = hn::Mul(hn::Set(d, e[0]), ks[0]);
-    for (int j = 1; j < 6; ++j) sum = hn::Add(sum, hn::Mul(hn::Set(d, e[j]), ks[j]));
-    const V err = hn::Mul(h, sum);
+    for (int j = 1; j < 5; ++j) sum = hn::Add(sum, hn::Mul(hn::Set(d, e[j]), ks[j]));
+    // try_step's h (sum of the first five) + (h e7) k7
+    const V err = hn::Add(hn::Mul(h, sum), hn::Mul(hn::Mul(h, hn::Set(d, e[5])), ks[5]));
     hn::StoreU(err, d, b.err[i] + base);
     hn::StoreU(x1[i], d, b.x1[i] + base);
     for (int s = 2; s <= 7; ++s) hn::StoreU(k[s][i], d, b.k[s][i] + base);
-    // error_norm's scale atol + rtol std::max(|x0|, |x1|), std::max's NaN rule included
+    // error_mean_square's scale atol + rtol std::max(|x0|, |x1|), std::max's NaN rule included
     const V a0 = hn::Abs(x0[i]), a1 = hn::Abs(x1[i]);
-    const V r = hn::Div(err, hn::Add(atol, hn::Mul(rtol, hn::IfThenElse(hn::Lt(a0, a1), a1, a0))));
+    const V r = hn::Mul(err, hn::Div(hn::Set(d, 1.0), hn::Add(atol, hn::Mul(rtol, hn::IfThenElse(hn::Lt(a0, a1), a1, a0)))));
     q[i] = hn::Mul(r, r);
   }
-  // error_norm's order of the sum of squares (integrate/adaptive.hpp)
+  // error_mean_square's order of the sum of squares (integrate/adaptive.hpp)
   const V sum_q = hn::Add(hn::Add(q[0], hn::Add(q[2], q[4])), hn::Add(q[1], hn::Add(q[3], q[5])));
-  hn::StoreU(hn::Sqrt(hn::Div(sum_q, hn::Set(d, 6.0))), d, b.err_norm + base);
+  hn::StoreU(hn::Mul(sum_q, hn::Set(d, 1.0 / 6.0)), d, b.err_mean_square + base);
 }
 
 void TrySteps(const LaneConstants& c, LaneBatch& b) {

@@ -153,14 +153,14 @@ TEST(AttractorLanes, TrialStepEqualsScalarOnEveryTarget) {
         expect_same_bits(lerr, err[i], lane + " err");
         expect_same_bits(k7, scalar[i].derivative_end(), lane + " k7");
       }
-      // the error norm the run's after_trial decides on, bit for bit error_norm's
+      // the error's mean square the run's after_trial decides on, bit for bit error_mean_square's
       for (const integrate::AdaptiveOptions& tol : tolerances) {
         batch.rtol = tol.rtol;
         batch.atol = tol.atol;
         lanes::try_steps(consts, batch);
         for (int i = 0; i < lanes::max_lanes; ++i) {
-          const double e = integrate::detail::error_norm(err[i], cases[i].x, x1[i], tol.rtol, tol.atol);
-          EXPECT_EQ(bits(batch.err_norm[i]), bits(e)) << name << " lane " << i << " rtol " << tol.rtol;
+          const double e = integrate::detail::error_mean_square(err[i], cases[i].x, x1[i], tol.rtol, tol.atol);
+          EXPECT_EQ(bits(batch.err_mean_square[i]), bits(e)) << name << " lane " << i << " rtol " << tol.rtol;
           rejected = rejected || !(e <= 1.0);
           accepted = accepted || e <= 1.0;
         }

@@ -61,7 +61,7 @@ struct LaneAngleCells {
 // flange branch of each lane. The sines and cosines of the left mass angle at the stage times
 // t0 + c_i h (stages 2..7) are computed in the vectors with WheelAngle's operations.
 // Writes stages k[2..7], the 5th-order result x1, the error estimate err and its norm
-// err_norm, integrate::detail::error_norm's bits with the tolerances rtol and atol.
+// err_mean_square, integrate::detail::error_mean_square's bits with the tolerances rtol and atol.
 struct LaneBatch {
   int lanes = 0;  // lanes in use, 1..max_lanes
   alignas(64) double t0[max_lanes];
@@ -73,9 +73,9 @@ struct LaneBatch {
   alignas(64) double flange_on[max_lanes];      // 1: a flange branch, 0: free
   alignas(64) double x1[n_state][max_lanes];
   alignas(64) double err[n_state][max_lanes];
-  alignas(64) double err_norm[max_lanes];  // RMS of err scaled by atol + rtol max(|x0|, |x1|) [-]
-  double rtol = 0.0;  // relative tolerance of err_norm [-]
-  double atol = 0.0;  // absolute tolerance of err_norm, in the units of each state component
+  alignas(64) double err_mean_square[max_lanes];  // mean square of err scaled by atol + rtol max(|x0|, |x1|) [-]
+  double rtol = 0.0;  // relative tolerance of err_mean_square [-]
+  double atol = 0.0;  // absolute tolerance of err_mean_square, in the units of each state component
 };
 
 void try_steps(const LaneConstants& c, LaneBatch& b);

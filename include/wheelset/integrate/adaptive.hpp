@@ -18,6 +18,7 @@
 
 #include "wheelset/integrate/dormand_prince.hpp"
 #include "wheelset/integrate/event_location.hpp"
+#include "wheelset/integrate/step_size_factor.hpp"
 #include "wheelset/integrate/system.hpp"
 
 namespace wheelset::integrate {
@@ -37,30 +38,31 @@ struct AdaptiveOptions {
 
 namespace detail {
 
-// The RMS of err scaled by atol + rtol max(|x0|, |x1|). For a 6-vector (the rigid model's
-// State) the sum of squares is written out in a fixed order, the one Eigen's reduction takes
-// on the x86-64 baseline (packets of 2: (q0 + (q2 + q4)) + (q1 + (q3 + q5))), so the bits
-// do not depend on Eigen's vectorisation and the SIMD lanes (analysis/lane_step.cpp)
-// compute the same norm in their vectors; the max is std::max (a < b ? b : a), as Eigen's.
+// The mean square of err scaled by atol + rtol max(|x0|, |x1|): the square of Hairer's RMS
+// error norm. The controller decides on the square, so that no square root and no division
+// lie on the path from one step to the next (the mean is a multiply by 1/n). For a 6-vector
+// (the rigid model's State) the sum of squares is written out in a fixed order, the one
+// Eigen's reduction takes on the x86-64 baseline (packets of 2: (q0 + (q2 + q4)) + (q1 +
+// (q3 + q5))), so the bits do not depend on Eigen's vectorisation and the SIMD lanes
+// (analysis/lane_step.cpp) compute the same value in their vectors; the max is std::max
+// (a < b ? b : a), as Eigen's.
 template <class Vec>
-double error_norm(const Vec& err, const Vec& x0, const Vec& x1, double rtol, double atol) {
+double error_mean_square(const Vec& err, const Vec& x0, const Vec& x1, double rtol, double atol) {
   if constexpr (Vec::SizeAtCompileTime == 6) {
     double q[6];
     for (int i = 0; i < 6; ++i) {
       const double a0 = std::abs(x0[i]), a1 = std::abs(x1[i]);
-      const double r = err[i] / (atol + rtol * std::max(a0, a1));
+      // a multiply by the scale's inverse: the inverse is ready before err, the division
+      // would wait for it
+      const double r = err[i] * (1.0 / (atol + rtol * std::max(a0, a1)));
       q[i] = r * r;
     }
-    return std::sqrt(((q[0] + (q[2] + q[4])) + (q[1] + (q[3] + q[5]))) / 6.0);
+    return ((q[0] + (q[2] + q[4])) + (q[1] + (q[3] + q[5]))) * (1.0 / 6.0);
   } else {
     const Vec scale = (atol + rtol * x0.cwiseAbs().cwiseMax(x1.cwiseAbs()).array()).matrix();
-    return std::sqrt((err.cwiseQuotient(scale)).squaredNorm() / static_cast<double>(err.size()));
+    return (err.cwiseQuotient(scale)).squaredNorm() * (1.0 / static_cast<double>(err.size()));
   }
 }
-
-// e^(-1/5) for the step-size controller, via log2/exp2 (cheaper than pow; the factor is
-// a heuristic, and this is still accurate to a few ulp).
-inline double inverse_fifth_root(double e) { return std::exp2(-0.2 * std::log2(e)); }
 
 struct NoEvents {};
 
@@ -136,29 +138,30 @@ class AdaptiveRun {
   template <class Observer>
   bool after_trial(Observer& obs) {
     const AdaptiveOptions& opt = *opt_;
-    const double e = opt.adaptive ? detail::error_norm(err_, *x_, x1_, opt.rtol, opt.atol) : 0.0;
-    return after_trial(obs, e, [] {});
+    const double e2 = opt.adaptive ? detail::error_mean_square(err_, *x_, x1_, opt.rtol, opt.atol) : 0.0;
+    return after_trial(obs, e2, [] {});
   }
 
-  // after_trial for a trial computed elsewhere (SIMD lanes) that also computed its error
-  // norm e, bit for bit detail::error_norm's (unused by a constant-step run); load() puts
-  // the trial into trial_end() and the stepper, and is called only if the step is accepted
-  // (a rejected trial is not read).
+  // after_trial for a trial computed elsewhere (SIMD lanes) that also computed its error's
+  // mean square e2, bit for bit detail::error_mean_square's (unused by a constant-step run);
+  // load() puts the trial into trial_end() and the stepper, and is called only if the step
+  // is accepted (a rejected trial is not read). The factor safety e2^(-1/10) is Hairer's
+  // safety err^(-1/5) of the RMS norm err = sqrt(e2).
   template <class Observer, class LoadTrial>
-  bool after_trial(Observer& obs, double e, LoadTrial&& load) {
+  bool after_trial(Observer& obs, double e2, LoadTrial&& load) {
     const AdaptiveOptions& opt = *opt_;
     Vec& x = *x_;
     st_.rhs_evaluations += DormandPrince54<Vec>::stages;
     double factor = 1.0;
     if (opt.adaptive) {
-      if (!(e <= 1.0)) {  // also catches NaN
+      if (!(e2 <= 1.0)) {  // also catches NaN
         ++st_.rejected;
-        factor = std::isfinite(e) ? std::max(opt.fac_min, opt.safety * detail::inverse_fifth_root(e)) : opt.fac_min;
+        factor = std::isfinite(e2) ? std::max(opt.fac_min, opt.safety * inverse_tenth_root(e2)) : opt.fac_min;
         h_ *= factor;
         fac_max_ = 1.0;  // no growth right after a rejection
         return true;
       }
-      factor = e == 0.0 ? fac_max_ : std::clamp(opt.safety * detail::inverse_fifth_root(e), opt.fac_min, fac_max_);
+      factor = e2 == 0.0 ? fac_max_ : std::clamp(opt.safety * inverse_tenth_root(e2), opt.fac_min, fac_max_);
       fac_max_ = opt.fac_max;
       load();
     } else {

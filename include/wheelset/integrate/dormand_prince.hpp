@@ -43,23 +43,26 @@ class DormandPrince54 {
     // The stages are locals, stored into the members once at the end: with sys inlined they
     // stay in registers, whereas a member written by one stage and read by the next goes
     // through memory, and every stage then waits for the store to be forwarded to the load
-    // (about 9 cycles each way on the project's machine; docs/performance.md).
+    // (about 9 cycles each way on the project's machine; docs/performance.md). Each stage
+    // adds its newest slope last, (x0 + h sum_{j < i-1} a_ij k_j) + (h a_i,i-1) k_i-1: the rest
+    // is ready while the previous stage still runs, so the stage waits for one multiply and
+    // one add.
     const Vec k1 = k1_;
     Vec k2, k3, k4, k5, k6, k7, tmp;
     tmp = x0 + h * a21 * k1;
     sys(tmp, k2, t0 + c2 * h);
-    tmp = x0 + h * (a31 * k1 + a32 * k2);
+    tmp = (x0 + h * (a31 * k1)) + (h * a32) * k2;
     sys(tmp, k3, t0 + c3 * h);
-    tmp = x0 + h * (a41 * k1 + a42 * k2 + a43 * k3);
+    tmp = (x0 + h * (a41 * k1 + a42 * k2)) + (h * a43) * k3;
     sys(tmp, k4, t0 + c4 * h);
-    tmp = x0 + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
+    tmp = (x0 + h * (a51 * k1 + a52 * k2 + a53 * k3)) + (h * a54) * k4;
     sys(tmp, k5, t0 + c5 * h);
-    tmp = x0 + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
+    tmp = (x0 + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4)) + (h * a65) * k5;
     sys(tmp, k6, t0 + h);
-    const Vec x5 = x0 + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5 + b6 * k6);
+    const Vec x5 = (x0 + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5)) + (h * b6) * k6;
     sys(x5, k7, t0 + h);
     x1 = x5;
-    err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+    err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6) + (h * e7) * k7;
     k2_ = k2;
     k3_ = k3;
     k4_ = k4;

@@ -47,13 +47,16 @@ class WheelAngle {
       grid_point(kf, a_, sa_, ca_);
     }
     const double d = theta - a_;  // exact (Sterbenz) for |theta| >= cell/2
-    const double d2 = d * d;
     // |d| <= pi/16 + round-off: the first omitted terms are d^13/13! < 2e-19 and
-    // d^14/14! < 2e-21, below one ulp of 1
-    const double sd =
-        d * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800))))));
-    const double cd =
-        1.0 + d2 * (-0.5 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 + d2 * (1.0 / 479001600))))));
+    // d^14/14! < 2e-21, below one ulp of 1. The polynomials in z = d^2 by Estrin's scheme:
+    // a stage's time is known only once the step size is, and this lies on the way from it
+    // to the normal load, so a short chain of operations beats Horner's long one
+    // (docs/performance.md).
+    const double z = d * d, z2 = z * z, z4 = z2 * z2;
+    const double sd = d * (((1.0 - z * (1.0 / 6)) + z2 * (1.0 / 120 - z * (1.0 / 5040))) +
+                           z4 * (1.0 / 362880 - z * (1.0 / 39916800)));
+    const double cd = ((1.0 - z * 0.5) + z2 * (1.0 / 24 - z * (1.0 / 720))) +
+                      z4 * ((1.0 / 40320 - z * (1.0 / 3628800)) + z2 * (1.0 / 479001600));
     s = sa_ * cd + ca_ * sd;
     c = ca_ * cd - sa_ * sd;
     t_ = t;
