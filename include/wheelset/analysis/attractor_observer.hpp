@@ -34,7 +34,8 @@ class BasicAttractorObserver {
  public:
   BasicAttractorObserver(const Model& m, const AttractorOptions& o)
       : m_(&m), o_(&o), T_(rotation_period(m)), tw0_(o.settle), t_stop_(o.settle + o.window),
-        early_(T_, o.early_rules, hunting_decision_bounds(o), decaying_decision_bounds(o)), envelope_(m.p.delta) {
+        early_(T_, o.early_rules, hunting_decision_bounds(o), decaying_decision_bounds(o)), envelope_(m.p.delta),
+        angle_(m.Omega, m.p.sigma_L) {
     if constexpr (track) track_constants_ = make_track_constants(m.p);
     k_strobe_ = std::ceil(tw0_ / T_ - 1e-12);
     next_strobe_ = k_strobe_ * T_;
@@ -77,7 +78,12 @@ class BasicAttractorObserver {
     double& half_end = t1 < t_half ? r_.max_abs_y_early : r_.max_abs_y_late;
     half_end = std::max(half_end, std::abs(x1[Y]));
     if constexpr (track) envelope_.add_outputs(t1, evaluate_track_outputs(*m_, track_constants_, x1, t1));
-    else envelope_.add_outputs(t1, evaluate_outputs(*m_, x1, t1));
+    else {
+      // the wheel angle as the right-hand side takes it, at a fraction of the library's cost
+      double s, c;
+      angle_.sincos(t1, s, c);
+      envelope_.add_outputs(t1, evaluate_outputs(*m_, x1, t1, s, c));
+    }
     add_strobe_points(step, t0, t1, x1);
     add_section_crossing(step, t0, t1, x1);
     return early_.decision() == EarlyClass::undecided || t1 < t_stop_;
@@ -172,6 +178,7 @@ class BasicAttractorObserver {
   double next_strobe_ = 0.0, k_strobe_ = 0.0;
   SafetyEnvelopeAccumulator envelope_;
   TrackConstants track_constants_{};  // the track model's (unused for the rigid one)
+  WheelAngle angle_;  // sin/cos of the left mass angle at the step ends (its own cache)
   AttractorResult r_;
 };
 

@@ -43,10 +43,10 @@ class DormandPrince54 {
     // The stages are locals, stored into the members once at the end: with sys inlined they
     // stay in registers, whereas a member written by one stage and read by the next goes
     // through memory, and every stage then waits for the store to be forwarded to the load
-    // (about 9 cycles each way on the project's machine; docs/performance.md). Each stage
-    // adds its newest slope last, (x0 + h sum_{j < i-1} a_ij k_j) + (h a_i,i-1) k_i-1: the rest
-    // is ready while the previous stage still runs, so the stage waits for one multiply and
-    // one add.
+    // (2.4 ns each time on the project's machine, as long as three multiplies;
+    // docs/performance.md). Each stage adds its newest slope last,
+    // (x0 + h sum_{j < i-1} a_ij k_j) + (h a_i,i-1) k_i-1: the rest is ready while the
+    // previous stage still runs, so the stage waits for one multiply and one add.
     const Vec k1 = k1_;
     Vec k2, k3, k4, k5, k6, k7, tmp;
     tmp = x0 + h * a21 * k1;

@@ -299,6 +299,14 @@ inline Outputs evaluate_outputs(const Model& m, const State& x, double t) noexce
   return evaluate_outputs(m, x, t, flange_branch(x[Y], m.p.delta));
 }
 
+// The same from given sines and cosines s_th, c_th of the left mass angle (WheelAngle's, for
+// a caller that evaluates the outputs at every step and would otherwise call the library).
+inline Outputs evaluate_outputs(const Model& m, const State& x, double t, double s_th, double c_th) noexcept {
+  Forces f;
+  evaluate_forces(m, x, t, s_th, c_th, flange_branch(x[Y], m.p.delta), f);
+  return outputs_from_forces(m, x, f);
+}
+
 // The wheelset as a dynamical system for the integrators.
 // Plain use: sys(x, dxdt, t), with the flange branch chosen from y (docs/model.md §6).
 // Switched use (an event-locating integrator): the two switching functions
