@@ -20,6 +20,8 @@ double relative_error(double x) {
 }
 
 TEST(StepSizeFactor, TablesAreTheLibrarysPowers) {
+  // the entries lie in [0.5, 1), where one ulp is 1.1e-16: a correctly rounded entry and the
+  // library's pow/exp2 (within an ulp of the exact power) differ by at most 2e-16
   namespace d = wheelset::integrate::detail;
   for (int j = 0; j < 32; ++j) {
     const double c = (65.0 + 2 * j) / 64.0;  // exact
@@ -56,6 +58,8 @@ TEST(StepSizeFactor, OutsideTheNormalDoublesItIsTheLibrarys) {
   EXPECT_EQ(inverse_tenth_root(0.0), HUGE_VAL);
   EXPECT_EQ(inverse_tenth_root(HUGE_VAL), 0.0);
   EXPECT_TRUE(std::isnan(inverse_tenth_root(std::nan(""))));
+  // the fallback exp2(-0.1 log2 s) is within a few ulp of pow; 1e-12 is far above that and
+  // far below the error of a wrong branch
   EXPECT_NEAR(inverse_tenth_root(1e-310), std::pow(1e-310, -0.1), 1e-12 * std::pow(1e-310, -0.1));
   EXPECT_NEAR(inverse_tenth_root(1.5e308), std::pow(1.5e308, -0.1), 1e-12 * std::pow(1.5e308, -0.1));
 }

@@ -223,7 +223,7 @@ class AdaptiveRun {
   const Statistics& statistics() const noexcept { return st_; }
   DormandPrince54<Vec>& stepper() noexcept { return *dp_; }
   Sys& system() noexcept { return *sys_; }
-  // where a trial computed elsewhere puts its result (its error norm goes to after_trial)
+  // where a trial computed elsewhere puts its result (its error's mean square goes to after_trial)
   Vec& trial_end() noexcept { return x1_; }
 
  private:
