@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -408,6 +409,10 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
               const std::string why = field->check(v);
               if (!why.empty()) throw std::invalid_argument(why + " (got " + describe(value) + ")");
             }
+            // a count is stored in an int (max_steps in a long): a larger one would not convert
+            if (v > std::numeric_limits<int>::max() || v < std::numeric_limits<int>::min())
+              throw std::invalid_argument("must be <= " + std::to_string(std::numeric_limits<int>::max()) +
+                                          " (got " + describe(value) + ")");
             field->set_number(s, v);
             break;
           }

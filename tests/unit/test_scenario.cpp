@@ -95,6 +95,10 @@ TEST(Scenario, MessagesCarryTheLine) {
 TEST(Scenario, WrongTypesAreRefused) {
   expect_error("[parameters]\nm_w = true\n", "parameters.m_w", "expected a number");
   expect_error("[parameters]\nn_seg = 60.5\n", "parameters.n_seg", "whole number");
+  // a count beyond an int's range (found by fuzz_scenario) is refused, not converted
+  expect_error("[wear]\nresettle_revolutions = 111111111111\n", "wear.resettle_revolutions", "<= 2147483647");
+  expect_error("[wear]\nmax_steps = 9223372036854775807\n", "wear.max_steps", "<= 2147483647");
+  expect_error("[contact]\nfastsim_nx = 4294967297\n", "contact.fastsim_nx");
   expect_error("[integrator]\nmethod = 4\n", "integrator.method", "expected a string");
   expect_error("[integrator]\nmethod = \"rk45\"\n", "integrator.method", "must be one of");
   expect_error("[integrator]\nadaptive = \"yes\"\n", "integrator.adaptive", "true or false");
