@@ -86,7 +86,7 @@ void validate(const Scenario& s) {
     const std::string side = j == 0 ? "L" : "R";
     double total = std::abs(w.radius_offset[j]);
     for (const ProfileHarmonic& h : w.harmonics[j]) {
-      if (2 * h.order >= s.parameters.n_seg)
+      if (2 * static_cast<long long>(h.order) >= s.parameters.n_seg)  // any int order, no overflow
         fail("wear.harmonics_" + side, "order " + std::to_string(h.order) +
                                            " needs more than parameters.n_seg / 2 segments");
       total += std::abs(h.amplitude);

@@ -99,6 +99,8 @@ TEST(Scenario, WrongTypesAreRefused) {
   expect_error("[wear]\nresettle_revolutions = 111111111111\n", "wear.resettle_revolutions", "<= 2147483647");
   expect_error("[wear]\nmax_steps = 9223372036854775807\n", "wear.max_steps", "<= 2147483647");
   expect_error("[contact]\nfastsim_nx = 4294967297\n", "contact.fastsim_nx");
+  // a harmonic order near INT_MAX (found by fuzz_scenario) is compared without overflow
+  expect_error("[wear]\nharmonics_R = \"1670555042: 1 um\"\n", "wear.harmonics_R", "n_seg / 2");
   expect_error("[integrator]\nmethod = 4\n", "integrator.method", "expected a string");
   expect_error("[integrator]\nmethod = \"rk45\"\n", "integrator.method", "must be one of");
   expect_error("[integrator]\nadaptive = \"yes\"\n", "integrator.adaptive", "true or false");
