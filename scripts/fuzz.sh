@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan, the library instrumented too) in
-# ${FUZZ_BUILD_DIR:-build-fuzz} and runs each for ${FUZZ_SECONDS:-60} s, seeded from
-# examples/ and tests/. The Python module and the MPI front end are not built there. Exits non-zero on any crash, leak, sanitizer report or timeout.
+# ${FUZZ_BUILD_DIR:-build-fuzz} and runs each for ${FUZZ_RUNS:-400000} inputs (at most
+# ${FUZZ_SECONDS:-300} s), seeded from examples/ and tests/, with the random seed
+# ${FUZZ_SEED:-1}: the same commit tries the same inputs on every run, so a red fuzz stage
+# is reproducible and belongs to the commit that brought it, not to chance. To explore
+# new inputs, give another seed (FUZZ_SEED=0: libFuzzer picks one) and more runs. -reload=0:
+# the corpus is not re-read from disk on a timer, which made two runs of a seed differ.
+# The Python module and the MPI front end are not built there. Exits non-zero on any crash,
+# leak, sanitizer report or timeout.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
-seconds=${FUZZ_SECONDS:-60}
+seconds=${FUZZ_SECONDS:-300}
+runs=${FUZZ_RUNS:-400000}
+seed=${FUZZ_SEED:-1}
 # fuzzer-no-link: the library reports its coverage to libFuzzer too, which only then steers
 # into the reader past the TOML syntax
 san="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
@@ -24,8 +32,8 @@ for target in $(cat "$build/tests/fuzz/targets.txt"); do
     fuzz_scenario) cp "$root"/examples/*.toml "$root"/tests/scenarios/*.toml "$corpus"/ ;;
     fuzz_profile_csv) cp "$root"/examples/*.csv "$corpus"/ ;;
   esac
-  echo "fuzz: $target for ${seconds} s ($(ls "$corpus" | wc -l) seeds)"
-  if ! "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  echo "fuzz: $target, $runs inputs from seed $seed, at most ${seconds} s ($(ls "$corpus" | wc -l) seeds)"
+  if ! "$build/tests/fuzz/$target" -seed="$seed" -runs="$runs" -reload=0 -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
        -print_final_stats=1 "$corpus" > "$build/$target.log" 2>&1; then
     echo "fuzz: $target FAILED"; tail -40 "$build/$target.log"; status=1
   else
