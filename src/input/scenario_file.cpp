@@ -409,9 +409,11 @@ Scenario parse_scenario(std::string_view toml_text, const std::string& source) {
               const std::string why = field->check(v);
               if (!why.empty()) throw std::invalid_argument(why + " (got " + describe(value) + ")");
             }
-            // a count is stored in an int (max_steps in a long): a larger one would not convert
-            if (v > std::numeric_limits<int>::max() || v < std::numeric_limits<int>::min())
-              throw std::invalid_argument("must be <= " + std::to_string(std::numeric_limits<int>::max()) +
+            // a count is stored in an int (max_steps in a long): one beyond would not convert
+            using int_range = std::numeric_limits<int>;
+            if (v > int_range::max() || v < int_range::min())
+              throw std::invalid_argument((v > 0.0 ? "must be <= " + std::to_string(int_range::max())
+                                                   : "must be >= " + std::to_string(int_range::min())) +
                                           " (got " + describe(value) + ")");
             field->set_number(s, v);
             break;
