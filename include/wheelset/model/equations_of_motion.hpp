@@ -288,23 +288,27 @@ inline Outputs outputs_from_forces(const Model& m, const State& x, const Forces&
   return o;
 }
 
-inline Outputs evaluate_outputs(const Model& m, const State& x, double t,
+// The outputs at state x and time t [s] on the flange branch `branch`, given the sine s_th
+// and cosine c_th of the left mass angle (WheelAngle's, for a caller that evaluates them at
+// every step and would otherwise call the library).
+inline Outputs evaluate_outputs(const Model& m, const State& x, double t, double s_th, double c_th,
                                 FlangeBranch branch) noexcept {
   Forces f;
-  evaluate_forces(m, x, t, branch, f);
+  evaluate_forces(m, x, t, s_th, c_th, branch, f);
   return outputs_from_forces(m, x, f);
+}
+
+inline Outputs evaluate_outputs(const Model& m, const State& x, double t, double s_th, double c_th) noexcept {
+  return evaluate_outputs(m, x, t, s_th, c_th, flange_branch(x[Y], m.p.delta));
+}
+
+inline Outputs evaluate_outputs(const Model& m, const State& x, double t, FlangeBranch branch) noexcept {
+  const double v = left_mass_angle(m, t);
+  return evaluate_outputs(m, x, t, std::sin(v), std::cos(v), branch);
 }
 
 inline Outputs evaluate_outputs(const Model& m, const State& x, double t) noexcept {
   return evaluate_outputs(m, x, t, flange_branch(x[Y], m.p.delta));
-}
-
-// The same from given sines and cosines s_th, c_th of the left mass angle (WheelAngle's, for
-// a caller that evaluates the outputs at every step and would otherwise call the library).
-inline Outputs evaluate_outputs(const Model& m, const State& x, double t, double s_th, double c_th) noexcept {
-  Forces f;
-  evaluate_forces(m, x, t, s_th, c_th, flange_branch(x[Y], m.p.delta), f);
-  return outputs_from_forces(m, x, f);
 }
 
 // The wheelset as a dynamical system for the integrators.
