@@ -42,9 +42,9 @@ class DormandPrince54 {
                      e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
     // The stages are locals, stored into the members once at the end: with sys inlined they
     // stay in registers, whereas a member written by one stage and read by the next goes
-    // through memory, and every stage then waits for the store to be forwarded to the load
-    // (2.4 ns each time on the project's machine, as long as three multiplies;
-    // docs/performance.md). Each stage adds its newest slope last,
+    // through memory, and every stage then waits for the store to be forwarded to the load,
+    // which is on the path from one stage to the next (docs/performance.md, "The step-to-step
+    // path"). Each stage adds its newest slope last,
     // (x0 + h sum_{j < i-1} a_ij k_j) + (h a_i,i-1) k_i-1: the rest is ready while the
     // previous stage still runs, so the stage waits for one multiply and one add.
     const Vec k1 = k1_;

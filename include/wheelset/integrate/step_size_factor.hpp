@@ -3,9 +3,9 @@
 // RMS of the scaled error, that is safety * s^(-1/10) of its mean square s (adaptive.hpp).
 //
 // Why not std::pow or exp2(-0.1 log2 s): the factor sits on the path from one step to the
-// next (the next step's first stage needs h). Timed as a chain of dependent calls on the
-// project's machine, the library's log2 then exp2 take 21.8 ns, this 11.7 ns
-// (docs/performance.md). It splits
+// next (the next step's first stage needs h), and two table look-ups and a short polynomial
+// wait less than two library calls in a row (docs/performance.md, "The step-to-step path").
+// It splits
 // s = m 2^e (1 <= m < 2), e = 10 q + r (0 <= r < 10) and m = c_j (1 + d) with c_j the centre
 // of m's 32nd of [1, 2) and |d| <= 1/65:
 //   s^(-1/10) = 2^(-q) 2^(-r/10) c_j^(-1/10) (1 + d)^(-1/10),

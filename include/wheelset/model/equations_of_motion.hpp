@@ -375,8 +375,8 @@ class WheelsetSystem {
   }
 
   // The other contact models' right-hand side (docs/model.md §14), out of line with its own
-  // Forces: inlined next to the paper's, it made the paper's path cost a third more
-  // instructions (241 instead of 182 per call, measured with callgrind).
+  // Forces: inlined next to the paper's, it made the paper's path, which every default run and
+  // map takes, longer in instructions.
   [[gnu::noinline]] void general_rhs(const State& x, State& dxdt, double t) const noexcept {
     Forces f;
     rhs_on<ContactPath::general>(x, dxdt, t, f);
