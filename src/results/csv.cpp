@@ -62,9 +62,9 @@ std::string csv_header(const std::vector<std::string>& columns) {
 
 namespace {
 // 64 KiB, the size of the file's stdio buffer: a buffer that stays in the L2 cache and whose
-// pages are touched once, then reused. A 1 MiB buffer cost the writer's thread of a 20,001-row
-// run 3.3 ms more CPU (7.2 against 3.9 ms), most of it first-touch page faults, which are
-// expensive on the project's VM (docs/performance.md "Output").
+// pages are touched once, then reused. A larger one (1 MiB before) cost the writer's thread
+// more in first-touch page faults than its fewer writes saved; such faults are expensive on
+// the project's VM (docs/performance.md "Output").
 constexpr std::size_t writer_buffer_size = std::size_t{1} << 16;  // [characters]
 }  // namespace
 

@@ -9,15 +9,15 @@ namespace wheelset::io {
 namespace {
 
 // The shortest round trip of a short decimal a = n / 1e9 < 1e6 (n >= 1 whole; the
-// times of an output grid, the constant loads), without to_chars (~585 instructions for
-// t = 9.926): n = a * 1e9 rounded is the candidate, and a is that decimal exactly when n / 1e9
-// (both exact in a double, the division correctly rounded) gives a back. A decimal of at
-// most 15 significant digits is then the shortest text: two such decimals never round to
-// the same double (their spacing, 1e-14 of the decade, is more than a double's, 2.2e-15), so
-// no shorter one reads back as a. Writes the fixed form to_chars chooses when it is not
-// longer than the exponent form (a tie goes to fixed) and returns the end; nullptr when
-// to_chars would choose the exponent form. Out of line, so that the test of write_number,
-// which most numbers fail, stays a few instructions.
+// times of an output grid, the constant loads), without to_chars, whose general search is
+// the writer's largest cost: n = a * 1e9 rounded is the candidate, and a is that decimal
+// exactly when n / 1e9 (both exact in a double, the division correctly rounded) gives a
+// back. A decimal of at most 15 significant digits is then the shortest text: two such
+// decimals never round to the same double (their spacing, 1e-14 of the decade, is more than
+// a double's, 2.2e-15), so no shorter one reads back as a. Writes the fixed form to_chars
+// chooses when it is not longer than the exponent form (a tie goes to fixed) and returns the
+// end; nullptr when to_chars would choose the exponent form. Out of line, so that the test
+// of write_number, which most numbers fail, stays a few instructions.
 [[gnu::noinline]] char* write_short_decimal(char* out, long long n) noexcept {
   long long m = n;  // n without its trailing zeros: the significant digits
   int zeros = 0;
@@ -55,7 +55,7 @@ char* write_number(char* first, char* last, double v) noexcept {
     return first;
   }
   // Exact zeros are common (the flange force outside contact, every output of a run at
-  // rest) and to_chars takes ~110 instructions for them too; "0" and "-0" are its text.
+  // rest) and to_chars is not cheap for them either; "0" and "-0" are its text.
   if (v == 0.0) {
     if (std::signbit(v)) *first++ = '-';
     *first++ = '0';

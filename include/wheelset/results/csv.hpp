@@ -71,7 +71,7 @@ class CsvWriter {
   std::size_t used_ = 0;
   // The last number of each column written by write_numbers and its text: the same bits
   // give the same text, so a repeated value (a constant load, the zeros of a run at rest)
-  // is copied instead of formatted again (std::to_chars: some 400 instructions).
+  // is copied instead of formatted again (a copy is far cheaper than std::to_chars).
   struct NumberText {
     std::uint64_t bits = 0;  // of +0.0
     std::size_t size = 1;
