@@ -21,7 +21,8 @@ namespace {
 
 // Column buffers of finished results, kept for the next run. Handed back to malloc one result
 // at a time, they let glibc trim the top of the heap, and the next run then faults its pages in
-// again: a 1 ms run cost ~0.4 ms more in a loop `r = wheelset.run(s)` (bench/python_bench.py).
+// again, which for a short run in a loop `r = wheelset.run(s)` costs more than the call itself
+// (bench/python_bench.py).
 // At most pool_doubles are kept (64 MB), so a loop's memory stays bounded.
 class ColumnPool {
  public:

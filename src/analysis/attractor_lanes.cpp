@@ -39,7 +39,7 @@ struct Lane {
 // Column i of rows (one state vector of the batch) into out, two components per 16-byte
 // store: the stepper reads the state 16 bytes at a time right after, and a load that spans
 // two 8-byte stores still in flight is not forwarded from them but waits for both (that
-// stall was 45 % of this copy, perf on AVX-512).
+// stall was most of this copy's time).
 using Pair = double __attribute__((vector_size(16)));
 static_assert(lanes::n_state % 2 == 0);
 void copy_column(const double (&rows)[lanes::n_state][lanes::max_lanes], int i, State& out) {
@@ -67,8 +67,7 @@ namespace {
 // The map's jobs as a queue taken from its end: the map's blocks list their points by
 // increasing speed and GPE, and the last ones (near and above v_cr, lifting a wheel) run
 // longest, so started first they do not leave the other lanes idle at the end of the block
-// (lane occupancy on the 32 x 32 map, from bench_map_profile's step counts: 97.7 % against
-// 91.7 % in order).
+// (close to a longest-first order, without knowing the runs' lengths in advance).
 class JobListQueue final : public AttractorRunQueue {
  public:
   JobListQueue(const std::vector<AttractorJob>& jobs, std::vector<AttractorResult>& out)

@@ -153,8 +153,8 @@ void phase_limits_in_lanes(const Parameters& p, const ToleranceOptions& o, const
 bool run_phase_tasks(const Parameters& p, const ToleranceOptions& o, bool lanes, const std::vector<PhaseTask>& tasks,
                      std::vector<ToleranceResult>& results, PointRunner<PhaseLimit>& runner,
                      ToleranceProgress& progress) {
-  // at least 8 bisections a block (16 runs queued for 8 lanes; 4 cost 14 % more
-  // instructions, docs/performance.md), at most 16 (32 runs)
+  // at least 8 bisections a block (16 runs queued for 8 lanes, so that few lanes idle while
+  // a bisection waits for its last point's runs; docs/performance.md), at most 16 (32 runs)
   std::optional<LaneBlocks<PhaseLimit>> blocks;
   if (lanes)
     blocks.emplace(tasks.size(), o.point.threads, lane_block_points(tasks.size(), o.point.threads, 8, 16),
