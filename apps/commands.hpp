@@ -17,6 +17,7 @@ void register_plot(CLI::App& app);
 void register_paper(CLI::App& app);
 void register_creep(CLI::App& app);
 void register_life(CLI::App& app);
+void register_keys(CLI::App& app);
 
 // Exit codes shared by the commands (README, docs/wheelset.1).
 inline constexpr int exit_ok = 0;

@@ -1,12 +1,9 @@
-// wheelset.Scenario: from a TOML file, a dict or keyword arguments (one per section). Every
-// way goes through the scenario file reader (input/scenario_file.hpp), so that a dict is
-// checked exactly as a file: a dict is written as TOML text and read back.
-#include <cctype>
-#include <fstream>
-#include <sstream>
-
+// wheelset.Scenario: from a TOML file, a dict or keyword arguments (one per section). A
+// dict is read key by key through the scenario schema (input/scenario_schema.hpp), the
+// same checks and messages as a file, without TOML text in between.
 #include "common.hpp"
 #include "wheelset/input/scenario_file.hpp"
+#include "wheelset/input/scenario_schema.hpp"
 #include "wheelset/results/number_format.hpp"
 #include "wheelset/results/scenario_toml.hpp"
 
@@ -14,83 +11,40 @@ namespace wheelset::python {
 
 namespace {
 
-std::string toml_key(const std::string& k) {
-  bool bare = !k.empty();
-  for (const char c : k) bare = bare && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
-  return bare ? k : io::toml_basic_string(k);
-}
-
-// A Python value as a TOML value; a float keeps a '.' or an exponent so that it stays a
-// float (the reader refuses a float where a whole number belongs, as in a file).
-std::string toml_value(py::handle v, const std::string& key) {
-  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::str>(v)) return io::toml_basic_string(v.cast<std::string>());
-  if (PyIndex_Check(v.ptr())) return std::string(py::str(py::int_(py::reinterpret_borrow<py::object>(v))));
-  if (PyFloat_Check(v.ptr()) || PyNumber_Check(v.ptr())) {
-    std::string text = io::format_number(v.cast<double>());
-    if (text.find_first_of(".eEni") == std::string::npos) text += ".0";
-    return text;
+// A Python value as the schema reads it; a float stays a float (the reader refuses a float
+// where a whole number belongs, as in a file), an integer of any integral type an integer.
+SourceValue source_value(py::handle v, const std::string& key) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  if (PyIndex_Check(v.ptr())) {
+    const py::int_ i(py::reinterpret_borrow<py::object>(v));
+    int overflow = 0;
+    const long long value = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+    if (overflow != 0) return OtherValue{py::repr(i).cast<std::string>()};
+    return value;
   }
-  if (py::isinstance<py::dict>(v)) {
-    std::string out = "{";
-    for (auto [k, item] : v.cast<py::dict>()) {
-      const std::string name = py::str(k);
-      out += (out.size() > 1 ? ", " : " ") + toml_key(name) + " = " + toml_value(item, key + "." + name);
-    }
-    return out + " }";
-  }
-  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
-    std::string out = "[";
-    for (py::handle item : v) out += (out.size() > 1 ? ", " : "") + toml_value(item, key);
-    return out + "]";
-  }
+  if (PyFloat_Check(v.ptr()) || PyNumber_Check(v.ptr())) return v.cast<double>();
+  if (py::isinstance<py::dict>(v)) return OtherValue{"a table"};
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) return OtherValue{"an array"};
   throw std::invalid_argument(key + ": a " + std::string(py::str(py::type::of(v).attr("__name__"))) +
-                              " cannot be a scenario value (give a number, a string, a bool or a list)");
+                              " cannot be a scenario value (give a number, a string or a bool)");
 }
 
-// {section: {key: value}} as TOML text; keys outside a section come first, as a file
-// would have to write them (the reader then refuses them as the CLI does).
-std::string toml_text(const py::dict& d) {
-  std::string top, tables;
-  for (auto [k, v] : d) {
+// start with the keys of `sections` ({section: {key: value}}) set, checked and validated.
+Scenario with_sections(Scenario start, const py::dict& sections) {
+  const std::string where = start.source;
+  ScenarioBuilder builder(std::move(start));
+  for (auto [k, v] : sections) {
     const std::string name = py::str(k);
-    if (!py::isinstance<py::dict>(v)) {
-      top += toml_key(name) + " = " + toml_value(v, name) + "\n";
-      continue;
-    }
-    tables += "[" + toml_key(name) + "]\n";
+    builder.check_section(name, where);
+    if (!py::isinstance<py::dict>(v))
+      throw ScenarioError(where + ": '" + name + "' must be a table, given as a dict, e.g. run={\"speed\": \"90 km/h\"}");
     for (auto [fk, fv] : v.cast<py::dict>()) {
       const std::string field = py::str(fk);
-      tables += toml_key(field) + " = " + toml_value(fv, name + "." + field) + "\n";
+      builder.set(name, field, source_value(fv, name + "." + field), where);
     }
   }
-  return top + tables;
-}
-
-// base with the sections of overrides merged in, key by key.
-py::dict merged(const py::dict& base, const py::dict& overrides) {
-  py::dict out;
-  for (auto [k, v] : base) {
-    if (py::isinstance<py::dict>(v)) out[k] = v.attr("copy")();  // the caller's dict stays as it is
-    else out[k] = v;
-  }
-  for (auto [k, v] : overrides) {
-    if (!py::isinstance<py::dict>(v))
-      throw std::invalid_argument(std::string(py::str(k)) + ": a section is given as a dict, e.g. run={\"speed\": \"90 km/h\"}");
-    if (!out.contains(k) || !py::isinstance<py::dict>(out[k])) out[k] = py::dict();
-    py::dict section = out[k];
-    for (auto [fk, fv] : v.cast<py::dict>()) section[fk] = fv;
-  }
-  return out;
-}
-
-py::dict toml_dict(const std::string& text) { return py::module_::import("tomllib").attr("loads")(text); }
-
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return buf.str();
+  return builder.finish();
 }
 
 Scenario make_scenario(py::object source, const py::dict& sections) {
@@ -100,14 +54,40 @@ Scenario make_scenario(py::object source, const py::dict& sections) {
       validate(s);
       return s;
     }
-    return parse_scenario(toml_text(merged(py::dict(), sections)), "<dict>");
+    Scenario start;
+    start.source = "<dict>";
+    return with_sections(std::move(start), sections);
   }
-  if (py::isinstance<py::dict>(source))
-    return parse_scenario(toml_text(merged(source.cast<py::dict>(), sections)), "<dict>");
+  if (py::isinstance<py::dict>(source)) {
+    Scenario start;
+    start.source = "<dict>";
+    Scenario s = with_sections(std::move(start), source.cast<py::dict>());
+    return sections.empty() ? s : with_sections(std::move(s), sections);
+  }
   const std::string path = py::str(py::module_::import("os").attr("fspath")(source));
   Scenario s = load_scenario(path);  // the file as the CLI reads it (and its messages)
   if (sections.empty()) return s;
-  return parse_scenario(toml_text(merged(toml_dict(file_text(path)), sections)), path);
+  return with_sections(std::move(s), sections);
+}
+
+// {section: {key: value}} of every key a writer writes: a quantity as "<value> <SI unit>"
+// (it reads back exactly, an angle with its unit), whole numbers, bools and text as such.
+py::dict scenario_dict(const Scenario& s) {
+  py::dict d;
+  for (const WrittenValue& w : scenario_values(s)) {
+    const py::str section(w.key->section);
+    if (!d.contains(section)) d[section] = py::dict();
+    py::dict sec = d[section];
+    struct Value {
+      const ScenarioKey& key;
+      py::object operator()(double v) const { return py::str(io::quantity_text(v, key.quantity)); }
+      py::object operator()(long long v) const { return py::int_(v); }
+      py::object operator()(bool v) const { return py::bool_(v); }
+      py::object operator()(const std::string& v) const { return py::str(v); }
+    };
+    sec[py::str(w.key->name)] = std::visit(Value{*w.key}, w.value);
+  }
+  return d;
 }
 
 py::dict parameters_dict(const Scenario& s) {
@@ -150,13 +130,11 @@ void bind_scenario(py::module_& m) {
       .def_property_readonly("derail_limit", [](const Scenario& s) { return s.derail_limit; }, "[m]")
       .def_property_readonly("output_interval", [](const Scenario& s) { return s.output_interval; }, "[s]")
       .def_property_readonly("parameters", &parameters_dict, "Model parameters by name, SI units (docs/model.md §2)")
-      .def("to_toml", &io::scenario_toml, "The scenario as TOML text that reads back to the same values")
-      .def("to_dict", [](const Scenario& s) { return toml_dict(io::scenario_toml(s)); },
-           "{section: {key: value}} of every field, SI units")
-      .def("replace",
-           [](const Scenario& s, py::kwargs sections) {
-             return parse_scenario(toml_text(merged(toml_dict(io::scenario_toml(s)), sections)), s.source);
-           },
+      .def("to_toml", [](const Scenario& s) { return io::scenario_toml(s); },
+           "The scenario as TOML text that reads back to the same values")
+      .def("to_dict", &scenario_dict,
+           "{section: {key: value}} of every field: quantities as strings in SI units (\"0.0002 m\"), which read back exactly")
+      .def("replace", [](const Scenario& s, py::kwargs sections) { return with_sections(s, sections); },
            "A copy with some keys changed: s.replace(run={'speed': '30 m/s'}, parameters={'e_L': '0.4 mm'})")
       .def("__repr__", [](const Scenario& s) {
         return "<wheelset.Scenario '" + s.name + "' from " + s.source + ", v = " + io::format_number(s.speed) + " m/s>";

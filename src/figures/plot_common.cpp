@@ -41,13 +41,17 @@ ScenarioInfo read_scenario_info(const fs::path& summary) {
   ScenarioInfo i;
   const json j = read_optional_json_object(summary);
   if (j.is_null()) return i;
-  i.speed = number_at(j, "speed");
+  // a run's or wear run's speed is part of its input, a sweep's (one speed) at the top
+  if (j.contains("input") && j["input"].contains("run") && j["input"]["run"].contains("speed"))
+    i.speed = number_at(j["input"]["run"], "speed");
+  else i.speed = number_at(j, "speed");
   if (j.contains("scenario") && j["scenario"].is_object() && j["scenario"].contains("name") &&
       j["scenario"]["name"].is_string())
     i.name = j["scenario"]["name"].get<std::string>();
-  if (j.contains("parameters")) {
+  if (j.contains("input")) {
     try {
-      i.p = parameters_from_json(j["parameters"]);
+      Scenario s;
+      i.p = scenario_from_json(j["input"], std::move(s)).parameters;
     } catch (const std::exception& e) {
       throw std::runtime_error(summary.string() + ": " + e.what());
     }

@@ -120,7 +120,8 @@ std::string parameters_html(const json& j) {
   std::string h = "<section id=\"parameters\">\n<h2>Parameters</h2>\n<p>docs/model.md §2 (the paper's Table 1 with its "
        "corrections), SI units. Every run of the study uses these; the eccentricities e_L, e_R and the phase beta "
        "are set per figure as stated in its title.</p>\n<table>\n<tr><th>name</th><th>value</th><th>quantity</th><th>meaning</th></tr>\n";
-  const json par = j.value("parameters", json::object());
+  const json input = j.value("input", json::object());
+  const json par = input.value("parameters", json::object());
   for (const ParameterInfo& info : parameter_table()) {
     const std::string k(info.name);
     const std::string v = par.contains(k) && par[k].is_number()
@@ -130,7 +131,7 @@ std::string parameters_html(const json& j) {
          esc(std::string(info.meaning)) + "</td></tr>\n";
   }
   // the contact model (docs/model.md §14): words, not a quantity
-  const json contact = par.value("contact", json::object());
+  const json contact = input.value("contact", json::object());
   auto word = [&](const char* key) { return contact.contains(key) ? contact[key].dump() : std::string("\"?\""); };
   h += "<tr><td>contact</td><td>creep_law " + esc(word("creep_law")) + ", patch " + esc(word("patch")) + ", spin " +
        esc(word("spin")) + "</td><td>(no unit)</td><td>contact model of every run: the creep law, the contact patch and "

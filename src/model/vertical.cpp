@@ -28,13 +28,19 @@ const std::vector<VerticalKeyInfo>& vertical_key_table() {
   // C_H has the dimension N/m^1.5, which the unit parser's integer exponents cannot
   // spell: it is read as a bare SI number
   static const std::vector<VerticalKeyInfo> table = {
-      {"I_x", "moment_of_inertia", true, &V::I_x}, {"k_pz", "stiffness", false, &V::k_pz},
-      {"c_pz", "damping", false, &V::c_pz},        {"C_H", "dimensionless", true, &V::C_H},
-      {"m_r", "mass", true, &V::m_r},              {"k_p", "stiffness", true, &V::k_p},
-      {"c_p", "damping", false, &V::c_p},          {"m_s", "mass", true, &V::m_s},
-      {"k_b", "stiffness", true, &V::k_b},         {"c_b", "damping", false, &V::c_b},
-      {"m_b", "mass", true, &V::m_b},              {"k_f", "stiffness", true, &V::k_f},
-      {"c_f", "damping", false, &V::c_f},
+      {"I_x", "moment_of_inertia", true, &V::I_x, "roll moment of inertia of the wheelset (follows [parameters] I unless set)"},
+      {"k_pz", "stiffness", false, &V::k_pz, "primary vertical stiffness per axle box"},
+      {"c_pz", "damping", false, &V::c_pz, "primary vertical damping per axle box"},
+      {"C_H", "dimensionless", true, &V::C_H, "Hertz contact constant of N = C_H delta^(3/2), a bare number in N/m^1.5"},
+      {"m_r", "mass", true, &V::m_r, "rail mass under one wheel"},
+      {"k_p", "stiffness", true, &V::k_p, "rail pad stiffness"},
+      {"c_p", "damping", false, &V::c_p, "rail pad damping"},
+      {"m_s", "mass", true, &V::m_s, "half sleeper mass"},
+      {"k_b", "stiffness", true, &V::k_b, "ballast stiffness"},
+      {"c_b", "damping", false, &V::c_b, "ballast damping"},
+      {"m_b", "mass", true, &V::m_b, "vibrating ballast mass"},
+      {"k_f", "stiffness", true, &V::k_f, "subgrade stiffness"},
+      {"c_f", "damping", false, &V::c_f, "subgrade damping"},
   };
   return table;
 }

@@ -123,7 +123,7 @@ void write_stability_summary_json(const std::string& path, const StabilitySummar
   if (!s.study_parameter.empty())
     j["parameter_study"] = {{"parameter", s.study_parameter}, {"values", s.study_values}, {"file", "param_study.csv"}};
   j["speeds"] = {{"from", s.speed_from}, {"to", s.speed_to}, {"count", s.speed_count}};
-  j["parameters"] = parameters_json(s.parameters);
+  j["input"] = parameters_json(s.parameters);
   j["units"] = "SI (m, s, kg, N, rad); eigenvalues [1/s]";
   j["status"] = s.stopped_in.empty() ? "complete" : "interrupted";
   if (!s.stopped_in.empty()) {

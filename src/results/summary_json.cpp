@@ -33,7 +33,6 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
     j["max_wheel_load"] = num(r.max_wheel_load);
   }
   j["derailed"] = r.derailed;
-  j["derail_limit"] = s.derail_limit;
   j["t_end"] = num(r.t_end);
   j["steps"] = r.steps;
   j["rejected_steps"] = r.rejected_steps;
@@ -41,13 +40,8 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   j["rhs_evaluations"] = r.rhs_evaluations;
   j["samples"] = r.samples;
   j["wall_time_s"] = r.wall_time_s;
-  j["parameters"] = parameters_json(s.parameters);
-  j["speed"] = s.speed;
-  j["duration"] = s.duration;
-  j["initial_state"] = state_json(s.initial);
   j["final_state"] = state_json(r.final_state);
-  j["integrator"] = integrator_json(s.integrator);
-  j["output_interval"] = s.output_interval;
+  j["input"] = scenario_json(s, run_sections());
   j["units"] = "SI (m, s, kg, N, rad)";
   return j.dump(2) + "\n";
 }
@@ -72,16 +66,11 @@ double number(const nlohmann::json& j, const char* key) {
 }
 
 void read_scenario(const nlohmann::json& j, Scenario& s) {
-  s.source = j.at("scenario").at("source").get<std::string>();
-  s.name = j.at("scenario").at("name").get<std::string>();
-  s.description = j.at("scenario").at("description").get<std::string>();
-  s.derail_limit = number(j, "derail_limit");
-  s.parameters = parameters_from_json(j.at("parameters"));
-  s.speed = number(j, "speed");
-  s.duration = number(j, "duration");
-  s.initial = state_from_json(j.at("initial_state"));
-  s.integrator = integrator_from_json(j.at("integrator"));
-  s.output_interval = number(j, "output_interval");
+  Scenario start;
+  start.source = j.at("scenario").at("source").get<std::string>();
+  start.name = j.at("scenario").at("name").get<std::string>();
+  start.description = j.at("scenario").at("description").get<std::string>();
+  s = scenario_from_json(j.at("input"), std::move(start));
 }
 
 void read_results(const nlohmann::json& j, RunSummary& r) {

@@ -75,7 +75,7 @@ void write_sweep_summary_json(const std::string& path, const SweepSummary& s) {
     j["branch"] = {{"hopf_speed", c.v_hopf}, {"criticality", c.criticality}, {"v_lim", c.v_lim},
                    {"fold_found", c.fold_found}, {"points", c.branch.size()}, {"message", c.message}};
   }
-  if (s.parameters) j["parameters"] = parameters_json(*s.parameters);
+  if (s.parameters) j["input"] = parameters_json(*s.parameters);
   if (s.marks) j["marks"] = marks_json(*s.marks);
   write_json_file(path, j);
 }

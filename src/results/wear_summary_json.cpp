@@ -47,36 +47,6 @@ ojson profiles_json(const wear::WearState& st, bool final_profiles) {
   return out;
 }
 
-ojson input_json(const Scenario& s, ojson j) {
-  const WearSettings& w = s.wear;
-  j["wear_settings"] = {{"distance", w.distance},
-                        {"max_depth_per_step", w.max_depth},
-                        {"n_rev", w.n_rev},
-                        {"settle_revolutions", w.settle_revolutions},
-                        {"resettle_revolutions", w.resettle_revolutions},
-                        {"newton_resettle", w.newton_resettle},
-                        {"output_interval", wear::snapshot_interval(s)},
-                        {"gpe_angle", w.gpe_angle},
-                        {"max_steps", w.max_steps},
-                        {"contact_filter", w.contact_filter},
-                        {"limits", w.limits.enabled},
-                        {"limit_oor", w.limits.oor},
-                        {"limit_harmonic", w.limits.harmonic},
-                        {"limit_radius_loss", w.limits.radius_loss},
-                        {"reprofile", w.reprofile},
-                        {"machining_allowance", w.machining_allowance},
-                        {"radius_offset_L", w.radius_offset[0]},
-                        {"radius_offset_R", w.radius_offset[1]},
-                        {"profile_L", w.measured_profile[0]},
-                        {"profile_R", w.measured_profile[1]}};
-  j["parameters"] = parameters_json(s.parameters);
-  j["speed"] = s.speed;
-  j["derail_limit"] = s.derail_limit;
-  j["initial_state"] = state_json(s.initial);
-  j["integrator"] = integrator_json(s.integrator);
-  return j;
-}
-
 ojson growth_json(const std::vector<GrowthRow>& growth, double& onset) {
   ojson out = ojson::array();
   onset = std::numeric_limits<double>::quiet_NaN();
@@ -137,7 +107,8 @@ void write_wear_summary_json(const std::string& path, const Scenario& s, const w
   j["growth"] = growth_json(growth, onset);
   j["runaway_onset_km"] = onset;  // NaN is written as null
   j["runaway_threshold_per_km"] = wear::runaway_rate();
-  j = input_json(s, std::move(j));
+  j["snapshot_interval"] = wear::snapshot_interval(s);  // [m]: wear.output_interval resolved
+  j["input"] = scenario_json(s, wear_run_sections());
   j["units"] = "SI (m, kg, J, rad); distance_km in km";
   if (resume_dir) j["interrupted"] = {{"wear_steps_done", st.step}, {"resume", "wheelset wear --resume " + *resume_dir}};
   write_json_file(path, j);
@@ -158,36 +129,11 @@ WearProfileSummary profile_of(const nlohmann::json& j) {
 }
 
 void read_input(const nlohmann::json& j, Scenario& s) {
-  s.source = j.at("scenario").at("source").get<std::string>();
-  s.name = j.at("scenario").at("name").get<std::string>();
-  s.description = j.at("scenario").at("description").get<std::string>();
-  s.parameters = parameters_from_json(j.at("parameters"));
-  s.speed = number_or_nan(j, "speed");
-  s.derail_limit = number_or_nan(j, "derail_limit");
-  s.initial = state_from_json(j.at("initial_state"));
-  s.integrator = integrator_from_json(j.at("integrator"));
-  const nlohmann::json& w = j.at("wear_settings");
-  s.wear.distance = number_or_nan(w, "distance");
-  s.wear.max_depth = number_or_nan(w, "max_depth_per_step");
-  s.wear.n_rev = w.at("n_rev").get<int>();
-  s.wear.settle_revolutions = w.at("settle_revolutions").get<int>();
-  s.wear.resettle_revolutions = w.at("resettle_revolutions").get<int>();
-  // absent in summaries written before the Newton start (docs/model.md §23)
-  s.wear.newton_resettle = w.contains("newton_resettle") && w.at("newton_resettle").get<bool>();
-  s.wear.output_interval = number_or_nan(w, "output_interval");
-  s.wear.gpe_angle = number_or_nan(w, "gpe_angle");
-  s.wear.max_steps = w.at("max_steps").get<long>();
-  s.wear.contact_filter = w.at("contact_filter").get<bool>();
-  s.wear.limits.enabled = w.at("limits").get<bool>();
-  s.wear.limits.oor = number_or_nan(w, "limit_oor");
-  s.wear.limits.harmonic = number_or_nan(w, "limit_harmonic");
-  s.wear.limits.radius_loss = number_or_nan(w, "limit_radius_loss");
-  s.wear.reprofile = w.at("reprofile").get<bool>();
-  s.wear.machining_allowance = number_or_nan(w, "machining_allowance");
-  s.wear.radius_offset[0] = number_or_nan(w, "radius_offset_L");
-  s.wear.radius_offset[1] = number_or_nan(w, "radius_offset_R");
-  s.wear.measured_profile[0] = w.at("profile_L").get<std::string>();
-  s.wear.measured_profile[1] = w.at("profile_R").get<std::string>();
+  Scenario start;
+  start.source = j.at("scenario").at("source").get<std::string>();
+  start.name = j.at("scenario").at("name").get<std::string>();
+  start.description = j.at("scenario").at("description").get<std::string>();
+  s = scenario_from_json(j.at("input"), std::move(start));
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ json study_json(const paper::Context& c, const std::vector<paper::Claim>& claims
   j["study"] = c.quick ? "quick" : "full";
   j["status"] = "complete";
   j["threads"] = c.threads;
-  j["parameters"] = io::parameters_json(c.p0);
+  j["input"] = io::parameters_json(c.p0);
   j["choices"] = {{"map_beta_deg", paper::map_beta / paper::deg},
                   {"fig6_gpe_mm", paper::fig6_gpe * 1e3},
                   {"fig7_gpe_mm", paper::fig7_gpe * 1e3},

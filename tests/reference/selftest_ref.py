@@ -294,8 +294,8 @@ def t_cli():
         par = p.to_dict()
         par.pop("v")
         par["an_unknown_key"] = "ignored"
-        js = {"parameters": par, "speed": p.v, "t_end": 0.5, "extra": [1, 2],
-              "initial_state": dict(zip(W.STATE_NAMES, SMOOTH_Y0))}
+        js = {"input": {"parameters": par, "run": {"speed": p.v},
+                        "initial": dict(zip(W.STATE_NAMES, SMOOTH_Y0))}, "t_end": 0.5, "extra": [1, 2]}
         with open(summ, "w") as fh:
             json.dump(js, fh)
         t = np.linspace(0.0, 0.5, 51)
@@ -340,8 +340,8 @@ with open(os.path.join(sys.argv[4], "timeseries.csv"), "w") as fh:
     for r in rows:
         fh.write(",".join("%%.17g" %% r[i] for i in keep) + ",1\n")
 par = p.to_dict(); v = par.pop("v")
-json.dump({"parameters": par, "speed": v, "t_end": sc["t_end"], "version": "x",
-           "initial_state": dict(zip(W.STATE_NAMES, s0))},
+json.dump({"input": {"parameters": par, "run": {"speed": v}, "initial": dict(zip(W.STATE_NAMES, s0))},
+           "t_end": sc["t_end"], "version": "x"},
           open(os.path.join(sys.argv[4], "summary.json"), "w"))
 '''
 

@@ -130,12 +130,12 @@ def main(argv=None) -> int:
     p, state0, _ = wr.read_summary(a.summary)
     with open(a.summary) as fh:
         js = json.load(fh)
-    par = js["parameters"]
+    par, speed, _, _ = wr.summary_input(js)
     if par.get("vertical", {}).get("model") != "track":
         print(f"track_ref: {a.summary}: not a run of the track model", file=sys.stderr)
         return 2
     pv = vertical_parameters(par)
-    pv["v"] = float(js["speed"])
+    pv["v"] = speed
     rows, n_events = simulate(p, pv, state0, wr.read_times(a.times))
     with open(a.out, "w", newline="") as fh:
         fh.write(",".join(HEADER) + "\n")

@@ -157,9 +157,9 @@ def main(argv=None):
         return 1
     with open(os.path.join(out, "summary.json")) as fh:
         js = json.load(fh)
-    p = ref.Params.from_dict(js["parameters"], v=float(js["speed"]))
-    ws = js["wear_settings"]
-    if ws["gpe_angle"] != 0.0 or ws["output_interval"] < ws["distance"]:
+    par, speed, initial, ws = ref.summary_input(js)
+    p = ref.Params.from_dict(par, v=speed)
+    if ws.get("gpe_angle", 0.0) != 0.0 or js["snapshot_interval"] < ws["distance"]:
         print("wear_ref: needs gpe_angle = 0 and output_interval = distance", file=sys.stderr)
         return 1
     n = p.n_seg
@@ -168,7 +168,7 @@ def main(argv=None):
     for row in snaps:
         R[0, int(row["segment"])] = float(row["R_L"])
         R[1, int(row["segment"])] = float(row["R_R"])
-    state = [float(js["initial_state"][k]) for k in ref.STATE_NAMES]
+    state = [float(initial.get(k, 0.0)) for k in ref.STATE_NAMES]
     steps = int(js["wear_steps"])
     replay = min(steps, args.max_steps)
 

@@ -518,12 +518,31 @@ def linear_critical_speed(p: Params, v_lo: float = 1.0, v_hi: float = 300.0,
 # --------------------------------------------------------------------------
 # CLI
 # --------------------------------------------------------------------------
+def summary_input(js: dict) -> tuple[dict, float, dict, dict]:
+    """(parameters, speed, initial state, wear settings) of a summary.json's "input" (the
+    scenario file's layout, SI): the parameters with their [contact] as "contact" (Polach's
+    constants as "polach": {mu0, kA, kS, A, B}) and, for the track model, [vertical] with
+    "model" as "vertical"."""
+    inp = js.get("input", {})
+    par = dict(inp.get("parameters", {}))
+    contact = dict(inp.get("contact", {}))
+    polach = {k[len("polach_"):]: contact.pop(k) for k in list(contact) if k.startswith("polach_")}
+    if polach:
+        contact["polach"] = polach
+    if contact:
+        par["contact"] = contact
+    model = inp.get("model", {})
+    if "vertical" in inp or "vertical" in model:
+        par["vertical"] = dict(inp.get("vertical", {}), model=model.get("vertical", "rigid"))
+    return par, float(inp["run"]["speed"]) if "run" in inp else None, inp.get("initial", {}), inp.get("wear", {})
+
+
 def read_summary(path: str, kalker: dict | None = None):
     """(Params, state0, t_end) from the C++ summary.json; kalker: Kalker's coefficients at the
     scenario's a/b and poisson (C11 ... C33), needed by every law but Vermeulen-Johnson."""
     with open(path) as fh:
         js = json.load(fh)
-    par = js.get("parameters", {})
+    par, speed, ini, _ = summary_input(js)
     missing = [k for k in DYNAMIC_KEYS if k not in par]
     if missing:
         raise KeyError(f"{path}: parameters missing {missing}")
@@ -531,8 +550,8 @@ def read_summary(path: str, kalker: dict | None = None):
     if miss_w:
         print(f"wheelset_ref: note: {path} lacks wear-only parameters {miss_w};"
               " defaults used (no effect on dynamics)", file=sys.stderr)
-    if "speed" in js:
-        v = float(js["speed"])
+    if speed is not None:
+        v = speed
     elif "v" in par:
         v = float(par["v"])
     else:
@@ -548,8 +567,7 @@ def read_summary(path: str, kalker: dict | None = None):
                          polach=dict(contact["polach"]) if "polach" in contact else None,
                          fastsim_nx=int(contact.get("fastsim_nx", 40)),
                          fastsim_ny=int(contact.get("fastsim_ny", 40)))
-    ini = js["initial_state"]
-    state0 = [float(ini[k]) for k in STATE_NAMES]
+    state0 = [float(ini.get(k, 0.0)) for k in STATE_NAMES]
     t_end = float(js["t_end"]) if "t_end" in js else None
     return p, state0, t_end
 

@@ -36,7 +36,7 @@ def main():
     a = ap.parse_args()
     with open(os.path.join(a.dir, "study.json")) as f:
         study = json.load(f)
-    n, p = study["numbers"], study["parameters"]
+    n, p = study["numbers"], study["input"]["parameters"]
     t = n["contact_table"]
     rows = t["rows"]
     failures = []

@@ -208,7 +208,7 @@ def main():
             failures.append(f"{label} has no image")
         elif len(hits[0]["caption"]) < len(label) + 40:
             failures.append(f"{label}: caption too short to say what it shows: {hits[0]['caption']!r}")
-    for name in study["parameters"]:
+    for name in list(study["input"]["parameters"]) + ["contact"]:
         if not any(row["cells"][:1] == [name] for row in r.rows):
             failures.append(f"parameter {name} not in the parameter table")
     claim_rows = {row["id"][len("claim-"):]: row["cells"] for row in r.rows if row["id"].startswith("claim-")}

@@ -85,7 +85,7 @@ TEST(Cli, DefaultRunWritesTheDocumentedFiles) {
   const std::string json = read(d / "out" / "summary.json");
   for (const char* key : {"\"max_abs_y\"", "\"flange_contact_fraction\"", "\"max_YQ\"", "\"max_SumY\"",
                           "\"wheel_lift\"", "\"derailed\"", "\"steps\"", "\"wall_time_s\"", "\"parameters\"",
-                          "\"m_w\"", "\"n_seg\"", "\"speed\"", "\"initial_state\""})
+                          "\"m_w\"", "\"n_seg\"", "\"speed\"", "\"input\"", "\"initial\""})
     EXPECT_NE(json.find(key), std::string::npos) << key;
   // no temporary files left behind
   for (const auto& e : fs::directory_iterator(d / "out"))

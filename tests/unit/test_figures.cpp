@@ -211,7 +211,7 @@ bool has_figure(const PlotResult& r, const std::string& name) {
 }
 
 TEST(PlotDirectory, CorruptSummaryIsOneErrorNamingTheFile) {
-  const fs::path dir = hand_made_run("corrupt-summary", "{\"speed\": 25, \"parameters\": ");
+  const fs::path dir = hand_made_run("corrupt-summary", "{\"input\": {\"run\": ");
   const PlotResult r = plot_directory(dir.string());
   ASSERT_EQ(r.errors.size(), 1u);
   EXPECT_NE(r.errors[0].find((dir / "summary.json").string()), std::string::npos) << r.errors[0];
@@ -220,7 +220,8 @@ TEST(PlotDirectory, CorruptSummaryIsOneErrorNamingTheFile) {
 }
 
 TEST(PlotDirectory, SummaryWithAParameterThatIsNoNumberIsAnError) {
-  const fs::path dir = hand_made_run("bad-parameter", R"({"speed": 25, "parameters": {"e_L": "0.2 mm"}})");
+  const fs::path dir =
+      hand_made_run("bad-parameter", R"({"input": {"run": {"speed": 25.0}, "parameters": {"e_L": true}}})");
   const PlotResult r = plot_directory(dir.string());
   ASSERT_EQ(r.errors.size(), 1u);
   EXPECT_NE(r.errors[0].find("summary.json"), std::string::npos) << r.errors[0];

@@ -429,7 +429,7 @@ TEST(ResultRoundTrip, ParametersJson) {
   const Parameters q = parameters_from_json(back.at("parameters"));
   for (const ParameterInfo& info : parameter_table())
     EXPECT_TRUE(same(get_parameter(p, info.name), get_parameter(q, info.name))) << info.name;
-  EXPECT_TRUE(back.at("parameters").at("n_seg").is_number_integer());
+  EXPECT_TRUE(back.at("parameters").at("parameters").at("n_seg").is_number_integer());
   EXPECT_TRUE(std::isnan(number_or_nan(back, "missing")));
   EXPECT_THROW(parameters_from_json(nlohmann::json{{"mu", "0.1"}}), std::runtime_error);
 }
@@ -441,12 +441,15 @@ State without_infinity(State x) {
   return x;
 }
 
+// The input of a summary is a validated scenario (its reader checks it again): edge values
+// within the rules, the results' edge values beyond them.
 TEST(ResultRoundTrip, RunSummaryJson) {
   Scenario s = default_scenario();
   s.source = "a/b.toml", s.name = "edge", s.description = "every edge value";
   s.parameters.e_L = denormal, s.parameters.beta = 1.0 / 3.0, s.parameters.n_seg = 61;
-  s.speed = 0.1, s.duration = 1e308, s.initial = without_infinity(state(2)), s.output_interval = 2.5e-7;
-  s.integrator.method = Method::RK4, s.integrator.dt = 0.1, s.integrator.adaptive = false;
+  s.speed = 0.1, s.duration = 1.0 / 3.0, s.output_interval = 2.5e-7;
+  s.initial << -0.0, 1e-3 / 3.0, denormal, 1e300, -2.5e-7, 0.1;
+  s.integrator.method = Method::RK4, s.integrator.dt = 2.5e-7, s.integrator.adaptive = false;
   RunSummary r;
   r.status = RunStatus::BlowUp;
   r.t_end = 0.1, r.status_time = nan_, r.max_abs_y = inf_, r.flange_contact_fraction = -0.0, r.max_YQ = denormal;

@@ -1,16 +1,10 @@
 #pragma once
 // Scenario files: TOML (toml++) into a validated Scenario (docs/scenario.md).
 //
-//   [scenario]   name, description
-//   [parameters] any subset of the model parameters (docs/model.md §2)
-//   [initial]    x, y, psi, xdot, ydot, psidot
-//   [run]        speed, duration, derail_limit
-//   [integrator] method = "euler" | "rk4" | "dopri5", dt, rtol, atol, max_step,
-//                adaptive, locate_events
-//   [output]     interval
-//   [wear]       settings of `wheelset wear` (docs/wear.md); a measured profile CSV named
-//                there is read now, relative to the scenario file's directory
 //
+// The sections and keys are the rows of the scenario schema (input/scenario_schema.hpp;
+// `wheelset keys` lists them); a measured profile CSV named in [wear] is read now, relative
+// to the scenario file's directory.
 // Values are SI numbers or strings with a unit ("0.2 mm", "45 deg", "90 km/h").
 // Anything unknown, mistyped or non-physical is refused with a ScenarioError whose
 // message names the file, the line and the key.
@@ -19,13 +13,16 @@
 #include <string_view>
 
 #include "wheelset/config/scenario.hpp"
+#include "wheelset/input/scenario_schema.hpp"
 
 namespace wheelset {
 
 // Reads and validates a scenario file; throws ScenarioError. Prints the warnings() of the
 // scenario on stderr ("wheelset: warning: ..."), one line each.
 Scenario load_scenario(const std::string& path);
-// The same from text; `source` names it in messages and locates relative CSV paths.
-Scenario parse_scenario(std::string_view toml_text, const std::string& source);
+// The same from text; `source` names it in messages and locates relative CSV paths. The
+// keys are those of `keys` (the schema; a test may extend it).
+Scenario parse_scenario(std::string_view toml_text, const std::string& source,
+                        const std::vector<ScenarioKey>& keys = scenario_keys());
 
 }  // namespace wheelset

@@ -40,6 +40,7 @@ struct VerticalKeyInfo {
   std::string_view dimension;
   bool positive;  // true: > 0 (masses, inertia, contact and track stiffness); false: >= 0
   double VerticalParameters::*field;
+  std::string_view meaning;  // one line for docs/scenario.md
 };
 
 // Every key of [vertical] in the order of docs/model.md §17.

@@ -1,33 +1,42 @@
 #pragma once
-// The objects every summary.json shares, and their reading back: "parameters" (each model
-// parameter by name, in SI units, docs/model.md §2, n_seg as an integer), a state (each
-// component by name; non-finite as null, read back as NaN) and "integrator". "parameters"
-// carries the contact settings as its object "contact".
+// The resolved input every summary.json carries, and its reading back: "input", in the
+// layout of the scenario file ({section: {key: value}}, docs/scenario.md), written and read
+// through the scenario schema (input/scenario_schema.hpp), numbers in SI units. A run's
+// summary holds run_sections(), a wear run's wear_run_sections(), a summary of a sweep or
+// an analysis the sections of the model (parameters_json()). A state is an object of its components by name (non-finite as
+// null, read back as NaN).
+
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "wheelset/integrate/settings.hpp"
+#include "wheelset/input/scenario_schema.hpp"
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/model/state.hpp"
 
 namespace wheelset::io {
 
+// The sections a Parameters object holds: [parameters], [contact], [model], [vertical].
+const std::vector<std::string>& model_sections();
+// The sections of a run: every one but [scenario] (kept under "scenario") and [wear];
+// those of a wear run: every one but [scenario].
+const std::vector<std::string>& run_sections();
+const std::vector<std::string>& wear_run_sections();
+
+// Every key scenario_values() gives for s in `sections`: {section: {key: value}}.
+nlohmann::ordered_json scenario_json(const Scenario& s, const std::vector<std::string>& sections);
+
+// `start` with the keys of an "input" object set (numbers as SI), rules checked, files
+// not read (their paths kept). Throws std::runtime_error naming the key.
+Scenario scenario_from_json(const nlohmann::json& input, Scenario start);
+
+// scenario_json() of a Scenario holding p, in the model's sections.
 nlohmann::ordered_json parameters_json(const Parameters& p);
-
-// Sets every parameter that j names (a number); the others keep their value in p.
-// Throws std::runtime_error naming a parameter whose value is not a number.
-Parameters parameters_from_json(const nlohmann::json& j, Parameters p = {});
-
-// "contact" of "parameters": creep_law, patch, spin, poisson, fastsim_nx, fastsim_ny
-// (docs/model.md §14); parameters_json() embeds it, parameters_from_json() reads it when present.
-nlohmann::ordered_json contact_json(const ContactSettings& c);
-ContactSettings contact_from_json(const nlohmann::json& j);
+// The Parameters of an object parameters_json() wrote.
+Parameters parameters_from_json(const nlohmann::json& input);
 
 nlohmann::ordered_json state_json(const State& x);
 State state_from_json(const nlohmann::json& j);
-
-// method, dt, rtol, atol, max_step, adaptive, locate_events (dt_given is not kept).
-nlohmann::ordered_json integrator_json(const IntegratorSettings& in);
-IntegratorSettings integrator_from_json(const nlohmann::json& j);
 
 }  // namespace wheelset::io

@@ -1,0 +1,29 @@
+// `wheelset keys`: every key a scenario file may set (docs/scenario.md), from the schema that
+// the reader and the writers use: section, key, type or unit, default, rule and meaning.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "wheelset/results/scenario_toml.hpp"
+
+namespace wheelset::app {
+
+void register_keys(CLI::App& app) {
+  auto* cmd = app.add_subcommand("keys", "List every scenario key: type and unit, default, rule, meaning "
+                                         "(docs/scenario.md)");
+  auto markdown = std::make_shared<bool>(false);
+  cmd->add_flag("--markdown", *markdown, "Print the key tables of docs/scenario.md exactly as the document holds them");
+  cmd->callback([markdown] {
+    if (*markdown) {
+      std::fputs(io::scenario_keys_markdown().c_str(), stdout);
+      return;
+    }
+    for (const ScenarioKey& k : scenario_keys()) {
+      if (!k.documented) continue;
+      std::printf("%-34s %s%s%s\n", k.full_name().c_str(), k.rule.c_str(), k.meaning.empty() ? "" : "  ",
+                  k.meaning.c_str());
+    }
+  });
+}
+
+}  // namespace wheelset::app
