@@ -213,11 +213,10 @@ void simulate_with(const Model& model, const RunSpec& s, const SampleSink& sink,
   r.contact_loss_time = e.contact_loss_time;
 }
 
-RunSummary simulate_to(const RunSpec& s, const SampleSink& sink, const StateSink& state_sink,
+RunSummary simulate_to(const Model& model, const RunSpec& s, const SampleSink& sink, const StateSink& state_sink,
                        const ProgressFn& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   RunSummary r;
-  const Model model = make_model(s.parameters, s.speed);
   if (model.p.vertical.model == VerticalModel::Track)
     simulate_with<TrackWheelsetSystem>(model, s, sink, state_sink, progress, r);
   else simulate_with<WheelsetSystem>(model, s, sink, state_sink, progress, r);
@@ -228,13 +227,18 @@ RunSummary simulate_to(const RunSpec& s, const SampleSink& sink, const StateSink
 }  // namespace
 
 RunSummary simulate(const RunSpec& s, const SampleSink& sink, const ProgressFn& progress) {
-  return simulate_to(s, sink, {}, progress);
+  return simulate_to(make_model(s.parameters, s.speed), s, sink, {}, progress);
+}
+
+RunSummary simulate_states(const RunSpec& s, const SampleOutputs& outputs, const StateSink& sink,
+                           const ProgressFn& progress) {
+  // an empty state sink would make the run evaluate the outputs: hand them to nobody instead
+  static const StateSink nobody = [](double, std::span<const double>) {};
+  return simulate_to(outputs.model(), s, {}, sink ? sink : nobody, progress);
 }
 
 RunSummary simulate_states(const RunSpec& s, const StateSink& sink, const ProgressFn& progress) {
-  // an empty state sink would make the run evaluate the outputs: hand them to nobody instead
-  static const StateSink nobody = [](double, std::span<const double>) {};
-  return simulate_to(s, {}, sink ? sink : nobody, progress);
+  return simulate_states(s, SampleOutputs(s), sink, progress);
 }
 
 SampleOutputs::SampleOutputs(const RunSpec& run)

@@ -9,7 +9,6 @@
 namespace wheelset {
 
 Model make_model(const Parameters& p, double speed) {
-  validate(p);
   return make_model(p, speed, WheelProfile(p.r0, p.n_seg), WheelProfile(p.r0, p.n_seg));
 }
 

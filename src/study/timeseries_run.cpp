@@ -22,7 +22,7 @@ RunSummary run_to_timeseries(const RunSpec& spec, const std::string& csv_path, c
         },
         outputs.state_size());
     const RunSummary r = simulate_states(
-        spec, [&writer](double t, std::span<const double> state) { writer.write_state(t, state); }, progress);
+        spec, outputs, [&writer](double t, std::span<const double> state) { writer.write_state(t, state); }, progress);
     if (writer.commit()) return r;
   }
   io::TimeseriesWriter writer(csv_path, vertical);

@@ -56,6 +56,10 @@ using StateSink = std::function<void(double t, std::span<const double> state)>;
 // summary equals simulate's exactly when SampleOutputs::evaluate accepts every sample
 // handed on; otherwise the caller runs simulate (deterministic: the same run up to there).
 RunSummary simulate_states(const RunSpec& run, const StateSink& sink, const ProgressFn& progress = {});
+class SampleOutputs;
+// The same with the Model of the receiver's SampleOutputs (built from `run`): one Model per run.
+RunSummary simulate_states(const RunSpec& run, const SampleOutputs& outputs, const StateSink& sink,
+                           const ProgressFn& progress = {});
 
 // The outputs of a sample from what a StateSink got: the same evaluation and the same
 // finiteness check as simulate's, so the same bits. Const, so usable from any one thread.
@@ -66,6 +70,7 @@ class SampleOutputs {
   // The lateral state and the outputs; false when an output is not finite (simulate's
   // blow-up).
   bool evaluate(double t, std::span<const double> state, State& lateral, Outputs& o) const noexcept;
+  const Model& model() const noexcept { return model_; }
 
  private:
   Model model_;
