@@ -1,6 +1,10 @@
 #include "ignored_keys.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <stdexcept>
+
+#include "wheelset/input/scenario_schema.hpp"
 
 namespace wheelset::app {
 
@@ -21,11 +25,23 @@ std::string as_written(const std::string& key) {
   return w;
 }
 
+// A pattern names a key of the schema, or a whole section ("wear.*"): a misspelt one would
+// never warn, so it is a programming error, found by any test of the command.
+void check_pattern(const std::string& pattern) {
+  const auto dot = pattern.find('.');
+  const std::string section = pattern.substr(0, dot), key = dot == std::string::npos ? "" : pattern.substr(dot + 1);
+  const bool known = std::any_of(scenario_keys().begin(), scenario_keys().end(), [&](const ScenarioKey& k) {
+    return k.section == section && (key == "*" || k.name == key);
+  });
+  if (!known) throw std::logic_error("ignored-key pattern '" + pattern + "' names no key of the scenario schema");
+}
+
 }  // namespace
 
 int warn_ignored_keys(const Scenario& s, const std::string& command, const std::vector<IgnoredKeys>& groups) {
   int lines = 0;
   for (const IgnoredKeys& g : groups) {
+    for (const std::string& pattern : g.keys) check_pattern(pattern);
     std::string named;
     for (const std::string& key : s.keys_set) {
       bool hit = false;
