@@ -37,7 +37,7 @@ endif()
 # links only the layers below it, and cmake/LayerCheck.cmake refuses, at configure time,
 # any #include that runs from a layer to one above it.
 include(cmake/LayerCheck.cmake)
-set(WHEELSET_LAYERS model integrate analysis wear config input results figures study)
+set(WHEELSET_LAYERS units model integrate analysis wear config input results figures study)
 wheelset_check_layers("${WHEELSET_LAYERS}" "${PROJECT_SOURCE_DIR}")
 
 function(wheelset_layer name)
@@ -65,11 +65,13 @@ function(wheelset_layer name)
 endfunction()
 
 # parameters, profiles, contact mechanics, equations of motion, Jacobian
+# physical quantities as users write them ("0.2 mm", "45 deg"): a base utility of every layer
+wheelset_layer(units SOURCES src/units/units.cpp)
 wheelset_layer(model
   SOURCES src/model/parameters.cpp src/model/wheel_profile.cpp src/model/wheelset_model.cpp
           src/model/kalker_table.cpp src/model/contact_settings.cpp src/model/vertical.cpp
           src/model/lift_times.cpp src/model/wheel_angle.cpp
-  PUBLIC Eigen3::Eigen)
+  PUBLIC wheelset_units Eigen3::Eigen)
 # steppers, error control, dense output, event location; know nothing of the model
 wheelset_layer(integrate PUBLIC Eigen3::Eigen)
 # time-domain runs, linear and nonlinear stability, signal analysis
@@ -104,7 +106,7 @@ wheelset_layer(wear
 wheelset_layer(config SOURCES src/config/scenario.cpp PUBLIC wheelset_wear)
 # scenario files (TOML), unit strings, measured profiles into config
 wheelset_layer(input
-  SOURCES src/input/units.cpp src/input/scenario_schema.cpp src/input/scenario_keys.cpp src/input/scenario_keys_model.cpp src/input/scenario_keys_wear.cpp src/input/scenario_file.cpp src/input/profile_text.cpp src/input/creep_sweep_text.cpp src/input/range_text.cpp
+  SOURCES src/input/scenario_schema.cpp src/input/scenario_keys.cpp src/input/scenario_keys_model.cpp src/input/scenario_keys_wear.cpp src/input/scenario_file.cpp src/input/profile_text.cpp src/input/creep_sweep_text.cpp src/input/range_text.cpp
   PUBLIC wheelset_config PRIVATE tomlplusplus::tomlplusplus)
 # every result file: writers, readers, checkpoints
 wheelset_layer(results
@@ -196,7 +198,7 @@ target_compile_definitions(wheelset PRIVATE WHEELSET_GIT_REVISION="${WHEELSET_GI
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS wheelset_core wheelset_model wheelset_integrate wheelset_analysis wheelset_wear
+install(TARGETS wheelset_core wheelset_units wheelset_model wheelset_integrate wheelset_analysis wheelset_wear
                 wheelset_config wheelset_input wheelset_results wheelset_figures wheelset_study
         EXPORT wheelsetTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

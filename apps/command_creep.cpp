@@ -12,7 +12,7 @@
 #include "plot_after.hpp"
 #include "wheelset/analysis/creep_curve.hpp"
 #include "wheelset/input/creep_sweep_text.hpp"
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 #include "wheelset/results/atomic_file.hpp"
 #include "wheelset/results/creep_curve_csv.hpp"
 #include "wheelset/results/creep_json.hpp"

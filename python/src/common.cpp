@@ -15,7 +15,7 @@
 
 #include "wheelset/config/attractor_runs.hpp"
 #include "wheelset/input/range_text.hpp"
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 #include "wheelset/results/atomic_file.hpp"
 #include "wheelset/results/csv.hpp"
 #include "wheelset/results/number_format.hpp"

@@ -39,7 +39,7 @@ void bind_life(py::module_& m);
 const Scenario& as_scenario(py::handle scenario);
 
 // A float or int (SI) or a string with a unit ("0.2 mm", "45 deg"), as a finite value of
-// `kind` (input/units.hpp). Raises ValueError naming `name` the way the CLI names an option.
+// `kind` (units/units.hpp). Raises ValueError naming `name` the way the CLI names an option.
 double quantity(py::handle value, const char* kind, const std::string& name);
 // "A:B:n" (the CLI's range text) or a sequence of quantities.
 // step_range: "A:B:step" (bifurcation) instead of "A:B:n".

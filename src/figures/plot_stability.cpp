@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "plot_common.hpp"
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/results/branch_csv.hpp"
 #include "wheelset/results/eigen_csv.hpp"

@@ -12,7 +12,7 @@
 
 #include "report_text.hpp"
 #include "wheelset/figures/plot_dir.hpp"
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/results/atomic_file.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 
 namespace wheelset {
 

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 
 namespace wheelset::input {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 
 namespace wheelset {
 

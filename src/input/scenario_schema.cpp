@@ -10,7 +10,7 @@
 
 #include "wheelset/input/profile_text.hpp"
 #include "scenario_keys.hpp"
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 
 namespace wheelset {
 

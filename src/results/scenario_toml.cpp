@@ -4,7 +4,7 @@
 
 #include <toml++/toml.h>
 
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 #include "wheelset/results/number_format.hpp"
 
 namespace wheelset::io {

@@ -99,6 +99,8 @@ TEST(ScenarioSchema, DocsScenarioMdHoldsTheGeneratedKeyTables) {
   ASSERT_NE(b, std::string::npos) << "docs/scenario.md lacks the begin marker";
   ASSERT_NE(e, std::string::npos) << "docs/scenario.md lacks the end marker";
   const std::string held = doc.substr(b + begin.size(), e - b - begin.size());
-  EXPECT_EQ(held, "\n" + io::scenario_keys_markdown() + "\n")
+  // built by append: `"\n" + std::string` trips GCC 12's -Wrestrict false positive (GCC bug 105329)
+  const std::string generated = std::string("\n").append(io::scenario_keys_markdown()).append("\n");
+  EXPECT_EQ(held, generated)
       << "docs/scenario.md's key tables differ from the schema: regenerate them with `wheelset keys --markdown`";
 }

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 
 using namespace wheelset::units;
 

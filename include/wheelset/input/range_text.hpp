@@ -1,6 +1,6 @@
 #pragma once
 // Quantities and ranges as the front ends take them (the CLI's options, the Python module's
-// strings): a quantity by the scenario file's rule (input/units.hpp: a bare number is SI, a
+// strings): a quantity by the scenario file's rule (units/units.hpp: a bare number is SI, a
 // unit must fit the kind, an angle needs its unit), "A:B:n" and "A:B:step" ranges. Bad input
 // throws std::invalid_argument with a message that starts with the option's name.
 

@@ -36,7 +36,7 @@ struct ScenarioKey {
   std::string section;   // "parameters"
   std::string name;      // "m_w"
   KeyType type = KeyType::Quantity;
-  std::string quantity;  // Quantity: kind for the unit parser (input/units.hpp), e.g. "length"
+  std::string quantity;  // Quantity: kind for the unit parser (units/units.hpp), e.g. "length"
   std::string rule;      // the admissible values as docs/scenario.md states them ("> 0", "2 ... 1000")
   std::string meaning;   // one line for docs/scenario.md and help texts
   // Quantity and Integer: empty when admissible, otherwise the reason ("must be > 0").

@@ -34,7 +34,7 @@ struct VerticalParameters {
 };
 
 // How a vertical parameter may be given: its key in [vertical], the quantity kind for
-// the unit parser (input/units.hpp), and whether it must be > 0 or only >= 0.
+// the unit parser (units/units.hpp), and whether it must be > 0 or only >= 0.
 struct VerticalKeyInfo {
   std::string_view name;
   std::string_view dimension;

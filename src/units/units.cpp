@@ -1,4 +1,4 @@
-#include "wheelset/input/units.hpp"
+#include "wheelset/units/units.hpp"
 
 #include <cctype>
 #include <charconv>
