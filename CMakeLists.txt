@@ -91,8 +91,12 @@ wheelset_layer(analysis
 # (from the source root), and no multiply-add may be contracted into an FMA there, so that
 # a lane rounds as the scalar path does. Highway's headers only: lane_step.cpp picks the
 # target itself, so nothing links libhwy.so (whose initialiser valgrind cannot run).
+# -Wno-psabi: the physics templates take the lanes' vectors by value and are compiled
+# without the target's instruction set (analysis/lane_vector-inl.hpp); GCC notes that such
+# a function's calling convention changed in GCC 4.6, which does not matter for functions
+# that are always inlined.
 set_source_files_properties(src/analysis/lane_step.cpp PROPERTIES
-  COMPILE_OPTIONS "-ffp-contract=off" INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}")
+  COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi" INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}")
 # frictional work per segment, worn profiles, the wear-dynamics loop
 wheelset_layer(wear
   SOURCES src/wear/segment_work.cpp src/wear/profile_analysis.cpp src/wear/initial_profile.cpp

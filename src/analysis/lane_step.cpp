@@ -13,19 +13,24 @@
 
 #include <cmath>
 #include <iterator>
+#include <limits>
 
 #include "wheelset/analysis/lane_step.hpp"
+#include "wheelset/integrate/adaptive.hpp"
+#include "wheelset/integrate/dormand_prince.hpp"
 #include "wheelset/model/wheel_angle.hpp"
+
+#include "wheelset/analysis/lane_vector-inl.hpp"  // once per target
 
 HWY_BEFORE_NAMESPACE();
 namespace wheelset::lanes {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-using D = hn::ScalableTag<double>;
+using D = LaneTag;
 using V = hn::Vec<D>;
 
-HWY_INLINE V load(const double* row, std::size_t base) { return hn::LoadU(D(), row + base); }
+HWY_INLINE V load_v(const double* row, std::size_t base) { return hn::LoadU(D(), row + base); }
 
 // sin(psi) as equations_of_motion.hpp's sin_yaw: the Taylor polynomial below 0.01 rad,
 // std::sin lane by lane above (yaw angles are milliradians, so that is rare).
@@ -48,19 +53,19 @@ HWY_INLINE V sin_yaw(V psi) {
 // order (model/wheel_angle.hpp), with the grid point's sin/cos from the lane's cached cell.
 HWY_INLINE void wheel_angle(const LaneConstants& c, LaneAngleCells& cells, std::size_t base, V t, V& s, V& co) {
   const D d;
-  const V theta = hn::Add(hn::Mul(load(c.Omega, base), t), load(c.phase, base));
+  const V theta = hn::Add(hn::Mul(load_v(c.Omega, base), t), load_v(c.phase, base));
   const V q = hn::Mul(theta, hn::Set(d, WheelAngle::inv_cell));
   const V half = hn::IfThenElse(hn::Ge(q, hn::Zero(d)), hn::Set(d, 0.5), hn::Set(d, -0.5));
   // WheelAngle rounds through an integer cast, which never gives -0: + 0 turns Trunc's -0 to +0
   const V k = hn::Add(hn::Trunc(hn::Add(q, half)), hn::Zero(d));
-  if (!hn::AllTrue(d, hn::Eq(k, load(cells.k, base)))) {
+  if (!hn::AllTrue(d, hn::Eq(k, load_v(cells.k, base)))) {
     alignas(64) double k_lane[max_lanes];
     hn::Store(k, d, k_lane);
     for (std::size_t i = 0; i < hn::Lanes(d); ++i)
       if (k_lane[i] != cells.k[base + i]) cells.refresh(base + i, k_lane[i]);
   }
-  const V sa = load(cells.sin_a, base), ca = load(cells.cos_a, base);
-  const V dd = hn::Sub(theta, load(cells.a, base));
+  const V sa = load_v(cells.sin_a, base), ca = load_v(cells.cos_a, base);
+  const V dd = hn::Sub(theta, load_v(cells.a, base));
   // WheelAngle's polynomials in z = d^2, Estrin's scheme: a - z b for a pair of coefficients
   const V z = hn::Mul(dd, dd), z2 = hn::Mul(z, z), z4 = hn::Mul(z2, z2);
   auto pair = [&](double a, double b) { return hn::Sub(hn::Set(d, a), hn::Mul(z, hn::Set(d, b))); };
@@ -75,17 +80,17 @@ HWY_INLINE void wheel_angle(const LaneConstants& c, LaneAngleCells& cells, std::
 // Creep force of one wheel, creep_force() of contact/creep_force.hpp: (Fx, Fy) [N].
 HWY_INLINE void creep_force(const LaneConstants& c, std::size_t base, V xi_x, V xi_y, V N, V& Fx, V& Fy) {
   const D d;
-  const V c_u = hn::Div(load(c.Gpiab_over_mu, base), N);
-  const V k_linear_c = hn::Mul(load(c.Gpiab_third, base), c_u);
-  const V k_quadratic_c = hn::Mul(hn::Mul(load(c.Gpiab_27th, base), c_u), c_u);
-  const V qx = hn::Mul(xi_x, load(c.inv_h1, base));
-  const V qy = hn::Mul(xi_y, load(c.inv_h2, base));
+  const V c_u = hn::Div(load_v(c.Gpiab_over_mu, base), N);
+  const V k_linear_c = hn::Mul(load_v(c.Gpiab_third, base), c_u);
+  const V k_quadratic_c = hn::Mul(hn::Mul(load_v(c.Gpiab_27th, base), c_u), c_u);
+  const V qx = hn::Mul(xi_x, load_v(c.inv_h1, base));
+  const V qy = hn::Mul(xi_y, load_v(c.inv_h2, base));
   const V xi_R2 = hn::Add(hn::Mul(qx, qx), hn::Mul(qy, qy));
   const V xi_R = hn::Sqrt(xi_R2);
   const V u = hn::Mul(c_u, xi_R);
   const V k_linear =
-      hn::Sub(hn::Add(load(c.Gpiab, base), hn::Mul(k_quadratic_c, xi_R2)), hn::Mul(k_linear_c, xi_R));
-  const V k_saturated = hn::Div(hn::Mul(load(c.mu, base), N), xi_R);
+      hn::Sub(hn::Add(load_v(c.Gpiab, base), hn::Mul(k_quadratic_c, xi_R2)), hn::Mul(k_linear_c, xi_R));
+  const V k_saturated = hn::Div(hn::Mul(load_v(c.mu, base), N), xi_R);
   const V k = hn::IfThenElse(hn::Lt(u, hn::Set(d, 3.0)), k_linear, k_saturated);
   const auto loaded = hn::Gt(N, hn::Zero(d));  // a lifted wheel transmits no creep force
   Fx = hn::IfThenElseZero(loaded, hn::Mul(hn::Neg(k), qx));
@@ -97,40 +102,40 @@ HWY_INLINE void creep_force(const LaneConstants& c, std::size_t base, V xi_x, V 
 // has sine s_th and cosine c_th.
 HWY_INLINE void rhs(const LaneConstants& c, const LaneBatch& b, std::size_t base, V s_th, V c_th, const V x[n_state],
                     V f[n_state]) {
-  const V cos_beta = load(c.cos_beta, base), sin_beta = load(c.sin_beta, base);
+  const V cos_beta = load_v(c.cos_beta, base), sin_beta = load_v(c.sin_beta, base);
   const V sin_v[2] = {s_th, hn::Add(hn::Mul(s_th, cos_beta), hn::Mul(c_th, sin_beta))};
   const V cos_v[2] = {c_th, hn::Sub(hn::Mul(c_th, cos_beta), hn::Mul(s_th, sin_beta))};
-  const V inv_v = load(c.inv_v, base), b0 = load(c.b0, base);
-  const V rbar = load(c.rbar, base), inv_rbar = load(c.inv_rbar, base), N0 = load(c.N0, base);
+  const V inv_v = load_v(c.inv_v, base), b0 = load_v(c.b0, base);
+  const V rbar = load_v(c.rbar, base), inv_rbar = load_v(c.inv_rbar, base), N0 = load_v(c.N0, base);
   const V y = x[Y];
   const V xi_x_common = hn::Mul(x[XDOT], inv_v);
   const V yaw_term = hn::Mul(hn::Mul(b0, x[PSIDOT]), inv_v);
   const V xi_y = hn::Sub(hn::Mul(x[YDOT], inv_v), x[PSI]);
   V Fx[2], Fy[2], Fcx[2];
   for (int j = 0; j < 2; ++j) {
-    const V r = hn::Add(rbar, hn::Mul(load(c.lambda_side[j], base), y));
+    const V r = hn::Add(rbar, hn::Mul(load_v(c.lambda_side[j], base), y));
     const V side_yaw = j == 0 ? yaw_term : hn::Neg(yaw_term);  // s_j * yaw_term, exact
     const V xi_x = hn::Add(hn::Sub(xi_x_common, side_yaw), hn::Mul(hn::Sub(rbar, r), inv_rbar));
-    Fcx[j] = hn::Mul(load(c.neg_Fc[j], base), sin_v[j]);
-    const V N = hn::Add(N0, hn::Mul(load(c.Fc[j], base), cos_v[j]));
+    Fcx[j] = hn::Mul(load_v(c.neg_Fc[j], base), sin_v[j]);
+    const V N = hn::Add(N0, hn::Mul(load_v(c.Fc[j], base), cos_v[j]));
     creep_force(c, base, xi_x, xi_y, N, Fx[j], Fy[j]);
   }
-  const auto in_flange = hn::Ne(load(b.flange_on, base), hn::Zero(D()));
+  const auto in_flange = hn::Ne(load_v(b.flange_on, base), hn::Zero(D()));
   const V F_flange =
-      hn::IfThenElseZero(in_flange, hn::Mul(load(c.neg_k0, base), hn::Sub(y, load(b.flange_offset, base))));
+      hn::IfThenElseZero(in_flange, hn::Mul(load_v(c.neg_k0, base), hn::Sub(y, load_v(b.flange_offset, base))));
   const V Fcx_sum = hn::Add(Fcx[LEFT], Fcx[RIGHT]);
-  const V inv_m = load(c.inv_m, base);
-  const V xddot = hn::Mul(hn::Add(hn::Add(hn::Sub(hn::Mul(load(c.neg_two_s_x, base), x[X]),
-                                                  hn::Mul(load(c.two_k_x, base), x[XDOT])),
+  const V inv_m = load_v(c.inv_m, base);
+  const V xddot = hn::Mul(hn::Add(hn::Add(hn::Sub(hn::Mul(load_v(c.neg_two_s_x, base), x[X]),
+                                                  hn::Mul(load_v(c.two_k_x, base), x[XDOT])),
                                           Fcx_sum),
                                   hn::Add(Fx[LEFT], Fx[RIGHT])),
                           inv_m);
-  const V yaw_moment = hn::Add(hn::Add(hn::Sub(hn::Mul(load(c.neg_yaw_stiffness, base), x[PSI]),
-                                               hn::Mul(load(c.yaw_damping, base), x[PSIDOT])),
+  const V yaw_moment = hn::Add(hn::Add(hn::Sub(hn::Mul(load_v(c.neg_yaw_stiffness, base), x[PSI]),
+                                               hn::Mul(load_v(c.yaw_damping, base), x[PSIDOT])),
                                        hn::Mul(b0, hn::Sub(Fcx[RIGHT], Fcx[LEFT]))),
                                hn::Mul(b0, hn::Sub(Fx[RIGHT], Fx[LEFT])));
   const V yddot = hn::Mul(
-      hn::Add(hn::Add(hn::Add(hn::Sub(hn::Mul(load(c.neg_two_s_y, base), y), hn::Mul(load(c.two_k_y, base), x[YDOT])),
+      hn::Add(hn::Add(hn::Add(hn::Sub(hn::Mul(load_v(c.neg_two_s_y, base), y), hn::Mul(load_v(c.two_k_y, base), x[YDOT])),
                               F_flange),
                       hn::Mul(sin_yaw(x[PSI]), Fcx_sum)),
               hn::Add(Fy[LEFT], Fy[RIGHT])),
@@ -140,85 +145,47 @@ HWY_INLINE void rhs(const LaneConstants& c, const LaneBatch& b, std::size_t base
   f[PSI] = x[PSIDOT];
   f[XDOT] = xddot;
   f[YDOT] = yddot;
-  f[PSIDOT] = hn::Mul(yaw_moment, load(c.inv_I, base));
+  f[PSIDOT] = hn::Mul(yaw_moment, load_v(c.inv_I, base));
 }
 
-// try_step's stage sum (x0 + h * sum_{i < n-1} a_i k_i) + (h a_n-1) k_n-1: the sum left to
-// right as Eigen evaluates it, the newest slope added last.
-template <int n>
-HWY_INLINE V combine(V x0, V h, const double (&a)[n], const V (&k)[n]) {
-  static_assert(n >= 2);
-  V sum = hn::Mul(hn::Set(D(), a[0]), k[0]);
-  for (int i = 1; i < n - 1; ++i) sum = hn::Add(sum, hn::Mul(hn::Set(D(), a[i]), k[i]));
-  return hn::Add(hn::Add(x0, hn::Mul(h, sum)), hn::Mul(hn::Mul(h, hn::Set(D(), a[n - 1])), k[n - 1]));
-}
+using LaneState = LaneVector<n_state>;
 
-// The trial step of DormandPrince54::try_step for the lanes [base, base + Lanes).
+// DormandPrince54::try_step for the lanes [base, base + Lanes): integrate's trial step and
+// error norm instantiated with the lanes' types.
 HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t base) {
-  const D d;
-  constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
-  constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-  constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
-  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
-                   a65 = -5103.0 / 18656;
-  constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
-  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
-                   e6 = 22.0 / 525, e7 = -1.0 / 40;
-  const V h = load(b.h, base), t0 = load(b.t0, base);
-  // the wheel angle at try_step's stage time t0 + c_i h (stages 6 and 7: t0 + h)
-  V s_th, c_th;
-  auto angle_at = [&](double c_i) { wheel_angle(c, b.cells, base, hn::Add(t0, hn::Mul(hn::Set(d, c_i), h)), s_th, c_th); };
-  // try_step's first stage is x0 + (h * a21) * k1: the product of the scalars comes first
-  const V h_a21 = hn::Mul(h, hn::Set(d, 1.0 / 5));
-  V x0[n_state], k[8][n_state], tmp[n_state];
+  // the right-hand side at a stage; the last two stages are at one time (t0 + h), whose
+  // wheel angle is reused, as WheelAngle::sincos reuses it
+  Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th, c_th;
+  auto sys = [&](const LaneState& x, LaneState& f, Lanes t) HWY_ATTR {
+    if (!all_lanes(t == t_last)) {
+      wheel_angle(c, b.cells, base, t.v, s_th.v, c_th.v);
+      t_last = t;
+    }
+    V xv[n_state], fv[n_state];
+    for (int i = 0; i < n_state; ++i) xv[i] = x[i].v;
+    rhs(c, b, base, s_th.v, c_th.v, xv, fv);
+    for (int i = 0; i < n_state; ++i) f[i] = Lanes(fv[i]);
+  };
+  LaneState x0, k1;
   for (int i = 0; i < n_state; ++i) {
     x0[i] = load(b.x0[i], base);
-    k[1][i] = load(b.k[1][i], base);
-    tmp[i] = hn::Add(x0[i], hn::Mul(h_a21, k[1][i]));
+    k1[i] = load(b.k[1][i], base);
   }
-  angle_at(1.0 / 5);
-  rhs(c, b, base, s_th, c_th, tmp, k[2]);
-  for (int i = 0; i < n_state; ++i) tmp[i] = combine<2>(x0[i], h, {a31, a32}, {k[1][i], k[2][i]});
-  angle_at(3.0 / 10);
-  rhs(c, b, base, s_th, c_th, tmp, k[3]);
-  for (int i = 0; i < n_state; ++i) tmp[i] = combine<3>(x0[i], h, {a41, a42, a43}, {k[1][i], k[2][i], k[3][i]});
-  angle_at(4.0 / 5);
-  rhs(c, b, base, s_th, c_th, tmp, k[4]);
-  for (int i = 0; i < n_state; ++i)
-    tmp[i] = combine<4>(x0[i], h, {a51, a52, a53, a54}, {k[1][i], k[2][i], k[3][i], k[4][i]});
-  angle_at(8.0 / 9);
-  rhs(c, b, base, s_th, c_th, tmp, k[5]);
-  for (int i = 0; i < n_state; ++i)
-    tmp[i] = combine<5>(x0[i], h, {a61, a62, a63, a64, a65}, {k[1][i], k[2][i], k[3][i], k[4][i], k[5][i]});
-  wheel_angle(c, b.cells, base, hn::Add(t0, h), s_th, c_th);
-  rhs(c, b, base, s_th, c_th, tmp, k[6]);
-  V x1[n_state];
-  for (int i = 0; i < n_state; ++i)
-    x1[i] = combine<5>(x0[i], h, {b1, b3, b4, b5, b6}, {k[1][i], k[3][i], k[4][i], k[5][i], k[6][i]});
-  rhs(c, b, base, s_th, c_th, x1, k[7]);  // at stage 6's time
-  const V rtol = hn::Set(d, b.rtol), atol = hn::Set(d, b.atol);
-  V q[n_state];  // squares of the scaled error
+  const integrate::DormandPrinceTrial<LaneState> r =
+      integrate::dormand_prince_trial(sys, x0, load(b.t0, base), load(b.h, base), k1);
+  const LaneState* const k[] = {&r.k2, &r.k3, &r.k4, &r.k5, &r.k6, &r.k7};
   for (int i = 0; i < n_state; ++i) {
-    const double e[] = {e1, e3, e4, e5, e6, e7};
-    const V ks[] = {k[1][i], k[3][i], k[4][i], k[5][i], k[6][i], k[7][i]};
-    V sum = hn::Mul(hn::Set(d, e[0]), ks[0]);
-    for (int j = 1; j < 5; ++j) sum = hn::Add(sum, hn::Mul(hn::Set(d, e[j]), ks[j]));
-    // try_step's h (sum of the first five) + (h e7) k7
-    const V err = hn::Add(hn::Mul(h, sum), hn::Mul(hn::Mul(h, hn::Set(d, e[5])), ks[5]));
-    hn::StoreU(err, d, b.err[i] + base);
-    hn::StoreU(x1[i], d, b.x1[i] + base);
-    for (int s = 2; s <= 7; ++s) hn::StoreU(k[s][i], d, b.k[s][i] + base);
-    // error_mean_square's scale atol + rtol std::max(|x0|, |x1|), std::max's NaN rule included
-    const V a0 = hn::Abs(x0[i]), a1 = hn::Abs(x1[i]);
-    const V r = hn::Mul(err, hn::Div(hn::Set(d, 1.0), hn::Add(atol, hn::Mul(rtol, hn::IfThenElse(hn::Lt(a0, a1), a1, a0)))));
-    q[i] = hn::Mul(r, r);
+    store(r.err[i], b.err[i], base);
+    store(r.x1[i], b.x1[i], base);
+    for (int s = 2; s <= 7; ++s) store((*k[s - 2])[i], b.k[s][i], base);
   }
-  // error_mean_square's order of the sum of squares (integrate/adaptive.hpp)
-  const V sum_q = hn::Add(hn::Add(q[0], hn::Add(q[2], q[4])), hn::Add(q[1], hn::Add(q[3], q[5])));
-  hn::StoreU(hn::Mul(sum_q, hn::Set(d, 1.0 / 6.0)), d, b.err_mean_square + base);
+  store(integrate::detail::error_mean_square_6(r.err, x0, r.x1, Lanes(b.rtol), Lanes(b.atol)), b.err_mean_square, base);
 }
 
-void TrySteps(const LaneConstants& c, LaneBatch& b) {
+// Flattened: the right-hand side, a lambda of the target's code, is called by the stepper's
+// template (integrate/dormand_prince.hpp) at seven stages; left to the inliner it stays a
+// call, and the stages then pass through memory.
+HWY_FLATTEN void TrySteps(const LaneConstants& c, LaneBatch& b) {
   const std::size_t n = hn::Lanes(D());
   for (std::size_t base = 0; base < static_cast<std::size_t>(b.lanes); base += n) try_step_chunk(c, b, base);
 }

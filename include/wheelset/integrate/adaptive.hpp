@@ -20,6 +20,7 @@
 #include "wheelset/integrate/event_location.hpp"
 #include "wheelset/integrate/step_size_factor.hpp"
 #include "wheelset/integrate/system.hpp"
+#include "wheelset/model/number.hpp"
 
 namespace wheelset::integrate {
 
@@ -44,20 +45,29 @@ namespace detail {
 // (the rigid model's State) the sum of squares is written out in a fixed order, the one
 // Eigen's reduction takes on the x86-64 baseline (packets of 2: (q0 + (q2 + q4)) + (q1 +
 // (q3 + q5))), so the bits do not depend on Eigen's vectorisation and the SIMD lanes
-// (analysis/lane_step.cpp) compute the same value in their vectors; the max is std::max
-// (a < b ? b : a), as Eigen's.
+// (analysis/lane_step.cpp) compute the same value in their vectors; the max is std::max's
+// a < b ? b : a, as Eigen's.
+// The 6-vector's mean square, generic over the number type Real (double, or the SIMD lanes'
+// type with Vec their vector of six lanes: analysis/lane_step.cpp).
+template <class Real, class Vec>
+[[gnu::always_inline]] inline Real error_mean_square_6(const Vec& err, const Vec& x0, const Vec& x1, Real rtol,
+                                                       Real atol) {
+  using std::abs;
+  Real q[6];
+  for (int i = 0; i < 6; ++i) {
+    const Real a0 = abs(x0[i]), a1 = abs(x1[i]);
+    // a multiply by the scale's inverse: the inverse is ready before err, the division
+    // would wait for it
+    const Real r = err[i] * (1.0 / (atol + rtol * select(a0 < a1, a1, a0)));
+    q[i] = r * r;
+  }
+  return ((q[0] + (q[2] + q[4])) + (q[1] + (q[3] + q[5]))) * (1.0 / 6.0);
+}
+
 template <class Vec>
 double error_mean_square(const Vec& err, const Vec& x0, const Vec& x1, double rtol, double atol) {
   if constexpr (Vec::SizeAtCompileTime == 6) {
-    double q[6];
-    for (int i = 0; i < 6; ++i) {
-      const double a0 = std::abs(x0[i]), a1 = std::abs(x1[i]);
-      // a multiply by the scale's inverse: the inverse is ready before err, the division
-      // would wait for it
-      const double r = err[i] * (1.0 / (atol + rtol * std::max(a0, a1)));
-      q[i] = r * r;
-    }
-    return ((q[0] + (q[2] + q[4])) + (q[1] + (q[3] + q[5]))) * (1.0 / 6.0);
+    return error_mean_square_6<double>(err, x0, x1, rtol, atol);
   } else {
     const Vec scale = (atol + rtol * x0.cwiseAbs().cwiseMax(x1.cwiseAbs()).array()).matrix();
     return (err.cwiseQuotient(scale)).squaredNorm() * (1.0 / static_cast<double>(err.size()));

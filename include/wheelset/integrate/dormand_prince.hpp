@@ -10,6 +10,54 @@
 
 namespace wheelset::integrate {
 
+// The stages k2..k7 of one trial step, its 5th-order solution x1 and the difference err to
+// the embedded 4th-order solution.
+template <class Vec>
+struct DormandPrinceTrial {
+  Vec k2, k3, k4, k5, k6, k7, x1, err;
+};
+
+// The trial step from (x0, t0) with step h and first stage k1 = sys(x0, t0), generic over the
+// state Vec and its time Real: with Vec an Eigen vector and Real double it is
+// DormandPrince54::try_step, with both the SIMD lanes' types several runs' steps at once
+// (analysis/lane_step.cpp), with the same operations in the same order.
+//
+// The stages are locals, returned together at the end: with sys inlined they stay in
+// registers, whereas a member written by one stage and read by the next goes through memory,
+// and every stage then waits for the store to be forwarded to the load (docs/performance.md).
+// Each stage adds its newest slope last, (x0 + h sum_{j < i-1} a_ij k_j) + (h a_i,i-1) k_i-1:
+// the rest is ready while the previous stage still runs, so the stage waits for one multiply
+// and one add.
+template <class Vec, class Real, class Sys>
+[[gnu::always_inline]] inline DormandPrinceTrial<Vec> dormand_prince_trial(Sys& sys, const Vec& x0, Real t0, Real h,
+                                                                           const Vec& k1) {
+  constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+  constexpr double a21 = 1.0 / 5;
+  constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
+  constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+  constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
+  constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                   a65 = -5103.0 / 18656;
+  constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
+  constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                   e6 = 22.0 / 525, e7 = -1.0 / 40;
+  Vec k2, k3, k4, k5, k6, k7, tmp;
+  tmp = x0 + h * a21 * k1;
+  sys(tmp, k2, t0 + c2 * h);
+  tmp = (x0 + h * (a31 * k1)) + (h * a32) * k2;
+  sys(tmp, k3, t0 + c3 * h);
+  tmp = (x0 + h * (a41 * k1 + a42 * k2)) + (h * a43) * k3;
+  sys(tmp, k4, t0 + c4 * h);
+  tmp = (x0 + h * (a51 * k1 + a52 * k2 + a53 * k3)) + (h * a54) * k4;
+  sys(tmp, k5, t0 + c5 * h);
+  tmp = (x0 + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4)) + (h * a65) * k5;
+  sys(tmp, k6, t0 + h);
+  const Vec x5 = (x0 + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5)) + (h * b6) * k6;
+  sys(x5, k7, t0 + h);
+  const Vec err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6) + (h * e7) * k7;
+  return {k2, k3, k4, k5, k6, k7, x5, err};
+}
+
 template <class Vec>
 class DormandPrince54 {
  public:
@@ -28,47 +76,15 @@ class DormandPrince54 {
   // difference to the embedded 4th-order solution to err. Uses k1 from init()/accept().
   template <System<Vec> Sys>
   void try_step(Sys& sys, const Vec& x0, double t0, double h, Vec& x1, Vec& err) {
-    constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
-    constexpr double a21 = 1.0 / 5;
-    constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
-    constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-    constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
-                     a54 = -212.0 / 729;
-    constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
-                     a64 = 49.0 / 176, a65 = -5103.0 / 18656;
-    constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192,
-                     b5 = -2187.0 / 6784, b6 = 11.0 / 84;
-    constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
-                     e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
-    // The stages are locals, stored into the members once at the end: with sys inlined they
-    // stay in registers, whereas a member written by one stage and read by the next goes
-    // through memory, and every stage then waits for the store to be forwarded to the load
-    // (2.4 ns each time on the project's machine, as long as three multiplies;
-    // docs/performance.md). Each stage adds its newest slope last,
-    // (x0 + h sum_{j < i-1} a_ij k_j) + (h a_i,i-1) k_i-1: the rest is ready while the
-    // previous stage still runs, so the stage waits for one multiply and one add.
-    const Vec k1 = k1_;
-    Vec k2, k3, k4, k5, k6, k7, tmp;
-    tmp = x0 + h * a21 * k1;
-    sys(tmp, k2, t0 + c2 * h);
-    tmp = (x0 + h * (a31 * k1)) + (h * a32) * k2;
-    sys(tmp, k3, t0 + c3 * h);
-    tmp = (x0 + h * (a41 * k1 + a42 * k2)) + (h * a43) * k3;
-    sys(tmp, k4, t0 + c4 * h);
-    tmp = (x0 + h * (a51 * k1 + a52 * k2 + a53 * k3)) + (h * a54) * k4;
-    sys(tmp, k5, t0 + c5 * h);
-    tmp = (x0 + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4)) + (h * a65) * k5;
-    sys(tmp, k6, t0 + h);
-    const Vec x5 = (x0 + h * (b1 * k1 + b3 * k3 + b4 * k4 + b5 * k5)) + (h * b6) * k6;
-    sys(x5, k7, t0 + h);
-    x1 = x5;
-    err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6) + (h * e7) * k7;
-    k2_ = k2;
-    k3_ = k3;
-    k4_ = k4;
-    k5_ = k5;
-    k6_ = k6;
-    k7_ = k7;
+    const DormandPrinceTrial<Vec> r = dormand_prince_trial(sys, x0, t0, h, k1_);
+    x1 = r.x1;
+    err = r.err;
+    k2_ = r.k2;
+    k3_ = r.k3;
+    k4_ = r.k4;
+    k5_ = r.k5;
+    k6_ = r.k6;
+    k7_ = r.k7;
     loaded_trial(x0, t0, h, x1);
   }
 
