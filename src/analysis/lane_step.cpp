@@ -18,6 +18,7 @@
 #include "wheelset/analysis/lane_step.hpp"
 #include "wheelset/integrate/adaptive.hpp"
 #include "wheelset/integrate/dormand_prince.hpp"
+#include "wheelset/model/contact/creep_force.hpp"
 #include "wheelset/model/wheel_angle.hpp"
 
 #include "wheelset/analysis/lane_vector-inl.hpp"  // once per target
@@ -77,24 +78,10 @@ HWY_INLINE void wheel_angle(const LaneConstants& c, LaneAngleCells& cells, std::
   co = hn::Sub(hn::Mul(ca, cd), hn::Mul(sa, sd));
 }
 
-// Creep force of one wheel, creep_force() of contact/creep_force.hpp: (Fx, Fy) [N].
-HWY_INLINE void creep_force(const LaneConstants& c, std::size_t base, V xi_x, V xi_y, V N, V& Fx, V& Fy) {
-  const D d;
-  const V c_u = hn::Div(load_v(c.Gpiab_over_mu, base), N);
-  const V k_linear_c = hn::Mul(load_v(c.Gpiab_third, base), c_u);
-  const V k_quadratic_c = hn::Mul(hn::Mul(load_v(c.Gpiab_27th, base), c_u), c_u);
-  const V qx = hn::Mul(xi_x, load_v(c.inv_h1, base));
-  const V qy = hn::Mul(xi_y, load_v(c.inv_h2, base));
-  const V xi_R2 = hn::Add(hn::Mul(qx, qx), hn::Mul(qy, qy));
-  const V xi_R = hn::Sqrt(xi_R2);
-  const V u = hn::Mul(c_u, xi_R);
-  const V k_linear =
-      hn::Sub(hn::Add(load_v(c.Gpiab, base), hn::Mul(k_quadratic_c, xi_R2)), hn::Mul(k_linear_c, xi_R));
-  const V k_saturated = hn::Div(hn::Mul(load_v(c.mu, base), N), xi_R);
-  const V k = hn::IfThenElse(hn::Lt(u, hn::Set(d, 3.0)), k_linear, k_saturated);
-  const auto loaded = hn::Gt(N, hn::Zero(d));  // a lifted wheel transmits no creep force
-  Fx = hn::IfThenElseZero(loaded, hn::Mul(hn::Neg(k), qx));
-  Fy = hn::IfThenElseZero(loaded, hn::Mul(hn::Neg(k), qy));
+// The creep law's constants of the lanes [base, base + Lanes).
+HWY_INLINE CreepConstantsOf<Lanes> creep_constants(const LaneConstants& c, std::size_t base) {
+  return {load(c.Gpiab, base),         load(c.inv_h1, base),      load(c.inv_h2, base),    load(c.mu, base),
+          load(c.Gpiab_over_mu, base), load(c.Gpiab_third, base), load(c.Gpiab_27th, base)};
 }
 
 // WheelsetSystem's right-hand side on the paper's path (equations_of_motion.hpp,
@@ -112,13 +99,16 @@ HWY_INLINE void rhs(const LaneConstants& c, const LaneBatch& b, std::size_t base
   const V yaw_term = hn::Mul(hn::Mul(b0, x[PSIDOT]), inv_v);
   const V xi_y = hn::Sub(hn::Mul(x[YDOT], inv_v), x[PSI]);
   V Fx[2], Fy[2], Fcx[2];
+  const CreepConstantsOf<Lanes> creep = creep_constants(c, base);
   for (int j = 0; j < 2; ++j) {
     const V r = hn::Add(rbar, hn::Mul(load_v(c.lambda_side[j], base), y));
     const V side_yaw = j == 0 ? yaw_term : hn::Neg(yaw_term);  // s_j * yaw_term, exact
     const V xi_x = hn::Add(hn::Sub(xi_x_common, side_yaw), hn::Mul(hn::Sub(rbar, r), inv_rbar));
     Fcx[j] = hn::Mul(load_v(c.neg_Fc[j], base), sin_v[j]);
     const V N = hn::Add(N0, hn::Mul(load_v(c.Fc[j], base), cos_v[j]));
-    creep_force(c, base, xi_x, xi_y, N, Fx[j], Fy[j]);
+    const CreepForceOf<Lanes> cf = creep_force(creep, Lanes(xi_x), Lanes(xi_y), Lanes(N));
+    Fx[j] = cf.Fx.v;
+    Fy[j] = cf.Fy.v;
   }
   const auto in_flange = hn::Ne(load_v(b.flange_on, base), hn::Zero(D()));
   const V F_flange =

@@ -6,28 +6,36 @@
 // The law is written in the form  F = -G*pi*a*b * g(u) * (xi_x/h1, xi_y/h2)
 // with g(u) = 1 - u/3 + u^2/27 below saturation, which equals
 // F_R * (xi/h) / xi_R of docs/model.md §4 but has no 0/0 at zero creepage.
+//
+// Generic over the number type Real (model/number.hpp): double, or the SIMD lanes' type.
 
-#include <numbers>
 #include <cmath>
+#include <numbers>
+
+#include "wheelset/model/number.hpp"
 
 namespace wheelset {
 
-struct CreepForce {
-  double Fx = 0.0;  // longitudinal creep force on the wheelset [N]
-  double Fy = 0.0;  // lateral creep force on the wheelset [N]
-  double u = 0.0;   // normalised resultant creepage u (saturation for u >= 3) [-]
+template <class Real>
+struct CreepForceOf {
+  Real Fx = 0.0;  // longitudinal creep force on the wheelset [N]
+  Real Fy = 0.0;  // lateral creep force on the wheelset [N]
+  Real u = 0.0;   // normalised resultant creepage u (saturation for u >= 3) [-]
 };
+using CreepForce = CreepForceOf<double>;
 
 // Constants of the creep law that do not change during a run.
-struct CreepConstants {
-  double Gpiab;  // G*pi*a*b [N]: the linear creep coefficient times h (f_x = Gpiab/h1)
-  double inv_h1; // 1/h1 [-]
-  double inv_h2; // 1/h2 [-]
-  double mu;     // friction coefficient [-]
-  double Gpiab_over_mu;  // G*pi*a*b / mu [N]: u = (Gpiab_over_mu / N) * xi_R
-  double Gpiab_third;    // G*pi*a*b / 3 [N]
-  double Gpiab_27th;     // G*pi*a*b / 27 [N]
+template <class Real>
+struct CreepConstantsOf {
+  Real Gpiab;  // G*pi*a*b [N]: the linear creep coefficient times h (f_x = Gpiab/h1)
+  Real inv_h1; // 1/h1 [-]
+  Real inv_h2; // 1/h2 [-]
+  Real mu;     // friction coefficient [-]
+  Real Gpiab_over_mu;  // G*pi*a*b / mu [N]: u = (Gpiab_over_mu / N) * xi_R
+  Real Gpiab_third;    // G*pi*a*b / 3 [N]
+  Real Gpiab_27th;     // G*pi*a*b / 27 [N]
 };
+using CreepConstants = CreepConstantsOf<double>;
 
 inline CreepConstants make_creep_constants(double G, double a, double b, double h1, double h2,
                                            double mu) noexcept {
@@ -47,34 +55,32 @@ inline CreepConstants scaled_creep_constants(const CreepConstants& c, double sca
 }
 
 // Creep force of one wheel. A lifted wheel (N <= 0) transmits no creep force.
-inline CreepForce creep_force(const CreepConstants& c, double xi_x, double xi_y,
-                              double N) noexcept {
-  CreepForce f;
-  if (!(N > 0.0)) return f;
+template <class Real>
+[[gnu::always_inline]] inline CreepForceOf<Real> creep_force(const CreepConstantsOf<Real>& c, Real xi_x, Real xi_y,
+                                                             Real N) noexcept {
+  using std::sqrt;
+  const auto loaded = N > 0.0;
+  if (no_lane(loaded)) return {};
   // Why this form: in a right-hand side the creep law sits on the path from the state to
   // its derivative, and the integrator's stages wait for it. Everything that depends on the
   // load only (one division) is computed beside that path, and g(u) is expanded so that
   // after the square root only one multiply and one add remain:
   //   G pi a b g(u) = G pi a b + (G pi a b/27) c_u^2 xi_R^2 - (G pi a b/3) c_u xi_R,
   // with u = c_u xi_R, c_u = G pi a b / (mu N) (docs/model.md §4).
-  const double c_u = c.Gpiab_over_mu / N;                       // [-]
-  const double k_linear_c = c.Gpiab_third * c_u;                // [N]
-  const double k_quadratic_c = c.Gpiab_27th * c_u * c_u;        // [N]
-  const double qx = xi_x * c.inv_h1;
-  const double qy = xi_y * c.inv_h2;
-  const double xi_R2 = qx * qx + qy * qy;
-  const double xi_R = std::sqrt(xi_R2);
-  f.u = c_u * xi_R;
-  // coefficient F_R / xi_R [N]
-  double k;
-  if (f.u < 3.0) {
-    k = (c.Gpiab + k_quadratic_c * xi_R2) - k_linear_c * xi_R;
-  } else {
-    k = c.mu * N / xi_R;  // saturated: F_R = mu N
-  }
-  f.Fx = -k * qx;
-  f.Fy = -k * qy;
-  return f;
+  const Real c_u = c.Gpiab_over_mu / N;                       // [-]
+  const Real k_linear_c = c.Gpiab_third * c_u;                // [N]
+  const Real k_quadratic_c = c.Gpiab_27th * c_u * c_u;        // [N]
+  const Real qx = xi_x * c.inv_h1;
+  const Real qy = xi_y * c.inv_h2;
+  const Real xi_R2 = qx * qx + qy * qy;
+  const Real xi_R = sqrt(xi_R2);
+  const Real u = c_u * xi_R;
+  // coefficient F_R / xi_R [N]; saturated (u >= 3): F_R = mu N
+  const Real k = choose(
+      u < 3.0, [&] { return (c.Gpiab + k_quadratic_c * xi_R2) - k_linear_c * xi_R; },
+      [&] { return c.mu * N / xi_R; });
+  // the lanes of lifted wheels (the scalar path returned above) get no force
+  return {select(loaded, -k * qx, 0.0), select(loaded, -k * qy, 0.0), select(loaded, u, 0.0)};
 }
 
 }  // namespace wheelset
