@@ -94,9 +94,11 @@ wheelset_layer(analysis
 # -Wno-psabi: the physics templates take the lanes' vectors by value and are compiled
 # without the target's instruction set (analysis/lane_vector-inl.hpp); GCC notes that such
 # a function's calling convention changed in GCC 4.6, which does not matter for functions
-# that are always inlined.
+# that are always inlined. -fno-ipa-sra: a lambda of those templates that IPA-SRA clones
+# (the normal load's) is inlined into the target's code without its operators, which then
+# stay calls; objdump -dr of the object shows only calls to sin and refresh when all is inlined.
 set_source_files_properties(src/analysis/lane_step.cpp PROPERTIES
-  COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi" INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}")
+  COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi;-fno-ipa-sra" INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}")
 # frictional work per segment, worn profiles, the wear-dynamics loop
 wheelset_layer(wear
   SOURCES src/wear/segment_work.cpp src/wear/profile_analysis.cpp src/wear/initial_profile.cpp

@@ -11,6 +11,7 @@
 
 #include <cpuid.h>
 
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -18,7 +19,7 @@
 #include "wheelset/analysis/lane_step.hpp"
 #include "wheelset/integrate/adaptive.hpp"
 #include "wheelset/integrate/dormand_prince.hpp"
-#include "wheelset/model/contact/creep_force.hpp"
+#include "wheelset/model/equations_of_motion.hpp"
 #include "wheelset/model/wheel_angle.hpp"
 
 #include "wheelset/analysis/lane_vector-inl.hpp"  // once per target
@@ -28,133 +29,88 @@ namespace wheelset::lanes {
 namespace HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-using D = LaneTag;
-using V = hn::Vec<D>;
+// The constants of Model that the paper's right-hand side reads, one lane per run, under
+// Model's names (model/wheelset_model.hpp), so that the templates of
+// model/equations_of_motion.hpp read them from either.
+struct LaneModel {
+  struct {
+    Lanes b0, lambda, N0, k0, delta;
+  } p;
+  Lanes inv_v, rbar, inv_rbar, F_c[2], cos_beta, sin_beta;
+  Lanes two_s_x, two_k_x, two_s_y, two_k_y, yaw_stiffness, yaw_damping, inv_m, inv_I;
+  CreepConstantsOf<Lanes> creep;
+};
 
-HWY_INLINE V load_v(const double* row, std::size_t base) { return hn::LoadU(D(), row + base); }
-
-// sin(psi) as equations_of_motion.hpp's sin_yaw: the Taylor polynomial below 0.01 rad,
-// std::sin lane by lane above (yaw angles are milliradians, so that is rare).
-HWY_INLINE V sin_yaw(V psi) {
-  const D d;
-  const V p2 = hn::Mul(psi, psi);
-  const V poly = hn::Mul(psi, hn::Add(hn::Set(d, 1.0), hn::Mul(p2, hn::Add(hn::Set(d, -1.0 / 6.0),
-                                                                          hn::Mul(p2, hn::Set(d, 1.0 / 120.0))))));
-  const auto small = hn::Lt(hn::Abs(psi), hn::Set(d, 0.01));
-  if (hn::AllTrue(d, small)) return poly;
-  alignas(64) double p[max_lanes], s[max_lanes];
-  hn::Store(psi, d, p);
-  hn::Store(poly, d, s);
-  for (std::size_t i = 0; i < hn::Lanes(d); ++i)
-    if (!(std::abs(p[i]) < 0.01)) s[i] = std::sin(p[i]);
-  return hn::Load(d, s);
+HWY_INLINE LaneModel load_model(const LaneConstants& c, std::size_t base) {
+  auto l = [base](const double* row) HWY_ATTR { return load(row, base); };
+  LaneModel m;
+  m.p = {l(c.b0), l(c.lambda), l(c.N0), l(c.k0), l(c.delta)};
+  m.inv_v = l(c.inv_v);
+  m.rbar = l(c.rbar);
+  m.inv_rbar = l(c.inv_rbar);
+  m.F_c[LEFT] = l(c.F_c[LEFT]);
+  m.F_c[RIGHT] = l(c.F_c[RIGHT]);
+  m.cos_beta = l(c.cos_beta);
+  m.sin_beta = l(c.sin_beta);
+  m.two_s_x = l(c.two_s_x);
+  m.two_k_x = l(c.two_k_x);
+  m.two_s_y = l(c.two_s_y);
+  m.two_k_y = l(c.two_k_y);
+  m.yaw_stiffness = l(c.yaw_stiffness);
+  m.yaw_damping = l(c.yaw_damping);
+  m.inv_m = l(c.inv_m);
+  m.inv_I = l(c.inv_I);
+  m.creep = {l(c.Gpiab), l(c.inv_h1), l(c.inv_h2), l(c.mu), l(c.Gpiab_over_mu), l(c.Gpiab_third), l(c.Gpiab_27th)};
+  return m;
 }
 
-// sin and cos of each lane's wheel angle at times t: WheelAngle::sincos's operations in its
-// order (model/wheel_angle.hpp), with the grid point's sin/cos from the lane's cached cell.
-HWY_INLINE void wheel_angle(const LaneConstants& c, LaneAngleCells& cells, std::size_t base, V t, V& s, V& co) {
-  const D d;
-  const V theta = hn::Add(hn::Mul(load_v(c.Omega, base), t), load_v(c.phase, base));
-  const V q = hn::Mul(theta, hn::Set(d, WheelAngle::inv_cell));
-  const V half = hn::IfThenElse(hn::Ge(q, hn::Zero(d)), hn::Set(d, 0.5), hn::Set(d, -0.5));
-  // WheelAngle rounds through an integer cast, which never gives -0: + 0 turns Trunc's -0 to +0
-  const V k = hn::Add(hn::Trunc(hn::Add(q, half)), hn::Zero(d));
-  if (!hn::AllTrue(d, hn::Eq(k, load_v(cells.k, base)))) {
+// The lanes hold round wheels only (AttractorLanes::applies).
+inline std::array<Lanes, 2> centred_radii(const LaneModel& m, Lanes) { return {m.rbar, m.rbar}; }
+
+// The flange branch of each lane: whether a flange is in contact, and where (delta on the
+// left branch, -delta on the right, model/contact/flange_force.hpp).
+struct LaneFlange {
+  LaneMask on;
+  Lanes contact;
+};
+inline Lanes flange_force(Lanes y, Lanes k0, Lanes, const LaneFlange& branch) {
+  return select(branch.on, flange_spring_force(y, k0, branch.contact), 0.0);
+}
+
+// sin and cos of each lane's wheel angle at times t: WheelAngle::sincos's steps
+// (model/wheel_angle.hpp), with the grid point's sin/cos from the lane's cached cell.
+HWY_INLINE void wheel_angle(const LaneConstants& c, LaneAngleCells& cells, std::size_t base, Lanes t, Lanes& s,
+                            Lanes& co) {
+  const Lanes theta = load(c.Omega, base) * t + load(c.phase, base);
+  const Lanes k = WheelAngle::nearest_grid_index(theta);
+  if (!all_lanes(k == load(cells.k, base))) {
     alignas(64) double k_lane[max_lanes];
-    hn::Store(k, d, k_lane);
-    for (std::size_t i = 0; i < hn::Lanes(d); ++i)
+    store(k, k_lane, 0);
+    for (std::size_t i = 0; i < hn::Lanes(LaneTag()); ++i)
       if (k_lane[i] != cells.k[base + i]) cells.refresh(base + i, k_lane[i]);
   }
-  const V sa = load_v(cells.sin_a, base), ca = load_v(cells.cos_a, base);
-  const V dd = hn::Sub(theta, load_v(cells.a, base));
-  // WheelAngle's polynomials in z = d^2, Estrin's scheme: a - z b for a pair of coefficients
-  const V z = hn::Mul(dd, dd), z2 = hn::Mul(z, z), z4 = hn::Mul(z2, z2);
-  auto pair = [&](double a, double b) { return hn::Sub(hn::Set(d, a), hn::Mul(z, hn::Set(d, b))); };
-  const V sd = hn::Mul(dd, hn::Add(hn::Add(pair(1.0, 1.0 / 6), hn::Mul(z2, pair(1.0 / 120, 1.0 / 5040))),
-                                   hn::Mul(z4, pair(1.0 / 362880, 1.0 / 39916800))));
-  const V cd = hn::Add(hn::Add(pair(1.0, 0.5), hn::Mul(z2, pair(1.0 / 24, 1.0 / 720))),
-                       hn::Mul(z4, hn::Add(pair(1.0 / 40320, 1.0 / 3628800), hn::Mul(z2, hn::Set(d, 1.0 / 479001600)))));
-  s = hn::Add(hn::Mul(sa, cd), hn::Mul(ca, sd));
-  co = hn::Sub(hn::Mul(ca, cd), hn::Mul(sa, sd));
-}
-
-// The creep law's constants of the lanes [base, base + Lanes).
-HWY_INLINE CreepConstantsOf<Lanes> creep_constants(const LaneConstants& c, std::size_t base) {
-  return {load(c.Gpiab, base),         load(c.inv_h1, base),      load(c.inv_h2, base),    load(c.mu, base),
-          load(c.Gpiab_over_mu, base), load(c.Gpiab_third, base), load(c.Gpiab_27th, base)};
-}
-
-// WheelsetSystem's right-hand side on the paper's path (equations_of_motion.hpp,
-// evaluate_forces_on<ContactPath::paper> and accelerations_on) at a stage whose wheel angle
-// has sine s_th and cosine c_th.
-HWY_INLINE void rhs(const LaneConstants& c, const LaneBatch& b, std::size_t base, V s_th, V c_th, const V x[n_state],
-                    V f[n_state]) {
-  const V cos_beta = load_v(c.cos_beta, base), sin_beta = load_v(c.sin_beta, base);
-  const V sin_v[2] = {s_th, hn::Add(hn::Mul(s_th, cos_beta), hn::Mul(c_th, sin_beta))};
-  const V cos_v[2] = {c_th, hn::Sub(hn::Mul(c_th, cos_beta), hn::Mul(s_th, sin_beta))};
-  const V inv_v = load_v(c.inv_v, base), b0 = load_v(c.b0, base);
-  const V rbar = load_v(c.rbar, base), inv_rbar = load_v(c.inv_rbar, base), N0 = load_v(c.N0, base);
-  const V y = x[Y];
-  const V xi_x_common = hn::Mul(x[XDOT], inv_v);
-  const V yaw_term = hn::Mul(hn::Mul(b0, x[PSIDOT]), inv_v);
-  const V xi_y = hn::Sub(hn::Mul(x[YDOT], inv_v), x[PSI]);
-  V Fx[2], Fy[2], Fcx[2];
-  const CreepConstantsOf<Lanes> creep = creep_constants(c, base);
-  for (int j = 0; j < 2; ++j) {
-    const V r = hn::Add(rbar, hn::Mul(load_v(c.lambda_side[j], base), y));
-    const V side_yaw = j == 0 ? yaw_term : hn::Neg(yaw_term);  // s_j * yaw_term, exact
-    const V xi_x = hn::Add(hn::Sub(xi_x_common, side_yaw), hn::Mul(hn::Sub(rbar, r), inv_rbar));
-    Fcx[j] = hn::Mul(load_v(c.neg_Fc[j], base), sin_v[j]);
-    const V N = hn::Add(N0, hn::Mul(load_v(c.Fc[j], base), cos_v[j]));
-    const CreepForceOf<Lanes> cf = creep_force(creep, Lanes(xi_x), Lanes(xi_y), Lanes(N));
-    Fx[j] = cf.Fx.v;
-    Fy[j] = cf.Fy.v;
-  }
-  const auto in_flange = hn::Ne(load_v(b.flange_on, base), hn::Zero(D()));
-  const V F_flange =
-      hn::IfThenElseZero(in_flange, hn::Mul(load_v(c.neg_k0, base), hn::Sub(y, load_v(b.flange_offset, base))));
-  const V Fcx_sum = hn::Add(Fcx[LEFT], Fcx[RIGHT]);
-  const V inv_m = load_v(c.inv_m, base);
-  const V xddot = hn::Mul(hn::Add(hn::Add(hn::Sub(hn::Mul(load_v(c.neg_two_s_x, base), x[X]),
-                                                  hn::Mul(load_v(c.two_k_x, base), x[XDOT])),
-                                          Fcx_sum),
-                                  hn::Add(Fx[LEFT], Fx[RIGHT])),
-                          inv_m);
-  const V yaw_moment = hn::Add(hn::Add(hn::Sub(hn::Mul(load_v(c.neg_yaw_stiffness, base), x[PSI]),
-                                               hn::Mul(load_v(c.yaw_damping, base), x[PSIDOT])),
-                                       hn::Mul(b0, hn::Sub(Fcx[RIGHT], Fcx[LEFT]))),
-                               hn::Mul(b0, hn::Sub(Fx[RIGHT], Fx[LEFT])));
-  const V yddot = hn::Mul(
-      hn::Add(hn::Add(hn::Add(hn::Sub(hn::Mul(load_v(c.neg_two_s_y, base), y), hn::Mul(load_v(c.two_k_y, base), x[YDOT])),
-                              F_flange),
-                      hn::Mul(sin_yaw(x[PSI]), Fcx_sum)),
-              hn::Add(Fy[LEFT], Fy[RIGHT])),
-      inv_m);
-  f[X] = x[XDOT];
-  f[Y] = x[YDOT];
-  f[PSI] = x[PSIDOT];
-  f[XDOT] = xddot;
-  f[YDOT] = yddot;
-  f[PSIDOT] = hn::Mul(yaw_moment, load_v(c.inv_I, base));
+  WheelAngle::sincos_near(theta - load(cells.a, base), load(cells.sin_a, base), load(cells.cos_a, base), s, co);
 }
 
 using LaneState = LaneVector<n_state>;
 
-// DormandPrince54::try_step for the lanes [base, base + Lanes): integrate's trial step and
-// error norm instantiated with the lanes' types.
+// DormandPrince54::try_step with WheelsetSystem's right-hand side on the paper's path for the
+// lanes [base, base + Lanes): the templates of integrate/ and model/ instantiated with the
+// lanes' types.
 HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t base) {
-  // the right-hand side at a stage; the last two stages are at one time (t0 + h), whose
-  // wheel angle is reused, as WheelAngle::sincos reuses it
+  const LaneModel m = load_model(c, base);
+  const LaneFlange branch{load(b.flange_on, base) != 0.0, load(b.flange_offset, base)};
+  // WheelsetSystem::rhs_on; the last two stages are at one time (t0 + h), whose wheel angle
+  // is reused, as WheelAngle::sincos reuses it
   Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th, c_th;
-  auto sys = [&](const LaneState& x, LaneState& f, Lanes t) HWY_ATTR {
+  auto sys = [&](const LaneState& x, LaneState& dxdt, Lanes t) HWY_ATTR {
     if (!all_lanes(t == t_last)) {
-      wheel_angle(c, b.cells, base, t.v, s_th.v, c_th.v);
+      wheel_angle(c, b.cells, base, t, s_th, c_th);
       t_last = t;
     }
-    V xv[n_state], fv[n_state];
-    for (int i = 0; i < n_state; ++i) xv[i] = x[i].v;
-    rhs(c, b, base, s_th.v, c_th.v, xv, fv);
-    for (int i = 0; i < n_state; ++i) f[i] = Lanes(fv[i]);
+    ForcesOf<Lanes, LaneFlange> f;
+    evaluate_forces_on<ContactPath::paper>(m, x, t, s_th, c_th, branch, f);
+    rhs_from_forces_on<ContactPath::paper>(m, x, f, dxdt);
   };
   LaneState x0, k1;
   for (int i = 0; i < n_state; ++i) {
@@ -176,11 +132,11 @@ HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t
 // template (integrate/dormand_prince.hpp) at seven stages; left to the inliner it stays a
 // call, and the stages then pass through memory.
 HWY_FLATTEN void TrySteps(const LaneConstants& c, LaneBatch& b) {
-  const std::size_t n = hn::Lanes(D());
+  const std::size_t n = hn::Lanes(LaneTag());
   for (std::size_t base = 0; base < static_cast<std::size_t>(b.lanes); base += n) try_step_chunk(c, b, base);
 }
 
-int VectorLanes() { return static_cast<int>(hn::Lanes(D())); }
+int VectorLanes() { return static_cast<int>(hn::Lanes(LaneTag())); }
 
 }  // namespace HWY_NAMESPACE
 }  // namespace wheelset::lanes
@@ -296,36 +252,34 @@ void set_lane_step(LaneBatch& b, int lane, const State& x0, const State& k1, dou
 
 void set_lane_model(LaneConstants& c, int lane, const Model& m) {
   const Parameters& p = m.p;
-  c.inv_v[lane] = m.inv_v;
   c.b0[lane] = p.b0;
-  for (int j = 0; j < 2; ++j) {
-    c.lambda_side[j][lane] = wheel_sign[j] * p.lambda;
-    c.neg_Fc[j][lane] = -m.F_c[j];
-    c.Fc[j][lane] = m.F_c[j];
-  }
+  c.lambda[lane] = p.lambda;
+  c.N0[lane] = p.N0;
+  c.k0[lane] = p.k0;
+  c.delta[lane] = p.delta;
+  c.inv_v[lane] = m.inv_v;
   c.rbar[lane] = m.rbar;
   c.inv_rbar[lane] = m.inv_rbar;
-  c.N0[lane] = p.N0;
+  for (int j = 0; j < 2; ++j) c.F_c[j][lane] = m.F_c[j];
   c.cos_beta[lane] = m.cos_beta;
   c.sin_beta[lane] = m.sin_beta;
+  c.two_s_x[lane] = m.two_s_x;
+  c.two_k_x[lane] = m.two_k_x;
+  c.two_s_y[lane] = m.two_s_y;
+  c.two_k_y[lane] = m.two_k_y;
+  c.yaw_stiffness[lane] = m.yaw_stiffness;
+  c.yaw_damping[lane] = m.yaw_damping;
+  c.inv_m[lane] = m.inv_m;
+  c.inv_I[lane] = m.inv_I;
+  c.Gpiab[lane] = m.creep.Gpiab;
   c.inv_h1[lane] = m.creep.inv_h1;
   c.inv_h2[lane] = m.creep.inv_h2;
-  c.Gpiab[lane] = m.creep.Gpiab;
   c.mu[lane] = m.creep.mu;
   c.Gpiab_over_mu[lane] = m.creep.Gpiab_over_mu;
   c.Gpiab_third[lane] = m.creep.Gpiab_third;
   c.Gpiab_27th[lane] = m.creep.Gpiab_27th;
-  c.neg_k0[lane] = -p.k0;
-  c.neg_two_s_x[lane] = -m.two_s_x;
-  c.two_k_x[lane] = m.two_k_x;
-  c.neg_two_s_y[lane] = -m.two_s_y;
-  c.two_k_y[lane] = m.two_k_y;
-  c.neg_yaw_stiffness[lane] = -m.yaw_stiffness;
-  c.yaw_damping[lane] = m.yaw_damping;
-  c.inv_m[lane] = m.inv_m;
-  c.inv_I[lane] = m.inv_I;
   c.Omega[lane] = m.Omega;
-  c.phase[lane] = m.p.sigma_L;
+  c.phase[lane] = p.sigma_L;
 }
 
 }  // namespace wheelset::lanes

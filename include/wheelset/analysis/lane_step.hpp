@@ -21,20 +21,17 @@ namespace wheelset::lanes {
 inline constexpr int max_lanes = 8;
 inline constexpr int n_state = 6;
 
-// The constants of each lane's Model that the right-hand side uses (docs/model.md §4-7);
-// negated ones are stored negated, as the scalar expressions negate them first.
+// The constants of each lane's Model that the right-hand side reads (docs/model.md §4-7),
+// under Model's names.
 struct LaneConstants {
-  alignas(64) double inv_v[max_lanes];
-  alignas(64) double b0[max_lanes];
-  alignas(64) double lambda_side[2][max_lanes];  // s_j lambda [-]
-  alignas(64) double rbar[max_lanes], inv_rbar[max_lanes];
-  alignas(64) double neg_Fc[2][max_lanes], Fc[2][max_lanes];  // unbalance magnitudes [N]
-  alignas(64) double N0[max_lanes], cos_beta[max_lanes], sin_beta[max_lanes];
-  alignas(64) double inv_h1[max_lanes], inv_h2[max_lanes], Gpiab[max_lanes], mu[max_lanes];
+  alignas(64) double b0[max_lanes], lambda[max_lanes], N0[max_lanes], k0[max_lanes], delta[max_lanes];  // Model::p
+  alignas(64) double inv_v[max_lanes], rbar[max_lanes], inv_rbar[max_lanes];
+  alignas(64) double F_c[2][max_lanes];  // unbalance magnitudes [N]
+  alignas(64) double cos_beta[max_lanes], sin_beta[max_lanes];
+  alignas(64) double two_s_x[max_lanes], two_k_x[max_lanes], two_s_y[max_lanes], two_k_y[max_lanes];
+  alignas(64) double yaw_stiffness[max_lanes], yaw_damping[max_lanes], inv_m[max_lanes], inv_I[max_lanes];
+  alignas(64) double Gpiab[max_lanes], inv_h1[max_lanes], inv_h2[max_lanes], mu[max_lanes];  // Model::creep
   alignas(64) double Gpiab_over_mu[max_lanes], Gpiab_third[max_lanes], Gpiab_27th[max_lanes];
-  alignas(64) double neg_k0[max_lanes];
-  alignas(64) double neg_two_s_x[max_lanes], two_k_x[max_lanes], neg_two_s_y[max_lanes], two_k_y[max_lanes];
-  alignas(64) double neg_yaw_stiffness[max_lanes], yaw_damping[max_lanes], inv_m[max_lanes], inv_I[max_lanes];
   alignas(64) double Omega[max_lanes], phase[max_lanes];  // the wheel angle Omega t + phase [rad/s], [rad]
 };
 

@@ -71,11 +71,10 @@ inline Lanes choose(LaneMask c, First&& first, Second&& second) {
   return select(c, first(), second());
 }
 
-template <class First, class Second>
-inline Lanes choose_usually_first(LaneMask c, First&& first, Second&& second) {
-  const Lanes a = first();
+template <class Rare>
+inline Lanes select_else_rare(LaneMask c, Lanes a, Rare&& rare) {
   if (all_lanes(c)) return a;
-  return select(c, a, second());
+  return select(c, a, rare());
 }
 
 inline Lanes abs(Lanes x) { return Lanes(hn::Abs(x.v)); }

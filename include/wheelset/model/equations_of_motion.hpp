@@ -3,6 +3,12 @@
 // Everything here is inline, fixed-size and allocation-free: it is the hot path.
 // This header knows nothing about integrators; WheelsetSystem is a plain callable
 // rhs(x, dxdt, t) plus the switching functions of the flange law.
+//
+// The paper's right-hand side (evaluate_forces_on, accelerations_on, rhs_from_forces_on) is
+// generic over the number type Real (model/number.hpp) and the model's constants M: with
+// double and Model it is the scalar path, with the SIMD lanes' types (one run per lane) the
+// lanes' (analysis/lane_step.cpp), so both are one text (docs/architecture.md, "Physics for
+// the scalar path and the lanes").
 
 #include <array>
 #include <cmath>
@@ -11,6 +17,7 @@
 #include "wheelset/model/contact/creep_force.hpp"
 #include "wheelset/model/contact/flange_force.hpp"
 #include "wheelset/model/lift_times.hpp"
+#include "wheelset/model/number.hpp"
 #include "wheelset/model/state.hpp"
 #include "wheelset/model/unbalance.hpp"
 #include "wheelset/model/wheel_angle.hpp"
@@ -19,26 +26,31 @@
 namespace wheelset {
 
 // Contact quantities of one wheel at one instant.
-struct WheelContact {
-  double r = 0;     // rolling radius at the contact point [m]
-  double xi_x = 0;  // longitudinal creepage [-]
-  double xi_y = 0;  // lateral creepage [-]
-  double phi = 0;   // spin creepage (0 unless the contact model has spin) [1/m]
-  double N = 0;     // normal load [N] (<= 0: lifted)
-  double Fx = 0;    // longitudinal creep force [N]
-  double Fy = 0;    // lateral creep force [N]
-  double Mz = 0;    // spin moment about the contact normal [N m]
-  double u = 0;     // normalised creepage of the Vermeulen-Johnson law [-]
-  double Fcx = 0;   // longitudinal unbalance force [N]
+template <class Real>
+struct WheelContactOf {
+  Real r = 0.0;     // rolling radius at the contact point [m]
+  Real xi_x = 0.0;  // longitudinal creepage [-]
+  Real xi_y = 0.0;  // lateral creepage [-]
+  Real phi = 0.0;   // spin creepage (0 unless the contact model has spin) [1/m]
+  Real N = 0.0;     // normal load [N] (<= 0: lifted)
+  Real Fx = 0.0;    // longitudinal creep force [N]
+  Real Fy = 0.0;    // lateral creep force [N]
+  Real Mz = 0.0;    // spin moment about the contact normal [N m]
+  Real u = 0.0;     // normalised creepage of the Vermeulen-Johnson law [-]
+  Real Fcx = 0.0;   // longitudinal unbalance force [N]
 };
+using WheelContact = WheelContactOf<double>;
 
 // All forces at one instant: the workspace shared by the right-hand side and the
-// derived outputs, so that both use one code path.
-struct Forces {
-  WheelContact wheel[2];
-  double F_flange = 0;  // flange force F_T on the wheelset [N]
-  FlangeBranch branch = FlangeBranch::Free;
+// derived outputs, so that both use one code path. Branch: the flange branch's type
+// (FlangeBranch, or the lanes' per-lane branch).
+template <class Real, class Branch>
+struct ForcesOf {
+  WheelContactOf<Real> wheel[2];
+  Real F_flange = 0.0;  // flange force F_T on the wheelset [N]
+  Branch branch{};      // FlangeBranch::Free for the scalar path
 };
+using Forces = ForcesOf<double, FlangeBranch>;
 
 // Wheel-fixed angle of the material point in contact, sigma_c = (-Omega t) mod 2*pi [rad].
 inline double contact_angle(const Model& m, double t) noexcept {
@@ -49,11 +61,14 @@ inline double contact_angle(const Model& m, double t) noexcept {
 
 // Sines and cosines of the mass angles vartheta_j of both wheels (docs/model.md §5),
 // from those of the left one: vartheta_R = vartheta_L + beta by angle addition.
-struct MassAngles {
-  double sin_v[2], cos_v[2];
+template <class Real>
+struct MassAnglesOf {
+  Real sin_v[2], cos_v[2];
 };
+using MassAngles = MassAnglesOf<double>;
 
-inline MassAngles mass_angles(const Model& m, double sin_vL, double cos_vL) noexcept {
+template <class M, class Real>
+inline MassAnglesOf<Real> mass_angles(const M& m, Real sin_vL, Real cos_vL) noexcept {
   return {{sin_vL, sin_vL * m.cos_beta + cos_vL * m.sin_beta}, {cos_vL, cos_vL * m.cos_beta - sin_vL * m.sin_beta}};
 }
 
@@ -61,7 +76,10 @@ inline MassAngles mass_angles(const Model& m, double sin_vL, double cos_vL) noex
 inline double left_mass_angle(const Model& m, double t) noexcept { return m.Omega * t + m.p.sigma_L; }
 
 // Normal load of a wheel with unbalance force ub [N] (docs/model.md §5).
-inline double normal_load(const Model& m, const UnbalanceForce& ub) noexcept { return m.p.N0 + ub.dN; }
+template <class M, class Real>
+inline Real normal_load(const M& m, const UnbalanceForceOf<Real>& ub) noexcept {
+  return m.p.N0 + ub.dN;
+}
 
 // Normal loads of both wheels at time t [s]: they depend on time only [N].
 inline std::array<double, 2> normal_loads(const Model& m, double t) noexcept {
@@ -70,6 +88,15 @@ inline std::array<double, 2> normal_loads(const Model& m, double t) noexcept {
   std::array<double, 2> N;
   for (int j = 0; j < 2; ++j) N[j] = normal_load(m, unbalance_force(m.F_c[j], a.sin_v[j], a.cos_v[j]));
   return N;
+}
+
+// Rolling radii of both wheels in the centred position at time t [s]: rbar for round
+// wheels, the profiles' radii at the contact angle otherwise (docs/model.md §3). The lanes
+// hold round wheels only (their overload returns rbar).
+inline std::array<double, 2> centred_radii(const Model& m, double t) noexcept {
+  if (m.round_wheels) return {m.rbar, m.rbar};
+  const double sigma_c = contact_angle(m, t);
+  return {m.profile[LEFT].radius_at(sigma_c), m.profile[RIGHT].radius_at(sigma_c)};
 }
 
 // Spin creepage of the coned wheel with sign s (s_L = +1, s_R = -1) at yaw rate psidot
@@ -102,33 +129,31 @@ enum class ContactPath { paper, general };
 // normal_load_of(j, ub) is wheel j's normal load [N] given its unbalance force ub: the
 // rigid contact's N0 + dN (docs/model.md §5) or the Hertz load of the track model
 // (docs/model.md §17). Always inlined, so each caller gets its own straight-line code.
-template <ContactPath path, class NormalLoadOf>
-[[gnu::always_inline]] inline void evaluate_forces_on(const Model& m, const State& x, double t, double s_th,
-                                                      double c_th, FlangeBranch branch, Forces& f,
+template <ContactPath path, class M, class StateT, class Real, class Branch, class NormalLoadOf>
+[[gnu::always_inline]] inline void evaluate_forces_on(const M& m, const StateT& x, Real t, Real s_th, Real c_th,
+                                                      Branch branch, ForcesOf<Real, Branch>& f,
                                                       NormalLoadOf&& normal_load_of) noexcept {
-  const Parameters& p = m.p;
-  const MassAngles ma = mass_angles(m, s_th, c_th);
+  const auto& p = m.p;
+  const MassAnglesOf<Real> ma = mass_angles(m, s_th, c_th);
 
-  const double y = x[Y];
-  const double xi_x_common = x[XDOT] * m.inv_v;
-  const double yaw_term = p.b0 * x[PSIDOT] * m.inv_v;
-  const double xi_y = x[YDOT] * m.inv_v - x[PSI];
-  double sigma_c = 0.0;
-  if (!m.round_wheels) sigma_c = contact_angle(m, t);
+  const Real y = x[Y];
+  const Real xi_x_common = x[XDOT] * m.inv_v;
+  const Real yaw_term = p.b0 * x[PSIDOT] * m.inv_v;
+  const Real xi_y = x[YDOT] * m.inv_v - x[PSI];
+  const std::array<Real, 2> R = centred_radii(m, t);
 
   for (int j = 0; j < 2; ++j) {
-    WheelContact& w = f.wheel[j];
+    WheelContactOf<Real>& w = f.wheel[j];
     const double s = wheel_sign[j];
-    const double R = m.round_wheels ? m.rbar : m.profile[j].radius_at(sigma_c);
-    w.r = R + s * p.lambda * y;
+    w.r = R[j] + s * p.lambda * y;
     w.xi_x = xi_x_common - s * yaw_term + (m.rbar - w.r) * m.inv_rbar;
     w.xi_y = xi_y;
-    const UnbalanceForce ub = unbalance_force(m.F_c[j], ma.sin_v[j], ma.cos_v[j]);
+    const UnbalanceForceOf<Real> ub = unbalance_force(m.F_c[j], ma.sin_v[j], ma.cos_v[j]);
     w.Fcx = ub.Fcx;
     w.N = normal_load_of(j, ub);
     if constexpr (path == ContactPath::paper) {
       // the paper's contact in its closed form (docs/model.md §4)
-      const CreepForce cf = creep_force(m.creep, w.xi_x, w.xi_y, w.N);
+      const CreepForceOf<Real> cf = creep_force(m.creep, w.xi_x, w.xi_y, w.N);
       w.Fx = cf.Fx;
       w.Fy = cf.Fy;
       w.u = cf.u;
@@ -143,11 +168,11 @@ template <ContactPath path, class NormalLoadOf>
 // The paper's model: the normal load follows the unbalance directly (docs/model.md §5).
 // Always inlined: left to the compiler, it was called out of line once the function grew,
 // and the forces then went through memory.
-template <ContactPath path>
-[[gnu::always_inline]] inline void evaluate_forces_on(const Model& m, const State& x, double t, double s_th, double c_th,
-                               FlangeBranch branch, Forces& f) noexcept {
+template <ContactPath path, class M, class StateT, class Real, class Branch>
+[[gnu::always_inline]] inline void evaluate_forces_on(const M& m, const StateT& x, Real t, Real s_th, Real c_th,
+                                                      Branch branch, ForcesOf<Real, Branch>& f) noexcept {
   evaluate_forces_on<path>(m, x, t, s_th, c_th, branch, f,
-                           [&m](int, const UnbalanceForce& ub) noexcept { return normal_load(m, ub); });
+                           [&m](int, const UnbalanceForceOf<Real>& ub) noexcept { return normal_load(m, ub); });
 }
 
 // Either contact path, chosen by the model, with a given normal load (the track model).
@@ -171,32 +196,34 @@ inline void evaluate_forces(const Model& m, const State& x, double t, FlangeBran
 }
 
 // Accelerations from the forces (docs/model.md §7): returns {xddot, yddot, psiddot}.
-struct Accelerations {
-  double xddot, yddot, psiddot;  // [m/s^2], [m/s^2], [rad/s^2]
+template <class Real>
+struct AccelerationsOf {
+  Real xddot, yddot, psiddot;  // [m/s^2], [m/s^2], [rad/s^2]
 };
+using Accelerations = AccelerationsOf<double>;
 
 // sin(psi) for the yaw angle: yaw stays far below 0.01 rad in practice, where the
 // 5th-order Taylor polynomial is exact to round-off (next term psi^7/5040 < 2e-18).
-inline double sin_yaw(double psi) noexcept {
-  if (std::abs(psi) < 0.01) {
-    const double p2 = psi * psi;
-    return psi * (1.0 + p2 * (-1.0 / 6.0 + p2 * (1.0 / 120.0)));
-  }
-  return std::sin(psi);
+template <class Real>
+inline Real sin_yaw(Real psi) noexcept {
+  using std::abs, std::sin;
+  const Real p2 = psi * psi;
+  return select_else_rare(abs(psi) < 0.01, psi * (1.0 + p2 * (-1.0 / 6.0 + p2 * (1.0 / 120.0))),
+                          [&] { return sin(psi); });
 }
 
-template <ContactPath path>
-inline Accelerations accelerations_on(const Model& m, const State& x, const Forces& f) noexcept {
-  const WheelContact& L = f.wheel[LEFT];
-  const WheelContact& R = f.wheel[RIGHT];
+template <ContactPath path, class M, class StateT, class Real, class Branch>
+inline AccelerationsOf<Real> accelerations_on(const M& m, const StateT& x, const ForcesOf<Real, Branch>& f) noexcept {
+  const WheelContactOf<Real>& L = f.wheel[LEFT];
+  const WheelContactOf<Real>& R = f.wheel[RIGHT];
   // left/right pairs are summed first so that mirroring the state mirrors the result
   // bit for bit (floating-point addition is commutative but not associative); the creep
   // forces, the last to be known in a right-hand side, are added last, so that the stages
   // wait for one add after them instead of three
-  const double Fcx_sum = L.Fcx + R.Fcx;
-  Accelerations a;
+  const Real Fcx_sum = L.Fcx + R.Fcx;
+  AccelerationsOf<Real> a;
   a.xddot = ((-m.two_s_x * x[X] - m.two_k_x * x[XDOT] + Fcx_sum) + (L.Fx + R.Fx)) * m.inv_m;
-  double yaw_moment = (-m.yaw_stiffness * x[PSI] - m.yaw_damping * x[PSIDOT] + m.p.b0 * (R.Fcx - L.Fcx)) +
+  Real yaw_moment = (-m.yaw_stiffness * x[PSI] - m.yaw_damping * x[PSIDOT] + m.p.b0 * (R.Fcx - L.Fcx)) +
                       m.p.b0 * (R.Fx - L.Fx);  // [N m]
   // the spin moments enter only with spin (docs/model.md §14): otherwise the sum of §7
   if constexpr (path == ContactPath::general)
@@ -212,9 +239,9 @@ inline Accelerations accelerations(const Model& m, const State& x, const Forces&
 }
 
 // Right-hand side dx/dt = f(x, t) from evaluated forces.
-template <ContactPath path>
-inline void rhs_from_forces_on(const Model& m, const State& x, const Forces& f, State& dxdt) noexcept {
-  const Accelerations a = accelerations_on<path>(m, x, f);
+template <ContactPath path, class M, class StateT, class Real, class Branch>
+inline void rhs_from_forces_on(const M& m, const StateT& x, const ForcesOf<Real, Branch>& f, StateT& dxdt) noexcept {
+  const AccelerationsOf<Real> a = accelerations_on<path>(m, x, f);
   dxdt[X] = x[XDOT];
   dxdt[Y] = x[YDOT];
   dxdt[PSI] = x[PSIDOT];

@@ -24,11 +24,11 @@ template <class First, class Second>
   return c ? first() : second();
 }
 
-// choose() for a condition that holds nearly always (a rare, costly second case, such as a
-// library sin): the lanes compute second() only when some lane needs it.
-template <class First, class Second>
-[[gnu::always_inline]] inline double choose_usually_first(bool c, First&& first, Second&& second) noexcept {
-  return c ? first() : second();
+// c ? a : rare(), for a condition that holds nearly always and a costly rare case (a
+// library function): the lanes call rare() only when some lane needs it.
+template <class Rare>
+[[gnu::always_inline]] inline double select_else_rare(bool c, double a, Rare&& rare) noexcept {
+  return c ? a : rare();
 }
 
 // Whether c holds in every lane / in no lane (for the scalar path: c / !c).

@@ -5,13 +5,17 @@
 
 namespace wheelset {
 
-struct UnbalanceForce {
-  double Fcx;  // longitudinal component on the wheelset [N]
-  double dN;   // change of the normal load [N] (positive: mass pointing down)
+template <class Real>
+struct UnbalanceForceOf {
+  Real Fcx;  // longitudinal component on the wheelset [N]
+  Real dN;   // change of the normal load [N] (positive: mass pointing down)
 };
+using UnbalanceForce = UnbalanceForceOf<double>;
 
-// F_c: magnitude [N]; sin/cos of the mass angle vartheta = theta + sigma_e [-].
-inline UnbalanceForce unbalance_force(double F_c, double sin_vartheta, double cos_vartheta) noexcept {
+// F_c: magnitude [N]; sin/cos of the mass angle vartheta = theta + sigma_e [-]. Generic over
+// the number type (model/number.hpp).
+template <class Real>
+inline UnbalanceForceOf<Real> unbalance_force(Real F_c, Real sin_vartheta, Real cos_vartheta) noexcept {
   return {-F_c * sin_vartheta, F_c * cos_vartheta};
 }
 

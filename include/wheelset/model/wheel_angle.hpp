@@ -11,6 +11,8 @@
 #include <limits>
 #include <numbers>
 
+#include "wheelset/model/number.hpp"
+
 namespace wheelset {
 
 class WheelAngle {
@@ -39,29 +41,42 @@ class WheelAngle {
       return;
     }
     const double theta = Omega_ * t + phase_;
-    // nearest grid index; a cast instead of nearbyint() keeps it inline (|theta| < 2^62)
-    const double q = theta * inv_cell;
-    const double kf = static_cast<double>(static_cast<long long>(q + (q >= 0.0 ? 0.5 : -0.5)));
+    const double kf = nearest_grid_index(theta);
     if (kf != k_) {
       k_ = kf;
       grid_point(kf, a_, sa_, ca_);
     }
-    const double d = theta - a_;  // exact (Sterbenz) for |theta| >= cell/2
-    // |d| <= pi/16 + round-off: the first omitted terms are d^13/13! < 2e-19 and
-    // d^14/14! < 2e-21, below one ulp of 1. The polynomials in z = d^2 by Estrin's scheme:
-    // a stage's time is known only once the step size is, and this lies on the way from it
-    // to the normal load, so a short chain of operations beats Horner's long one
-    // (docs/performance.md).
-    const double z = d * d, z2 = z * z, z4 = z2 * z2;
-    const double sd = d * (((1.0 - z * (1.0 / 6)) + z2 * (1.0 / 120 - z * (1.0 / 5040))) +
-                           z4 * (1.0 / 362880 - z * (1.0 / 39916800)));
-    const double cd = ((1.0 - z * 0.5) + z2 * (1.0 / 24 - z * (1.0 / 720))) +
-                      z4 * ((1.0 / 40320 - z * (1.0 / 3628800)) + z2 * (1.0 / 479001600));
-    s = sa_ * cd + ca_ * sd;
-    c = ca_ * cd - sa_ * sd;
+    sincos_near(theta - a_, sa_, ca_, s, c);  // theta - a_ exact (Sterbenz) for |theta| >= cell/2
     t_ = t;
     s_ = s;
     c_ = c;
+  }
+
+  // The steps of sincos, generic over the number type (model/number.hpp) for the SIMD lanes,
+  // which keep a grid cell per lane (analysis/lane_step.cpp).
+  //
+  // The nearest grid index of theta [rad]; an integer cast instead of nearbyint() keeps it
+  // inline (|theta| < 2^62).
+  template <class Real>
+  [[gnu::always_inline]] static Real nearest_grid_index(Real theta) noexcept {
+    const Real q = theta * inv_cell;
+    return integer_part(q + select(q >= 0.0, 0.5, -0.5));
+  }
+
+  // sin and cos of a + d from those of the grid point a, for |d| <= pi/16 + round-off: the
+  // first omitted terms are d^13/13! < 2e-19 and d^14/14! < 2e-21, below one ulp of 1. The
+  // polynomials in z = d^2 by Estrin's scheme: a stage's time is known only once the step
+  // size is, and this lies on the way from it to the normal load, so a short chain of
+  // operations beats Horner's long one (docs/performance.md).
+  template <class Real>
+  [[gnu::always_inline]] static void sincos_near(Real d, Real sin_a, Real cos_a, Real& s, Real& c) noexcept {
+    const Real z = d * d, z2 = z * z, z4 = z2 * z2;
+    const Real sd = d * (((1.0 - z * (1.0 / 6)) + z2 * (1.0 / 120 - z * (1.0 / 5040))) +
+                         z4 * (1.0 / 362880 - z * (1.0 / 39916800)));
+    const Real cd = ((1.0 - z * 0.5) + z2 * (1.0 / 24 - z * (1.0 / 720))) +
+                    z4 * ((1.0 / 40320 - z * (1.0 / 3628800)) + z2 * (1.0 / 479001600));
+    s = sin_a * cd + cos_a * sd;
+    c = cos_a * cd - sin_a * sd;
   }
 
  private:

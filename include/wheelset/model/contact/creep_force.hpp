@@ -59,8 +59,6 @@ template <class Real>
 [[gnu::always_inline]] inline CreepForceOf<Real> creep_force(const CreepConstantsOf<Real>& c, Real xi_x, Real xi_y,
                                                              Real N) noexcept {
   using std::sqrt;
-  const auto loaded = N > 0.0;
-  if (no_lane(loaded)) return {};
   // Why this form: in a right-hand side the creep law sits on the path from the state to
   // its derivative, and the integrator's stages wait for it. Everything that depends on the
   // load only (one division) is computed beside that path, and g(u) is expanded so that
@@ -79,7 +77,8 @@ template <class Real>
   const Real k = choose(
       u < 3.0, [&] { return (c.Gpiab + k_quadratic_c * xi_R2) - k_linear_c * xi_R; },
       [&] { return c.mu * N / xi_R; });
-  // the lanes of lifted wheels (the scalar path returned above) get no force
+  // a lifted wheel's (N <= 0) values above are meaningless and replaced by zeros
+  const auto loaded = N > 0.0;
   return {select(loaded, -k * qx, 0.0), select(loaded, -k * qy, 0.0), select(loaded, u, 0.0)};
 }
 

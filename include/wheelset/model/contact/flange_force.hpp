@@ -17,12 +17,20 @@ inline FlangeBranch flange_branch(double y, double delta) noexcept {
   return FlangeBranch::Free;
 }
 
+// The spring of the flange in contact at the lateral position `contact` [m] (delta for the
+// left flange, -delta for the right): -k0 (y - contact) [N]. Generic over the number type
+// (model/number.hpp); the SIMD lanes hold each lane's contact position (analysis/lane_step.cpp).
+template <class Real>
+inline Real flange_spring_force(Real y, Real k0, Real contact) noexcept {
+  return -k0 * (y - contact);
+}
+
 // Flange force on a given branch. Evaluated off its own region it is the smooth
 // extension of that branch, which is what an event-locating integrator needs.
 inline double flange_force(double y, double k0, double delta, FlangeBranch branch) noexcept {
   switch (branch) {
-    case FlangeBranch::Left: return -k0 * (y - delta);
-    case FlangeBranch::Right: return -k0 * (y + delta);
+    case FlangeBranch::Left: return flange_spring_force(y, k0, delta);
+    case FlangeBranch::Right: return flange_spring_force(y, k0, -delta);  // y - (-delta) = y + delta exactly
     case FlangeBranch::Free: break;
   }
   return 0.0;
