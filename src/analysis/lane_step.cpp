@@ -1,7 +1,11 @@
-// SIMD lanes of the Dormand-Prince trial step (analysis/lane_step.hpp). Compiled once per
-// Highway target (hwy/foreach_target.h) and with -ffp-contract=off (CMakeLists.txt): every
-// multiply and add below rounds on its own, as the scalar path (x86-64 baseline, no FMA)
-// does, so each lane reproduces DormandPrince54::try_step and WheelsetSystem bit for bit.
+// SIMD lanes of the Dormand-Prince trial step (analysis/lane_step.hpp). The stepper and the
+// paper's right-hand side are integrate/'s and model/'s templates instantiated with the lanes'
+// number type (analysis/lane_vector-inl.hpp); this file loads each lane's constants, gives the
+// templates the lanes' hooks (round wheels, a flange branch per lane, the wheel angle's grid
+// cell per lane) and chooses the Highway target at run time. Compiled once per target
+// (hwy/foreach_target.h) and with -ffp-contract=off (CMakeLists.txt): every multiply and add
+// rounds on its own, as the scalar path (x86-64 baseline, no FMA) does, so each lane
+// reproduces DormandPrince54::try_step and WheelsetSystem bit for bit.
 
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "src/analysis/lane_step.cpp"
@@ -64,7 +68,7 @@ HWY_INLINE LaneModel load_model(const LaneConstants& c, std::size_t base) {
   return m;
 }
 
-// The lanes hold round wheels only (AttractorLanes::applies).
+// The lanes hold round wheels only (lanes_apply, analysis/attractor_lanes.hpp).
 inline std::array<Lanes, 2> centred_radii(const LaneModel& m, Lanes) { return {m.rbar, m.rbar}; }
 
 // The flange branch of each lane: whether a flange is in contact, and where (delta on the
