@@ -59,7 +59,7 @@ FinishedPart finished_part(const std::vector<MapPoint>& all, const MapOptions& m
     bool whole = true;
     for (std::size_t k = 0; k < ng; ++k) {
       const MapPoint& q = all[i * ng + k];
-      if (q.cls.empty()) whole = false;
+      if (q.map_class == MapClass::not_computed) whole = false;
       else f.points.push_back(q);
     }
     if (!whole) continue;
@@ -169,9 +169,9 @@ int map_command(const MapCliOptions& o) {
                     map.size() - summary.points_inferred, summary.points_inferred);
       for (const GpeLimit& g : limits) {
         if (g.any)
-          std::printf("  v = %8.3f m/s: GPE limit %.4g mm (next %s)\n", g.speed, g.gpe_limit * 1e3, g.limited_by.c_str());
+          std::printf("  v = %8.3f m/s: GPE limit %.4g mm (next %s)\n", g.speed, g.gpe_limit * 1e3, to_string(g.limited_by));
         else
-          std::printf("  v = %8.3f m/s: no admissible GPE (%s)\n", g.speed, g.limited_by.c_str());
+          std::printf("  v = %8.3f m/s: no admissible GPE (%s)\n", g.speed, to_string(g.limited_by));
       }
       std::printf("  wrote %s/{map.csv,gpe_limit.csv,summary.json}\n", out.c_str());
     }

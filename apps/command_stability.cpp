@@ -132,7 +132,7 @@ void print_stability_summary(const io::StabilitySummary& r, const std::filesyste
                 r.parameters.e_R * 1e3, r.forced->result.v_cr);
   if (r.nonlinear) {
     const Nonlinear& nl = *r.nonlinear;
-    std::printf("  Hopf bifurcation: %s; v_lim by continuation %.4f m/s", nl.continuation.criticality.c_str(),
+    std::printf("  Hopf bifurcation: %s; v_lim by continuation %.4f m/s", to_string(nl.continuation.criticality),
                 nl.continuation.v_lim);
     if (nl.ramp.found) std::printf(", by ramp-down %.4f m/s", nl.ramp.v_lim);
     std::printf("\n");

@@ -142,12 +142,12 @@ int run_search(const Scenario& s, ToleranceOptions t, const ToleranceCliOptions&
               results.size(), t.beta_points, t.gpe_max * 1e3, t.point.threads);
   for (const ToleranceResult& r : results) {
     if (!r.any) {
-      std::printf("  v = %8.3f m/s: no admissible GPE (%s at e = 0)\n", r.speed, r.limited_by.c_str());
+      std::printf("  v = %8.3f m/s: no admissible GPE (%s at e = 0)\n", r.speed, to_string(r.limited_by));
       continue;
     }
     std::printf("  v = %8.3f m/s: e_tol %.4g mm (worst: %s, beta %.4g deg, %s); at beta %.4g deg: %.4g mm\n", r.speed,
-                r.e_tol * 1e3, to_string(r.worst_case).c_str(), r.worst_beta * 180.0 / std::numbers::pi,
-                r.limited_by.c_str(), r.reference_beta * 180.0 / std::numbers::pi, r.e_limit_reference_beta * 1e3);
+                r.e_tol * 1e3, to_string(r.worst_case), r.worst_beta * 180.0 / std::numbers::pi,
+                to_string(r.limited_by), r.reference_beta * 180.0 / std::numbers::pi, r.e_limit_reference_beta * 1e3);
   }
   std::printf("  wrote %s/{tolerance.csv,tolerance_phases.csv,summary.json}\n", sweep.out.c_str());
   return exit_ok;
@@ -173,7 +173,7 @@ int run_sampling(const Scenario& s, MonteCarloOptions m, const ToleranceCliOptio
   sweep.checkpoint->finish();
   if (o.quiet) return exit_ok;
   std::printf("wheelset tolerance --monte-carlo: %llu samples per speed (%s), on %d threads\n",
-              static_cast<unsigned long long>(m.samples), to_string(m.distribution).c_str(), m.point.threads);
+              static_cast<unsigned long long>(m.samples), to_string(m.distribution), m.point.threads);
   for (const ViolationProbability& q : probability)
     std::printf("  v = %8.3f m/s: P(violation) = %.4g (95 %% Wilson %.4g..%.4g, %llu of %llu)\n", q.speed,
                 q.probability.p, q.probability.lo, q.probability.hi, static_cast<unsigned long long>(q.violations),

@@ -63,7 +63,7 @@ int cost(int n_speed, int n_gpe, double settle, double window) {
       const double c0 = thread_cpu_seconds();
       const MapPoint q = classify_point(s.parameters, v, g, mo);
       t.push_back(thread_cpu_seconds() - c0);
-      std::printf("%g,%g,%s,%.6f,%.6f\n", v, g, q.cls.c_str(), t.back(), seconds_since(t0));
+      std::printf("%g,%g,%s,%.6f,%.6f\n", v, g, to_string(q.map_class), t.back(), seconds_since(t0));
     }
   std::vector<double> sorted = t;
   std::sort(sorted.begin(), sorted.end());
@@ -84,7 +84,7 @@ int dispatch(int argc, char** argv, std::size_t points, int threads) {
   q.speed = 123.456789012345;
   q.gpe = 3.3333333333333335e-4;
   q.beta = 0.7853981633974483;
-  q.cls = "stable";
+  q.map_class = MapClass::stable;
   q.max_abs_y = 1.0159e-4, q.max_YQ = 0.00927382681860484, q.max_SumY = 1002.1107651330224;
   q.h_max_abs_y = 1.0159e-4, q.h_max_YQ = 0.00927382681860484, q.h_max_SumY = 1002.1107651330224;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wheelset_bench_sweep";

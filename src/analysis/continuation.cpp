@@ -167,7 +167,7 @@ ContinuationResult continue_hunting_cycle(const Parameters& p, const LinearCriti
     r.message = "second cycle near the Hopf point did not converge";
     return r;
   }
-  r.criticality = sc.v(c2.u) < sc.v(c1.u) ? "subcritical" : "supercritical";
+  r.criticality = sc.v(c2.u) < sc.v(c1.u) ? HopfCriticality::subcritical : HopfCriticality::supercritical;
   r.branch.push_back(make_point(sc, c1, 0.0));
   r.branch.push_back(make_point(sc, c2, (c2.u - c1.u).norm()));
   Vec8 u_prev = c1.u, u_cur = c2.u;

@@ -19,24 +19,6 @@ CreepPatch make_creep_patch(const CreepPatchSpec& spec) {
   return {make_contact_constants(p, spec.speed), p.N0, p.h1, p.h2};
 }
 
-const char* to_string(Creepage c) noexcept {
-  switch (c) {
-    case Creepage::xi_x: return "xi_x";
-    case Creepage::xi_y: return "xi_y";
-    case Creepage::phi: return "phi";
-  }
-  return "?";
-}
-
-bool parse_creepage(const std::string& text, Creepage& out) noexcept {
-  for (Creepage c : {Creepage::xi_x, Creepage::xi_y, Creepage::phi})
-    if (text == to_string(c)) {
-      out = c;
-      return true;
-    }
-  return false;
-}
-
 CreepPoint creep_point(const CreepPatch& patch, double xi_x, double xi_y, double phi) noexcept {
   const WheelCreepForce f = wheel_creep_force(patch.constants, xi_x, xi_y, phi, patch.N);
   const double muN = patch.constants.mu * patch.N;

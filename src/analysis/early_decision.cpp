@@ -5,16 +5,6 @@
 
 namespace wheelset {
 
-const char* to_string(EarlyClass c) noexcept {
-  switch (c) {
-    case EarlyClass::undecided: return "undecided";
-    case EarlyClass::decayed: return "decayed";
-    case EarlyClass::hunting: return "hunting";
-    case EarlyClass::decaying: return "decaying";
-  }
-  return "undecided";
-}
-
 std::vector<EarlyClass> early_decisions_in_use(const EarlyDecisionRules& rules) {
   std::vector<EarlyClass> in_use{EarlyClass::decayed};
   if (rules.decide_hunting) in_use.push_back(EarlyClass::hunting);

@@ -10,14 +10,6 @@
 
 namespace wheelset {
 
-std::string to_string(WorstCase w) { return w == WorstCase::both_wheels ? "both_wheels" : "one_wheel"; }
-
-WorstCase parse_worst_case(const std::string& text) {
-  if (text == "both_wheels") return WorstCase::both_wheels;
-  if (text == "one_wheel") return WorstCase::one_wheel;
-  throw std::invalid_argument("unknown worst case '" + text + "' (both_wheels, one_wheel)");
-}
-
 double fold_phase(double beta) {
   double b = std::fmod(beta, 2.0 * std::numbers::pi);
   if (b < 0.0) b += 2.0 * std::numbers::pi;
@@ -73,7 +65,7 @@ class PhaseBisection {
     const double e = *trial();
     if (limit_.points++ == 0 && q.admissible) {
       limit_.e_lim = e;
-      limit_.limited_by = "search_end";
+      limit_.limited_by = LimitingCriterion::search_end;
       done_ = true;
       return;
     }
@@ -94,7 +86,7 @@ class PhaseBisection {
  private:
   PhaseLimit limit_;
   double lo_ = 0.0, hi_, resolution_;
-  std::string at_hi_;
+  LimitingCriterion at_hi_ = LimitingCriterion::none;
   bool done_ = false;
 };
 
@@ -135,7 +127,7 @@ void phase_limits_in_lanes(const Parameters& p, const ToleranceOptions& o, const
   std::vector<char> stopped(index.size(), 0);
   run_point_searches_in_lanes(index.size(), [&](std::size_t k, const MapPoint* last) -> std::optional<PointTrial> {
     const PhaseTask& t = tasks[index[k]];
-    if (last != nullptr && last->cls.empty()) {
+    if (last != nullptr && last->map_class == MapClass::not_computed) {
       stopped[k] = 1;
       return std::nullopt;
     }
@@ -183,7 +175,7 @@ bool run_phase_tasks(const Parameters& p, const ToleranceOptions& o, bool lanes,
 // The record of the point e = 0 of a speed: its criterion ("" if admissible); std::nullopt
 // if it was stopped.
 std::optional<PhaseLimit> zero_gpe_record(const MapPoint& q) {
-  if (q.cls.empty()) return std::nullopt;
+  if (q.map_class == MapClass::not_computed) return std::nullopt;
   PhaseLimit l;
   l.limited_by = limiting_criterion(q);
   l.points = 1;
@@ -238,7 +230,7 @@ PhaseLimit phase_limit(const Parameters& p, double speed, double beta, WorstCase
   stopped = false;
   while (const std::optional<double> e = search.trial()) {
     const MapPoint q = tolerance_point(p, speed, *e, beta, worst_case, o);
-    if (q.cls.empty()) return stopped = true, search.limit();
+    if (q.map_class == MapClass::not_computed) return stopped = true, search.limit();
     search.record(q);
   }
   return search.limit();
@@ -268,7 +260,7 @@ std::vector<ToleranceResult> gpe_tolerance(const Parameters& p, const ToleranceO
     r.reference_beta = o.reference_beta;
     r.points = 1;
     if (!at_zero[i]) continue;  // stopped: the search answers nothing
-    r.any = at_zero[i]->limited_by.empty();
+    r.any = at_zero[i]->limited_by == LimitingCriterion::none;
     if (!r.any) {
       r.limited_by = at_zero[i]->limited_by;
       continue;

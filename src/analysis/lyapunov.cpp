@@ -40,10 +40,10 @@ LyapunovResult lyapunov_exponents(const Model& m, const State& x0, const Lyapuno
                                                    [&](double l) { return std::abs(l) <= o.zero_tol; }));
   // the forcing phase adds one neutral direction outside the six states
   const int neutral = zeros + (forced ? 1 : 0);
-  if (r.largest > o.zero_tol) r.motion = "chaotic";
-  else if (neutral >= 2) r.motion = "quasi_periodic";
-  else if (neutral == 1) r.motion = "periodic";
-  else r.motion = "equilibrium";
+  if (r.largest > o.zero_tol) r.motion = MotionType::chaotic;
+  else if (neutral >= 2) r.motion = MotionType::quasi_periodic;
+  else if (neutral == 1) r.motion = MotionType::periodic;
+  else r.motion = MotionType::equilibrium;
   r.ok = true;
   return r;
 }

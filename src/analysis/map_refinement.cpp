@@ -150,7 +150,7 @@ std::optional<GridRefinement> refine_grid(std::size_t n_rows, std::size_t n_cols
 }
 
 bool same_class_and_flags(const MapPoint& a, const MapPoint& b) {
-  return a.cls == b.cls && a.lift == b.lift && a.h_lift == b.h_lift && a.h_hunting == b.h_hunting &&
+  return a.map_class == b.map_class && a.lift == b.lift && a.h_lift == b.h_lift && a.h_hunting == b.h_hunting &&
          a.flag_YQ == b.flag_YQ && a.flag_SumY == b.flag_SumY && a.flag_lift == b.flag_lift &&
          a.flag_unloading == b.flag_unloading && a.admissible == b.admissible;
 }
@@ -181,7 +181,7 @@ std::vector<MapPoint> refined_stability_map(const Parameters& p, const MapOption
     const std::vector<MapPoint> points = stability_map_points(p, o, batch, level_progress, runner);
     points_run += batch.size();
     for (std::size_t k = 0; k < batch.size(); ++k) {
-      if (points[k].cls.empty()) return false;
+      if (points[k].map_class == MapClass::not_computed) return false;
       grid[batch[k]] = points[k];
       grid[batch[k]].in_refined_map = true;
     }

@@ -10,14 +10,6 @@
 
 namespace wheelset {
 
-std::string to_string(GpeDistribution d) { return d == GpeDistribution::uniform ? "uniform" : "rayleigh"; }
-
-GpeDistribution parse_gpe_distribution(const std::string& text) {
-  if (text == "uniform") return GpeDistribution::uniform;
-  if (text == "rayleigh") return GpeDistribution::rayleigh;
-  throw std::invalid_argument("unknown distribution '" + text + "' (uniform, rayleigh)");
-}
-
 namespace {
 
 // Inverse distribution function of one eccentricity at the uniform number u in [0, 1).
@@ -65,7 +57,7 @@ MonteCarloSample sample_of(const Parameters& p0, const MonteCarloOptions& o, std
 
 // The sample with its assessed point; std::nullopt if the point was stopped.
 std::optional<MonteCarloSample> assessed(MonteCarloSample s, const MapPoint& q) {
-  if (q.cls.empty()) return std::nullopt;
+  if (q.map_class == MapClass::not_computed) return std::nullopt;
   s.admissible = q.admissible;
   s.limited_by = limiting_criterion(q);
   return s;

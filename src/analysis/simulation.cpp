@@ -12,17 +12,6 @@
 
 namespace wheelset {
 
-const char* to_string(RunStatus s) noexcept {
-  switch (s) {
-    case RunStatus::Completed: return "completed";
-    case RunStatus::Derailed: return "derailed";
-    case RunStatus::BlowUp: return "blow_up";
-    case RunStatus::StepUnderflow: return "step_size_underflow";
-    case RunStatus::Interrupted: return "interrupted";
-  }
-  return "?";
-}
-
 namespace {
 
 bool all_finite(const Outputs& o) {

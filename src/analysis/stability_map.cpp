@@ -56,11 +56,11 @@ MapPoint map_point_from_runs(const Parameters& p, double speed, const AttractorR
   q.h_max_SumY = hunt.max_SumY;
   q.h_lift = hunt.wheel_lift;
   q.h_hunting = hunt.hunting;
-  if (rest.derailed || rest.blow_up) q.cls = "derailed";
-  else if (rest.hunting) q.cls = "hunting";
-  else if (hunt.hunting || hunt.derailed || hunt.blow_up) q.cls = "bistable";
-  else if (rest.flange_fraction > 0.0) q.cls = "forced_flange";
-  else q.cls = "stable";
+  if (rest.derailed || rest.blow_up) q.map_class = MapClass::derailed;
+  else if (rest.hunting) q.map_class = MapClass::hunting;
+  else if (hunt.hunting || hunt.derailed || hunt.blow_up) q.map_class = MapClass::bistable;
+  else if (rest.flange_fraction > 0.0) q.map_class = MapClass::forced_flange;
+  else q.map_class = MapClass::stable;
   const double sl = sumy_limit(p);
   q.flag_YQ = rest.max_YQ > yq_limit || hunt.max_YQ > yq_limit;
   q.flag_SumY = rest.max_SumY > sl || hunt.max_SumY > sl;
@@ -70,19 +70,19 @@ MapPoint map_point_from_runs(const Parameters& p, double speed, const AttractorR
     q.max_unloading = std::max(rest.max_unloading, hunt.max_unloading);
     q.flag_unloading = q.max_unloading > unloading_limit;
   }
-  q.admissible = q.cls == "stable" && !q.flag_YQ && !q.flag_SumY && !q.flag_lift && !q.flag_unloading &&
+  q.admissible = q.map_class == MapClass::stable && !q.flag_YQ && !q.flag_SumY && !q.flag_lift && !q.flag_unloading &&
                  hunt.flange_fraction == 0.0;
   return q;
 }
 
-std::string limiting_criterion(const MapPoint& q) {
-  if (q.admissible) return "";
-  if (q.cls != "stable") return q.cls;
-  if (q.flag_YQ) return "YQ";
-  if (q.flag_SumY) return "SumY";
-  if (q.flag_lift) return "lift";
-  if (q.flag_unloading) return "unloading";
-  return "flange_from_hunting_state";
+LimitingCriterion limiting_criterion(const MapPoint& q) {
+  if (q.admissible) return LimitingCriterion::none;
+  if (q.map_class != MapClass::stable) return criterion_of_class(q.map_class);
+  if (q.flag_YQ) return LimitingCriterion::yq;
+  if (q.flag_SumY) return LimitingCriterion::sum_y;
+  if (q.flag_lift) return LimitingCriterion::lift;
+  if (q.flag_unloading) return LimitingCriterion::unloading;
+  return LimitingCriterion::flange_from_hunting_state;
 }
 
 namespace {
@@ -107,7 +107,7 @@ void map_block_in_lanes(const Parameters& p, const MapOptions& o, const std::vec
   const std::vector<AttractorResult> runs = run_attractors_in_lanes(jobs, o.attractor, lanes::max_lanes);
   for (std::size_t k = 0; k < index.size(); ++k) {
     MapPoint q = map_point_from_runs(params[k], o.speeds[grid_indices[index[k]] / ng], runs[2 * k], runs[2 * k + 1]);
-    if (!q.cls.empty()) records[k] = std::move(q);  // empty class: a run was stopped
+    if (q.map_class != MapClass::not_computed) records[k] = std::move(q);  // empty class: a run was stopped
   }
 }
 
@@ -144,7 +144,7 @@ std::vector<MapPoint> stability_map_points(const Parameters& p, const MapOptions
     if (blocks) return blocks->point(k);
     const std::size_t i = grid_indices[k];
     MapPoint q = classify_point(p, o.speeds[i / ng], o.gpes[i % ng], o);
-    if (q.cls.empty()) return std::nullopt;
+    if (q.map_class == MapClass::not_computed) return std::nullopt;
     return q;
   }, records, progress);
   std::vector<MapPoint> out(total);
@@ -159,7 +159,7 @@ std::vector<GpeLimit> gpe_limits(const std::vector<MapPoint>& map, const MapOpti
   for (std::size_t i = 0; i < o.speeds.size(); ++i) {
     GpeLimit g;
     g.speed = o.speeds[i];
-    g.limited_by = "grid_end";
+    g.limited_by = LimitingCriterion::grid_end;
     for (std::size_t j = 0; j < ng; ++j) {
       const MapPoint& q = map[i * ng + j];
       if (q.admissible) {

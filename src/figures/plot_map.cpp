@@ -12,18 +12,18 @@ namespace wheelset::io::plot {
 
 namespace {
 
-struct MapClass {
-  const char* name;
+struct MapClassStyle {
+  MapClass map_class;
   const char* colour;
   const char* legend;
 };
 constexpr int map_class_count = 5;
-const MapClass map_classes[map_class_count] = {
-    {"stable", "'#2ca02c'", "stable (no flange contact)"},
-    {"forced_flange", "'#ffbf00'", "forced response with flange contact"},
-    {"bistable", "'#1f77b4'", "bistable (hunting from a disturbed state)"},
-    {"hunting", "'#d62728'", "hunting from rest"},
-    {"derailed", "'#000000'", "derailed / blow-up"},
+const MapClassStyle map_classes[map_class_count] = {
+    {MapClass::stable, "'#2ca02c'", "stable (no flange contact)"},
+    {MapClass::forced_flange, "'#ffbf00'", "forced response with flange contact"},
+    {MapClass::bistable, "'#1f77b4'", "bistable (hunting from a disturbed state)"},
+    {MapClass::hunting, "'#d62728'", "hunting from rest"},
+    {MapClass::derailed, "'#000000'", "derailed / blow-up"},
 };
 
 FigureData gpe_limit_data(const fs::path& file) {
@@ -46,9 +46,9 @@ void plot_map(Plotter& plotter, const fs::path& dir) {
                {"speed_m_s", "gpe_mm", "half_dv", "half_de", "class", "flag"}, {}};
   std::vector<bool> present(map_class_count, false);
   for (const MapPoint& q : c) {
-    int k = map_class_count - 1;  // an unknown class is drawn as derailed
+    int k = map_class_count - 1;  // a point not computed is drawn as derailed
     for (int m = 0; m < map_class_count; ++m)
-      if (q.cls == map_classes[m].name) k = m;
+      if (q.map_class == map_classes[m].map_class) k = m;
     present[static_cast<std::size_t>(k)] = true;
     const bool flag = q.flag_YQ || q.flag_SumY || q.flag_lift || q.flag_unloading;
     d.rows.push_back({q.speed, q.gpe * 1e3, half_cell(us, q.speed), half_cell(ug, q.gpe) * 1e3, double(k), flag ? 1.0 : 0.0});

@@ -5,24 +5,6 @@
 
 namespace wheelset {
 
-const char* to_string(VerticalModel m) noexcept {
-  switch (m) {
-    case VerticalModel::Rigid: return "rigid";
-    case VerticalModel::Track: return "track";
-  }
-  return "?";
-}
-
-bool parse_vertical_model(std::string_view name, VerticalModel& out) noexcept {
-  for (VerticalModel m : {VerticalModel::Rigid, VerticalModel::Track}) {
-    if (name == to_string(m)) {
-      out = m;
-      return true;
-    }
-  }
-  return false;
-}
-
 const std::vector<VerticalKeyInfo>& vertical_key_table() {
   using V = VerticalParameters;
   // C_H has the dimension N/m^1.5, which the unit parser's integer exponents cannot

@@ -32,7 +32,7 @@ std::vector<std::string> map_columns_of(bool unloading, bool refined = false) {
 const std::vector<std::string> gpe_limit_columns = {"speed", "gpe_limit", "any_admissible", "next_gpe", "limited_by"};
 
 void fill_map_row(CsvRow& r, const MapPoint& q) {
-  r.number(q.speed).number(q.gpe).number(q.beta).text(q.cls);
+  r.number(q.speed).number(q.gpe).number(q.beta).text(to_string(q.map_class));
   r.number(q.max_abs_y).number(q.flange_fraction).number(q.max_YQ).number(q.max_SumY).flag(q.lift);
   r.flag(q.flag_YQ).flag(q.flag_SumY).flag(q.flag_lift);
   r.number(q.h_max_abs_y).number(q.h_flange_fraction).number(q.h_max_YQ).number(q.h_max_SumY);
@@ -49,7 +49,7 @@ std::vector<MapPoint> map_points_from(const CsvTable& c) {
     auto num = [&] { return c.number(i, k[j++]); };
     auto flag = [&] { return c.flag(i, k[j++]); };
     q.speed = num(), q.gpe = num(), q.beta = num();
-    q.cls = std::string(c.cell(i, k[j++]));
+    q.map_class = c.named<MapClass>(i, k[j++]);
     q.max_abs_y = num(), q.flange_fraction = num(), q.max_YQ = num(), q.max_SumY = num(), q.lift = flag();
     q.flag_YQ = flag(), q.flag_SumY = flag(), q.flag_lift = flag();
     q.h_max_abs_y = num(), q.h_flange_fraction = num(), q.h_max_YQ = num(), q.h_max_SumY = num();
@@ -97,7 +97,7 @@ std::vector<MapPoint> parse_map_point_records(std::string_view lines, const std:
 
 void write_gpe_limit_csv(const std::string& path, const std::vector<GpeLimit>& limits) {
   write_csv(path, gpe_limit_columns, limits, [](CsvRow& r, const GpeLimit& g) {
-    r.number(g.speed).number(g.gpe_limit).flag(g.any).number(g.next_gpe).text(g.limited_by);
+    r.number(g.speed).number(g.gpe_limit).flag(g.any).number(g.next_gpe).text(to_string(g.limited_by));
   });
 }
 
@@ -107,7 +107,7 @@ std::vector<GpeLimit> read_gpe_limit_csv(const std::string& path) {
                     kn = c.column("next_gpe"), kl = c.column("limited_by");
   std::vector<GpeLimit> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i)
-    v[i] = {c.number(i, ks), c.flag(i, ka), c.number(i, kg), c.number(i, kn), std::string(c.cell(i, kl))};
+    v[i] = {c.number(i, ks), c.flag(i, ka), c.number(i, kg), c.number(i, kn), c.named<LimitingCriterion>(i, kl)};
   return v;
 }
 

@@ -12,7 +12,7 @@ const std::vector<std::string> probability_columns = {"speed", "samples", "viola
 
 void fill_sample_row(CsvRow& r, const MonteCarloSample& s) {
   r.number(s.speed).integer(static_cast<long long>(s.sample)).number(s.gpe.e_L).number(s.gpe.e_R);
-  r.number(s.gpe.beta).flag(s.admissible).text(s.limited_by);
+  r.number(s.gpe.beta).flag(s.admissible).text(to_string(s.limited_by));
 }
 
 std::vector<MonteCarloSample> samples_from(const CsvTable& c) {
@@ -24,7 +24,7 @@ std::vector<MonteCarloSample> samples_from(const CsvTable& c) {
     s.sample = static_cast<std::uint64_t>(c.number(i, k[1]));
     s.gpe = {c.number(i, k[2]), c.number(i, k[3]), c.number(i, k[4])};
     s.admissible = c.flag(i, k[5]);
-    s.limited_by = std::string(c.cell(i, k[6]));
+    s.limited_by = c.named<LimitingCriterion>(i, k[6]);
   }
   return v;
 }

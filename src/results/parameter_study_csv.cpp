@@ -14,7 +14,7 @@ const std::vector<std::string> nonlinear_columns = {"v_lim_continuation", "criti
 
 void fill_row(CsvRow& r, const ParameterStudyRow& q, bool nonlinear) {
   r.number(q.value).number(q.v_cr).number(q.hunting_frequency_hz);
-  if (nonlinear) r.number(q.v_lim_continuation).text(q.criticality).number(q.v_lim_ramp);
+  if (nonlinear) r.number(q.v_lim_continuation).text(to_string(q.criticality)).number(q.v_lim_ramp);
 }
 
 std::vector<ParameterStudyRow> rows_from(const CsvTable& c, bool nonlinear) {
@@ -27,7 +27,7 @@ std::vector<ParameterStudyRow> rows_from(const CsvTable& c, bool nonlinear) {
     q.hunting_frequency_hz = c.number(i, kf);
     if (nonlinear) {
       q.v_lim_continuation = c.number(i, c.column("v_lim_continuation"));
-      q.criticality = std::string(c.cell(i, c.column("criticality")));
+      q.criticality = c.named<HopfCriticality>(i, c.column("criticality"));
       q.v_lim_ramp = c.number(i, c.column("v_lim_ramp"));
     }
   }

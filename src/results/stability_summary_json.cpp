@@ -42,7 +42,7 @@ json continuation_json(const ContinuationResult& c) {
   return {{"ok", c.ok},
           {"message", c.message},
           {"hopf_speed", c.v_hopf},
-          {"criticality", c.criticality},
+          {"criticality", to_string(c.criticality)},
           {"points", c.branch.size()},
           {"fold_found", c.fold_found},
           {"v_fold", c.fold_found ? json(c.v_fold) : json(nullptr)},
@@ -70,7 +70,7 @@ json nonlinear_json(const NonlinearCriticalSpeed& n) {
   j["ramp"] = ramp_json(n.ramp);
   j["v_lim_continuation"] = n.continuation.v_lim;
   j["v_lim_ramp"] = n.ramp.found ? json(n.ramp.v_lim) : json(nullptr);
-  j["hopf"] = n.continuation.criticality;
+  j["hopf"] = to_string(n.continuation.criticality);
   return j;
 }
 

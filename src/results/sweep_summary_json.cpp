@@ -55,7 +55,7 @@ void write_map_summary_json(const std::string& path, const MapSummary& s) {
     json jl = json::array();
     for (const GpeLimit& g : *s.gpe_limits)
       jl.push_back({{"speed", g.speed}, {"gpe_limit", g.any ? json(g.gpe_limit) : json(nullptr)},
-                    {"limited_by", g.limited_by}});
+                    {"limited_by", to_string(g.limited_by)}});
     j["gpe_limit"] = jl;
   }
   if (s.marks) j["marks"] = marks_json(*s.marks);
@@ -72,7 +72,7 @@ void write_sweep_summary_json(const std::string& path, const SweepSummary& s) {
   j["window"] = s.window;
   if (s.branch) {
     const ContinuationResult& c = *s.branch;
-    j["branch"] = {{"hopf_speed", c.v_hopf}, {"criticality", c.criticality}, {"v_lim", c.v_lim},
+    j["branch"] = {{"hopf_speed", c.v_hopf}, {"criticality", to_string(c.criticality)}, {"v_lim", c.v_lim},
                    {"fold_found", c.fold_found}, {"points", c.branch.size()}, {"message", c.message}};
   }
   if (s.parameters) j["parameters"] = parameters_json(*s.parameters);
@@ -111,7 +111,7 @@ void write_tolerance_summary_json(const std::string& path, const ToleranceSummar
   json a = json::array();
   for (const ToleranceResult& r : s.results)
     a.push_back({{"speed", r.speed}, {"e_tol", r.any ? json(r.e_tol) : json(nullptr)}, {"worst_beta", r.worst_beta},
-                 {"worst_case", to_string(r.worst_case)}, {"limited_by", r.limited_by},
+                 {"worst_case", to_string(r.worst_case)}, {"limited_by", to_string(r.limited_by)},
                  {"e_limit_reference_beta", r.any ? json(r.e_limit_reference_beta) : json(nullptr)}});
   j["tolerance"] = a;
   write_json_file(path, j);

@@ -16,7 +16,7 @@ const std::vector<std::string> limit_columns(phase_columns.begin() + 1, phase_co
 
 void fill_limit(CsvRow& r, const PhaseLimit& l) {
   r.number(l.beta).text(to_string(l.worst_case)).number(l.e_lim);
-  r.number(l.next_gpe).text(l.limited_by).integer(l.points);
+  r.number(l.next_gpe).text(to_string(l.limited_by)).integer(l.points);
 }
 
 // The limit from the cells k[first..first+5] of row i.
@@ -26,7 +26,7 @@ PhaseLimit limit_from(const CsvTable& c, std::size_t i, const std::vector<std::s
   l.worst_case = parse_worst_case(std::string(c.cell(i, k[first + 1])));
   l.e_lim = c.number(i, k[first + 2]);
   l.next_gpe = c.number(i, k[first + 3]);
-  l.limited_by = std::string(c.cell(i, k[first + 4]));
+  l.limited_by = c.named<LimitingCriterion>(i, k[first + 4]);
   l.points = static_cast<int>(c.number(i, k[first + 5]));
   return l;
 }
@@ -36,7 +36,7 @@ PhaseLimit limit_from(const CsvTable& c, std::size_t i, const std::vector<std::s
 void write_tolerance_csv(const std::string& path, const std::vector<ToleranceResult>& results) {
   write_csv(path, tolerance_columns, results, [](CsvRow& r, const ToleranceResult& t) {
     r.number(t.speed).flag(t.any).number(t.e_tol).number(t.worst_beta).text(to_string(t.worst_case));
-    r.number(t.next_gpe).text(t.limited_by).number(t.reference_beta).number(t.e_limit_reference_beta);
+    r.number(t.next_gpe).text(to_string(t.limited_by)).number(t.reference_beta).number(t.e_limit_reference_beta);
     r.integer(t.points);
   });
 }
@@ -53,7 +53,7 @@ std::vector<ToleranceResult> read_tolerance_csv(const std::string& path) {
     t.worst_beta = c.number(i, k[3]);
     t.worst_case = parse_worst_case(std::string(c.cell(i, k[4])));
     t.next_gpe = c.number(i, k[5]);
-    t.limited_by = std::string(c.cell(i, k[6]));
+    t.limited_by = c.named<LimitingCriterion>(i, k[6]);
     t.reference_beta = c.number(i, k[7]);
     t.e_limit_reference_beta = c.number(i, k[8]);
     t.points = static_cast<int>(c.number(i, k[9]));

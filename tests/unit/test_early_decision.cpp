@@ -250,7 +250,7 @@ TEST(EarlyDecision, MapClassesAndFlagsAreUnchanged) {
   for (std::size_t i = 0; i < full.size(); ++i) {
     const MapPoint &a = full[i], &b = early[i];
     SCOPED_TRACE("v = " + std::to_string(a.speed) + " m/s, e = " + std::to_string(a.gpe * 1e3) + " mm");
-    EXPECT_EQ(a.cls, b.cls);
+    EXPECT_EQ(a.map_class, b.map_class);
     EXPECT_EQ(a.flag_YQ, b.flag_YQ);
     EXPECT_EQ(a.flag_SumY, b.flag_SumY);
     EXPECT_EQ(a.flag_lift, b.flag_lift);
@@ -258,7 +258,7 @@ TEST(EarlyDecision, MapClassesAndFlagsAreUnchanged) {
     EXPECT_EQ(a.admissible, b.admissible);
     EXPECT_EQ(a.flange_fraction > 0.0, b.flange_fraction > 0.0);
     EXPECT_EQ(a.h_flange_fraction > 0.0, b.h_flange_fraction > 0.0);
-    if (a.cls != "stable") continue;
+    if (a.map_class != MapClass::stable) continue;
     ++stable;
     // a decided run reports the maxima of one period of its periodic response: the whole
     // window's up to the transient left at the decision, whose steps were below

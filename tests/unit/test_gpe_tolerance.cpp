@@ -135,7 +135,7 @@ TEST(GpeTolerance, EqualsTheWheelLiftLimitBelowTheCriticalSpeed) {
     const double e_lift = lift_gpe(p, r.speed);
     const double sampling = 1.0 - std::cos(r.speed / p.r0 * 1e-3);
     ASSERT_TRUE(r.any);
-    EXPECT_EQ(r.limited_by, "lift") << r.speed;
+    EXPECT_EQ(r.limited_by, LimitingCriterion::lift) << r.speed;
     EXPECT_GE(r.e_tol, e_lift * (1.0 - 1e-9) - 2e-6) << r.speed;
     EXPECT_LE(r.e_tol, e_lift * (1.0 + sampling) + 2e-6) << r.speed;
     // never above the single-phase limit
@@ -175,7 +175,7 @@ TEST(GpeTolerance, NoneAdmissibleAboveTheCriticalSpeed) {
   ASSERT_EQ(results.size(), 1u);
   EXPECT_FALSE(results[0].any);
   EXPECT_EQ(results[0].e_tol, 0.0);
-  EXPECT_FALSE(results[0].limited_by.empty());
+  EXPECT_NE(results[0].limited_by, LimitingCriterion::none);
 }
 
 // The mirror symmetry behind the search over [0, pi] only.

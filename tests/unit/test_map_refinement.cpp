@@ -162,7 +162,7 @@ TEST(MapRefinement, SmallMapAgreesWithTheFullMap) {
     for (std::size_t j = 0; j < 9; ++j) {
       const MapPoint& a = refined[i * 9 + j];
       const MapPoint& b = full[i * 9 + j];
-      classes.insert(b.cls + (b.flag_lift ? " lift" : "") + (b.flag_YQ ? " YQ" : "") + (b.flag_SumY ? " SumY" : ""));
+      classes.insert(std::string(to_string(b.map_class)) + (b.flag_lift ? " lift" : "") + (b.flag_YQ ? " YQ" : "") + (b.flag_SumY ? " SumY" : ""));
       EXPECT_TRUE(a.in_refined_map);
       if (!a.inferred) {
         // a run point is the full map's point (docs/model.md §18)
@@ -198,7 +198,7 @@ TEST(MapRefinement, SmallMapAgreesWithTheFullMap) {
   const std::vector<MapPoint> back = io::read_map_csv(path);
   for (std::size_t i = 0; i < back.size(); ++i) {
     EXPECT_EQ(back[i].inferred, refined[i].inferred);
-    EXPECT_EQ(back[i].cls, refined[i].cls);
+    EXPECT_EQ(back[i].map_class, refined[i].map_class);
     EXPECT_EQ(std::isnan(back[i].max_YQ), refined[i].inferred);
   }
 }

@@ -45,7 +45,7 @@ TEST(ParameterStudyRecord, ReadsBackToTheSameBits) {
   found.v_cr = std::nextafter(127.0, 200.0);
   found.hunting_frequency_hz = std::numeric_limits<double>::denorm_min();
   found.v_lim_continuation = 126.5;
-  found.criticality = "subcritical";
+  found.criticality = HopfCriticality::subcritical;
   found.v_lim_ramp = -0.0;
   const ParameterStudyPoint none;  // nothing found: nan and "none"
   const std::string lines = io::parameter_study_record(found) + "\n" + io::parameter_study_record(none);
@@ -54,7 +54,7 @@ TEST(ParameterStudyRecord, ReadsBackToTheSameBits) {
   expect_same_bits(back[0], found);
   EXPECT_EQ(bits(back[1].value), bits(none.value));
   EXPECT_TRUE(std::isnan(back[1].v_cr) && std::isnan(back[1].v_lim_ramp));
-  EXPECT_EQ(back[1].criticality, "none");
+  EXPECT_EQ(back[1].criticality, HopfCriticality::not_computed);
 }
 
 TEST(ParameterStudy, DoesNotDependOnTheThreadsAndGivesEachValuesOwnCriticalSpeed) {

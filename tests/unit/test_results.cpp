@@ -156,7 +156,7 @@ TEST(ResultRoundTrip, MapAndGpeLimit) {
   std::vector<MapPoint> map(15);
   for (std::size_t k = 0; k < map.size(); ++k) {
     MapPoint& q = map[k];
-    q.speed = value(k), q.gpe = value(k + 1), q.beta = value(k + 2), q.cls = k % 2 ? "hunting" : "stable";
+    q.speed = value(k), q.gpe = value(k + 1), q.beta = value(k + 2), q.map_class = k % 2 ? MapClass::hunting : MapClass::stable;
     q.max_abs_y = value(k + 3), q.flange_fraction = value(k + 4), q.max_YQ = value(k + 5), q.max_SumY = value(k + 6);
     q.h_max_abs_y = value(k + 7), q.h_flange_fraction = value(k + 8), q.h_max_YQ = value(k + 9);
     q.h_max_SumY = value(k + 10);
@@ -172,13 +172,13 @@ TEST(ResultRoundTrip, MapAndGpeLimit) {
                    &MapPoint::max_YQ, &MapPoint::max_SumY, &MapPoint::h_max_abs_y, &MapPoint::h_flange_fraction,
                    &MapPoint::h_max_YQ, &MapPoint::h_max_SumY})
       EXPECT_TRUE(same(a.*f, b.*f));
-    EXPECT_EQ(a.cls, b.cls);
+    EXPECT_EQ(a.map_class, b.map_class);
     for (auto f : {&MapPoint::lift, &MapPoint::flag_YQ, &MapPoint::flag_SumY, &MapPoint::flag_lift, &MapPoint::h_lift,
                    &MapPoint::h_hunting, &MapPoint::admissible})
       EXPECT_EQ(a.*f, b.*f);
   }
   std::vector<GpeLimit> lim;
-  for (std::size_t k = 0; k < n_edge; ++k) lim.push_back({value(k), k % 2 == 0, value(k + 1), value(k + 2), "YQ"});
+  for (std::size_t k = 0; k < n_edge; ++k) lim.push_back({value(k), k % 2 == 0, value(k + 1), value(k + 2), LimitingCriterion::yq});
   write_gpe_limit_csv(file("gpe_limit.csv"), lim);
   const std::vector<GpeLimit> lb = read_gpe_limit_csv(file("gpe_limit.csv"));
   ASSERT_EQ(lb.size(), lim.size());
@@ -329,7 +329,7 @@ TEST(ResultRoundTrip, EigenFloquetParameterStudy) {
     scan[k].orbit.flange_events = static_cast<long>(k);
     for (std::size_t m = 0; m < scan[k].orbit.floquet.mu.size(); ++m)
       scan[k].orbit.floquet.mu[m] = {value(k + m), value(k + m + 5)};
-    study.push_back({value(k), value(k + 1), value(k + 2), value(k + 3), k % 2 ? "subcritical" : "none", value(k + 4)});
+    study.push_back({value(k), value(k + 1), value(k + 2), value(k + 3), k % 2 ? HopfCriticality::subcritical : HopfCriticality::not_computed, value(k + 4)});
   }
   write_eigen_csv(file("eigen.csv"), locus);
   write_floquet_csv(file("floquet.csv"), scan);

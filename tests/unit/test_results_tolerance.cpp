@@ -17,9 +17,9 @@ TEST(ResultRoundTrip, ToleranceAndPhases) {
     ToleranceResult& r = t[k];
     r.speed = value(k), r.any = k % 2 == 0, r.e_tol = value(k + 1), r.worst_beta = value(k + 2);
     r.worst_case = k % 3 ? WorstCase::both_wheels : WorstCase::one_wheel;
-    r.next_gpe = value(k + 3), r.limited_by = k % 2 ? "lift" : "", r.reference_beta = value(k + 4);
+    r.next_gpe = value(k + 3), r.limited_by = k % 2 ? LimitingCriterion::lift : LimitingCriterion::none, r.reference_beta = value(k + 4);
     r.e_limit_reference_beta = value(k + 5), r.points = int(k * 7);
-    r.phases.push_back({value(k + 6), r.worst_case, value(k + 7), value(k + 8), "YQ", int(k)});
+    r.phases.push_back({value(k + 6), r.worst_case, value(k + 7), value(k + 8), LimitingCriterion::yq, int(k)});
   }
   write_tolerance_csv(file("tolerance.csv"), t);
   write_tolerance_phases_csv(file("tolerance_phases.csv"), t);
@@ -52,7 +52,7 @@ TEST(ResultRoundTrip, MonteCarloSamplesAndProbability) {
   std::vector<MonteCarloSample> s(n_edge);
   std::vector<ViolationProbability> p(n_edge);
   for (std::size_t k = 0; k < n_edge; ++k) {
-    s[k] = {value(k), k * 1000003ull, {value(k + 1), value(k + 2), value(k + 3)}, k % 2 == 0, k % 2 ? "SumY" : ""};
+    s[k] = {value(k), k * 1000003ull, {value(k + 1), value(k + 2), value(k + 3)}, k % 2 == 0, k % 2 ? LimitingCriterion::sum_y : LimitingCriterion::none};
     p[k] = {value(k), k + 1, k, {value(k + 4), value(k + 5), value(k + 6)}};
   }
   write_mc_samples_csv(file("mc_samples.csv"), s);

@@ -29,7 +29,7 @@ TEST(StabilityLyapunov, EquilibriumExponentsAreEigenvalueRealParts) {
   // bounded transient): after 50 s 1 % of |Re(lambda)| = 9 /s
   std::printf("  largest %.6g 1/s, max Re(lambda) %.6g 1/s\n", r.largest, modes[0].lambda.real());
   EXPECT_NEAR(r.largest, modes[0].lambda.real(), 0.01 * std::abs(modes[0].lambda.real()));
-  EXPECT_EQ(r.motion, "equilibrium");
+  EXPECT_EQ(r.motion, MotionType::equilibrium);
 }
 
 // On the stable hunting cycle (e = 0, above v_cr) the largest exponent is the neutral one
@@ -55,5 +55,5 @@ TEST(StabilityLyapunov, HuntingCycleExponentsMatchFloquetMultipliers) {
               r.spectrum[1], second);
   EXPECT_LT(std::abs(r.spectrum[0]), o.zero_tol);
   EXPECT_NEAR(r.spectrum[1], second, 0.02 * std::abs(second));
-  EXPECT_EQ(r.motion, "periodic");
+  EXPECT_EQ(r.motion, MotionType::periodic);
 }

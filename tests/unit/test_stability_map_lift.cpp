@@ -55,7 +55,7 @@ TEST(StabilityMapLift, CellsAboveTheLiftLimitAreForcedResponses) {
                 v, e * 1e3, rest.spread_early, rest.spread_late, rest.max_abs_y_early, rest.max_abs_y_late,
                 hunt.spread_early, hunt.spread_late, hunt.max_abs_y_early, hunt.max_abs_y_late);
     const MapPoint q = classify_point(Parameters{}, v, e, g.o);
-    EXPECT_EQ(q.cls, "stable") << "v = " << v << " m/s, e = " << e * 1e3 << " mm";
+    EXPECT_EQ(q.map_class, MapClass::stable) << "v = " << v << " m/s, e = " << e * 1e3 << " mm";
     EXPECT_TRUE(q.flag_lift);
     EXPECT_FALSE(q.admissible);
   }
@@ -77,7 +77,7 @@ TEST(StabilityMapLift, LiftPointClassedAsAtATightTolerance) {
   const MapPoint b = classify_point(Parameters{}, 220.0, 1e-3, tight);
   ASSERT_TRUE(a.flag_lift);
   auto class_and_flags = [](const MapPoint& q) {
-    return std::make_tuple(q.cls, q.lift, q.h_lift, q.h_hunting, q.flag_YQ, q.flag_SumY, q.flag_lift, q.admissible);
+    return std::make_tuple(q.map_class, q.lift, q.h_lift, q.h_hunting, q.flag_YQ, q.flag_SumY, q.flag_lift, q.admissible);
   };
   EXPECT_EQ(class_and_flags(a), class_and_flags(b));
   EXPECT_NEAR(a.max_abs_y, b.max_abs_y, 1e-4 * b.max_abs_y);

@@ -66,7 +66,7 @@ TEST(StabilityContinuation, BranchStartsAtHopfPoint) {
   ASSERT_GE(b.floquet.trivial, 0);
   EXPECT_NEAR(std::abs(b.floquet.mu[b.floquet.trivial] - 1.0), 0.0, 1e-6);  // M f = f
   std::printf("  Hopf %.4f m/s, first cycle %.4f m/s, %s, %zu points, v_lim %.4f m/s\n", n.lin.v_cr, b.speed,
-              n.cont.criticality.c_str(), n.cont.branch.size(), n.cont.v_lim);
+              to_string(n.cont.criticality), n.cont.branch.size(), n.cont.v_lim);
 }
 
 // Continuation against brute force: a time integration at a speed on the branch converges
@@ -101,11 +101,11 @@ TEST(StabilityContinuation, ContinuationAndRampAgreeOnVlim) {
   const RampResult r = ramp_down(Parameters{}, n.lin.v_cr + 5.0, ro);
   ASSERT_TRUE(r.found) << r.message;
   std::printf("  v_lim: continuation %.4f m/s (%s, fold %s), ramp-down %.4f m/s (bracket %.4f..%.4f)\n",
-              n.cont.v_lim, n.cont.criticality.c_str(), n.cont.fold_found ? "yes" : "no", r.v_lim, r.v_died,
+              n.cont.v_lim, to_string(n.cont.criticality), n.cont.fold_found ? "yes" : "no", r.v_lim, r.v_died,
               r.v_persist);
   EXPECT_NEAR(r.v_lim, n.cont.v_lim, 0.5);
   // the sense of the branch and the ramp agree: supercritical means no hunting below v_cr
-  if (n.cont.criticality == "supercritical") {
+  if (n.cont.criticality == HopfCriticality::supercritical) {
     EXPECT_LE(r.v_died, n.lin.v_cr + 0.5);
   }
 }
@@ -124,7 +124,7 @@ TEST(StabilityContinuation, FoldAndRampAgreeForSubcriticalHopf) {
   co.v_max = lin.v_cr + 30.0;
   const ContinuationResult c = continue_hunting_cycle(p, lin, co);
   ASSERT_TRUE(c.ok) << c.message;
-  EXPECT_EQ(c.criticality, "subcritical");
+  EXPECT_EQ(c.criticality, HopfCriticality::subcritical);
   ASSERT_TRUE(c.fold_found) << c.message;
   EXPECT_LT(c.v_fold, lin.v_cr);
   // the small cycles are unstable, the large ones past the fold stable
@@ -193,8 +193,8 @@ TEST(StabilityMap, ClassesAtKnownPoints) {
   o.attractor.settle = 2.0;
   o.attractor.window = 1.0;
   const double v_cr = linear_critical_speed(Parameters{}, 1.0, 400.0, 400, 1e-4).v_cr;
-  EXPECT_EQ(classify_point(Parameters{}, 0.5 * v_cr, 0.0, o).cls, "stable");
-  EXPECT_EQ(classify_point(Parameters{}, v_cr + 20.0, 0.0, o).cls, "hunting");
+  EXPECT_EQ(classify_point(Parameters{}, 0.5 * v_cr, 0.0, o).map_class, MapClass::stable);
+  EXPECT_EQ(classify_point(Parameters{}, v_cr + 20.0, 0.0, o).map_class, MapClass::hunting);
   // a large GPE at high speed lifts the wheel: F_c = m_w e Omega^2 > N0
   const double v = 150.0, Om = v / Parameters{}.r0;
   const double e_lift = 1.2 * Parameters{}.N0 / (Parameters{}.m_w * Om * Om);

@@ -23,7 +23,7 @@ namespace {
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
 void expect_same_point(const MapPoint& a, const MapPoint& b, const std::string& what) {
-  EXPECT_EQ(a.cls, b.cls) << what;
+  EXPECT_EQ(a.map_class, b.map_class) << what;
   for (auto [x, y] : {std::pair{a.speed, b.speed}, {a.gpe, b.gpe}, {a.beta, b.beta}, {a.max_abs_y, b.max_abs_y},
                       {a.flange_fraction, b.flange_fraction}, {a.max_YQ, b.max_YQ}, {a.max_SumY, b.max_SumY},
                       {a.h_max_abs_y, b.h_max_abs_y}, {a.h_flange_fraction, b.h_flange_fraction},
@@ -84,7 +84,7 @@ TEST(PointSearchesInLanes, EachPointEqualsAssessPoint) {
       const PointTrial& t = pool[asked[k][j]];
       expect_same_point(got[k][j], assess_point(t.p, t.speed, o), "search " + std::to_string(k) + " point " +
                                                                       std::to_string(j));
-      classes.push_back(got[k][j].cls);
+      classes.push_back(to_string(got[k][j].map_class));
     }
   }
   // the points do span the classes they are meant to (else the test would compare easy cases)
@@ -103,7 +103,7 @@ TEST(PointSearchesInLanes, StopEndsEverySearch) {
   run_point_searches_in_lanes(pool.size(), [&](std::size_t k, const MapPoint* last) -> std::optional<PointTrial> {
     if (last == nullptr) return pool[k];
     stop = true;  // after the first point that ends
-    (last->cls.empty() ? stopped : finished)[k] = 1;
+    (last->map_class == MapClass::not_computed ? stopped : finished)[k] = 1;
     return std::nullopt;
   }, o);
   int ended = 0, cut = 0;

@@ -37,7 +37,7 @@ MapPoint synthetic_point(std::size_t i) {
   q.speed = 10.0 + static_cast<double>(i) / 3.0;
   q.gpe = 1e-3 * std::sqrt(static_cast<double>(i));
   q.beta = i % 2 ? -0.0 : std::numbers::pi / 7.0;
-  q.cls = i % 3 ? "stable" : "hunting";
+  q.map_class = i % 3 ? MapClass::stable : MapClass::hunting;
   q.max_abs_y = std::numeric_limits<double>::denorm_min() * static_cast<double>(i + 1);
   q.max_SumY = 1e300 / static_cast<double>(i + 1);
   q.h_max_YQ = std::nextafter(0.8, 1.0);
@@ -49,7 +49,7 @@ MapPoint synthetic_point(std::size_t i) {
 bool same_bits(const MapPoint& a, const MapPoint& b) {
   auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
   return bits(a.speed) == bits(b.speed) && bits(a.gpe) == bits(b.gpe) && bits(a.beta) == bits(b.beta) &&
-         a.cls == b.cls && bits(a.max_abs_y) == bits(b.max_abs_y) && bits(a.max_SumY) == bits(b.max_SumY) &&
+         a.map_class == b.map_class && bits(a.max_abs_y) == bits(b.max_abs_y) && bits(a.max_SumY) == bits(b.max_SumY) &&
          bits(a.h_max_YQ) == bits(b.h_max_YQ) && a.flag_YQ == b.flag_YQ && a.admissible == b.admissible;
 }
 

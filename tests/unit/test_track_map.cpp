@@ -74,9 +74,9 @@ TEST(TrackMap, TinyGpePointIsStableAndAdmissible) {
   MapOptions o;
   o.beta = beta;
   const MapPoint q = classify_point(track_parameters(0.0, 0.0), v, e, o);
-  EXPECT_EQ(q.cls, "stable");
+  EXPECT_EQ(q.map_class, MapClass::stable);
   EXPECT_TRUE(q.admissible);
-  EXPECT_EQ(limiting_criterion(q), "");
+  EXPECT_EQ(limiting_criterion(q), LimitingCriterion::none);
   ASSERT_TRUE(q.has_unloading);
   const double lin = linear_unloading(track_parameters(e, beta), v);
   std::printf("v %.0f m/s, e %.3g m: max unloading %.6g, linear amplitude %.6g\n", v, e, q.max_unloading, lin);
@@ -113,11 +113,11 @@ TEST(TrackMap, UnloadingCriterionBindsAboveTheLimit) {
   });
   std::printf("e %.4g mm: map max unloading %.6g (lift %d), run's window %.6g, whole run %.6g\n", e * 1e3,
               q.max_unloading, int(q.flag_lift), window_unloading, run.max_unloading);
-  EXPECT_EQ(q.cls, "stable");
+  EXPECT_EQ(q.map_class, MapClass::stable);
   EXPECT_FALSE(q.flag_lift);
   EXPECT_TRUE(q.flag_unloading);
   EXPECT_FALSE(q.admissible);
-  EXPECT_EQ(limiting_criterion(q), "unloading");
+  EXPECT_EQ(limiting_criterion(q), LimitingCriterion::unloading);
   // the map's window is the last second of the same run; its peak (at step ends) is the
   // run's over that window (samples every 10 us) to the sampling of the peak: (Omega h)^2 / 8
   // <~ 1e-3 for steps h <~ 0.5 ms at Omega = 200 1/s; the whole run's peak, with the start
@@ -128,7 +128,7 @@ TEST(TrackMap, UnloadingCriterionBindsAboveTheLimit) {
   // the same GPE on the rigid model unloads by F_c / N0 and is decided by the paper's criteria
   const MapPoint rigid = classify_point(Parameters{}, v, e, o);
   EXPECT_FALSE(rigid.has_unloading);
-  EXPECT_NE(limiting_criterion(rigid), "unloading");
+  EXPECT_NE(limiting_criterion(rigid), LimitingCriterion::unloading);
 }
 
 TEST(TrackMap, ToleranceBisectionStopsAtTheUnloadingLimit) {
@@ -142,7 +142,7 @@ TEST(TrackMap, ToleranceBisectionStopsAtTheUnloadingLimit) {
   bool stopped = false;
   const PhaseLimit l = phase_limit(track_parameters(0.0, 0.0), v, 0.0, WorstCase::both_wheels, o, stopped);
   ASSERT_FALSE(stopped);
-  EXPECT_EQ(l.limited_by, "unloading");
+  EXPECT_EQ(l.limited_by, LimitingCriterion::unloading);
   const double e06 = 1e-5 * unloading_limit / linear_unloading(track_parameters(1e-5, 0.0), v);
   std::printf("e_lim %.4g mm, next %.4g mm, linear e(0.6) %.4g mm\n", l.e_lim * 1e3, l.next_gpe * 1e3, e06 * 1e3);
   EXPECT_LE(l.next_gpe - l.e_lim, o.gpe_resolution);
@@ -158,7 +158,7 @@ TEST(TrackMap, UnloadingColumnsOnlyForTheTrackModel) {
   std::filesystem::create_directories(dir);
   std::vector<MapPoint> map(3);
   for (std::size_t k = 0; k < map.size(); ++k) {
-    map[k].speed = 10.0 + double(k), map[k].gpe = 1e-4 * double(k), map[k].cls = "stable";
+    map[k].speed = 10.0 + double(k), map[k].gpe = 1e-4 * double(k), map[k].map_class = MapClass::stable;
     map[k].has_unloading = true, map[k].max_unloading = 0.3 + 0.2 * double(k) + 1e-17 * double(k);
     map[k].flag_unloading = map[k].max_unloading > unloading_limit;
   }

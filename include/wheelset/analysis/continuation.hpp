@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "wheelset/analysis/floquet.hpp"
+#include "wheelset/analysis/hopf_criticality.hpp"
 #include "wheelset/analysis/linear_stability.hpp"
 #include "wheelset/analysis/variational.hpp"
 
@@ -63,7 +64,8 @@ struct ContinuationResult {
   bool ok = false;
   std::string message;          // why the continuation stopped
   double v_hopf = 0.0, f_hopf = 0.0;   // [m/s], [Hz]
-  std::string criticality;      // "subcritical" (branch starts towards lower speeds) or "supercritical"
+  // subcritical: the branch starts towards lower speeds
+  HopfCriticality criticality = HopfCriticality::undetermined;
   std::vector<BranchPoint> branch;
   std::vector<BranchEvent> events;
   bool fold_found = false;

@@ -7,6 +7,7 @@
 
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/model/wheelset_model.hpp"
+#include "wheelset/model/enum_names.hpp"
 
 namespace wheelset {
 
@@ -38,8 +39,10 @@ CreepPatch make_creep_patch(const CreepPatchSpec& spec);
 
 // The three creepages of a patch.
 enum class Creepage { xi_x, xi_y, phi };
-const char* to_string(Creepage c) noexcept;
-bool parse_creepage(const std::string& text, Creepage& out) noexcept;
+inline constexpr EnumName<Creepage> creepage_names[] = {
+    {Creepage::xi_x, "xi_x"}, {Creepage::xi_y, "xi_y"}, {Creepage::phi, "phi"}};
+constexpr std::span<const EnumName<Creepage>> enum_names(Creepage) noexcept { return creepage_names; }
+inline bool parse_creepage(const std::string& text, Creepage& out) noexcept { return parse(text, out); }
 
 struct CreepPoint {
   double xi_x = 0, xi_y = 0;  // creepages [-]

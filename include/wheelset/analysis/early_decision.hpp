@@ -28,6 +28,7 @@
 #include <array>
 #include <cstddef>
 #include <vector>
+#include "wheelset/model/enum_names.hpp"
 
 namespace wheelset {
 
@@ -38,7 +39,11 @@ enum class EarlyClass {
   decaying,   // oscillation decaying steadily inside the window: not hunting
 };
 
-const char* to_string(EarlyClass c) noexcept;
+inline constexpr EnumName<EarlyClass> early_class_names[] = {{EarlyClass::undecided, "undecided"},
+                                                            {EarlyClass::decayed, "decayed"},
+                                                            {EarlyClass::hunting, "hunting"},
+                                                            {EarlyClass::decaying, "decaying"}};
+constexpr std::span<const EnumName<EarlyClass>> enum_names(EarlyClass) noexcept { return early_class_names; }
 
 struct EarlyDecisionRules {
   // Largest step |y_k - y_(k-1)| [m] between stroboscopic points that counts as converged:

@@ -23,6 +23,7 @@
 
 #include "wheelset/analysis/point_pool.hpp"
 #include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/model/enum_names.hpp"
 
 namespace wheelset {
 
@@ -38,8 +39,11 @@ struct ToleranceOptions {
 
 // How the worst case of a speed is built.
 enum class WorstCase { both_wheels, one_wheel };
-std::string to_string(WorstCase w);
-WorstCase parse_worst_case(const std::string& text);  // throws std::invalid_argument
+inline constexpr EnumName<WorstCase> worst_case_names[] = {{WorstCase::both_wheels, "both_wheels"},
+                                                          {WorstCase::one_wheel, "one_wheel"}};
+constexpr std::span<const EnumName<WorstCase>> enum_names(WorstCase) noexcept { return worst_case_names; }
+// throws std::invalid_argument "unknown worst case 'x' (both_wheels, one_wheel)"
+inline WorstCase parse_worst_case(const std::string& text) { return parse_or_throw<WorstCase>(text, "worst case"); }
 
 // The limit of one phase (or of the one-wheel vertex): e_lim is admissible, next_gpe is not.
 struct PhaseLimit {
@@ -47,7 +51,7 @@ struct PhaseLimit {
   WorstCase worst_case = WorstCase::both_wheels;
   double e_lim = 0.0;           // largest admissible e found [m]
   double next_gpe = 0.0;        // smallest inadmissible e found [m] (0: none up to gpe_max)
-  std::string limited_by;       // criterion at next_gpe (limiting_criterion), "search_end" if none
+  LimitingCriterion limited_by = LimitingCriterion::none;  // at next_gpe (limiting_criterion), search_end if none
   int points = 0;               // map points evaluated
 };
 
@@ -58,7 +62,7 @@ struct ToleranceResult {
   double worst_beta = 0.0;      // phase of the binding limit [rad]
   WorstCase worst_case = WorstCase::both_wheels;
   double next_gpe = 0.0;        // [m]
-  std::string limited_by;       // criterion that binds
+  LimitingCriterion limited_by = LimitingCriterion::none;  // the criterion that binds
   double reference_beta = 0.0;  // [rad]
   double e_limit_reference_beta = 0.0;  // the single-phase limit, e_L = e_R [m]
   int points = 0;               // map points evaluated for this speed
@@ -76,7 +80,7 @@ PhaseLimit phase_limit(const Parameters& p, double speed, double beta, WorstCase
 // within the point it runs and the result is empty (a partial search answers nothing).
 // progress gets (phase searches finished, their expected number). The stages run as batches
 // on runner (default: o.point.threads threads of this process); the first batch holds one
-// record per speed, the point e = 0 (e_lim = 0, limited_by its criterion, "" if admissible).
+// record per speed, the point e = 0 (e_lim = 0, limited_by its criterion, none if admissible).
 std::vector<ToleranceResult> gpe_tolerance(const Parameters& p, const ToleranceOptions& o,
                                            const PointProgress& progress = {},
                                            PointRunner<PhaseLimit>* runner = nullptr);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "wheelset/analysis/variational.hpp"
+#include "wheelset/model/enum_names.hpp"
 
 namespace wheelset {
 
@@ -25,12 +26,23 @@ struct LyapunovOptions {
   double zero_tol = 0.1;           // |exponent| below this counts as zero [1/s]
 };
 
+// The motion that the Lyapunov spectrum indicates: equilibrium (every exponent below zero,
+// autonomous), periodic (one zero exponent), quasi-periodic (two or more), chaotic (one
+// above zero). unknown: not computed.
+enum class MotionType { unknown, equilibrium, periodic, quasi_periodic, chaotic };
+
+inline constexpr EnumName<MotionType> motion_type_names[] = {{MotionType::unknown, ""},
+                                                             {MotionType::equilibrium, "equilibrium"},
+                                                             {MotionType::periodic, "periodic"},
+                                                             {MotionType::quasi_periodic, "quasi_periodic"},
+                                                             {MotionType::chaotic, "chaotic"}};
+constexpr std::span<const EnumName<MotionType>> enum_names(MotionType) noexcept { return motion_type_names; }
+
 struct LyapunovResult {
   bool ok = false;
   std::array<double, state_size> spectrum{};  // decreasing [1/s]
   double largest = 0.0;                       // [1/s]
-  // "equilibrium" (all < 0, autonomous), "periodic", "quasi_periodic", "chaotic"
-  std::string motion;
+  MotionType motion = MotionType::unknown;
   std::vector<std::pair<double, double>> history;  // (t [s], running largest exponent [1/s])
 };
 

@@ -14,6 +14,7 @@
 
 #include "wheelset/analysis/point_pool.hpp"
 #include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/model/enum_names.hpp"
 
 namespace wheelset {
 
@@ -21,8 +22,13 @@ enum class GpeDistribution {
   uniform,   // e uniform on [0, e_tol]
   rayleigh,  // e = |(X, Y)| with X, Y normal (0, sigma); truncated at e_tol if e_tol > 0 (the shop rejects larger)
 };
-std::string to_string(GpeDistribution d);
-GpeDistribution parse_gpe_distribution(const std::string& text);  // throws std::invalid_argument
+inline constexpr EnumName<GpeDistribution> gpe_distribution_names[] = {{GpeDistribution::uniform, "uniform"},
+                                                                       {GpeDistribution::rayleigh, "rayleigh"}};
+constexpr std::span<const EnumName<GpeDistribution>> enum_names(GpeDistribution) noexcept { return gpe_distribution_names; }
+// throws std::invalid_argument "unknown distribution 'x' (uniform, rayleigh)"
+inline GpeDistribution parse_gpe_distribution(const std::string& text) {
+  return parse_or_throw<GpeDistribution>(text, "distribution");
+}
 
 struct MonteCarloOptions {
   std::vector<double> speeds;   // [m/s]
@@ -46,7 +52,7 @@ struct MonteCarloSample {
   std::uint64_t sample = 0;
   GpeDraw gpe;
   bool admissible = false;
-  std::string limited_by;       // limiting_criterion(); "" if admissible
+  LimitingCriterion limited_by = LimitingCriterion::none;  // limiting_criterion(); none if admissible
 };
 
 // 95 % (z = 1.959964) Wilson score interval of a binomial proportion k/n.

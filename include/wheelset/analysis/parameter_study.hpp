@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelset/analysis/hopf_criticality.hpp"
 #include "wheelset/analysis/point_pool.hpp"
 #include "wheelset/model/parameters.hpp"
 
@@ -22,7 +23,7 @@ struct ParameterStudyPoint {
   double v_cr = std::numeric_limits<double>::quiet_NaN();                  // [m/s]
   double hunting_frequency_hz = std::numeric_limits<double>::quiet_NaN();  // [Hz]
   double v_lim_continuation = std::numeric_limits<double>::quiet_NaN();    // [m/s]
-  std::string criticality = "none";                                        // of the Hopf point
+  HopfCriticality criticality = HopfCriticality::not_computed;             // of the Hopf point
   double v_lim_ramp = std::numeric_limits<double>::quiet_NaN();            // [m/s]
 };
 

@@ -23,7 +23,7 @@ struct PointTrial {
 };
 
 // The next point of search k: first called with last = nullptr, then with the MapPoint of
-// the point it gave before (an empty cls: the run was stopped); std::nullopt ends the search.
+// the point it gave before (MapClass::not_computed: the run was stopped); std::nullopt ends the search.
 // Called from the calling thread only.
 using NextPointTrial = std::function<std::optional<PointTrial>(std::size_t search, const MapPoint* last)>;
 

@@ -10,13 +10,19 @@
 
 #include "wheelset/integrate/system.hpp"
 #include "wheelset/analysis/run_spec.hpp"
+#include "wheelset/model/enum_names.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
 #include "wheelset/model/track_system.hpp"
 
 namespace wheelset {
 
 enum class RunStatus { Completed, Derailed, BlowUp, StepUnderflow, Interrupted };
-const char* to_string(RunStatus s) noexcept;
+inline constexpr EnumName<RunStatus> run_status_names[] = {{RunStatus::Completed, "completed"},
+                                                          {RunStatus::Derailed, "derailed"},
+                                                          {RunStatus::BlowUp, "blow_up"},
+                                                          {RunStatus::StepUnderflow, "step_size_underflow"},
+                                                          {RunStatus::Interrupted, "interrupted"}};
+constexpr std::span<const EnumName<RunStatus>> enum_names(RunStatus) noexcept { return run_status_names; }
 
 struct RunSummary {
   RunStatus status = RunStatus::Completed;

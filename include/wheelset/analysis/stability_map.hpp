@@ -1,12 +1,8 @@
 #pragma once
 // Stability map over (speed, GPE) at a fixed phase angle beta (docs/model.md §10). Each
 // grid point is run from two initial conditions, rest and a hunting state
-// (analysis/attractor.hpp), and classified:
-//   "stable"        from rest: decaying / forced periodic response without flange contact
-//   "forced_flange" from rest: forced response with flange contact
-//   "bistable"      from rest a forced response, from the hunting state hunting
-//   "hunting"       hunting from rest
-//   "derailed"      the motion from rest left the track (|y| > derail_limit) or blew up
+// (analysis/attractor.hpp), and classified (MapClass, analysis/map_class.hpp: stable,
+// forced_flange, bistable, hunting, derailed)
 // plus the safety flags Y/Q > 0.8, SumY > 10 kN + 2 N0/3 and wheel lift (over both runs),
 // and with the track vertical model the wheel unloading dQ/Q < -0.6 (docs/model.md §21).
 // Grid points are independent: they run on a pool of threads taking indices from an atomic
@@ -19,6 +15,7 @@
 #include <vector>
 
 #include "wheelset/analysis/attractor.hpp"
+#include "wheelset/analysis/map_class.hpp"
 #include "wheelset/analysis/point_pool.hpp"
 
 namespace wheelset {
@@ -41,7 +38,7 @@ struct MapOptions {
 
 struct MapPoint {
   double speed = 0.0, gpe = 0.0, beta = 0.0;
-  std::string cls;              // class, see above; empty: not computed (the map was stopped)
+  MapClass map_class = MapClass::not_computed;  // not_computed: the map was stopped first
   // from rest
   double max_abs_y = 0.0, flange_fraction = 0.0, max_YQ = 0.0, max_SumY = 0.0;
   bool lift = false;
@@ -81,15 +78,15 @@ MapPoint assess_point(const Parameters& p, double speed, const MapOptions& o);
 // state (what assess_point computes after running them).
 MapPoint map_point_from_runs(const Parameters& p, double speed, const AttractorResult& rest, const AttractorResult& hunt);
 
-// Why a point is not admissible: its class if not "stable", else the first safety flag
-// ("YQ", "SumY", "lift", then "unloading"), else "flange_from_hunting_state"; "" for an
+// Why a point is not admissible: its class if not stable, else the first safety flag
+// (yq, sum_y, lift, then unloading), else flange_from_hunting_state; none for an
 // admissible point. Lift comes before unloading: a lifted wheel is also fully unloaded.
-std::string limiting_criterion(const MapPoint& q);
+LimitingCriterion limiting_criterion(const MapPoint& q);
 
 // The whole grid, speed-major (index = i_speed * n_gpe + i_gpe). progress (may be empty) is
 // called from the worker threads with (done, total); it must be thread-safe. When
 // o.attractor.stop is set the workers stop within the point they run; the points not
-// finished keep an empty cls. The points run on runner (one batch; default: o.threads
+// finished keep MapClass::not_computed. The points run on runner (one batch; default: o.threads
 // threads of this process). With o.refine_levels >= 0 the map is refined
 // (refined_stability_map, analysis/map_refinement.hpp): several batches, one per level.
 std::vector<MapPoint> stability_map(const Parameters& p, const MapOptions& o,
@@ -108,7 +105,7 @@ struct GpeLimit {
   bool any = false;         // the smallest GPE of the grid is admissible
   double gpe_limit = 0.0;   // largest GPE such that it and all smaller ones are admissible [m]
   double next_gpe = 0.0;    // first inadmissible GPE above it [m] (0 if none)
-  std::string limited_by;   // class or flag of next_gpe ("YQ", "SumY", "lift", ...), "grid_end" if none
+  LimitingCriterion limited_by = LimitingCriterion::grid_end;  // of next_gpe; grid_end if none
 };
 
 std::vector<GpeLimit> gpe_limits(const std::vector<MapPoint>& map, const MapOptions& o);

@@ -4,29 +4,18 @@
 
 #include <string_view>
 
+#include "wheelset/model/enum_names.hpp"
+
 namespace wheelset {
 
 enum class Method { Euler, RK4, DormandPrince };
 
-// "euler", "rk4", "dopri5"
-constexpr const char* to_string(Method m) noexcept {
-  switch (m) {
-    case Method::Euler: return "euler";
-    case Method::RK4: return "rk4";
-    case Method::DormandPrince: return "dopri5";
-  }
-  return "?";
-}
+inline constexpr EnumName<Method> method_names[] = {
+    {Method::Euler, "euler"}, {Method::RK4, "rk4"}, {Method::DormandPrince, "dopri5"}};
+constexpr std::span<const EnumName<Method>> enum_names(Method) noexcept { return method_names; }
 
-// The inverse of to_string; false for an unknown name.
-constexpr bool parse_method(std::string_view name, Method& out) noexcept {
-  for (Method m : {Method::Euler, Method::RK4, Method::DormandPrince})
-    if (name == to_string(m)) {
-      out = m;
-      return true;
-    }
-  return false;
-}
+// The inverse of to_string; false (and `out` unchanged) for an unknown name.
+constexpr bool parse_method(std::string_view name, Method& out) noexcept { return parse(name, out); }
 
 struct IntegratorSettings {
   Method method = Method::DormandPrince;

@@ -8,13 +8,17 @@
 #include <string_view>
 #include <vector>
 
+#include "wheelset/model/enum_names.hpp"
+
 namespace wheelset {
 
 enum class VerticalModel { Rigid, Track };
 
-const char* to_string(VerticalModel m) noexcept;
+inline constexpr EnumName<VerticalModel> vertical_model_names[] = {{VerticalModel::Rigid, "rigid"},
+                                                                   {VerticalModel::Track, "track"}};
+constexpr std::span<const EnumName<VerticalModel>> enum_names(VerticalModel) noexcept { return vertical_model_names; }
 // false (and `out` unchanged) for a name other than "rigid" or "track"
-bool parse_vertical_model(std::string_view name, VerticalModel& out) noexcept;
+constexpr bool parse_vertical_model(std::string_view name, VerticalModel& out) noexcept { return parse(name, out); }
 
 struct VerticalParameters {
   VerticalModel model = VerticalModel::Rigid;

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "wheelset/model/enum_names.hpp"
 #include "wheelset/results/atomic_file.hpp"
 #include "wheelset/results/number_format.hpp"
 
@@ -124,6 +125,12 @@ class CsvTable {
   double number(std::size_t row, std::size_t column) const;
   long long integer(std::size_t row, std::size_t column) const;
   bool flag(std::size_t row, std::size_t column) const;
+  // A cell holding one of the names of E (model/enum_names.hpp).
+  template <NamedEnum E>
+  E named(std::size_t row, std::size_t column) const {
+    if (const std::optional<E> e = parse<E>(cell(row, column))) return *e;
+    bad_cell(row, column, ("one of '" + name_list<E>() + "'").c_str());
+  }
   std::vector<double> numbers(std::string_view column) const;
   std::vector<std::string> texts(std::string_view column) const;
 

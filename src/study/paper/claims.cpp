@@ -32,7 +32,7 @@ void stability_claims(const StudyStages& s, std::vector<Claim>& out) {
   out.push_back({"gpe_limit", "GPE limit", "0.3 mm (from operating experience at DSB and BKV)",
                     "largest admissible GPE (no instability, no flange contact, no safety flag) at " + g(paper_speed) + " m/s: " +
                         g(M.e_lim_25 * 1e3, 3) + " mm (grid step " + g((M.options.gpes[1] - M.options.gpes[0]) * 1e3, 2) +
-                        " mm, next limited by " + M.e_lim_25_by + "); smallest over the map below v_cr: " +
+                        " mm, next limited by " + to_string(M.e_lim_25_by) + "); smallest over the map below v_cr: " +
                         g(M.e_lim_min * 1e3, 3) + " mm at " + g(M.e_lim_min_speed, 4) + " m/s",
                     std::isfinite(M.e_lim_25) && std::abs(M.e_lim_25 - 0.3e-3) <= (M.options.gpes[1] - M.options.gpes[0]) ? "agrees"
                                                                                                    : "differs",
@@ -49,7 +49,7 @@ void stability_claims(const StudyStages& s, std::vector<Claim>& out) {
                           return list;
                         }() +
                         "; the GPE limit falls from " + g(M.e_lim_25 * 1e3, 3) + " mm at " + g(paper_speed) + " m/s (" +
-                        (M.e_lim_25_by == "grid_end" ? std::string("the end of the grid") : "limited by " + M.e_lim_25_by) +
+                        (M.e_lim_25_by == LimitingCriterion::grid_end ? std::string("the end of the grid") : "limited by " + std::string(to_string(M.e_lim_25_by))) +
                         ") to " + g(M.e_lim_min * 1e3, 3) + " mm at " + g(M.e_lim_min_speed, 4) + " m/s, below v_cr",
                     "not comparable", "The paper gives no number for e_cr; the map shows where each class holds."});
 }
@@ -73,16 +73,16 @@ void shift_claims(const StudyStages& s, std::vector<Claim>& out) {
                     std::isfinite(shift_vlim) ? "v_lim(e = " + g(fig6_gpe * 1e3, 2) + " mm) - v_lim(0) = " +
                                                     g(shift_vlim, 3) + " m/s (ramp-down; v_lim(0) = " + g(v_lim0_ramp, 5) +
                                                     " m/s, v_lim(e) = " + g(B.v_lim6, 5) +
-                                                    " m/s, " + L.cont0.criticality + " Hopf)"
+                                                    " m/s, " + to_string(L.cont0.criticality) + " Hopf)"
                                               : "v_lim with GPE not found by the ramp-down",
                     std::isfinite(shift_vlim) ? (shift_vlim < 0 ? "agrees" : "differs") : "differs",
                     "v_lim by the ramp-down method of docs/model.md §10."});
   {
     // the paper: "the unstable limit cycle will arise before the v_cr > v > v_lim region, as
     // well as instability can occur below v_cr" (with GPE)
-    const bool below_e0 = L.cont0.criticality == "subcritical";
+    const bool below_e0 = L.cont0.criticality == HopfCriticality::subcritical;
     const bool below_gpe = std::isfinite(B.v_lim6) && std::isfinite(B.v_cr6) && B.v_lim6 < B.v_cr6 - 0.5;
-    std::string model = "e = 0: the Hopf bifurcation is " + L.cont0.criticality + " (v_lim = " + g(L.v_lim0, 5) +
+    std::string model = "e = 0: the Hopf bifurcation is " + std::string(to_string(L.cont0.criticality)) + " (v_lim = " + g(L.v_lim0, 5) +
                         " m/s, v_cr = " + g(L.v_cr0, 5) + " m/s). ";
     if (std::isfinite(B.v_lim6))
       model += "e = " + g(fig6_gpe * 1e3, 2) + " mm: hunting persists down to v_lim(e) = " + g(B.v_lim6, 5) + " m/s, " +
@@ -146,7 +146,7 @@ std::string soft_suspension_value(const std::string& id, const LinearStage& L) {
     return "e = 0: v_cr = " + g(lin.v_cr, 4) + " m/s (Hopf, hunting " + g(lin.frequency_hz, 2) + " Hz), within the paper's range";
   if (id == "subcritical") {
     if (cont.branch.empty()) return "continuation failed: " + cont.message;
-    return "e = 0: the Hopf bifurcation is " + cont.criticality + " (v_lim = " + g(cont.v_lim, 5) + " m/s, v_cr = " +
+    return "e = 0: the Hopf bifurcation is " + std::string(to_string(cont.criticality)) + " (v_lim = " + g(cont.v_lim, 5) + " m/s, v_cr = " +
            g(lin.v_cr, 5) + " m/s" +
            (cont.fold_found ? ", the branch folds back at " + g(cont.fold_amplitude * 1e3, 3) + " mm" : std::string()) + ")";
   }

@@ -68,7 +68,7 @@ bool gpe_limit_at(const Context& c, const Parameters& p, double speed, ContactGp
   o.point = paper_point_runs(c);
   out.speed = speed;
   const MapPoint zero = assess_point(with_gpe(p, 0.0, map_beta), speed, o.point);
-  if (zero.cls.empty()) return false;
+  if (zero.map_class == MapClass::not_computed) return false;
   out.any = zero.admissible;
   out.limit.limited_by = limiting_criterion(zero);
   out.limit.points = 1;
@@ -119,7 +119,7 @@ json row_json(const ContactTableRow& row) {
                       {"any", l.any},
                       {"gpe_limit", l.any ? json(l.limit.e_lim) : json(nullptr)},
                       {"next_gpe", l.any && l.limit.next_gpe > 0.0 ? json(l.limit.next_gpe) : json(nullptr)},
-                      {"limited_by", l.limit.limited_by},
+                      {"limited_by", to_string(l.limit.limited_by)},
                       {"points", l.limit.points}});
   const bool work_ok = row.work_status == wear::SimulationStatus::Ok;
   return {{"label", row.label},

@@ -32,7 +32,7 @@ json named_gpe_limits(const std::vector<GpeLimit>& limits) {
     if (limits.empty() || std::find(taken.begin(), taken.end(), best) != taken.end()) continue;
     taken.push_back(best);
     const GpeLimit& l = limits[best];
-    out.push_back({{"speed", l.speed}, {"gpe_limit", l.any ? l.gpe_limit : 0.0}, {"limited_by", l.limited_by}});
+    out.push_back({{"speed", l.speed}, {"gpe_limit", l.any ? l.gpe_limit : 0.0}, {"limited_by", to_string(l.limited_by)}});
   }
   return out;
 }
@@ -66,7 +66,7 @@ bool run_fig5_map(Context& c, const LinearStage& lin, MapStage& r) {
                               speed_marks(lin.v_cr0, lin.v_lim0, "v_cr (e = 0)", "v_lim (e = 0)")});
   gpe_limit_numbers(limits, lin.v_cr0, r);
   r.points = map.size();
-  for (const MapPoint& q : map) ++r.class_count[q.cls];
+  for (const MapPoint& q : map) ++r.class_count[to_string(q.map_class)];
   c.numbers["map"] = {{"beta", map_beta},
                       {"speed_from", mo.speeds.front()},
                       {"speed_to", mo.speeds.back()},
@@ -74,7 +74,7 @@ bool run_fig5_map(Context& c, const LinearStage& lin, MapStage& r) {
                       {"gpes", mo.gpes.size()},
                       {"gpe_step", mo.gpes.size() > 1 ? mo.gpes[1] - mo.gpes[0] : 0.0},
                       {"gpe_limit_at_25", jnum(r.e_lim_25)},
-                      {"gpe_limit_at_25_limited_by", r.e_lim_25_by},
+                      {"gpe_limit_at_25_limited_by", to_string(r.e_lim_25_by)},
                       {"gpe_limit_min_below_v_cr", jnum(r.e_lim_min)},
                       {"gpe_limit_min_speed", jnum(r.e_lim_min_speed)},
                       {"classes", r.class_count},

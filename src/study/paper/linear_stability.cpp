@@ -70,7 +70,7 @@ void soft_suspension(Context& c, LinearStage& r) {
     r.cont_soft = continue_hunting_cycle(p, r.lin_soft, co);
     j["v_cr"] = r.lin_soft.v_cr;
     j["hunting_frequency_hz"] = r.lin_soft.frequency_hz;
-    j["hopf_criticality"] = r.cont_soft.criticality;
+    j["hopf_criticality"] = to_string(r.cont_soft.criticality);
     j["v_lim_continuation"] = r.cont_soft.branch.empty() ? json(nullptr) : jnum(r.cont_soft.v_lim);
     j["fold_amplitude"] = r.cont_soft.fold_found ? jnum(r.cont_soft.fold_amplitude) : json(nullptr);
   }
@@ -101,7 +101,7 @@ bool run_linear_stability(Context& c, LinearStage& r) {
   write_root_locus(d_lin, c.p0, linspace(5.0, 1.25 * r.v_cr0, quick ? 40 : 120), r);
   c.numbers["v_cr_e0"] = r.v_cr0;
   c.numbers["hunting_frequency_hz_e0"] = r.lin0.frequency_hz;
-  c.numbers["hopf_criticality_e0"] = r.cont0.criticality;
+  c.numbers["hopf_criticality_e0"] = to_string(r.cont0.criticality);
   c.numbers["v_lim_e0_continuation"] = jnum(r.cont0.v_lim);
   c.numbers["v_lim_e0_ramp"] = r.ramp0.found ? json(r.ramp0.v_lim) : json(nullptr);
   soft_suspension(c, r);

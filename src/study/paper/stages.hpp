@@ -128,7 +128,7 @@ struct MapStage {
   MapOptions options;
   std::size_t points = 0;
   double e_lim_25 = nan, e_lim_min = nan, e_lim_min_speed = nan;
-  std::string e_lim_25_by;
+  LimitingCriterion e_lim_25_by = LimitingCriterion::none;
   std::map<std::string, int> class_count;
 };
 
@@ -212,7 +212,7 @@ struct TrackStage {
   std::vector<LoadAmplitudePoint> load;
   // below v_cr of e = 0, the speed where the track limit is the smallest share of the rigid one
   double min_ratio = nan, min_ratio_speed = nan, min_ratio_track = nan, min_ratio_rigid = nan;
-  std::string min_ratio_by;
+  LimitingCriterion min_ratio_by = LimitingCriterion::none;
   double max_ratio = nan, max_ratio_speed = nan;  // the largest share, and its speed
   // the largest in-phase load amplitude per unit GPE [N/m], its speed [m/s] and rotation
   // frequency [Hz], and the rigid model's m_w Omega^2 there [N/m]

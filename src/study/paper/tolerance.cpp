@@ -20,7 +20,7 @@ json answer_at(const std::vector<ToleranceResult>& results, double speed) {
               {"e_tol", r.any ? json(r.e_tol) : json(nullptr)},
               {"worst_beta", r.worst_beta},
               {"worst_case", to_string(r.worst_case)},
-              {"limited_by", r.limited_by},
+              {"limited_by", to_string(r.limited_by)},
               {"e_limit_beta_45", r.any ? json(r.e_limit_reference_beta) : json(nullptr)}};
   return nullptr;
 }

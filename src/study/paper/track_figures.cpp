@@ -44,7 +44,7 @@ void render_track_gpe_limit(const fs::path& d_fig, const Context& c, const Track
   if (std::isfinite(t.min_ratio))
     f.caption += "Below v_cr the track model's limit is smallest against the rigid one at " + g(t.min_ratio_speed, 4) +
                  " m/s: " + g(t.min_ratio_track * 1e3, 3) + " mm instead of " + g(t.min_ratio_rigid * 1e3, 3) +
-                 " mm (" + g(100.0 * t.min_ratio, 3) + " %), limited by " + t.min_ratio_by + ".";
+                 " mm (" + g(100.0 * t.min_ratio, 3) + " %), limited by " + to_string(t.min_ratio_by) + ".";
   if (std::isfinite(t.max_ratio) && t.max_ratio > 1.0)
     f.caption += " Above the resonance the track carries more: at " + g(t.max_ratio_speed, 4) + " m/s its limit is " +
                  g(t.max_ratio, 3) + " times the rigid one (or the grid's end), since the load amplitude per mm of " +

@@ -41,15 +41,15 @@ void track_numbers(Context& c, double v_cr0, TrackStage& r) {
   for (std::size_t i = 0; i < r.track.size() && i < r.rigid.size(); ++i)
     limits.push_back({{"speed", r.track[i].speed},
                       {"rigid", r.rigid[i].any ? r.rigid[i].gpe_limit : 0.0},
-                      {"rigid_limited_by", r.rigid[i].limited_by},
+                      {"rigid_limited_by", to_string(r.rigid[i].limited_by)},
                       {"track", r.track[i].any ? r.track[i].gpe_limit : 0.0},
-                      {"track_limited_by", r.track[i].limited_by}});
+                      {"track_limited_by", to_string(r.track[i].limited_by)}});
   c.numbers["track_model"] = {{"speeds", r.options.speeds.size()},
                               {"gpes", r.options.gpes.size()},
                               {"gpe_limits", limits},
                               {"min_limit_ratio_below_v_cr", jnum(r.min_ratio)},
                               {"min_limit_ratio_speed", jnum(r.min_ratio_speed)},
-                              {"min_limit_ratio_limited_by", r.min_ratio_by},
+                              {"min_limit_ratio_limited_by", to_string(r.min_ratio_by)},
                               {"max_limit_ratio_below_v_cr", jnum(r.max_ratio)},
                               {"max_limit_ratio_speed", jnum(r.max_ratio_speed)},
                               {"load_peak_speed", jnum(r.peak_speed)},

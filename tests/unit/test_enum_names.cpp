@@ -1,0 +1,79 @@
+// The one name table per enum (model/enum_names.hpp): every name reads back as its value,
+// names are unique, and an unknown name is refused with the list of the known ones.
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "wheelset/analysis/creep_curve.hpp"
+#include "wheelset/analysis/early_decision.hpp"
+#include "wheelset/analysis/gpe_tolerance.hpp"
+#include "wheelset/analysis/hopf_criticality.hpp"
+#include "wheelset/analysis/lyapunov.hpp"
+#include "wheelset/analysis/map_class.hpp"
+#include "wheelset/analysis/monte_carlo.hpp"
+#include "wheelset/analysis/simulation.hpp"
+#include "wheelset/integrate/settings.hpp"
+#include "wheelset/model/contact/contact_settings.hpp"
+#include "wheelset/model/vertical.hpp"
+
+using namespace wheelset;
+
+namespace {
+
+template <class E>
+void expect_round_trip() {
+  std::set<std::string> seen;
+  for (const EnumName<E>& n : enum_names(E{})) {
+    EXPECT_STREQ(to_string(n.value), n.name);
+    EXPECT_EQ(parse<E>(n.name), n.value) << n.name;
+    EXPECT_TRUE(seen.insert(n.name).second) << "name used twice: " << n.name;
+  }
+  EXPECT_FALSE(parse<E>("no such name").has_value());
+}
+
+}  // namespace
+
+TEST(EnumNames, EveryNameReadsBackAsItsValue) {
+  expect_round_trip<CreepLaw>();
+  expect_round_trip<PolachSet>();
+  expect_round_trip<PatchModel>();
+  expect_round_trip<Method>();
+  expect_round_trip<VerticalModel>();
+  expect_round_trip<RunStatus>();
+  expect_round_trip<EarlyClass>();
+  expect_round_trip<GpeDistribution>();
+  expect_round_trip<WorstCase>();
+  expect_round_trip<Creepage>();
+  expect_round_trip<MapClass>();
+  expect_round_trip<LimitingCriterion>();
+  expect_round_trip<HopfCriticality>();
+  expect_round_trip<MotionType>();
+}
+
+TEST(EnumNames, TheNamesInFilesStayAsTheyWere) {
+  EXPECT_STREQ(to_string(Method::DormandPrince), "dopri5");
+  EXPECT_STREQ(to_string(RunStatus::StepUnderflow), "step_size_underflow");
+  EXPECT_STREQ(to_string(MapClass::not_computed), "");
+  EXPECT_STREQ(to_string(LimitingCriterion::yq), "YQ");
+  EXPECT_STREQ(to_string(LimitingCriterion::sum_y), "SumY");
+  EXPECT_STREQ(to_string(LimitingCriterion::none), "");
+  EXPECT_STREQ(to_string(HopfCriticality::not_computed), "none");
+  EXPECT_STREQ(to_string(HopfCriticality::undetermined), "");
+  EXPECT_STREQ(to_string(MotionType::quasi_periodic), "quasi_periodic");
+}
+
+TEST(EnumNames, UnknownNamesAreRefusedWithTheKnownOnes) {
+  CreepLaw law = CreepLaw::polach;
+  EXPECT_FALSE(parse_creep_law("coulomb", law));
+  EXPECT_EQ(law, CreepLaw::polach);  // unchanged
+  try {
+    parse_worst_case("two_wheels");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown worst case 'two_wheels' (both_wheels, one_wheel)");
+  }
+  EXPECT_THROW(parse_gpe_distribution("normal"), std::invalid_argument);
+}
