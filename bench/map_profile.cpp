@@ -47,8 +47,8 @@ struct RunRecord {
   RunEnd end = RunEnd::slow_whole;
   long steps = 0, rejected = 0, events = 0;
   double t_end = 0.0, periods = 0.0;  // [s], [rotation periods]
-  double flange_fraction = 0.0;       // [-]
-  bool lift = false;
+  double flange_contact_fraction = 0.0;  // [-]
+  bool wheel_lift = false;
   double spread_early = 0.0, spread_late = 0.0, max_y_early = 0.0, max_y_late = 0.0;  // [m]
 };
 
@@ -70,8 +70,8 @@ RunRecord profile_run(const Parameters& p, double speed, bool from_rest, const A
   rec.events = st.events;
   rec.t_end = st.t;
   rec.periods = st.t / rotation_period(m);
-  rec.flange_fraction = r.flange_fraction;
-  rec.lift = r.wheel_lift;
+  rec.flange_contact_fraction = r.envelope.flange_contact_fraction;
+  rec.wheel_lift = r.envelope.wheel_lift;
   rec.spread_early = r.spread_early;
   rec.spread_late = r.spread_late;
   rec.max_y_early = r.max_abs_y_early;
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
     for (const RunRecord& r : runs)
       std::fprintf(f, "%.6g,%.6g,%s,%s,%ld,%ld,%ld,%.6g,%.6g,%.6g,%d,%.3g,%.3g,%.3g,%.3g\n", r.speed, r.gpe,
                    r.from_rest ? "rest" : "hunt", to_string(r.end), r.steps, r.rejected, r.events, r.t_end, r.periods,
-                   r.flange_fraction, int(r.lift), r.spread_early, r.spread_late, r.max_y_early, r.max_y_late);
+                   r.flange_contact_fraction, int(r.wheel_lift), r.spread_early, r.spread_late, r.max_y_early, r.max_y_late);
     std::fclose(f);
   }
   long total = 0;
@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
     for (const RunRecord& r : runs) {
       if (int(r.end) != e) continue;
       (r.from_rest ? n_rest : n_hunt) += 1;
-      n_flange += r.flange_fraction > 0.0;
+      n_flange += r.flange_contact_fraction > 0.0;
       steps += r.steps;
       t += r.t_end;
       periods += r.periods;

@@ -85,8 +85,8 @@ int dispatch(int argc, char** argv, std::size_t points, int threads) {
   q.gpe = 3.3333333333333335e-4;
   q.beta = 0.7853981633974483;
   q.map_class = MapClass::stable;
-  q.max_abs_y = 1.0159e-4, q.max_YQ = 0.00927382681860484, q.max_SumY = 1002.1107651330224;
-  q.h_max_abs_y = 1.0159e-4, q.h_max_YQ = 0.00927382681860484, q.h_max_SumY = 1002.1107651330224;
+  q.from_rest.max_abs_y = 1.0159e-4, q.from_rest.max_YQ = 0.00927382681860484, q.from_rest.max_SumY = 1002.1107651330224;
+  q.from_hunting_state = q.from_rest;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wheelset_bench_sweep";
   std::unique_ptr<io::SweepCheckpoint> checkpoint;
   if (where.writes()) {

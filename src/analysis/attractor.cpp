@@ -61,13 +61,8 @@ AttractorResult BasicAttractorObserver<Vec>::finish(const State& x0, const Vec& 
   if (!decided && !r.derailed && !r.stopped && (st.stop != integrate::Stop::Completed || !x_end.allFinite()))
     r.blow_up = true;
   if (!x_end.allFinite()) r.end_state = x0;
-  const SafetyEnvelope& e = envelope_.envelope();
-  r.max_abs_y = e.max_abs_y;
-  r.max_YQ = e.max_YQ;
-  r.max_SumY = e.max_SumY;
-  r.wheel_lift = e.wheel_lift;
-  r.max_unloading = e.max_unloading;
-  r.flange_fraction = std::clamp(e.flange_fraction(r.window_recorded), 0.0, 1.0);
+  r.envelope = envelope_.envelope(r.window_recorded);
+  r.envelope.flange_contact_fraction = std::clamp(r.envelope.flange_contact_fraction, 0.0, 1.0);
   const std::size_t n = r.strobe.size();
   r.spread_early = section_spread_y(r.strobe, 0, n / 2 + 1);
   r.spread_late = section_spread_y(r.strobe, n / 2, n);

@@ -20,7 +20,7 @@ std::vector<SweepPoint> speed_sweep(const Parameters& p, const std::vector<doubl
     if (sp.attractor.stopped) break;
     // a derailed or blown-up run restarts the next speed from the initial state
     x = (sp.attractor.derailed || sp.attractor.blow_up) ? x_start : sp.attractor.end_state;
-    if (reseed && std::abs(x[Y]) < std::abs(x_start[Y]) && sp.attractor.max_abs_y < std::abs(x_start[Y]))
+    if (reseed && std::abs(x[Y]) < std::abs(x_start[Y]) && sp.attractor.envelope.max_abs_y < std::abs(x_start[Y]))
       x[Y] += x_start[Y];
     out.push_back(std::move(sp));
     if (progress) progress(out.size());

@@ -150,7 +150,9 @@ std::optional<GridRefinement> refine_grid(std::size_t n_rows, std::size_t n_cols
 }
 
 bool same_class_and_flags(const MapPoint& a, const MapPoint& b) {
-  return a.map_class == b.map_class && a.lift == b.lift && a.h_lift == b.h_lift && a.h_hunting == b.h_hunting &&
+  return a.map_class == b.map_class && a.from_rest.wheel_lift == b.from_rest.wheel_lift &&
+         a.from_hunting_state.wheel_lift == b.from_hunting_state.wheel_lift &&
+         a.hunting_from_hunting_state == b.hunting_from_hunting_state &&
          a.flag_YQ == b.flag_YQ && a.flag_SumY == b.flag_SumY && a.flag_lift == b.flag_lift &&
          a.flag_unloading == b.flag_unloading && a.admissible == b.admissible;
 }
@@ -160,8 +162,8 @@ MapPoint inferred_point(const MapPoint& corner, double speed, double gpe) {
   MapPoint q = corner;
   q.speed = speed;
   q.gpe = gpe;
-  q.max_abs_y = q.flange_fraction = q.max_YQ = q.max_SumY = not_computed;
-  q.h_max_abs_y = q.h_flange_fraction = q.h_max_YQ = q.h_max_SumY = not_computed;
+  for (SafetyEnvelope* e : {&q.from_rest, &q.from_hunting_state})
+    e->max_abs_y = e->flange_contact_fraction = e->max_YQ = e->max_SumY = not_computed;
   if (q.has_unloading) q.max_unloading = not_computed;
   q.in_refined_map = true;
   q.inferred = true;

@@ -107,7 +107,7 @@ class Monitor {
     if (r_.samples > 0 && t <= last_written_t_) return;
     sample(t, x);
   }
-  const SafetyEnvelope& envelope() const { return envelope_.envelope(); }
+  SafetyEnvelope envelope(double duration) const { return envelope_.envelope(duration); }
   const Vec& last_good() const { return last_good_; }
   double last_good_time() const { return last_good_t_; }
   void set_start(const Vec& x) { last_good_ = x; }
@@ -190,16 +190,7 @@ void simulate_with(const Model& model, const RunSpec& s, const SampleSink& sink,
   if (r.status == RunStatus::Completed) r.t_end = s.duration;
   if (r.status != RunStatus::Completed) mon.final_sample(mon.last_good_time(), mon.last_good());
   r.final_state = mon.lateral(mon.last_good());
-  const SafetyEnvelope& e = mon.envelope();
-  r.max_abs_y = e.max_abs_y;
-  r.flange_contact_fraction = e.flange_fraction(r.t_end);
-  r.max_YQ = e.max_YQ;
-  r.max_SumY = e.max_SumY;
-  r.wheel_lift = e.wheel_lift;
-  r.wheel_lift_time = e.wheel_lift_time;
-  r.max_unloading = e.max_unloading;
-  r.max_wheel_load = e.max_wheel_load;
-  r.contact_loss_time = e.contact_loss_time;
+  r.envelope = mon.envelope(r.t_end);
 }
 
 RunSummary simulate_to(const RunSpec& s, const SampleSink& sink, const StateSink& state_sink,

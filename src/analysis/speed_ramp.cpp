@@ -52,7 +52,7 @@ RampResult ramp_down(const Parameters& p, double v_start, const RampOptions& o) 
   first.settle = o.start_settle;
   const AttractorResult a0 = run_attractor(make_model(p, v_start), hunting_state(p, o.y0), first);
   const double A0 = limit_amplitude_estimate(a0.plane);
-  r.points.push_back({v_start, a0.max_abs_y, A0, persists(a0, A0)});
+  r.points.push_back({v_start, a0.envelope.max_abs_y, A0, persists(a0, A0)});
   if (a0.derailed || a0.blow_up) {
     r.message = "derailed or blew up at the start speed";
     return r;
@@ -69,7 +69,7 @@ RampResult ramp_down(const Parameters& p, double v_start, const RampOptions& o) 
     res = run_attractor(make_model(p, v), x, o.attractor);
     const double Al = limit_amplitude_estimate(res.plane);
     const bool ok = persists(res, Al);
-    r.points.push_back({v, res.max_abs_y, Al, ok});
+    r.points.push_back({v, res.envelope.max_abs_y, Al, ok});
     return ok;
   };
   for (double v = v_start - o.coarse_step; v >= o.v_floor; v -= o.coarse_step) {

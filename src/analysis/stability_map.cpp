@@ -45,33 +45,26 @@ MapPoint map_point_from_runs(const Parameters& p, double speed, const AttractorR
   q.speed = speed;
   q.gpe = std::max(p.e_L, p.e_R);
   q.beta = p.beta;
-  q.max_abs_y = rest.max_abs_y;
-  q.flange_fraction = rest.flange_fraction;
-  q.max_YQ = rest.max_YQ;
-  q.max_SumY = rest.max_SumY;
-  q.lift = rest.wheel_lift;
-  q.h_max_abs_y = hunt.max_abs_y;
-  q.h_flange_fraction = hunt.flange_fraction;
-  q.h_max_YQ = hunt.max_YQ;
-  q.h_max_SumY = hunt.max_SumY;
-  q.h_lift = hunt.wheel_lift;
-  q.h_hunting = hunt.hunting;
+  q.from_rest = rest.envelope;
+  q.from_hunting_state = hunt.envelope;
+  q.hunting_from_hunting_state = hunt.hunting;
   if (rest.derailed || rest.blow_up) q.map_class = MapClass::derailed;
   else if (rest.hunting) q.map_class = MapClass::hunting;
   else if (hunt.hunting || hunt.derailed || hunt.blow_up) q.map_class = MapClass::bistable;
-  else if (rest.flange_fraction > 0.0) q.map_class = MapClass::forced_flange;
+  else if (rest.envelope.flange_contact_fraction > 0.0) q.map_class = MapClass::forced_flange;
   else q.map_class = MapClass::stable;
   const double sl = sumy_limit(p);
-  q.flag_YQ = rest.max_YQ > yq_limit || hunt.max_YQ > yq_limit;
-  q.flag_SumY = rest.max_SumY > sl || hunt.max_SumY > sl;
-  q.flag_lift = rest.wheel_lift || hunt.wheel_lift;
+  const SafetyEnvelope &a = rest.envelope, &b = hunt.envelope;
+  q.flag_YQ = a.max_YQ > yq_limit || b.max_YQ > yq_limit;
+  q.flag_SumY = a.max_SumY > sl || b.max_SumY > sl;
+  q.flag_lift = a.wheel_lift || b.wheel_lift;
   if (p.vertical.model == VerticalModel::Track) {
     q.has_unloading = true;
-    q.max_unloading = std::max(rest.max_unloading, hunt.max_unloading);
+    q.max_unloading = std::max(a.max_unloading, b.max_unloading);
     q.flag_unloading = q.max_unloading > unloading_limit;
   }
   q.admissible = q.map_class == MapClass::stable && !q.flag_YQ && !q.flag_SumY && !q.flag_lift && !q.flag_unloading &&
-                 hunt.flange_fraction == 0.0;
+                 b.flange_contact_fraction == 0.0;
   return q;
 }
 

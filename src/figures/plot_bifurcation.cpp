@@ -65,7 +65,7 @@ std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, c
   FigureData ext{prefix + "_extrema.csv", {"max |y| of the attractor reached at each speed, by sweep direction"},
                  {"speed_m_s", "up_max_y_mm", "down_max_y_mm"}, {}};
   for (const SweepRow& r : c)
-    ext.rows.push_back({r.speed, r.down ? nan : r.max_abs_y * 1e3, r.down ? r.max_abs_y * 1e3 : nan});
+    ext.rows.push_back({r.speed, r.down ? nan : r.envelope.max_abs_y * 1e3, r.down ? r.envelope.max_abs_y * 1e3 : nan});
   FigureData sec{prefix + "_sections.csv", {"lateral displacement y of the Poincare section points, by sweep direction"},
                  {"speed_m_s", "y_up_mm", "y_down_mm"}, {}};
   const plot::fs::path sections = dir / "poincare.csv";

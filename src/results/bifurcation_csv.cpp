@@ -14,9 +14,10 @@ const std::vector<std::string> columns = {"direction", "speed",          "max_ab
 void write_bifurcation_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced) {
   write_csv(path, columns, sweep, [forced](CsvRow& r, const SweepPoint& sp) {
     const AttractorResult& a = sp.attractor;
-    r.text(sp.down ? "down" : "up").number(sp.speed).number(a.max_abs_y).number(a.flange_fraction).flag(a.hunting);
-    r.integer(static_cast<long long>(sp.section(forced).size())).number(a.max_YQ).number(a.max_SumY);
-    r.flag(a.wheel_lift).flag(a.derailed);
+    const SafetyEnvelope& e = a.envelope;
+    r.text(sp.down ? "down" : "up").number(sp.speed).number(e.max_abs_y).number(e.flange_contact_fraction).flag(a.hunting);
+    r.integer(static_cast<long long>(sp.section(forced).size())).number(e.max_YQ).number(e.max_SumY);
+    r.flag(e.wheel_lift).flag(a.derailed);
   });
 }
 
@@ -28,8 +29,17 @@ std::vector<SweepRow> read_bifurcation_csv(const std::string& path) {
     const std::string_view d = c.cell(i, k[0]);
     if (d != "up" && d != "down")
       throw std::runtime_error(path + ":" + std::to_string(c.line(i)) + ": direction must be up or down");
-    v[i] = {d == "down",        c.number(i, k[1]), c.number(i, k[2]), c.number(i, k[3]), c.flag(i, k[4]),
-            c.integer(i, k[5]), c.number(i, k[6]), c.number(i, k[7]), c.flag(i, k[8]),   c.flag(i, k[9])};
+    SweepRow& r = v[i];
+    r.down = d == "down";
+    r.speed = c.number(i, k[1]);
+    r.envelope.max_abs_y = c.number(i, k[2]);
+    r.envelope.flange_contact_fraction = c.number(i, k[3]);
+    r.hunting = c.flag(i, k[4]);
+    r.section_points = c.integer(i, k[5]);
+    r.envelope.max_YQ = c.number(i, k[6]);
+    r.envelope.max_SumY = c.number(i, k[7]);
+    r.envelope.wheel_lift = c.flag(i, k[8]);
+    r.derailed = c.flag(i, k[9]);
   }
   return v;
 }

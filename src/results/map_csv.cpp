@@ -33,10 +33,11 @@ const std::vector<std::string> gpe_limit_columns = {"speed", "gpe_limit", "any_a
 
 void fill_map_row(CsvRow& r, const MapPoint& q) {
   r.number(q.speed).number(q.gpe).number(q.beta).text(to_string(q.map_class));
-  r.number(q.max_abs_y).number(q.flange_fraction).number(q.max_YQ).number(q.max_SumY).flag(q.lift);
+  const SafetyEnvelope &a = q.from_rest, &h = q.from_hunting_state;
+  r.number(a.max_abs_y).number(a.flange_contact_fraction).number(a.max_YQ).number(a.max_SumY).flag(a.wheel_lift);
   r.flag(q.flag_YQ).flag(q.flag_SumY).flag(q.flag_lift);
-  r.number(q.h_max_abs_y).number(q.h_flange_fraction).number(q.h_max_YQ).number(q.h_max_SumY);
-  r.flag(q.h_lift).flag(q.h_hunting).flag(q.admissible);
+  r.number(h.max_abs_y).number(h.flange_contact_fraction).number(h.max_YQ).number(h.max_SumY);
+  r.flag(h.wheel_lift).flag(q.hunting_from_hunting_state).flag(q.admissible);
   if (q.has_unloading) r.number(q.max_unloading).flag(q.flag_unloading);
 }
 
@@ -50,10 +51,11 @@ std::vector<MapPoint> map_points_from(const CsvTable& c) {
     auto flag = [&] { return c.flag(i, k[j++]); };
     q.speed = num(), q.gpe = num(), q.beta = num();
     q.map_class = c.named<MapClass>(i, k[j++]);
-    q.max_abs_y = num(), q.flange_fraction = num(), q.max_YQ = num(), q.max_SumY = num(), q.lift = flag();
+    SafetyEnvelope &a = q.from_rest, &h = q.from_hunting_state;
+    a.max_abs_y = num(), a.flange_contact_fraction = num(), a.max_YQ = num(), a.max_SumY = num(), a.wheel_lift = flag();
     q.flag_YQ = flag(), q.flag_SumY = flag(), q.flag_lift = flag();
-    q.h_max_abs_y = num(), q.h_flange_fraction = num(), q.h_max_YQ = num(), q.h_max_SumY = num();
-    q.h_lift = flag(), q.h_hunting = flag(), q.admissible = flag();
+    h.max_abs_y = num(), h.flange_contact_fraction = num(), h.max_YQ = num(), h.max_SumY = num();
+    h.wheel_lift = flag(), q.hunting_from_hunting_state = flag(), q.admissible = flag();
   }
   if (c.has(unloading_columns[0])) {
     const std::vector<std::size_t> u = c.column_indices(unloading_columns);

@@ -21,16 +21,17 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   j["scenario"] = {{"source", s.source}, {"name", s.name}, {"description", s.description}};
   j["status"] = to_string(r.status);
   j["status_time"] = num(r.status_time);
-  j["max_abs_y"] = num(r.max_abs_y);
-  j["flange_contact_fraction"] = num(r.flange_contact_fraction);
-  j["max_YQ"] = num(r.max_YQ);
-  j["max_SumY"] = num(r.max_SumY);
-  j["wheel_lift"] = r.wheel_lift;
-  j["wheel_lift_time"] = r.wheel_lift ? num(r.wheel_lift_time) : nlohmann::ordered_json(nullptr);
+  const SafetyEnvelope& e = r.envelope;
+  j["max_abs_y"] = num(e.max_abs_y);
+  j["flange_contact_fraction"] = num(e.flange_contact_fraction);
+  j["max_YQ"] = num(e.max_YQ);
+  j["max_SumY"] = num(e.max_SumY);
+  j["wheel_lift"] = e.wheel_lift;
+  j["wheel_lift_time"] = e.wheel_lift ? num(e.wheel_lift_time) : nlohmann::ordered_json(nullptr);
   if (s.parameters.vertical.model == VerticalModel::Track) {  // docs/model.md §17
-    j["max_unloading"] = num(r.max_unloading);
-    j["contact_loss_time"] = num(r.contact_loss_time);
-    j["max_wheel_load"] = num(r.max_wheel_load);
+    j["max_unloading"] = num(e.max_unloading);
+    j["contact_loss_time"] = num(e.contact_loss_time);
+    j["max_wheel_load"] = num(e.max_wheel_load);
   }
   j["derailed"] = r.derailed;
   j["derail_limit"] = s.derail_limit;
@@ -59,9 +60,7 @@ namespace wheelset::io {
 namespace {
 
 RunStatus run_status(const std::string& text) {
-  for (RunStatus s : {RunStatus::Completed, RunStatus::Derailed, RunStatus::BlowUp, RunStatus::StepUnderflow,
-                      RunStatus::Interrupted})
-    if (text == to_string(s)) return s;
+  if (const std::optional<RunStatus> s = parse<RunStatus>(text)) return *s;
   throw std::runtime_error("unknown status '" + text + "'");
 }
 
@@ -87,16 +86,16 @@ void read_scenario(const nlohmann::json& j, Scenario& s) {
 void read_results(const nlohmann::json& j, RunSummary& r) {
   r.status = run_status(j.at("status").get<std::string>());
   r.status_time = number(j, "status_time");
-  r.max_abs_y = number(j, "max_abs_y");
-  r.flange_contact_fraction = number(j, "flange_contact_fraction");
-  r.max_YQ = number(j, "max_YQ");
-  r.max_SumY = number(j, "max_SumY");
-  r.wheel_lift = j.at("wheel_lift").get<bool>();
-  r.wheel_lift_time = r.wheel_lift ? number(j, "wheel_lift_time") : -1.0;
+  r.envelope.max_abs_y = number(j, "max_abs_y");
+  r.envelope.flange_contact_fraction = number(j, "flange_contact_fraction");
+  r.envelope.max_YQ = number(j, "max_YQ");
+  r.envelope.max_SumY = number(j, "max_SumY");
+  r.envelope.wheel_lift = j.at("wheel_lift").get<bool>();
+  r.envelope.wheel_lift_time = r.envelope.wheel_lift ? number(j, "wheel_lift_time") : -1.0;
   if (j.contains("max_unloading")) {
-    r.max_unloading = number(j, "max_unloading");
-    r.contact_loss_time = number(j, "contact_loss_time");
-    r.max_wheel_load = number(j, "max_wheel_load");
+    r.envelope.max_unloading = number(j, "max_unloading");
+    r.envelope.contact_loss_time = number(j, "contact_loss_time");
+    r.envelope.max_wheel_load = number(j, "max_wheel_load");
   }
   r.derailed = j.at("derailed").get<bool>();
   r.t_end = number(j, "t_end");

@@ -38,7 +38,7 @@ struct StepMonitor {
       status = SimulationStatus::Derailed;
       return false;
     }
-    if (!envelope.envelope().wheel_lift) envelope.add_normal_loads(t, normal_loads(m, t));
+    if (!envelope.wheel_lift()) envelope.add_normal_loads(t, normal_loads(m, t));
     return true;
   }
 };
@@ -108,8 +108,8 @@ SimulationStatus run_pieces(const Model& model, const IntegratorSettings& in, co
       Wbar[RIGHT][k] += z[W_R];
     }
   }
-  st.max_abs_y = mon.envelope.envelope().max_abs_y;
-  st.wheel_lift = mon.envelope.envelope().wheel_lift;
+  st.max_abs_y = mon.envelope.max_abs_y();
+  st.wheel_lift = mon.envelope.wheel_lift();
   if (status != SimulationStatus::Ok) return status;
   const double inv = 1.0 / rq.n_rev;
   for (int j = 0; j < 2; ++j)

@@ -38,9 +38,10 @@ void expect_same_result(const AttractorResult& a, const AttractorResult& b, cons
   EXPECT_EQ(a.derailed, b.derailed) << what;
   EXPECT_EQ(a.blow_up, b.blow_up) << what;
   EXPECT_EQ(a.hunting, b.hunting) << what;
-  EXPECT_EQ(a.wheel_lift, b.wheel_lift) << what;
-  for (auto [x, y] : {std::pair{a.max_abs_y, b.max_abs_y}, {a.flange_fraction, b.flange_fraction},
-                      {a.max_YQ, b.max_YQ}, {a.max_SumY, b.max_SumY}, {a.spread_early, b.spread_early},
+  EXPECT_EQ(a.envelope.wheel_lift, b.envelope.wheel_lift) << what;
+  const SafetyEnvelope &e = a.envelope, &f = b.envelope;
+  for (auto [x, y] : {std::pair{e.max_abs_y, f.max_abs_y}, {e.flange_contact_fraction, f.flange_contact_fraction},
+                      {e.max_YQ, f.max_YQ}, {e.max_SumY, f.max_SumY}, {a.spread_early, b.spread_early},
                       {a.spread_late, b.spread_late}, {a.max_abs_y_early, b.max_abs_y_early},
                       {a.max_abs_y_late, b.max_abs_y_late}})
     EXPECT_EQ(bits(x), bits(y)) << what;
@@ -212,9 +213,9 @@ TEST(AttractorLanes, RunsEqualScalarRunsWithRefills) {
       const AttractorResult scalar = run_attractor(*s.jobs[i].model, s.jobs[i].x0, o);
       expect_same_result(lane[i], scalar, "job " + std::to_string(i));
       derailed = derailed || scalar.derailed;
-      flange = flange || (!scalar.derailed && scalar.flange_fraction > 0.0);
+      flange = flange || (!scalar.derailed && scalar.envelope.flange_contact_fraction > 0.0);
       full_length = full_length || scalar.t_end == o.settle + o.window;
-      lift = lift || (scalar.wheel_lift && WheelsetSystem(*s.jobs[i].model).next_breakpoint(0.0) < o.settle);
+      lift = lift || (scalar.envelope.wheel_lift && WheelsetSystem(*s.jobs[i].model).next_breakpoint(0.0) < o.settle);
     }
   }
   // the cases the test is meant to cover did occur

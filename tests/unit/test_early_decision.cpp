@@ -192,11 +192,11 @@ TEST(EarlyDecision, HuntingRunsStopEarlyWithTheWholeWindowsClassAndFlags) {
     EXPECT_TRUE(whole.hunting);
     EXPECT_TRUE(early.hunting);
     EXPECT_FALSE(early.derailed);
-    EXPECT_EQ(early.max_YQ > yq_limit, whole.max_YQ > yq_limit);
-    EXPECT_EQ(early.max_SumY > sumy_limit(p), whole.max_SumY > sumy_limit(p));
-    EXPECT_EQ(early.wheel_lift, whole.wheel_lift);
-    EXPECT_GT(early.flange_fraction, 0.0);
-    EXPECT_NEAR(early.max_abs_y, whole.max_abs_y, o.early_rules.hunting_envelope_tol * whole.max_abs_y);
+    EXPECT_EQ(early.envelope.max_YQ > yq_limit, whole.envelope.max_YQ > yq_limit);
+    EXPECT_EQ(early.envelope.max_SumY > sumy_limit(p), whole.envelope.max_SumY > sumy_limit(p));
+    EXPECT_EQ(early.envelope.wheel_lift, whole.envelope.wheel_lift);
+    EXPECT_GT(early.envelope.flange_contact_fraction, 0.0);
+    EXPECT_NEAR(early.envelope.max_abs_y, whole.envelope.max_abs_y, o.early_rules.hunting_envelope_tol * whole.envelope.max_abs_y);
   }
 }
 
@@ -219,11 +219,11 @@ TEST(EarlyDecision, DecayingRunStopsEarlyWithTheWholeWindowsMaxima) {
   EXPECT_LT(early.t_end, 0.85 * (o.settle + o.window));
   EXPECT_FALSE(whole.hunting);
   EXPECT_FALSE(early.hunting);
-  EXPECT_EQ(early.max_abs_y, whole.max_abs_y);
-  EXPECT_EQ(early.max_YQ, whole.max_YQ);
-  EXPECT_EQ(early.max_SumY, whole.max_SumY);
-  EXPECT_EQ(early.wheel_lift, whole.wheel_lift);
-  EXPECT_EQ(early.flange_fraction > 0.0, whole.flange_fraction > 0.0);
+  EXPECT_EQ(early.envelope.max_abs_y, whole.envelope.max_abs_y);
+  EXPECT_EQ(early.envelope.max_YQ, whole.envelope.max_YQ);
+  EXPECT_EQ(early.envelope.max_SumY, whole.envelope.max_SumY);
+  EXPECT_EQ(early.envelope.wheel_lift, whole.envelope.wheel_lift);
+  EXPECT_EQ(early.envelope.flange_contact_fraction > 0.0, whole.envelope.flange_contact_fraction > 0.0);
 }
 
 // examples/stability_gpe_map.toml with the CLI's point runs (settle 3 s, window 2 s): 20-240
@@ -254,10 +254,10 @@ TEST(EarlyDecision, MapClassesAndFlagsAreUnchanged) {
     EXPECT_EQ(a.flag_YQ, b.flag_YQ);
     EXPECT_EQ(a.flag_SumY, b.flag_SumY);
     EXPECT_EQ(a.flag_lift, b.flag_lift);
-    EXPECT_EQ(a.h_hunting, b.h_hunting);
+    EXPECT_EQ(a.hunting_from_hunting_state, b.hunting_from_hunting_state);
     EXPECT_EQ(a.admissible, b.admissible);
-    EXPECT_EQ(a.flange_fraction > 0.0, b.flange_fraction > 0.0);
-    EXPECT_EQ(a.h_flange_fraction > 0.0, b.h_flange_fraction > 0.0);
+    EXPECT_EQ(a.from_rest.flange_contact_fraction > 0.0, b.from_rest.flange_contact_fraction > 0.0);
+    EXPECT_EQ(a.from_hunting_state.flange_contact_fraction > 0.0, b.from_hunting_state.flange_contact_fraction > 0.0);
     if (a.map_class != MapClass::stable) continue;
     ++stable;
     // a decided run reports the maxima of one period of its periodic response: the whole
@@ -265,8 +265,8 @@ TEST(EarlyDecision, MapClassesAndFlagsAreUnchanged) {
     // decayed_step per period, so at most decayed_step per period of the whole run
     const EarlyDecisionRules rules;
     const double periods = (o.attractor.settle + o.attractor.window) / rotation_period(make_model(Parameters{}, a.speed));
-    EXPECT_NEAR(b.max_abs_y, a.max_abs_y, periods * rules.decayed_step);
-    EXPECT_NEAR(b.h_max_abs_y, a.h_max_abs_y, periods * rules.decayed_step);
+    EXPECT_NEAR(b.from_rest.max_abs_y, a.from_rest.max_abs_y, periods * rules.decayed_step);
+    EXPECT_NEAR(b.from_hunting_state.max_abs_y, a.from_hunting_state.max_abs_y, periods * rules.decayed_step);
   }
   EXPECT_GT(stable, 10u);  // the subset has decided points to compare
 }

@@ -148,7 +148,7 @@ TEST(EquationsOfMotion, KinematicHuntingWavelengthIsKlingels) {
   });
   ASSERT_EQ(r.status, RunStatus::Completed);
   ASSERT_GE(up.size(), 3u);
-  ASSERT_LT(r.max_abs_y, s.parameters.delta);  // stayed clear of the flange (linear regime)
+  ASSERT_LT(r.envelope.max_abs_y, s.parameters.delta);  // stayed clear of the flange (linear regime)
   const double period = (up.back() - up.front()) / double(up.size() - 1);
   const double wavelength = s.speed * period;
   const Parameters& p = s.parameters;

@@ -170,7 +170,7 @@ TEST(MapRefinement, SmallMapAgreesWithTheFullMap) {
         continue;
       }
       ++inferred;
-      EXPECT_TRUE(std::isnan(a.max_abs_y) && std::isnan(a.h_max_SumY));
+      EXPECT_TRUE(std::isnan(a.from_rest.max_abs_y) && std::isnan(a.from_hunting_state.max_SumY));
       bool neighbours_agree = true;
       for (std::size_t k = i == 0 ? 0 : i - 1; k <= std::min<std::size_t>(i + 1, 8); ++k)
         for (std::size_t l = j == 0 ? 0 : j - 1; l <= std::min<std::size_t>(j + 1, 8); ++l)
@@ -199,7 +199,7 @@ TEST(MapRefinement, SmallMapAgreesWithTheFullMap) {
   for (std::size_t i = 0; i < back.size(); ++i) {
     EXPECT_EQ(back[i].inferred, refined[i].inferred);
     EXPECT_EQ(back[i].map_class, refined[i].map_class);
-    EXPECT_EQ(std::isnan(back[i].max_YQ), refined[i].inferred);
+    EXPECT_EQ(std::isnan(back[i].from_rest.max_YQ), refined[i].inferred);
   }
 }
 

@@ -157,24 +157,28 @@ TEST(ResultRoundTrip, MapAndGpeLimit) {
   for (std::size_t k = 0; k < map.size(); ++k) {
     MapPoint& q = map[k];
     q.speed = value(k), q.gpe = value(k + 1), q.beta = value(k + 2), q.map_class = k % 2 ? MapClass::hunting : MapClass::stable;
-    q.max_abs_y = value(k + 3), q.flange_fraction = value(k + 4), q.max_YQ = value(k + 5), q.max_SumY = value(k + 6);
-    q.h_max_abs_y = value(k + 7), q.h_flange_fraction = value(k + 8), q.h_max_YQ = value(k + 9);
-    q.h_max_SumY = value(k + 10);
-    q.lift = k & 1, q.flag_YQ = k & 2, q.flag_SumY = k & 4, q.flag_lift = k & 8, q.h_lift = k % 3 == 0;
-    q.h_hunting = k % 5 == 0, q.admissible = k % 7 == 0;
+    SafetyEnvelope &r = q.from_rest, &h = q.from_hunting_state;
+    r.max_abs_y = value(k + 3), r.flange_contact_fraction = value(k + 4), r.max_YQ = value(k + 5), r.max_SumY = value(k + 6);
+    h.max_abs_y = value(k + 7), h.flange_contact_fraction = value(k + 8), h.max_YQ = value(k + 9);
+    h.max_SumY = value(k + 10);
+    r.wheel_lift = k & 1, q.flag_YQ = k & 2, q.flag_SumY = k & 4, q.flag_lift = k & 8, h.wheel_lift = k % 3 == 0;
+    q.hunting_from_hunting_state = k % 5 == 0, q.admissible = k % 7 == 0;
   }
   write_map_csv(file("map.csv"), map);
   const std::vector<MapPoint> back = read_map_csv(file("map.csv"));
   ASSERT_EQ(back.size(), map.size());
   for (std::size_t k = 0; k < map.size(); ++k) {
     const MapPoint &a = map[k], &b = back[k];
-    for (auto f : {&MapPoint::speed, &MapPoint::gpe, &MapPoint::beta, &MapPoint::max_abs_y, &MapPoint::flange_fraction,
-                   &MapPoint::max_YQ, &MapPoint::max_SumY, &MapPoint::h_max_abs_y, &MapPoint::h_flange_fraction,
-                   &MapPoint::h_max_YQ, &MapPoint::h_max_SumY})
-      EXPECT_TRUE(same(a.*f, b.*f));
+    for (auto f : {&MapPoint::speed, &MapPoint::gpe, &MapPoint::beta}) EXPECT_TRUE(same(a.*f, b.*f));
+    for (auto run : {&MapPoint::from_rest, &MapPoint::from_hunting_state}) {
+      for (auto f : {&SafetyEnvelope::max_abs_y, &SafetyEnvelope::flange_contact_fraction, &SafetyEnvelope::max_YQ,
+                     &SafetyEnvelope::max_SumY})
+        EXPECT_TRUE(same(a.*run.*f, b.*run.*f));
+      EXPECT_EQ((a.*run).wheel_lift, (b.*run).wheel_lift);
+    }
     EXPECT_EQ(a.map_class, b.map_class);
-    for (auto f : {&MapPoint::lift, &MapPoint::flag_YQ, &MapPoint::flag_SumY, &MapPoint::flag_lift, &MapPoint::h_lift,
-                   &MapPoint::h_hunting, &MapPoint::admissible})
+    for (auto f : {&MapPoint::flag_YQ, &MapPoint::flag_SumY, &MapPoint::flag_lift, &MapPoint::hunting_from_hunting_state,
+                   &MapPoint::admissible})
       EXPECT_EQ(a.*f, b.*f);
   }
   std::vector<GpeLimit> lim;
@@ -229,8 +233,9 @@ TEST(ResultRoundTrip, BifurcationAndSweepSections) {
     SweepPoint& sp = sweep[k];
     sp.speed = value(k), sp.down = k >= 3;
     AttractorResult& a = sp.attractor;
-    a.max_abs_y = value(k + 1), a.flange_fraction = value(k + 2), a.max_YQ = value(k + 3), a.max_SumY = value(k + 4);
-    a.hunting = k % 2, a.wheel_lift = k % 3 == 0, a.derailed = k == 5;
+    SafetyEnvelope& e = a.envelope;
+    e.max_abs_y = value(k + 1), e.flange_contact_fraction = value(k + 2), e.max_YQ = value(k + 3), e.max_SumY = value(k + 4);
+    a.hunting = k % 2, e.wheel_lift = k % 3 == 0, a.derailed = k == 5;
     for (std::size_t i = 0; i < k; ++i) a.plane.push_back({value(k + i), state(k + i)});
     a.strobe.push_back({value(k + 7), state(k)});
   }
@@ -247,12 +252,12 @@ TEST(ResultRoundTrip, BifurcationAndSweepSections) {
       const AttractorResult& a = sp.attractor;
       EXPECT_EQ(rows[k].down, sp.down);
       EXPECT_TRUE(same(rows[k].speed, sp.speed));
-      EXPECT_TRUE(same(rows[k].max_abs_y, a.max_abs_y));
-      EXPECT_TRUE(same(rows[k].flange_fraction, a.flange_fraction));
-      EXPECT_TRUE(same(rows[k].max_YQ, a.max_YQ));
-      EXPECT_TRUE(same(rows[k].max_SumY, a.max_SumY));
+      EXPECT_TRUE(same(rows[k].envelope.max_abs_y, a.envelope.max_abs_y));
+      EXPECT_TRUE(same(rows[k].envelope.flange_contact_fraction, a.envelope.flange_contact_fraction));
+      EXPECT_TRUE(same(rows[k].envelope.max_YQ, a.envelope.max_YQ));
+      EXPECT_TRUE(same(rows[k].envelope.max_SumY, a.envelope.max_SumY));
       EXPECT_EQ(rows[k].hunting, a.hunting);
-      EXPECT_EQ(rows[k].lift, a.wheel_lift);
+      EXPECT_EQ(rows[k].envelope.wheel_lift, a.envelope.wheel_lift);
       EXPECT_EQ(rows[k].derailed, a.derailed);
       EXPECT_EQ(rows[k].section_points, static_cast<long long>(sp.section(forced).size()));
       for (const SectionPoint& q : sp.section(forced)) {
@@ -449,8 +454,9 @@ TEST(ResultRoundTrip, RunSummaryJson) {
   s.integrator.method = Method::RK4, s.integrator.dt = 0.1, s.integrator.adaptive = false;
   RunSummary r;
   r.status = RunStatus::BlowUp;
-  r.t_end = 0.1, r.status_time = nan_, r.max_abs_y = inf_, r.flange_contact_fraction = -0.0, r.max_YQ = denormal;
-  r.max_SumY = 1e308, r.wheel_lift = true, r.wheel_lift_time = 1.0 / 3.0, r.derailed = true;
+  SafetyEnvelope& e = r.envelope;
+  r.t_end = 0.1, r.status_time = nan_, e.max_abs_y = inf_, e.flange_contact_fraction = -0.0, e.max_YQ = denormal;
+  e.max_SumY = 1e308, e.wheel_lift = true, e.wheel_lift_time = 1.0 / 3.0, r.derailed = true;
   r.steps = 7, r.rejected_steps = 1, r.flange_events = 2, r.rhs_evaluations = 99, r.samples = 3, r.wall_time_s = 0.5;
   r.final_state = without_infinity(state(5));
   const std::string path = file("run_summary.json");
@@ -472,11 +478,13 @@ TEST(ResultRoundTrip, RunSummaryJson) {
   EXPECT_EQ(f.scenario.integrator.locate_events, s.integrator.locate_events);
   const RunSummary& b = f.summary;
   EXPECT_EQ(b.status, r.status);
-  for (auto fld : {&RunSummary::t_end, &RunSummary::status_time, &RunSummary::flange_contact_fraction,
-                   &RunSummary::max_YQ, &RunSummary::max_SumY, &RunSummary::wheel_lift_time, &RunSummary::wall_time_s})
+  for (auto fld : {&RunSummary::t_end, &RunSummary::status_time, &RunSummary::wall_time_s})
     EXPECT_TRUE(same(b.*fld, r.*fld));
-  EXPECT_TRUE(std::isnan(b.max_abs_y));  // JSON has no infinity: written as null, read as NaN
-  EXPECT_EQ(b.wheel_lift, r.wheel_lift);
+  for (auto fld : {&SafetyEnvelope::flange_contact_fraction, &SafetyEnvelope::max_YQ, &SafetyEnvelope::max_SumY,
+                   &SafetyEnvelope::wheel_lift_time})
+    EXPECT_TRUE(same(b.envelope.*fld, r.envelope.*fld));
+  EXPECT_TRUE(std::isnan(b.envelope.max_abs_y));  // JSON has no infinity: written as null, read as NaN
+  EXPECT_EQ(b.envelope.wheel_lift, r.envelope.wheel_lift);
   EXPECT_EQ(b.derailed, r.derailed);
   for (auto fld : {&RunSummary::steps, &RunSummary::rejected_steps, &RunSummary::flange_events,
                    &RunSummary::rhs_evaluations, &RunSummary::samples})

@@ -31,11 +31,11 @@ TEST(SafetyEnvelope, HandComputedSequence) {
     acc.add_step_end(t[i - 1], t[i], y[i]);
     acc.add_outputs(t[i], o[i]);
   }
-  const SafetyEnvelope& e = acc.envelope();
+  const SafetyEnvelope e = acc.envelope(0.4);
   EXPECT_EQ(e.max_abs_y, 2.0e-3);
   // contact indicator at the ends: 0, 0, 1, 1, 0 -> trapezoids 0, 0.05, 0.1, 0.05
-  EXPECT_NEAR(e.flange_time, 0.2, 1e-15);
-  EXPECT_NEAR(e.flange_fraction(0.4), 0.5, 1e-15);
+  EXPECT_NEAR(acc.flange_time(), 0.2, 1e-15);
+  EXPECT_NEAR(e.flange_contact_fraction, 0.5, 1e-15);
   EXPECT_EQ(e.max_YQ, 0.6);
   EXPECT_EQ(e.max_SumY, 4e3);
   EXPECT_TRUE(e.wheel_lift);
@@ -49,10 +49,10 @@ TEST(SafetyEnvelope, StepsOnOneBranchAndDisplacements) {
   acc.add_step_on_branch(0.5, 1.0, 1.1e-3);    // in contact
   acc.add_displacement(-3e-3);
   acc.add_displacement(2e-3);
-  const SafetyEnvelope& e = acc.envelope();
-  EXPECT_EQ(e.flange_time, 0.75);
-  EXPECT_EQ(e.flange_fraction(1.0), 0.75);
-  EXPECT_EQ(e.flange_fraction(0.0), 0.0);
+  const SafetyEnvelope e = acc.envelope(1.0);
+  EXPECT_EQ(acc.flange_time(), 0.75);
+  EXPECT_EQ(e.flange_contact_fraction, 0.75);
+  EXPECT_EQ(acc.envelope(0.0).flange_contact_fraction, 0.0);
   EXPECT_EQ(e.max_abs_y, 3e-3);
   EXPECT_FALSE(e.wheel_lift);
   EXPECT_EQ(e.wheel_lift_time, -1.0);
@@ -64,11 +64,11 @@ TEST(SafetyEnvelope, ContinuesAnEnvelopeAndLiftsFromNormalLoads) {
   SafetyEnvelopeAccumulator acc(1e-3, start);
   acc.add_displacement(1e-3);
   acc.add_normal_loads(0.5, {1.0, 2.0});
-  EXPECT_FALSE(acc.envelope().wheel_lift);
+  EXPECT_FALSE(acc.wheel_lift());
   acc.add_normal_loads(0.75, {1.0, 0.0});  // N = 0 counts as lifted
-  EXPECT_EQ(acc.envelope().max_abs_y, 5e-3);
-  EXPECT_TRUE(acc.envelope().wheel_lift);
-  EXPECT_EQ(acc.envelope().wheel_lift_time, 0.75);
+  EXPECT_EQ(acc.max_abs_y(), 5e-3);
+  EXPECT_TRUE(acc.wheel_lift());
+  EXPECT_EQ(acc.envelope(1.0).wheel_lift_time, 0.75);
 }
 
 TEST(SafetyEnvelope, NormalLoadsMatchTheForces) {

@@ -77,11 +77,11 @@ TEST(StabilityMapLift, LiftPointClassedAsAtATightTolerance) {
   const MapPoint b = classify_point(Parameters{}, 220.0, 1e-3, tight);
   ASSERT_TRUE(a.flag_lift);
   auto class_and_flags = [](const MapPoint& q) {
-    return std::make_tuple(q.map_class, q.lift, q.h_lift, q.h_hunting, q.flag_YQ, q.flag_SumY, q.flag_lift, q.admissible);
+    return std::make_tuple(q.map_class, q.from_rest.wheel_lift, q.from_hunting_state.wheel_lift, q.hunting_from_hunting_state, q.flag_YQ, q.flag_SumY, q.flag_lift, q.admissible);
   };
   EXPECT_EQ(class_and_flags(a), class_and_flags(b));
-  EXPECT_NEAR(a.max_abs_y, b.max_abs_y, 1e-4 * b.max_abs_y);
-  EXPECT_NEAR(a.h_max_abs_y, b.h_max_abs_y, 1e-4 * b.h_max_abs_y);
+  EXPECT_NEAR(a.from_rest.max_abs_y, b.from_rest.max_abs_y, 1e-4 * b.from_rest.max_abs_y);
+  EXPECT_NEAR(a.from_hunting_state.max_abs_y, b.from_hunting_state.max_abs_y, 1e-4 * b.from_hunting_state.max_abs_y);
 }
 
 }  // namespace

@@ -85,8 +85,8 @@ TEST(StabilityContinuation, CycleAmplitudeMatchesTimeIntegration) {
   o.window = 1.0;
   const AttractorResult a = run_attractor(make_model(Parameters{}, pick->speed), hunting_state(Parameters{}, 3e-3), o);
   std::printf("  v = %.3f m/s: continuation amplitude %.5g m, simulation %.5g m\n", pick->speed, pick->amplitude,
-              a.max_abs_y);
-  EXPECT_NEAR(a.max_abs_y, pick->amplitude, 0.01 * pick->amplitude);
+              a.envelope.max_abs_y);
+  EXPECT_NEAR(a.envelope.max_abs_y, pick->amplitude, 0.01 * pick->amplitude);
   EXPECT_TRUE(a.hunting);
 }
 

@@ -24,12 +24,15 @@ std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
 void expect_same_point(const MapPoint& a, const MapPoint& b, const std::string& what) {
   EXPECT_EQ(a.map_class, b.map_class) << what;
-  for (auto [x, y] : {std::pair{a.speed, b.speed}, {a.gpe, b.gpe}, {a.beta, b.beta}, {a.max_abs_y, b.max_abs_y},
-                      {a.flange_fraction, b.flange_fraction}, {a.max_YQ, b.max_YQ}, {a.max_SumY, b.max_SumY},
-                      {a.h_max_abs_y, b.h_max_abs_y}, {a.h_flange_fraction, b.h_flange_fraction},
-                      {a.h_max_YQ, b.h_max_YQ}, {a.h_max_SumY, b.h_max_SumY}, {a.max_unloading, b.max_unloading}})
+  for (auto [x, y] : {std::pair{a.speed, b.speed}, {a.gpe, b.gpe}, {a.beta, b.beta}, {a.max_unloading, b.max_unloading}})
     EXPECT_EQ(bits(x), bits(y)) << what;
-  for (auto [x, y] : {std::pair{a.lift, b.lift}, {a.h_lift, b.h_lift}, {a.h_hunting, b.h_hunting},
+  for (auto [e, f] : {std::pair{&a.from_rest, &b.from_rest}, {&a.from_hunting_state, &b.from_hunting_state}}) {
+    for (auto [x, y] : {std::pair{e->max_abs_y, f->max_abs_y}, {e->flange_contact_fraction, f->flange_contact_fraction},
+                        {e->max_YQ, f->max_YQ}, {e->max_SumY, f->max_SumY}})
+      EXPECT_EQ(bits(x), bits(y)) << what;
+    EXPECT_EQ(e->wheel_lift, f->wheel_lift) << what;
+  }
+  for (auto [x, y] : {std::pair{a.hunting_from_hunting_state, b.hunting_from_hunting_state},
                       {a.flag_YQ, b.flag_YQ}, {a.flag_SumY, b.flag_SumY}, {a.flag_lift, b.flag_lift},
                       {a.has_unloading, b.has_unloading}, {a.flag_unloading, b.flag_unloading},
                       {a.admissible, b.admissible}})

@@ -38,9 +38,9 @@ MapPoint synthetic_point(std::size_t i) {
   q.gpe = 1e-3 * std::sqrt(static_cast<double>(i));
   q.beta = i % 2 ? -0.0 : std::numbers::pi / 7.0;
   q.map_class = i % 3 ? MapClass::stable : MapClass::hunting;
-  q.max_abs_y = std::numeric_limits<double>::denorm_min() * static_cast<double>(i + 1);
-  q.max_SumY = 1e300 / static_cast<double>(i + 1);
-  q.h_max_YQ = std::nextafter(0.8, 1.0);
+  q.from_rest.max_abs_y = std::numeric_limits<double>::denorm_min() * static_cast<double>(i + 1);
+  q.from_rest.max_SumY = 1e300 / static_cast<double>(i + 1);
+  q.from_hunting_state.max_YQ = std::nextafter(0.8, 1.0);
   q.flag_YQ = i % 2 == 0;
   q.admissible = i % 5 == 0;
   return q;
@@ -49,8 +49,8 @@ MapPoint synthetic_point(std::size_t i) {
 bool same_bits(const MapPoint& a, const MapPoint& b) {
   auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
   return bits(a.speed) == bits(b.speed) && bits(a.gpe) == bits(b.gpe) && bits(a.beta) == bits(b.beta) &&
-         a.map_class == b.map_class && bits(a.max_abs_y) == bits(b.max_abs_y) && bits(a.max_SumY) == bits(b.max_SumY) &&
-         bits(a.h_max_YQ) == bits(b.h_max_YQ) && a.flag_YQ == b.flag_YQ && a.admissible == b.admissible;
+         a.map_class == b.map_class && bits(a.from_rest.max_abs_y) == bits(b.from_rest.max_abs_y) && bits(a.from_rest.max_SumY) == bits(b.from_rest.max_SumY) &&
+         bits(a.from_hunting_state.max_YQ) == bits(b.from_hunting_state.max_YQ) && a.flag_YQ == b.flag_YQ && a.admissible == b.admissible;
 }
 
 const io::SweepIdentity identity{"map", 0x1234abcdULL};

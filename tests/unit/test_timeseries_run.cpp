@@ -73,7 +73,7 @@ TEST(TimeseriesRun, AtRestAcrossTheWritersRing) {
 TEST(TimeseriesRun, PaperCaseTrackModelAndFixedStepFlangeContact) {
   expect_same_as_simulate(example("paper_v25_e02_beta45.toml", "\n"), "paper");
   expect_same_as_simulate(example("vertical_track_resonance.toml", ""), "track");
-  EXPECT_GT(expect_same_as_simulate(example("flange_contact_rk4.toml", ""), "rk4").flange_contact_fraction, 0.0);
+  EXPECT_GT(expect_same_as_simulate(example("flange_contact_rk4.toml", ""), "rk4").envelope.flange_contact_fraction, 0.0);
 }
 
 TEST(TimeseriesRun, BlowUpAndDerailment) {

@@ -112,7 +112,7 @@ TEST(TrackMap, UnloadingCriterionBindsAboveTheLimit) {
     if (t >= o.attractor.settle) window_unloading = std::max({window_unloading, -out.dQ[0], -out.dQ[1]});
   });
   std::printf("e %.4g mm: map max unloading %.6g (lift %d), run's window %.6g, whole run %.6g\n", e * 1e3,
-              q.max_unloading, int(q.flag_lift), window_unloading, run.max_unloading);
+              q.max_unloading, int(q.flag_lift), window_unloading, run.envelope.max_unloading);
   EXPECT_EQ(q.map_class, MapClass::stable);
   EXPECT_FALSE(q.flag_lift);
   EXPECT_TRUE(q.flag_unloading);
@@ -123,7 +123,7 @@ TEST(TrackMap, UnloadingCriterionBindsAboveTheLimit) {
   // <~ 1e-3 for steps h <~ 0.5 ms at Omega = 200 1/s; the whole run's peak, with the start
   // transient, is at least as large
   EXPECT_NEAR(q.max_unloading, window_unloading, 1e-3 * window_unloading);
-  EXPECT_GE(run.max_unloading, window_unloading);
+  EXPECT_GE(run.envelope.max_unloading, window_unloading);
   EXPECT_GT(window_unloading, unloading_limit);
   // the same GPE on the rigid model unloads by F_c / N0 and is decided by the paper's criteria
   const MapPoint rigid = classify_point(Parameters{}, v, e, o);

@@ -11,6 +11,7 @@
 
 #include "wheelset/analysis/early_decision.hpp"
 #include "wheelset/analysis/poincare.hpp"
+#include "wheelset/analysis/safety_envelope.hpp"
 #include "wheelset/analysis/variational.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
@@ -64,12 +65,7 @@ struct AttractorResult {
   EarlyClass early = EarlyClass::undecided;
   double window_recorded = 0.0;    // length of the window the statistics cover [s]
   // over the observation window:
-  double max_abs_y = 0.0;          // [m]
-  double flange_fraction = 0.0;    // share of the window with |y| > delta [-]
-  double max_YQ = 0.0;             // max |Y/Q| over both wheels [-]
-  double max_SumY = 0.0;           // max |SumY| [N]
-  bool wheel_lift = false;
-  double max_unloading = 0.0;      // max wheel unloading -dQ/Q = (N0 - N)/N0 over both wheels [-]
+  SafetyEnvelope envelope;         // its flange-contact fraction is the share of the window
   double spread_early = 0.0, spread_late = 0.0;  // stroboscopic spread of y, window halves [m]
   double max_abs_y_early = 0.0, max_abs_y_late = 0.0;  // max |y| in the window halves [m]
   bool hunting = false;            // self-excited oscillation present (or growing)

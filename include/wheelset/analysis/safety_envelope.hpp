@@ -3,7 +3,8 @@
 // displacement, time in flange contact, largest derailment quotient Y/Q and track-shifting
 // force SumY, and the first wheel lift. One accumulator, fed from the model's outputs at
 // every accepted step, serves the time-domain run, the attractor classification of the
-// maps and the wear simulation.
+// maps and the wear simulation; the results of each (RunSummary, AttractorResult, MapPoint,
+// the rows of bifurcation.csv) carry the envelope it gives.
 
 #include <algorithm>
 #include <array>
@@ -14,23 +15,22 @@
 namespace wheelset {
 
 struct SafetyEnvelope {
-  double max_abs_y = 0.0;         // [m]
-  double flange_time = 0.0;       // time with |y| > delta [s]
-  double max_YQ = 0.0;            // max |Y/Q| over both wheels [-]
-  double max_SumY = 0.0;          // max |SumY| [N]
-  bool wheel_lift = false;        // a wheel's normal load reached 0
-  double wheel_lift_time = -1.0;  // first time a wheel lifted [s] (-1: never)
-  double max_unloading = 0.0;     // max wheel unloading (N0 - N)/N0 = -dQ/Q over both wheels [-]
-  double max_wheel_load = 0.0;    // peak wheel load max N [N]
-  double contact_loss_time = 0.0; // time with a wheel lifted (N <= 0) [s]
-
-  // Share of `duration` [s] spent in flange contact [-].
-  double flange_fraction(double duration) const noexcept { return duration > 0.0 ? flange_time / duration : 0.0; }
+  double max_abs_y = 0.0;                // [m]
+  double flange_contact_fraction = 0.0;  // share of the stretch with |y| > delta [-]
+  double max_YQ = 0.0;                   // max |Y/Q| over both wheels [-]
+  double max_SumY = 0.0;                 // max |SumY| [N]
+  bool wheel_lift = false;               // a wheel's normal load reached 0
+  double wheel_lift_time = -1.0;         // first time a wheel lifted [s] (-1: never)
+  double max_unloading = 0.0;            // max wheel unloading (N0 - N)/N0 = -dQ/Q over both wheels [-]
+  double max_wheel_load = 0.0;           // peak wheel load max N [N]
+  double contact_loss_time = 0.0;        // time with a wheel lifted (N <= 0) [s]
 };
 
 class SafetyEnvelopeAccumulator {
  public:
-  // delta: flange clearance [m]; `start` continues an envelope (a run split into calls).
+  // delta: flange clearance [m]; `start` continues the maxima, the wheel lift and the
+  // contact-loss time of an envelope (a run split into calls); the flange-contact time starts
+  // at zero (a fraction has no duration to continue).
   explicit SafetyEnvelopeAccumulator(double delta, const SafetyEnvelope& start = {}) noexcept
       : delta_(delta), e_(start) {}
 
@@ -44,14 +44,14 @@ class SafetyEnvelopeAccumulator {
     const double ay = std::abs(y1);
     e_.max_abs_y = std::max(e_.max_abs_y, ay);
     const bool contact = ay > delta_;
-    e_.flange_time += 0.5 * (t1 - t0) * (double(contact) + double(prev_contact_));
+    flange_time_ += 0.5 * (t1 - t0) * (double(contact) + double(prev_contact_));
     prev_contact_ = contact;
   }
 
   // Contact time of a step (t0, t1] [s] that lies on one flange branch (the event-locating
   // integrator splits steps at the switches), judged by y_mid [m] inside it.
   void add_step_on_branch(double t0, double t1, double y_mid) noexcept {
-    if (std::abs(y_mid) > delta_) e_.flange_time += t1 - t0;
+    if (std::abs(y_mid) > delta_) flange_time_ += t1 - t0;
   }
 
   // Derailment quotient, track-shifting force and wheel lift from the outputs at time t [s].
@@ -72,7 +72,15 @@ class SafetyEnvelopeAccumulator {
   // Wheel lift alone, from the normal loads N [N] at time t [s] (what needs no forces).
   void add_normal_loads(double t, const std::array<double, 2>& N) noexcept { add_lift(t, !(N[0] > 0.0) || !(N[1] > 0.0)); }
 
-  const SafetyEnvelope& envelope() const noexcept { return e_; }
+  // The envelope so far, its flange-contact fraction over `duration` [s] (0 for no duration).
+  SafetyEnvelope envelope(double duration) const noexcept {
+    SafetyEnvelope e = e_;
+    e.flange_contact_fraction = duration > 0.0 ? flange_time_ / duration : 0.0;
+    return e;
+  }
+  double flange_time() const noexcept { return flange_time_; }  // time with |y| > delta [s]
+  bool wheel_lift() const noexcept { return e_.wheel_lift; }
+  double max_abs_y() const noexcept { return e_.max_abs_y; }  // [m]
 
  private:
   void add_lift(double t, bool lifted) noexcept {
@@ -83,7 +91,8 @@ class SafetyEnvelopeAccumulator {
   }
 
   double delta_;
-  SafetyEnvelope e_;
+  SafetyEnvelope e_;  // its flange_contact_fraction is left 0: envelope() computes it
+  double flange_time_ = 0.0;  // time with |y| > delta [s]
   bool prev_contact_ = false;
   double t_outputs_ = -1.0;  // time of the last add_outputs [s] (-1: none yet)
   bool prev_lifted_ = false;

@@ -10,6 +10,7 @@
 
 #include "wheelset/integrate/system.hpp"
 #include "wheelset/analysis/run_spec.hpp"
+#include "wheelset/analysis/safety_envelope.hpp"
 #include "wheelset/model/enum_names.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
 #include "wheelset/model/track_system.hpp"
@@ -28,15 +29,7 @@ struct RunSummary {
   RunStatus status = RunStatus::Completed;
   double t_end = 0.0;              // time reached [s]
   double status_time = 0.0;        // time of derailment / blow-up / interruption [s]
-  double max_abs_y = 0.0;          // [m]
-  double flange_contact_fraction = 0.0;  // share of simulated time with |y| > delta [-]
-  double max_YQ = 0.0;             // max |Y/Q| over both wheels [-]
-  double max_SumY = 0.0;           // max |SumY| [N]
-  bool wheel_lift = false;
-  double wheel_lift_time = -1.0;   // first time a wheel lifted [s] (-1: never)
-  double max_unloading = 0.0;      // max wheel unloading -dQ/Q = (N0 - N)/N0 over both wheels [-]
-  double max_wheel_load = 0.0;     // peak dynamic wheel load max N [N]
-  double contact_loss_time = 0.0;  // time with a wheel off the rail (N <= 0) [s]
+  SafetyEnvelope envelope;         // over the simulated time [0, t_end]
   bool derailed = false;
   long steps = 0, rejected_steps = 0, flange_events = 0, rhs_evaluations = 0;
   long samples = 0;                // rows handed to the sink

@@ -39,12 +39,9 @@ struct MapOptions {
 struct MapPoint {
   double speed = 0.0, gpe = 0.0, beta = 0.0;
   MapClass map_class = MapClass::not_computed;  // not_computed: the map was stopped first
-  // from rest
-  double max_abs_y = 0.0, flange_fraction = 0.0, max_YQ = 0.0, max_SumY = 0.0;
-  bool lift = false;
-  // from the hunting state
-  double h_max_abs_y = 0.0, h_flange_fraction = 0.0, h_max_YQ = 0.0, h_max_SumY = 0.0;
-  bool h_lift = false, h_hunting = false;
+  SafetyEnvelope from_rest;           // of the run from rest, over its observation window
+  SafetyEnvelope from_hunting_state;  // of the run from the hunting state
+  bool hunting_from_hunting_state = false;
   // safety flags over both runs
   bool flag_YQ = false, flag_SumY = false, flag_lift = false;
   // the wheel unloading criterion, with the track vertical model only (docs/model.md §21):

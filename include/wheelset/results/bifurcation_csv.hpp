@@ -15,13 +15,11 @@ namespace wheelset::io {
 struct SweepRow {
   bool down = false;               // from the sweep down (from a hunting state)
   double speed = 0.0;              // [m/s]
-  double max_abs_y = 0.0;          // [m]
-  double flange_fraction = 0.0;    // [-]
+  // max |y|, flange-contact fraction, max |Y/Q|, max |SumY| and wheel lift (the rest unset)
+  SafetyEnvelope envelope;
   bool hunting = false;
   long long section_points = 0;    // in poincare.csv at this speed and direction
-  double max_YQ = 0.0;             // [-]
-  double max_SumY = 0.0;           // [N]
-  bool lift = false, derailed = false;
+  bool derailed = false;
 };
 
 // forced: the sweep's system has a GPE (its section is stroboscopic, docs/model.md §10).
