@@ -126,8 +126,8 @@ int analyze_command(const AnalyzeOptions& o) {
       lo.duration = lyap_duration;
       lo.transient = 0.0;  // the run's final state is already on its attractor
       lr = lyapunov_exponents(m, x_final, lo, forced);
-      j["lyapunov"] = {{"ok", lr.ok}, {"spectrum", lr.spectrum}, {"largest", lr.largest}, {"motion", to_string(lr.motion)},
-                       {"duration", lo.duration}, {"zero_tol", lo.zero_tol}};
+      j["lyapunov"] = {{"ok", lr.ok}, {"spectrum", lr.spectrum}, {"largest", lr.largest},
+                       {"motion", to_string(lr.motion)}, {"duration", lo.duration}, {"zero_tol", lo.zero_tol}};
     }
     const fs::path od(out);
     io::write_psd_csv((od / "psd.csv").string(), psd);

@@ -169,7 +169,8 @@ int map_command(const MapCliOptions& o) {
                     map.size() - summary.points_inferred, summary.points_inferred);
       for (const GpeLimit& g : limits) {
         if (g.any)
-          std::printf("  v = %8.3f m/s: GPE limit %.4g mm (next %s)\n", g.speed, g.gpe_limit * 1e3, to_string(g.limited_by));
+          std::printf("  v = %8.3f m/s: GPE limit %.4g mm (next %s)\n", g.speed, g.gpe_limit * 1e3,
+                      to_string(g.limited_by));
         else
           std::printf("  v = %8.3f m/s: no admissible GPE (%s)\n", g.speed, to_string(g.limited_by));
       }

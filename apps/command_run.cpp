@@ -68,8 +68,8 @@ int run_command(const RunOptions& o) {
     std::printf("  status        %s at t = %g s\n", to_string(r.status), r.t_end);
     std::printf("  max |y|       %.4g mm (flange clearance %.4g mm), flange contact %.3g %% of the time\n",
                 r.envelope.max_abs_y * 1e3, p.delta * 1e3, 100.0 * r.envelope.flange_contact_fraction);
-    std::printf("  max |Y/Q|     %.4g    max |SumY| %.4g kN    wheel lift: %s\n", r.envelope.max_YQ, r.envelope.max_SumY * 1e-3,
-                r.envelope.wheel_lift ? "yes" : "no");
+    std::printf("  max |Y/Q|     %.4g    max |SumY| %.4g kN    wheel lift: %s\n", r.envelope.max_YQ,
+                r.envelope.max_SumY * 1e-3, r.envelope.wheel_lift ? "yes" : "no");
     std::printf("  integrator    %s, %ld steps (%ld rejected, %ld flange events), %.3g s wall\n",
                 to_string(s.integrator.method), r.steps, r.rejected_steps, r.flange_events, r.wall_time_s);
     std::printf("  wrote         %s (%ld rows), %s\n", csv_path.c_str(), r.samples, json_path.c_str());

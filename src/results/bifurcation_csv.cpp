@@ -15,7 +15,8 @@ void write_bifurcation_csv(const std::string& path, const std::vector<SweepPoint
   write_csv(path, columns, sweep, [forced](CsvRow& r, const SweepPoint& sp) {
     const AttractorResult& a = sp.attractor;
     const SafetyEnvelope& e = a.envelope;
-    r.text(sp.down ? "down" : "up").number(sp.speed).number(e.max_abs_y).number(e.flange_contact_fraction).flag(a.hunting);
+    r.text(sp.down ? "down" : "up").number(sp.speed).number(e.max_abs_y).number(e.flange_contact_fraction);
+    r.flag(a.hunting);
     r.integer(static_cast<long long>(sp.section(forced).size())).number(e.max_YQ).number(e.max_SumY);
     r.flag(e.wheel_lift).flag(a.derailed);
   });

@@ -13,10 +13,11 @@ namespace wheelset {
 // found no two cycles to compare.
 enum class HopfCriticality { not_computed, undetermined, subcritical, supercritical };
 
-inline constexpr EnumName<HopfCriticality> hopf_criticality_names[] = {{HopfCriticality::not_computed, "none"},
-                                                                       {HopfCriticality::undetermined, ""},
-                                                                       {HopfCriticality::subcritical, "subcritical"},
-                                                                       {HopfCriticality::supercritical, "supercritical"}};
+inline constexpr EnumName<HopfCriticality> hopf_criticality_names[] = {
+    {HopfCriticality::not_computed, "none"},
+    {HopfCriticality::undetermined, ""},
+    {HopfCriticality::subcritical, "subcritical"},
+    {HopfCriticality::supercritical, "supercritical"}};
 constexpr std::span<const EnumName<HopfCriticality>> enum_names(HopfCriticality) noexcept {
   return hopf_criticality_names;
 }

@@ -24,7 +24,9 @@ enum class GpeDistribution {
 };
 inline constexpr EnumName<GpeDistribution> gpe_distribution_names[] = {{GpeDistribution::uniform, "uniform"},
                                                                        {GpeDistribution::rayleigh, "rayleigh"}};
-constexpr std::span<const EnumName<GpeDistribution>> enum_names(GpeDistribution) noexcept { return gpe_distribution_names; }
+constexpr std::span<const EnumName<GpeDistribution>> enum_names(GpeDistribution) noexcept {
+  return gpe_distribution_names;
+}
 // throws std::invalid_argument "unknown distribution 'x' (uniform, rayleigh)"
 inline GpeDistribution parse_gpe_distribution(const std::string& text) {
   return parse_or_throw<GpeDistribution>(text, "distribution");

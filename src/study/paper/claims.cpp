@@ -49,7 +49,8 @@ void stability_claims(const StudyStages& s, std::vector<Claim>& out) {
                           return list;
                         }() +
                         "; the GPE limit falls from " + g(M.e_lim_25 * 1e3, 3) + " mm at " + g(paper_speed) + " m/s (" +
-                        (M.e_lim_25_by == LimitingCriterion::grid_end ? std::string("the end of the grid") : "limited by " + std::string(to_string(M.e_lim_25_by))) +
+                        (M.e_lim_25_by == LimitingCriterion::grid_end ? std::string("the end of the grid")
+                         : "limited by " + std::string(to_string(M.e_lim_25_by))) +
                         ") to " + g(M.e_lim_min * 1e3, 3) + " mm at " + g(M.e_lim_min_speed, 4) + " m/s, below v_cr",
                     "not comparable", "The paper gives no number for e_cr; the map shows where each class holds."});
 }
@@ -82,7 +83,8 @@ void shift_claims(const StudyStages& s, std::vector<Claim>& out) {
     // well as instability can occur below v_cr" (with GPE)
     const bool below_e0 = L.cont0.criticality == HopfCriticality::subcritical;
     const bool below_gpe = std::isfinite(B.v_lim6) && std::isfinite(B.v_cr6) && B.v_lim6 < B.v_cr6 - 0.5;
-    std::string model = "e = 0: the Hopf bifurcation is " + std::string(to_string(L.cont0.criticality)) + " (v_lim = " + g(L.v_lim0, 5) +
+    std::string model = "e = 0: the Hopf bifurcation is " + std::string(to_string(L.cont0.criticality)) +
+                        " (v_lim = " + g(L.v_lim0, 5) +
                         " m/s, v_cr = " + g(L.v_cr0, 5) + " m/s). ";
     if (std::isfinite(B.v_lim6))
       model += "e = " + g(fig6_gpe * 1e3, 2) + " mm: hunting persists down to v_lim(e) = " + g(B.v_lim6, 5) + " m/s, " +
@@ -146,7 +148,8 @@ std::string soft_suspension_value(const std::string& id, const LinearStage& L) {
     return "e = 0: v_cr = " + g(lin.v_cr, 4) + " m/s (Hopf, hunting " + g(lin.frequency_hz, 2) + " Hz), within the paper's range";
   if (id == "subcritical") {
     if (cont.branch.empty()) return "continuation failed: " + cont.message;
-    return "e = 0: the Hopf bifurcation is " + std::string(to_string(cont.criticality)) + " (v_lim = " + g(cont.v_lim, 5) + " m/s, v_cr = " +
+    return "e = 0: the Hopf bifurcation is " + std::string(to_string(cont.criticality)) + " (v_lim = " + g(cont.v_lim, 5) +
+           " m/s, v_cr = " +
            g(lin.v_cr, 5) + " m/s" +
            (cont.fold_found ? ", the branch folds back at " + g(cont.fold_amplitude * 1e3, 3) + " mm" : std::string()) + ")";
   }

@@ -32,7 +32,8 @@ json named_gpe_limits(const std::vector<GpeLimit>& limits) {
     if (limits.empty() || std::find(taken.begin(), taken.end(), best) != taken.end()) continue;
     taken.push_back(best);
     const GpeLimit& l = limits[best];
-    out.push_back({{"speed", l.speed}, {"gpe_limit", l.any ? l.gpe_limit : 0.0}, {"limited_by", to_string(l.limited_by)}});
+    out.push_back(
+        {{"speed", l.speed}, {"gpe_limit", l.any ? l.gpe_limit : 0.0}, {"limited_by", to_string(l.limited_by)}});
   }
   return out;
 }

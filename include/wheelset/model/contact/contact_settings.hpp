@@ -49,7 +49,8 @@ constexpr PolachParameters polach_parameters(PolachSet p) noexcept {
 // hertz: a, b = a0, b0 (N/N0)^(1/3) with a0, b0 those of Parameters (docs/model.md §14).
 enum class PatchModel { fixed, hertz };
 
-inline constexpr EnumName<PatchModel> patch_model_names[] = {{PatchModel::fixed, "fixed"}, {PatchModel::hertz, "hertz"}};
+inline constexpr EnumName<PatchModel> patch_model_names[] = {{PatchModel::fixed, "fixed"},
+                                                             {PatchModel::hertz, "hertz"}};
 constexpr std::span<const EnumName<PatchModel>> enum_names(PatchModel) noexcept { return patch_model_names; }
 
 constexpr bool parse_patch_model(std::string_view name, PatchModel& out) noexcept { return parse(name, out); }
