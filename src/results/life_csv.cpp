@@ -12,16 +12,6 @@ namespace {
 const std::vector<std::string> life_columns = {"speed", "gpe",      "beta",        "end",        "status",
                                                "reached",  "distance_km", "wear_steps", "oor_pp"};
 
-bool parse_status(std::string_view text, wear::SimulationStatus& out) {
-  for (wear::SimulationStatus s : {wear::SimulationStatus::Ok, wear::SimulationStatus::Derailed, wear::SimulationStatus::BlowUp,
-                             wear::SimulationStatus::StepUnderflow})
-    if (text == wear::to_string(s)) {
-      out = s;
-      return true;
-    }
-  return false;
-}
-
 }  // namespace
 
 void write_life_csv(const std::string& path, const std::vector<wear::LifePoint>& points) {
@@ -42,7 +32,7 @@ std::vector<wear::LifePoint> read_life_csv(const std::string& path) {
     q.gpe = c.number(i, k[1]);
     q.beta = c.number(i, k[2]);
     if (!wear::parse_wear_end(c.cell(i, k[3]), q.end)) throw std::runtime_error(where + ": unknown end");
-    if (!parse_status(c.cell(i, k[4]), q.status)) throw std::runtime_error(where + ": unknown status");
+    if (!parse(c.cell(i, k[4]), q.status)) throw std::runtime_error(where + ": unknown status");
     q.distance = 1000.0 * c.number(i, k[6]);
     q.wear_steps = static_cast<long>(c.integer(i, k[7]));
     q.oor_pp = c.number(i, k[8]);

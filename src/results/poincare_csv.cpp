@@ -23,9 +23,7 @@ void put(CsvRow& r, SectionKind kind, const SectionPoint& q) {
 }
 
 SectionKind kind_at(const CsvTable& c, std::size_t row, std::size_t column) {
-  const std::string_view s = c.cell(row, column);
-  if (s == "stroboscopic") return SectionKind::Stroboscopic;
-  if (s == "ydot0") return SectionKind::YdotZero;
+  if (const std::optional<SectionKind> k = parse<SectionKind>(c.cell(row, column))) return *k;
   throw std::runtime_error(c.path() + ":" + std::to_string(c.line(row)) + ": section must be stroboscopic or ydot0");
 }
 
@@ -40,8 +38,6 @@ SectionPoint point_at(const CsvTable& c, std::size_t row, const std::vector<std:
 std::vector<std::size_t> indices(const CsvTable& c, bool sweep) { return c.column_indices(columns(sweep)); }
 
 }  // namespace
-
-const char* to_string(SectionKind k) noexcept { return k == SectionKind::Stroboscopic ? "stroboscopic" : "ydot0"; }
 
 void write_sweep_sections_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced) {
   CsvWriter w(path, columns(true));

@@ -85,19 +85,6 @@ double runaway_onset(const std::vector<double>& d, const std::vector<double>& y,
 
 }  // namespace
 
-const char* to_string(GrowthModel m) noexcept {
-  return m == GrowthModel::Linear ? "linear" : m == GrowthModel::Quadratic ? "quadratic" : "exponential";
-}
-
-bool parse_growth_model(std::string_view text, GrowthModel& out) noexcept {
-  for (GrowthModel m : {GrowthModel::Linear, GrowthModel::Quadratic, GrowthModel::Exponential})
-    if (text == to_string(m)) {
-      out = m;
-      return true;
-    }
-  return false;
-}
-
 double runaway_rate() noexcept { return std::numbers::ln2 / runaway_doubling_km; }
 
 GrowthFit fit_growth(const std::vector<double>& d, const std::vector<double>& y, double noise_floor) {

@@ -9,16 +9,6 @@
 
 namespace wheelset::wear {
 
-const char* to_string(SimulationStatus s) noexcept {
-  switch (s) {
-    case SimulationStatus::Ok: return "completed";
-    case SimulationStatus::Derailed: return "derailed";
-    case SimulationStatus::BlowUp: return "blow_up";
-    case SimulationStatus::StepUnderflow: return "step_size_underflow";
-  }
-  return "?";
-}
-
 namespace {
 
 // Checks the state at a step end and feeds the safety envelope; false stops the simulation.

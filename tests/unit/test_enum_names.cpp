@@ -18,6 +18,9 @@
 #include "wheelset/integrate/settings.hpp"
 #include "wheelset/model/contact/contact_settings.hpp"
 #include "wheelset/model/vertical.hpp"
+#include "wheelset/results/poincare_csv.hpp"
+#include "wheelset/wear/growth_analysis.hpp"
+#include "wheelset/wear/segment_work.hpp"
 
 using namespace wheelset;
 
@@ -51,6 +54,9 @@ TEST(EnumNames, EveryNameReadsBackAsItsValue) {
   expect_round_trip<LimitingCriterion>();
   expect_round_trip<HopfCriticality>();
   expect_round_trip<MotionType>();
+  expect_round_trip<wear::GrowthModel>();
+  expect_round_trip<wear::SimulationStatus>();
+  expect_round_trip<io::SectionKind>();
 }
 
 TEST(EnumNames, TheNamesInFilesStayAsTheyWere) {
@@ -63,6 +69,8 @@ TEST(EnumNames, TheNamesInFilesStayAsTheyWere) {
   EXPECT_STREQ(to_string(HopfCriticality::not_computed), "none");
   EXPECT_STREQ(to_string(HopfCriticality::undetermined), "");
   EXPECT_STREQ(to_string(MotionType::quasi_periodic), "quasi_periodic");
+  EXPECT_STREQ(wear::to_string(wear::SimulationStatus::Ok), "completed");
+  EXPECT_STREQ(to_string(io::SectionKind::YdotZero), "ydot0");
 }
 
 TEST(EnumNames, UnknownNamesAreRefusedWithTheKnownOnes) {

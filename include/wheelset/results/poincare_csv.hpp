@@ -9,11 +9,14 @@
 
 #include "wheelset/analysis/bifurcation.hpp"
 #include "wheelset/analysis/poincare.hpp"
+#include "wheelset/model/enum_names.hpp"
 
 namespace wheelset::io {
 
 enum class SectionKind { Stroboscopic, YdotZero };
-const char* to_string(SectionKind k) noexcept;
+inline constexpr EnumName<SectionKind> section_kind_names[] = {{SectionKind::Stroboscopic, "stroboscopic"},
+                                                               {SectionKind::YdotZero, "ydot0"}};
+constexpr std::span<const EnumName<SectionKind>> enum_names(SectionKind) noexcept { return section_kind_names; }
 inline SectionKind section_kind(bool forced) noexcept { return forced ? SectionKind::Stroboscopic : SectionKind::YdotZero; }
 
 struct SweepSectionRow {

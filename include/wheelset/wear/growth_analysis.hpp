@@ -21,11 +21,16 @@
 #include <string_view>
 #include <vector>
 
+#include "wheelset/model/enum_names.hpp"
+
 namespace wheelset::wear {
 
 enum class GrowthModel { Linear, Quadratic, Exponential };
-const char* to_string(GrowthModel m) noexcept;
-bool parse_growth_model(std::string_view text, GrowthModel& out) noexcept;
+inline constexpr EnumName<GrowthModel> growth_model_names[] = {
+    {GrowthModel::Linear, "linear"}, {GrowthModel::Quadratic, "quadratic"}, {GrowthModel::Exponential, "exponential"}};
+constexpr std::span<const EnumName<GrowthModel>> enum_names(GrowthModel) noexcept { return growth_model_names; }
+using wheelset::to_string;  // the name table's, beside wear's own to_string(WearEnd)
+constexpr bool parse_growth_model(std::string_view text, GrowthModel& out) noexcept { return parse(text, out); }
 
 inline constexpr double runaway_doubling_km = 50000.0;  // [km]
 inline constexpr double runaway_power = 4.0;            // [-]

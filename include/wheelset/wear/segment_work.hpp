@@ -16,13 +16,21 @@
 
 #include "wheelset/integrate/system.hpp"
 #include "wheelset/integrate/settings.hpp"
+#include "wheelset/model/enum_names.hpp"
 #include "wheelset/model/state.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset::wear {
 
 enum class SimulationStatus { Ok, Derailed, BlowUp, StepUnderflow };
-const char* to_string(SimulationStatus s) noexcept;
+inline constexpr EnumName<SimulationStatus> simulation_status_names[] = {{SimulationStatus::Ok, "completed"},
+                                                                         {SimulationStatus::Derailed, "derailed"},
+                                                                         {SimulationStatus::BlowUp, "blow_up"},
+                                                                         {SimulationStatus::StepUnderflow, "step_size_underflow"}};
+constexpr std::span<const EnumName<SimulationStatus>> enum_names(SimulationStatus) noexcept {
+  return simulation_status_names;
+}
+using wheelset::to_string;  // the name table's, beside wear's own to_string(WearEnd)
 
 struct SegmentWorkStatistics {
   long steps = 0, rejected_steps = 0, flange_events = 0, rhs_evaluations = 0;
