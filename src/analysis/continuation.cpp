@@ -121,7 +121,7 @@ bool fold_between(const BranchPoint& q0, const BranchPoint& q1, const BranchPoin
   const double dv1 = q1.speed - q0.speed, dv2 = q2.speed - q1.speed;
   if (!(dv1 * dv2 < 0.0)) return false;
   double s_at;
-  e.type = "fold";
+  e.type = CycleBifurcation::fold;
   e.index = index;
   e.speed = parabola_vertex(q0.arclength, q0.speed, q1.arclength, q1.speed, q2.arclength, q2.speed, &s_at);
   const double w = (s_at - q1.arclength) / (s_at >= q1.arclength ? (q2.arclength - q1.arclength)
@@ -213,7 +213,7 @@ ContinuationResult continue_hunting_cycle(const Parameters& p, const LinearCriti
         past_fold = 0;
       }
     }
-    if (!b.bifurcation.empty() && b.bifurcation != "fold") {
+    if (b.bifurcation != CycleBifurcation::none && b.bifurcation != CycleBifurcation::fold) {
       BranchEvent e;
       e.type = b.bifurcation;
       e.index = static_cast<int>(n - 1);

@@ -55,11 +55,11 @@ FloquetMultipliers floquet_multipliers(const StateMatrix& M, const State* flow_d
   return r;
 }
 
-std::string multiplier_crossing(const FloquetMultipliers& a, const FloquetMultipliers& b) {
-  if (a.n_out_real_positive != b.n_out_real_positive) return "fold";
-  if (a.n_out_real_negative != b.n_out_real_negative) return "period_doubling";
-  if (a.n_out_complex != b.n_out_complex) return "torus";
-  return "";
+CycleBifurcation multiplier_crossing(const FloquetMultipliers& a, const FloquetMultipliers& b) {
+  if (a.n_out_real_positive != b.n_out_real_positive) return CycleBifurcation::fold;
+  if (a.n_out_real_negative != b.n_out_real_negative) return CycleBifurcation::period_doubling;
+  if (a.n_out_complex != b.n_out_complex) return CycleBifurcation::torus;
+  return CycleBifurcation::none;
 }
 
 }  // namespace wheelset

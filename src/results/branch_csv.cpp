@@ -24,7 +24,7 @@ void write_branch_csv(const std::string& path, const std::vector<BranchPoint>& b
   write_csv_rows(path, branch_columns(), branch.size(), [&](CsvRow& r, std::size_t i) {
     const BranchPoint& b = branch[i];
     r.integer(static_cast<long long>(i)).number(b.speed).number(b.period).number(b.amplitude).number(b.arclength);
-    r.flag(b.stable).number(b.floquet.max_modulus).text(b.bifurcation.empty() ? "none" : b.bifurcation);
+    r.flag(b.stable).number(b.floquet.max_modulus).text(to_string(b.bifurcation));
     r.integer(b.newton_iterations);
     for (const auto& z : b.floquet.mu) r.number(z.real()).number(z.imag());
     for (int k = 0; k < state_size; ++k) r.number(b.x0[k]);
@@ -43,8 +43,7 @@ std::vector<BranchPoint> read_branch_csv(const std::string& path) {
     b.arclength = c.number(i, k[4]);
     b.stable = c.flag(i, k[5]);
     b.floquet.max_modulus = c.number(i, k[6]);
-    const std::string_view bif = c.cell(i, k[7]);
-    b.bifurcation = bif == "none" ? std::string() : std::string(bif);
+    b.bifurcation = c.named<CycleBifurcation>(i, k[7]);
     b.newton_iterations = static_cast<int>(c.integer(i, k[8]));
     for (int m = 0; m < state_size; ++m)
       b.floquet.mu[static_cast<std::size_t>(m)] = {c.number(i, k[9 + 2 * m]), c.number(i, k[10 + 2 * m])};

@@ -38,7 +38,7 @@ json floquet_json(const FloquetMultipliers& f) {
 json continuation_json(const ContinuationResult& c) {
   json events = json::array();
   for (const auto& e : c.events)
-    events.push_back({{"type", e.type}, {"speed", e.speed}, {"amplitude", e.amplitude}, {"after_point", e.index}});
+    events.push_back({{"type", to_string(e.type)}, {"speed", e.speed}, {"amplitude", e.amplitude}, {"after_point", e.index}});
   return {{"ok", c.ok},
           {"message", c.message},
           {"hopf_speed", c.v_hopf},

@@ -9,6 +9,7 @@
 
 #include "wheelset/analysis/creep_curve.hpp"
 #include "wheelset/analysis/early_decision.hpp"
+#include "wheelset/analysis/floquet.hpp"
 #include "wheelset/analysis/gpe_tolerance.hpp"
 #include "wheelset/analysis/hopf_criticality.hpp"
 #include "wheelset/analysis/lyapunov.hpp"
@@ -54,6 +55,7 @@ TEST(EnumNames, EveryNameReadsBackAsItsValue) {
   expect_round_trip<LimitingCriterion>();
   expect_round_trip<HopfCriticality>();
   expect_round_trip<MotionType>();
+  expect_round_trip<CycleBifurcation>();
   expect_round_trip<wear::GrowthModel>();
   expect_round_trip<wear::SimulationStatus>();
   expect_round_trip<io::SectionKind>();
@@ -69,6 +71,7 @@ TEST(EnumNames, TheNamesInFilesStayAsTheyWere) {
   EXPECT_STREQ(to_string(HopfCriticality::not_computed), "none");
   EXPECT_STREQ(to_string(HopfCriticality::undetermined), "");
   EXPECT_STREQ(to_string(MotionType::quasi_periodic), "quasi_periodic");
+  EXPECT_STREQ(to_string(CycleBifurcation::none), "none");  // branch.csv's text
   EXPECT_STREQ(wear::to_string(wear::SimulationStatus::Ok), "completed");
   EXPECT_STREQ(to_string(io::SectionKind::YdotZero), "ydot0");
 }

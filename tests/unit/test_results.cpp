@@ -204,7 +204,7 @@ TEST(ResultRoundTrip, Branch) {
     for (std::size_t m = 0; m < b.floquet.mu.size(); ++m) b.floquet.mu[m] = {value(k + 2 * m), value(k + 2 * m + 1)};
     b.floquet.max_modulus = value(k + 5);
     b.stable = k % 2;
-    b.bifurcation = k == 3 ? "fold" : "";
+    b.bifurcation = k == 3 ? CycleBifurcation::fold : CycleBifurcation::none;
     b.newton_iterations = static_cast<int>(k);
   }
   write_branch_csv(file("branch.csv"), br);

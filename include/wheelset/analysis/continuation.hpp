@@ -49,12 +49,12 @@ struct BranchPoint {
   State x0 = State::Zero(); // section state
   FloquetMultipliers floquet;
   bool stable = false;
-  std::string bifurcation;  // detected between the previous point and this one ("" if none)
+  CycleBifurcation bifurcation = CycleBifurcation::none;  // between the previous point and this one
   int newton_iterations = 0;
 };
 
 struct BranchEvent {
-  std::string type;   // "fold", "period_doubling", "torus"
+  CycleBifurcation type = CycleBifurcation::fold;
   int index = 0;      // branch point after which it was detected
   double speed = 0.0; // estimate [m/s] (folds: vertex of a parabola through three points)
   double amplitude = 0.0;  // [m]

@@ -8,6 +8,7 @@
 #include <complex>
 #include <string>
 
+#include "wheelset/model/enum_names.hpp"
 #include "wheelset/model/jacobian.hpp"
 
 namespace wheelset {
@@ -28,8 +29,21 @@ struct FloquetMultipliers {
 FloquetMultipliers floquet_multipliers(const StateMatrix& M, const State* flow_direction = nullptr,
                                        double imag_tol = 1e-7);
 
-// Bifurcation signalled between two consecutive orbits of a branch, "" if none:
-// "fold" (real multiplier through +1), "period_doubling" (through -1), "torus" (complex pair).
-std::string multiplier_crossing(const FloquetMultipliers& a, const FloquetMultipliers& b);
+// A bifurcation of a periodic orbit: fold (real multiplier through +1), period_doubling
+// (through -1), torus (complex pair); none between orbits with the same multipliers outside
+// the unit circle.
+enum class CycleBifurcation { none, fold, period_doubling, torus };
+
+inline constexpr EnumName<CycleBifurcation> cycle_bifurcation_names[] = {
+    {CycleBifurcation::none, "none"},
+    {CycleBifurcation::fold, "fold"},
+    {CycleBifurcation::period_doubling, "period_doubling"},
+    {CycleBifurcation::torus, "torus"}};
+constexpr std::span<const EnumName<CycleBifurcation>> enum_names(CycleBifurcation) noexcept {
+  return cycle_bifurcation_names;
+}
+
+// The bifurcation signalled between two consecutive orbits of a branch.
+CycleBifurcation multiplier_crossing(const FloquetMultipliers& a, const FloquetMultipliers& b);
 
 }  // namespace wheelset
