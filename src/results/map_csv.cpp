@@ -32,11 +32,12 @@ std::vector<std::string> map_columns_of(bool unloading, bool refined = false) {
 const std::vector<std::string> gpe_limit_columns = {"speed", "gpe_limit", "any_admissible", "next_gpe", "limited_by"};
 
 void fill_map_row(CsvRow& r, const MapPoint& q) {
-  r.number(q.speed).number(q.gpe).number(q.beta).text(q.cls);
-  r.number(q.max_abs_y).number(q.flange_fraction).number(q.max_YQ).number(q.max_SumY).flag(q.lift);
+  r.number(q.speed).number(q.gpe).number(q.beta).text(to_string(q.map_class));
+  const SafetyEnvelope &a = q.from_rest, &h = q.from_hunting_state;
+  r.number(a.max_abs_y).number(a.flange_contact_fraction).number(a.max_YQ).number(a.max_SumY).flag(a.wheel_lift);
   r.flag(q.flag_YQ).flag(q.flag_SumY).flag(q.flag_lift);
-  r.number(q.h_max_abs_y).number(q.h_flange_fraction).number(q.h_max_YQ).number(q.h_max_SumY);
-  r.flag(q.h_lift).flag(q.h_hunting).flag(q.admissible);
+  r.number(h.max_abs_y).number(h.flange_contact_fraction).number(h.max_YQ).number(h.max_SumY);
+  r.flag(h.wheel_lift).flag(q.hunting_from_hunting_state).flag(q.admissible);
   if (q.has_unloading) r.number(q.max_unloading).flag(q.flag_unloading);
 }
 
@@ -49,11 +50,12 @@ std::vector<MapPoint> map_points_from(const CsvTable& c) {
     auto num = [&] { return c.number(i, k[j++]); };
     auto flag = [&] { return c.flag(i, k[j++]); };
     q.speed = num(), q.gpe = num(), q.beta = num();
-    q.cls = std::string(c.cell(i, k[j++]));
-    q.max_abs_y = num(), q.flange_fraction = num(), q.max_YQ = num(), q.max_SumY = num(), q.lift = flag();
+    q.map_class = c.named<MapClass>(i, k[j++]);
+    SafetyEnvelope &a = q.from_rest, &h = q.from_hunting_state;
+    a.max_abs_y = num(), a.flange_contact_fraction = num(), a.max_YQ = num(), a.max_SumY = num(), a.wheel_lift = flag();
     q.flag_YQ = flag(), q.flag_SumY = flag(), q.flag_lift = flag();
-    q.h_max_abs_y = num(), q.h_flange_fraction = num(), q.h_max_YQ = num(), q.h_max_SumY = num();
-    q.h_lift = flag(), q.h_hunting = flag(), q.admissible = flag();
+    h.max_abs_y = num(), h.flange_contact_fraction = num(), h.max_YQ = num(), h.max_SumY = num();
+    h.wheel_lift = flag(), q.hunting_from_hunting_state = flag(), q.admissible = flag();
   }
   if (c.has(unloading_columns[0])) {
     const std::vector<std::size_t> u = c.column_indices(unloading_columns);
@@ -97,7 +99,7 @@ std::vector<MapPoint> parse_map_point_records(std::string_view lines, const std:
 
 void write_gpe_limit_csv(const std::string& path, const std::vector<GpeLimit>& limits) {
   write_csv(path, gpe_limit_columns, limits, [](CsvRow& r, const GpeLimit& g) {
-    r.number(g.speed).number(g.gpe_limit).flag(g.any).number(g.next_gpe).text(g.limited_by);
+    r.number(g.speed).number(g.gpe_limit).flag(g.any).number(g.next_gpe).text(to_string(g.limited_by));
   });
 }
 
@@ -107,7 +109,7 @@ std::vector<GpeLimit> read_gpe_limit_csv(const std::string& path) {
                     kn = c.column("next_gpe"), kl = c.column("limited_by");
   std::vector<GpeLimit> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i)
-    v[i] = {c.number(i, ks), c.flag(i, ka), c.number(i, kg), c.number(i, kn), std::string(c.cell(i, kl))};
+    v[i] = {c.number(i, ks), c.flag(i, ka), c.number(i, kg), c.number(i, kn), c.named<LimitingCriterion>(i, kl)};
   return v;
 }
 

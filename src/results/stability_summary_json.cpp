@@ -38,11 +38,11 @@ json floquet_json(const FloquetMultipliers& f) {
 json continuation_json(const ContinuationResult& c) {
   json events = json::array();
   for (const auto& e : c.events)
-    events.push_back({{"type", e.type}, {"speed", e.speed}, {"amplitude", e.amplitude}, {"after_point", e.index}});
+    events.push_back({{"type", to_string(e.type)}, {"speed", e.speed}, {"amplitude", e.amplitude}, {"after_point", e.index}});
   return {{"ok", c.ok},
           {"message", c.message},
           {"hopf_speed", c.v_hopf},
-          {"criticality", c.criticality},
+          {"criticality", to_string(c.criticality)},
           {"points", c.branch.size()},
           {"fold_found", c.fold_found},
           {"v_fold", c.fold_found ? json(c.v_fold) : json(nullptr)},
@@ -70,7 +70,7 @@ json nonlinear_json(const NonlinearCriticalSpeed& n) {
   j["ramp"] = ramp_json(n.ramp);
   j["v_lim_continuation"] = n.continuation.v_lim;
   j["v_lim_ramp"] = n.ramp.found ? json(n.ramp.v_lim) : json(nullptr);
-  j["hopf"] = n.continuation.criticality;
+  j["hopf"] = to_string(n.continuation.criticality);
   return j;
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "wheelset/analysis/floquet.hpp"
+#include "wheelset/analysis/hopf_criticality.hpp"
 #include "wheelset/analysis/linear_stability.hpp"
 #include "wheelset/analysis/variational.hpp"
 
@@ -48,12 +49,12 @@ struct BranchPoint {
   State x0 = State::Zero(); // section state
   FloquetMultipliers floquet;
   bool stable = false;
-  std::string bifurcation;  // detected between the previous point and this one ("" if none)
+  CycleBifurcation bifurcation = CycleBifurcation::none;  // between the previous point and this one
   int newton_iterations = 0;
 };
 
 struct BranchEvent {
-  std::string type;   // "fold", "period_doubling", "torus"
+  CycleBifurcation type = CycleBifurcation::fold;
   int index = 0;      // branch point after which it was detected
   double speed = 0.0; // estimate [m/s] (folds: vertex of a parabola through three points)
   double amplitude = 0.0;  // [m]
@@ -63,7 +64,8 @@ struct ContinuationResult {
   bool ok = false;
   std::string message;          // why the continuation stopped
   double v_hopf = 0.0, f_hopf = 0.0;   // [m/s], [Hz]
-  std::string criticality;      // "subcritical" (branch starts towards lower speeds) or "supercritical"
+  // subcritical: the branch starts towards lower speeds
+  HopfCriticality criticality = HopfCriticality::undetermined;
   std::vector<BranchPoint> branch;
   std::vector<BranchEvent> events;
   bool fold_found = false;
