@@ -1,5 +1,6 @@
 // `wheelset keys`: every key a scenario file may set (docs/scenario.md), from the schema that
-// the reader and the writers use: section, key, type or unit, default, rule and meaning.
+// the reader and the writers use: section.key, rule and meaning; with --markdown the key
+// tables of docs/scenario.md (type or unit, default, rule, meaning).
 #include <cstdio>
 #include <memory>
 
@@ -9,8 +10,8 @@
 namespace wheelset::app {
 
 void register_keys(CLI::App& app) {
-  auto* cmd = app.add_subcommand("keys", "List every scenario key: type and unit, default, rule, meaning "
-                                         "(docs/scenario.md)");
+  auto* cmd = app.add_subcommand("keys", "List every scenario key with its rule and meaning; --markdown: the key "
+                                         "tables of docs/scenario.md, with type, unit and default");
   auto markdown = std::make_shared<bool>(false);
   cmd->add_flag("--markdown", *markdown, "Print the key tables of docs/scenario.md exactly as the document holds them");
   cmd->callback([markdown] {
