@@ -99,8 +99,10 @@ wheelset_layer(analysis
 # that are always inlined. -fno-ipa-sra: a lambda of those templates that IPA-SRA clones
 # (the normal load's) is inlined into the target's code without its operators, which then
 # stay calls; objdump -dr of the object shows only calls to sin and refresh when all is inlined.
+# Both are GCC's: clang (the fuzz build) has no IPA-SRA and refuses the option.
 set_source_files_properties(src/analysis/lane_step.cpp PROPERTIES
-  COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi;-fno-ipa-sra" INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}")
+  COMPILE_OPTIONS "-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>;$<$<CXX_COMPILER_ID:GNU>:-fno-ipa-sra>"
+  INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}")
 # frictional work per segment, worn profiles, the wear-dynamics loop
 wheelset_layer(wear
   SOURCES src/wear/segment_work.cpp src/wear/profile_analysis.cpp src/wear/initial_profile.cpp
