@@ -37,7 +37,7 @@ endif()
 # links only the layers below it, and cmake/LayerCheck.cmake refuses, at configure time,
 # any #include that runs from a layer to one above it.
 include(cmake/LayerCheck.cmake)
-set(WHEELSET_LAYERS units model integrate analysis wear config input results figures study)
+set(WHEELSET_LAYERS units io model integrate analysis lanes sweeps wear config input results figures study)
 wheelset_check_layers("${WHEELSET_LAYERS}" "${PROJECT_SOURCE_DIR}")
 
 function(wheelset_layer name)
@@ -67,28 +67,32 @@ endfunction()
 # parameters, profiles, contact mechanics, equations of motion, Jacobian
 # physical quantities as users write them ("0.2 mm", "45 deg"): a base utility of every layer
 wheelset_layer(units SOURCES src/units/units.cpp)
+# the text of values: number format, enum names, CSV, JSON, atomic files, the background writer
+wheelset_layer(io
+  SOURCES src/io/atomic_file.cpp src/io/number_format.cpp src/io/csv.cpp src/io/background_csv_writer.cpp
+          src/io/json_file.cpp
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 wheelset_layer(model
   SOURCES src/model/parameters.cpp src/model/wheel_profile.cpp src/model/wheelset_model.cpp
           src/model/kalker_table.cpp src/model/contact_settings.cpp src/model/vertical.cpp
           src/model/lift_times.cpp src/model/wheel_angle.cpp
-  PUBLIC wheelset_units Eigen3::Eigen)
+  PUBLIC wheelset_units wheelset_io Eigen3::Eigen)
 # steppers, error control, dense output, event location; know nothing of the model
 wheelset_layer(integrate PUBLIC Eigen3::Eigen)
-# time-domain runs, linear and nonlinear stability, signal analysis
+# one run and its analyses: time-domain runs, linear and nonlinear stability, signal analysis
 wheelset_layer(analysis
   SOURCES
     src/analysis/simulation.cpp src/analysis/linear_stability.cpp src/analysis/variational.cpp
     src/analysis/floquet.cpp src/analysis/shooting.cpp src/analysis/psd.cpp
     src/analysis/poincare.cpp src/analysis/attractor.cpp src/analysis/continuation.cpp
-    src/analysis/speed_ramp.cpp src/analysis/stability_map.cpp src/analysis/map_refinement.cpp
-    src/analysis/gpe_tolerance.cpp
-    src/analysis/monte_carlo.cpp src/analysis/bifurcation.cpp src/analysis/vertical_modes.cpp src/analysis/vertical_response.cpp
+    src/analysis/speed_ramp.cpp src/analysis/bifurcation.cpp src/analysis/vertical_modes.cpp src/analysis/vertical_response.cpp
     src/analysis/lyapunov.cpp src/analysis/creep_curve.cpp src/analysis/nonlinear_critical_speed.cpp
-    src/analysis/parameter_study.cpp
     src/analysis/early_decision.cpp
-    src/analysis/lane_step.cpp src/analysis/attractor_lanes.cpp
-    src/analysis/point_searches_in_lanes.cpp
   PUBLIC wheelset_model wheelset_integrate Threads::Threads)
+# the ensemble engine: attractor runs in SIMD lanes, one run per lane
+wheelset_layer(lanes
+  SOURCES src/lanes/lane_step.cpp src/lanes/attractor_lanes.cpp
+  PUBLIC wheelset_analysis)
 # The SIMD lanes (docs/performance.md): Highway re-includes lane_step.cpp once per target
 # (from the source root), and no multiply-add may be contracted into an FMA there, so that
 # a lane rounds as the scalar path does. Highway's headers only: lane_step.cpp picks the
@@ -100,16 +104,22 @@ wheelset_layer(analysis
 # (the normal load's) is inlined into the target's code without its operators, which then
 # stay calls; objdump -dr of the object shows only calls to sin and refresh when all is inlined.
 # Both are GCC's: clang (the fuzz build) has no IPA-SRA and refuses the option.
-set_source_files_properties(src/analysis/lane_step.cpp PROPERTIES
+set_source_files_properties(src/lanes/lane_step.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>;$<$<CXX_COMPILER_ID:GNU>:-fno-ipa-sra>"
   INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}")
+# the sweeps over many runs: stability map and its refinement, GPE tolerance, Monte Carlo,
+# parameter study, the point pool they share
+wheelset_layer(sweeps
+  SOURCES src/sweeps/stability_map.cpp src/sweeps/map_refinement.cpp src/sweeps/gpe_tolerance.cpp
+          src/sweeps/monte_carlo.cpp src/sweeps/parameter_study.cpp src/sweeps/point_searches_in_lanes.cpp
+  PUBLIC wheelset_lanes)
 # frictional work per segment, worn profiles, the wear-dynamics loop
 wheelset_layer(wear
   SOURCES src/wear/segment_work.cpp src/wear/profile_analysis.cpp src/wear/initial_profile.cpp
           src/wear/wear_loop.cpp src/wear/oor_growth.cpp src/wear/wear_end.cpp src/wear/growth_analysis.cpp
           src/wear/contact_filter.cpp src/wear/reprofiling.cpp src/wear/life_map.cpp
           src/wear/periodic_start.cpp
-  PUBLIC wheelset_analysis)
+  PUBLIC wheelset_sweeps)
 # the scenario and settings types, defaults, validation (no file format)
 wheelset_layer(config SOURCES src/config/scenario.cpp PUBLIC wheelset_wear)
 # scenario files (TOML), unit strings, measured profiles into config
@@ -118,8 +128,7 @@ wheelset_layer(input
   PUBLIC wheelset_config PRIVATE tomlplusplus::tomlplusplus)
 # every result file: writers, readers, checkpoints
 wheelset_layer(results
-  SOURCES src/results/atomic_file.cpp src/results/number_format.cpp src/results/csv.cpp src/results/background_csv_writer.cpp
-          src/results/json_file.cpp src/results/parameters_json.cpp src/results/timeseries_csv.cpp
+  SOURCES src/results/parameters_json.cpp src/results/timeseries_csv.cpp
           src/results/summary_json.cpp src/results/stability_summary_json.cpp src/results/wear_checkpoint.cpp src/results/wear_csv.cpp
           src/results/growth_csv.cpp src/results/reprofiling_csv.cpp src/results/life_csv.cpp
           src/results/map_csv.cpp src/results/vertical_response_csv.cpp src/results/branch_csv.cpp src/results/bifurcation_csv.cpp src/results/poincare_csv.cpp
@@ -135,14 +144,10 @@ wheelset_layer(figures
           src/figures/plot_life.cpp src/figures/report_html.cpp
           src/figures/report_summary.cpp src/figures/report_contact_table.cpp
   PUBLIC wheelset_results PRIVATE nlohmann_json::nlohmann_json)
-# jobs that write result directories: the wear run with checkpoints, the paper's study
+# jobs that write result directories: the run's timeseries, the wear run with checkpoints,
+# where a sweep's points run
 wheelset_layer(study
-  SOURCES src/study/wear_run.cpp src/study/point_distributor.cpp src/study/paper_study.cpp src/study/timeseries_run.cpp
-          src/study/paper/common.cpp src/study/paper/linear_stability.cpp src/study/paper/contact_laws.cpp src/study/paper/fig5_map.cpp
-          src/study/paper/fig6_bifurcation.cpp src/study/paper/fig7_psd.cpp src/study/paper/wear_scenario.cpp
-          src/study/paper/fig8_work.cpp src/study/paper/fig9_wear.cpp src/study/paper/tolerance.cpp src/study/paper/contact_table.cpp
-          src/study/paper/track_model.cpp src/study/paper/track_figures.cpp src/study/paper/claims.cpp
-          src/study/paper/figures.cpp
+  SOURCES src/study/wear_run.cpp src/study/point_distributor.cpp src/study/timeseries_run.cpp
   PUBLIC wheelset_figures PRIVATE nlohmann_json::nlohmann_json)
 
 # The whole library, for front ends, tests and find_package(wheelset) consumers.
@@ -151,13 +156,23 @@ target_link_libraries(wheelset_core INTERFACE wheelset_study)
 set_target_properties(wheelset_core PROPERTIES EXPORT_NAME core)
 add_library(wheelset::core ALIAS wheelset_core)
 
+# The paper's study (`wheelset paper`): a front end over the library, one file per stage;
+# not part of the installed library.
+add_library(wheelset_paper STATIC
+  paper/paper_study.cpp paper/common.cpp paper/linear_stability.cpp paper/contact_laws.cpp paper/fig5_map.cpp
+  paper/fig6_bifurcation.cpp paper/fig7_psd.cpp paper/wear_scenario.cpp
+  paper/fig8_work.cpp paper/fig9_wear.cpp paper/tolerance.cpp paper/contact_table.cpp
+  paper/track_model.cpp paper/track_figures.cpp paper/claims.cpp paper/figures.cpp)
+target_link_libraries(wheelset_paper PUBLIC wheelset_core PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(wheelset_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 # The command line: one front end over the library.
 add_executable(wheelset
   apps/main.cpp apps/progress_bar.cpp apps/interrupt.cpp apps/ignored_keys.cpp
   apps/command_run.cpp apps/command_wear.cpp
   apps/command_stability.cpp apps/command_bifurcation.cpp apps/command_map.cpp apps/command_tolerance.cpp apps/sweep_runs.cpp
   apps/command_analyze.cpp apps/command_plot.cpp apps/command_paper.cpp apps/command_creep.cpp apps/command_life.cpp apps/command_keys.cpp)
-target_link_libraries(wheelset PRIVATE wheelset_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(wheelset PRIVATE wheelset_core wheelset_paper CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The MPI front end (mpi/, docs/scaling.md): linked into `wheelset`, which starts MPI only
 # when mpirun launched it.
@@ -206,7 +221,8 @@ target_compile_definitions(wheelset PRIVATE WHEELSET_GIT_REVISION="${WHEELSET_GI
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS wheelset_core wheelset_units wheelset_model wheelset_integrate wheelset_analysis wheelset_wear
+install(TARGETS wheelset_core wheelset_units wheelset_io wheelset_model wheelset_integrate wheelset_analysis
+                wheelset_lanes wheelset_sweeps wheelset_wear
                 wheelset_config wheelset_input wheelset_results wheelset_figures wheelset_study
         EXPORT wheelsetTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

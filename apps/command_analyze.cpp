@@ -19,8 +19,8 @@
 #include "wheelset/analysis/poincare.hpp"
 #include "wheelset/analysis/psd.hpp"
 #include "wheelset/results/analysis_csv.hpp"
-#include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/io/json_file.hpp"
 #include "wheelset/results/parameters_json.hpp"
 #include "wheelset/results/poincare_csv.hpp"
 #include "wheelset/results/summary_json.hpp"
@@ -47,7 +47,7 @@ int analyze_command(const AnalyzeOptions& o) {
   namespace fs = std::filesystem;
   const fs::path dir(o.dir);
   const std::string out = o.out.empty() ? (dir / "analysis").string() : o.out;
-  io::TimeseriesTable tab;
+  results::TimeseriesTable tab;
   Parameters p;
   double speed = 0.0;
   State x_final = State::Zero();
@@ -57,8 +57,8 @@ int analyze_command(const AnalyzeOptions& o) {
     from = parse_value(o.from, "time", "--from");
     lyap_duration = parse_value(o.lyap_duration, "time", "--lyap-duration");
     if (!(lyap_duration > 0.0)) throw std::invalid_argument("--lyap-duration: must be > 0");
-    tab = io::read_timeseries_csv((dir / "timeseries.csv").string());
-    const io::RunSummaryFile summary = io::read_summary_json((dir / "summary.json").string());
+    tab = results::read_timeseries_csv((dir / "timeseries.csv").string());
+    const results::RunSummaryFile summary = results::read_summary_json((dir / "summary.json").string());
     p = summary.scenario.parameters;
     validate(p);
     speed = summary.scenario.speed;
@@ -104,7 +104,7 @@ int analyze_command(const AnalyzeOptions& o) {
       spectra.push_back(welch_psd(std::vector<double>(col.begin() + static_cast<long>(i0), col.end()), wo));
       j["psd"][c] = {{"peak_frequency_hz", peak_frequency(spectra.back())}, {"segments", spectra.back().segments}};
     }
-    io::PsdTable psd;
+    results::PsdTable psd;
     if (!spectra.empty()) psd.frequency_hz = spectra[0].frequency;
     for (std::size_t c = 0; c < columns.size(); ++c) psd.density.emplace_back("psd_" + columns[c], spectra[c].density);
     // Poincare section and phase portrait
@@ -130,10 +130,10 @@ int analyze_command(const AnalyzeOptions& o) {
                        {"motion", to_string(lr.motion)}, {"duration", lo.duration}, {"zero_tol", lo.zero_tol}};
     }
     const fs::path od(out);
-    io::write_psd_csv((od / "psd.csv").string(), psd);
-    io::write_run_sections_csv((od / "poincare.csv").string(), {io::section_kind(forced), sec});
-    io::write_phase_portrait_csv((od / "phase_portrait.csv").string(), {tt, xs});
-    if (o.lyapunov) io::write_lyapunov_csv((od / "lyapunov.csv").string(), lr.history);
+    results::write_psd_csv((od / "psd.csv").string(), psd);
+    results::write_run_sections_csv((od / "poincare.csv").string(), {results::section_kind(forced), sec});
+    results::write_phase_portrait_csv((od / "phase_portrait.csv").string(), {tt, xs});
+    if (o.lyapunov) results::write_lyapunov_csv((od / "lyapunov.csv").string(), lr.history);
     io::write_json_file((od / "analysis.json").string(), j);
     if (!o.quiet) {
       std::printf("wheelset analyze: %s (%zu samples from t = %g s)\n", o.dir.c_str(), n, from);

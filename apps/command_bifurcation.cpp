@@ -17,7 +17,7 @@
 #include "wheelset/analysis/bifurcation.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/analysis/continuation.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/bifurcation_csv.hpp"
 #include "wheelset/results/branch_csv.hpp"
 #include "wheelset/results/poincare_csv.hpp"
@@ -44,9 +44,9 @@ int bifurcation_command(const BifurcationOptions& o) {
   std::vector<double> speeds;
   double settle = 0.0, window = 0.0, y0 = -1.0;
   try {
-    s = load_scenario(o.scenario);
-    speeds = parse_step_range(o.speeds, "speed", "--speeds");
-    require_positive(speeds, "--speeds");
+    s = input::load_scenario(o.scenario);
+    speeds = input::parse_step_range(o.speeds, "speed", "--speeds");
+    input::require_positive(speeds, "--speeds");
     if (o.direction != "up" && o.direction != "down" && o.direction != "both")
       throw std::invalid_argument("--direction: must be up, down or both");
     parse_run_windows(o.settle, o.window, settle, window);
@@ -84,7 +84,7 @@ int bifurcation_command(const BifurcationOptions& o) {
     }
     bar.finish();
     bool stopped = interrupted();  // read at fixed points, so that files and summary agree
-    io::SweepProgress progress{stopped, "speeds", all.size(), total, ""};
+    results::SweepProgress progress{stopped, "speeds", all.size(), total, ""};
     ContinuationResult c;
     bool branch = false;  // continued (a file, even if the branch has no point)
     if (!forced && !o.no_branch && !stopped) {
@@ -101,12 +101,12 @@ int bifurcation_command(const BifurcationOptions& o) {
         }
       }
     }
-    io::write_bifurcation_csv((dir / "bifurcation.csv").string(), all, forced);
-    io::write_sweep_sections_csv((dir / "poincare.csv").string(), all, forced);
-    if (branch && !stopped) io::write_branch_csv((dir / "branch.csv").string(), c.branch);
-    io::SweepSummary summary{s.source, s.name, progress, forced, settle, window, std::nullopt, std::nullopt, std::nullopt};
+    results::write_bifurcation_csv((dir / "bifurcation.csv").string(), all, forced);
+    results::write_sweep_sections_csv((dir / "poincare.csv").string(), all, forced);
+    if (branch && !stopped) results::write_branch_csv((dir / "branch.csv").string(), c.branch);
+    results::SweepSummary summary{s.source, s.name, progress, forced, settle, window, std::nullopt, std::nullopt, std::nullopt};
     if (branch) summary.branch = c;
-    io::write_sweep_summary_json((dir / "summary.json").string(), summary);
+    results::write_sweep_summary_json((dir / "summary.json").string(), summary);
     if (stopped) {
       std::fprintf(stderr, "wheelset: interrupted after %zu of %zu speeds; wrote the finished ones to %s\n",
                    all.size(), total, o.out.c_str());

@@ -13,7 +13,7 @@
 #include "wheelset/analysis/creep_curve.hpp"
 #include "wheelset/input/creep_sweep_text.hpp"
 #include "wheelset/units/units.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/creep_curve_csv.hpp"
 #include "wheelset/results/creep_json.hpp"
 
@@ -75,7 +75,7 @@ int creep_command(const CreepOptions& o) {
     xi[0] = quantity("--xi-x", o.xi_x, "dimensionless");
     xi[1] = quantity("--xi-y", o.xi_y, "dimensionless");
     xi[2] = quantity("--phi", o.phi, "dimensionless");
-    if (!o.sweep.empty()) sweep = parse_creep_sweep(o.sweep, "--sweep");
+    if (!o.sweep.empty()) sweep = input::parse_creep_sweep(o.sweep, "--sweep");
     io::prepare_output_directory(o.out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
@@ -85,8 +85,8 @@ int creep_command(const CreepOptions& o) {
   const std::string json_path = (std::filesystem::path(o.out) / "creep.json").string();
   const std::string csv_path = (std::filesystem::path(o.out) / "creep_curve.csv").string();
   try {
-    if (sweep) io::write_creep_curve_csv(csv_path, sweep->swept, creep_curve(patch, r, *sweep));
-    io::write_creep_json(json_path, patch, r, sweep);
+    if (sweep) results::write_creep_curve_csv(csv_path, sweep->swept, creep_curve(patch, r, *sweep));
+    results::write_creep_json(json_path, patch, r, sweep);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_computation_failed;

@@ -16,10 +16,10 @@ void register_keys(CLI::App& app) {
   cmd->add_flag("--markdown", *markdown, "Print the key tables of docs/scenario.md exactly as the document holds them");
   cmd->callback([markdown] {
     if (*markdown) {
-      std::fputs(io::scenario_keys_markdown().c_str(), stdout);
+      std::fputs(results::scenario_keys_markdown().c_str(), stdout);
       return;
     }
-    for (const ScenarioKey& k : scenario_keys()) {
+    for (const input::ScenarioKey& k : input::scenario_keys()) {
       if (!k.documented) continue;
       std::printf("%-34s %s%s%s\n", k.full_name().c_str(), k.rule.c_str(), k.meaning.empty() ? "" : "  ",
                   k.meaning.c_str());

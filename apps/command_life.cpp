@@ -14,7 +14,7 @@
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "wheelset/input/scenario_file.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/life_csv.hpp"
 #include "wheelset/results/sweep_summary_json.hpp"
 #include "wheelset/wear/life_map.hpp"
@@ -36,12 +36,12 @@ int life_command(const LifeCliOptions& o) {
   Scenario s;
   wear::LifeMapOptions lo;
   try {
-    s = load_scenario(o.scenario);
+    s = input::load_scenario(o.scenario);
     validate_for_wear(s);
-    lo.gpes = parse_count_range(o.gpe, "length", "--gpe");
+    lo.gpes = input::parse_count_range(o.gpe, "length", "--gpe");
     for (double g : lo.gpes)
       if (!(g >= 0.0)) throw std::invalid_argument("--gpe: every value must be >= 0");
-    lo.betas = parse_count_range(o.beta, "angle", "--beta");
+    lo.betas = input::parse_count_range(o.beta, "angle", "--beta");
     if (o.threads < 0) throw std::invalid_argument("--threads: must be >= 0");
     lo.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     io::prepare_output_directory(o.out);
@@ -71,9 +71,9 @@ int life_command(const LifeCliOptions& o) {
     bar.finish();
     const std::size_t total = points.size();
     std::erase_if(points, [](const wear::LifePoint& q) { return !q.done; });
-    io::write_life_csv((dir / "life.csv").string(), points);
+    results::write_life_csv((dir / "life.csv").string(), points);
     const bool stopped = points.size() < total;
-    io::write_life_summary_json((dir / "summary.json").string(),
+    results::write_life_summary_json((dir / "summary.json").string(),
                                 {s.source, s.name, {stopped, "points", points.size(), total, ""}, s.speed, lo.gpes,
                                  lo.betas, s.wear.limits, s.wear.distance, points});
     if (stopped) {

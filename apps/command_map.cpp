@@ -17,12 +17,12 @@
 #include "stability_cli.hpp"
 #include "sweep_runs.hpp"
 #include "wheelset/analysis/early_decision.hpp"
-#include "wheelset/analysis/map_refinement.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/map_refinement.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/input/scenario_file.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/map_csv.hpp"
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/number_format.hpp"
 #include "wheelset/results/sweep_summary_json.hpp"
 #include "wheelset/study/sweep_run.hpp"
 
@@ -46,11 +46,11 @@ struct MapCliOptions {
 // After an interruption: the finished points (for map.csv), and the speeds whose points are
 // all finished (for gpe_limit.csv, whose limit needs every GPE of the speed).
 struct FinishedPart {
-  std::vector<MapPoint> points, whole_speeds;
-  MapOptions whole_speeds_grid;
+  std::vector<sweeps::MapPoint> points, whole_speeds;
+  sweeps::MapOptions whole_speeds_grid;
 };
 
-FinishedPart finished_part(const std::vector<MapPoint>& all, const MapOptions& mo) {
+FinishedPart finished_part(const std::vector<sweeps::MapPoint>& all, const sweeps::MapOptions& mo) {
   FinishedPart f;
   f.whole_speeds_grid = mo;
   f.whole_speeds_grid.speeds.clear();
@@ -58,8 +58,8 @@ FinishedPart finished_part(const std::vector<MapPoint>& all, const MapOptions& m
   for (std::size_t i = 0; i < mo.speeds.size(); ++i) {
     bool whole = true;
     for (std::size_t k = 0; k < ng; ++k) {
-      const MapPoint& q = all[i * ng + k];
-      if (q.map_class == MapClass::not_computed) whole = false;
+      const sweeps::MapPoint& q = all[i * ng + k];
+      if (q.map_class == sweeps::MapClass::not_computed) whole = false;
       else f.points.push_back(q);
     }
     if (!whole) continue;
@@ -69,12 +69,12 @@ FinishedPart finished_part(const std::vector<MapPoint>& all, const MapOptions& m
   return f;
 }
 
-std::size_t inferred_points(const std::vector<MapPoint>& map) {
-  return static_cast<std::size_t>(std::count_if(map.begin(), map.end(), [](const MapPoint& q) { return q.inferred; }));
+std::size_t inferred_points(const std::vector<sweeps::MapPoint>& map) {
+  return static_cast<std::size_t>(std::count_if(map.begin(), map.end(), [](const sweeps::MapPoint& q) { return q.inferred; }));
 }
 
 // The sweep's identity beyond the scenario: the grid, the phase and the point runs.
-std::string map_settings_text(const MapOptions& mo) {
+std::string map_settings_text(const sweeps::MapOptions& mo) {
   std::string t = "speeds";
   for (double v : mo.speeds) t += " " + io::format_number(v);
   t += "\ngpes";
@@ -91,22 +91,22 @@ std::string map_settings_text(const MapOptions& mo) {
 
 int map_command(const MapCliOptions& o) {
   Scenario s;
-  MapOptions mo;
-  std::unique_ptr<io::SweepCheckpoint> checkpoint;
+  sweeps::MapOptions mo;
+  std::unique_ptr<results::SweepCheckpoint> checkpoint;
   const std::string out = sweep_directory(o.runs, o.out);
   std::string error;
   try {
-    s = load_scenario(o.scenario);
+    s = input::load_scenario(o.scenario);
     mo = sweep_point_options(s, o.runs);
-    mo.speeds = parse_count_range(o.speeds, "speed", "--speeds");
-    require_positive(mo.speeds, "--speeds");
-    mo.gpes = parse_count_range(o.gpe, "length", "--gpe");
+    mo.speeds = input::parse_count_range(o.speeds, "speed", "--speeds");
+    input::require_positive(mo.speeds, "--speeds");
+    mo.gpes = input::parse_count_range(o.gpe, "length", "--gpe");
     for (double g : mo.gpes)
       if (!(g >= 0.0)) throw std::invalid_argument("--gpe: every value must be >= 0");
     mo.beta = o.beta.empty() ? s.parameters.beta : parse_value(o.beta, "angle", "--beta");
     mo.attractor.early_decisions = !o.no_early_decisions;
     if (o.refine) {
-      check_refine_levels(*o.refine, mo.speeds.size(), mo.gpes.size(), "--refine");
+      sweeps::check_refine_levels(*o.refine, mo.speeds.size(), mo.gpes.size(), "--refine");
       mo.refine_levels = *o.refine;
     }
     checkpoint = open_sweep(o.runs, out, s, "map", map_settings_text(mo), mo.speeds.size() * mo.gpes.size());
@@ -129,8 +129,8 @@ int map_command(const MapCliOptions& o) {
     // A map of every point is one batch, and only rank 0 needs its records; a refined map's
     // levels are planned from the levels before, so every rank needs them (share).
     const bool refined = mo.refine_levels >= 0;
-    study::SweepRunner<MapPoint> runner(where, mo.threads, mo.attractor.stop, checkpoint.get(), refined);
-    const auto grid = stability_map(s.parameters, mo, [&](std::size_t done, std::size_t total) {
+    study::SweepRunner<sweeps::MapPoint> runner(where, mo.threads, mo.attractor.stop, checkpoint.get(), refined);
+    const auto grid = sweeps::stability_map(s.parameters, mo, [&](std::size_t done, std::size_t total) {
       std::lock_guard<std::mutex> lock(mtx);
       const std::string what = std::to_string(done) + "/" + std::to_string(total) + " points";
       bar.update(double(done) / double(total), what);
@@ -148,12 +148,12 @@ int map_command(const MapCliOptions& o) {
       return exit_interrupted;
     }
     const auto& map = finished.points;
-    const auto limits = gpe_limits(finished.whole_speeds, finished.whole_speeds_grid);
-    io::write_map_csv((dir / "map.csv").string(), map);
-    io::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
-    io::MapSummary summary{s.source, s.name, {stopped, "points", points_done, grid.size(), ""}, mo,
-                           sumy_limit(s.parameters), mo.threads, limits, std::nullopt, inferred_points(map)};
-    io::write_map_summary_json((dir / "summary.json").string(), summary);
+    const auto limits = sweeps::gpe_limits(finished.whole_speeds, finished.whole_speeds_grid);
+    results::write_map_csv((dir / "map.csv").string(), map);
+    results::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
+    results::MapSummary summary{s.source, s.name, {stopped, "points", points_done, grid.size(), ""}, mo,
+                           sweeps::sumy_limit(s.parameters), mo.threads, limits, std::nullopt, inferred_points(map)};
+    results::write_map_summary_json((dir / "summary.json").string(), summary);
     if (stopped) {
       std::fprintf(stderr, "wheelset: interrupted after %zu of %zu points; wrote the finished ones to %s "
                    "(continue with --resume %s)\n", points_done, grid.size(), out.c_str(), out.c_str());
@@ -167,7 +167,7 @@ int map_command(const MapCliOptions& o) {
       if (refined)
         std::printf("  refined from 2^%d: %zu points run, %zu inferred from their cells' corners\n", mo.refine_levels,
                     map.size() - summary.points_inferred, summary.points_inferred);
-      for (const GpeLimit& g : limits) {
+      for (const sweeps::GpeLimit& g : limits) {
         if (g.any)
           std::printf("  v = %8.3f m/s: GPE limit %.4g mm (next %s)\n", g.speed, g.gpe_limit * 1e3,
                       to_string(g.limited_by));

@@ -9,7 +9,7 @@
 #include "commands.hpp"
 #include "interrupt.hpp"
 #include "progress_bar.hpp"
-#include "wheelset/study/paper_study.hpp"
+#include "paper/paper_study.hpp"
 
 namespace wheelset::app {
 

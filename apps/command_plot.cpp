@@ -16,18 +16,18 @@ namespace wheelset::app {
 
 namespace {
 
-struct PlotOptions {
+struct PlotCommandOptions {
   std::string dir;
   bool no_recursive = false;
   bool quiet = false;
 };
 
 int plot_directory_command(const std::string& dir, bool recursive, bool quiet) {
-  io::PlotOptions po;
+  figures::PlotOptions po;
   po.recursive = recursive;
-  io::PlotResult r;
+  figures::PlotResult r;
   try {
-    r = io::plot_directory(dir, po);
+    r = figures::plot_directory(dir, po);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;
@@ -47,7 +47,7 @@ int plot_directory_command(const std::string& dir, bool recursive, bool quiet) {
   bool report = false;
   if (std::filesystem::is_regular_file(std::filesystem::path(dir) / "study.json", ec)) {
     try {
-      io::write_report_html(dir);
+      figures::write_report_html(dir);
       report = true;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "wheelset: plot: %s\n", e.what());
@@ -57,7 +57,7 @@ int plot_directory_command(const std::string& dir, bool recursive, bool quiet) {
   if (!quiet) {
     if (report) std::printf("wheelset plot: rebuilt %s/report.html\n", dir.c_str());
     std::printf("wheelset plot: %zu figures from %zu result directories\n", r.figures.size(), r.result_dirs.size());
-    for (const io::PlottedFigure& f : r.figures)
+    for (const figures::PlottedFigure& f : r.figures)
       std::printf("  %-15s %s/%s.{png,svg,gp}\n", f.kind.c_str(), f.dir.c_str(), f.name.c_str());
   }
   return r.errors.empty() ? exit_ok : 1;
@@ -73,7 +73,7 @@ CLI::Option* add_plot_flag(CLI::App* command, bool& plot) {
 
 int plot_preflight() {
   try {
-    io::find_gnuplot();
+    figures::find_gnuplot();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;
@@ -95,7 +95,7 @@ void run_command_with_figures(CLI::App* command, const bool& plot, const bool& q
 }
 
 void register_plot(CLI::App& app) {
-  auto o = std::make_shared<PlotOptions>();
+  auto o = std::make_shared<PlotCommandOptions>();
   CLI::App* c = app.add_subcommand(
       "plot",
       "Render the figures of saved results with gnuplot (docs/figures.md), without recomputing: for\n"

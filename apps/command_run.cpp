@@ -11,7 +11,7 @@
 #include "interrupt.hpp"
 #include "progress_bar.hpp"
 #include "wheelset/analysis/simulation.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/results/summary_json.hpp"
 #include "wheelset/study/timeseries_run.hpp"
@@ -31,7 +31,7 @@ struct RunOptions {
 int run_command(const RunOptions& o) {
   Scenario s;
   try {
-    s = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
+    s = o.scenario.empty() ? default_scenario() : input::load_scenario(o.scenario);
     if (o.scenario.empty()) validate(s);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
@@ -50,12 +50,12 @@ int run_command(const RunOptions& o) {
   install_interrupt_handler();
   try {
     ProgressBar bar("run", !o.no_progress && stderr_is_terminal());
-    r = run_to_timeseries(s, csv_path, [&](double f) {
+    r = study::run_to_timeseries(s, csv_path, [&](double f) {
       bar.update(f, "t = " + std::to_string(f * s.duration).substr(0, 6) + " s");
       return !interrupted();
     });
     bar.finish();
-    io::write_file_atomically(json_path, io::summary_json(s, r));
+    io::write_file_atomically(json_path, results::summary_json(s, r));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     std::remove(json_path.c_str());

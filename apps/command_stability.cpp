@@ -19,14 +19,14 @@
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "sweep_runs.hpp"
-#include "wheelset/analysis/parameter_study.hpp"
+#include "wheelset/sweeps/parameter_study.hpp"
 #include "wheelset/study/sweep_run.hpp"
 #include "wheelset/analysis/continuation.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/analysis/linear_stability.hpp"
 #include "wheelset/analysis/shooting.hpp"
 #include "wheelset/analysis/speed_ramp.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/branch_csv.hpp"
 #include "wheelset/results/eigen_csv.hpp"
 #include "wheelset/results/floquet_csv.hpp"
@@ -69,9 +69,9 @@ struct StabilityInput {
 
 StabilityInput parse_stability_input(const StabilityOptions& o) {
   StabilityInput in;
-  in.s = load_scenario(o.scenario);
-  in.speeds = parse_count_range(o.speeds, "speed", "--speeds");
-  require_positive(in.speeds, "--speeds");
+  in.s = input::load_scenario(o.scenario);
+  in.speeds = input::parse_count_range(o.speeds, "speed", "--speeds");
+  input::require_positive(in.speeds, "--speeds");
   in.vcr_min = parse_value(o.vcr_min, "speed", "--vcr-min");
   in.vcr_max = parse_value(o.vcr_max, "speed", "--vcr-max");
   in.tol = parse_value(o.tol, "speed", "--tol");
@@ -84,7 +84,7 @@ StabilityInput parse_stability_input(const StabilityOptions& o) {
   in.param_name = o.param.substr(0, eq);
   for (const auto& info : parameter_table()) {
     if (info.name != in.param_name) continue;
-    in.param_values = parse_count_range(o.param.substr(eq + 1), std::string(info.dimension).c_str(), "--param");
+    in.param_values = input::parse_count_range(o.param.substr(eq + 1), std::string(info.dimension).c_str(), "--param");
     for (double v : in.param_values) {
       const std::string why = check_parameter(info, v);
       if (!why.empty()) throw std::invalid_argument("--param: " + in.param_name + " = " + fmt(v) + ": " + why);
@@ -97,29 +97,29 @@ StabilityInput parse_stability_input(const StabilityOptions& o) {
 // The parameter study (--param): v_cr and, with --nonlinear, v_lim for each value, on the
 // sweeps' point distributor (threads, MPI ranks: docs/scaling.md). The values finished
 // before an interrupt are kept, in the order of the values.
-std::vector<io::ParameterStudyRow> parameter_study(const StabilityOptions& o, const StabilityInput& in) {
+std::vector<results::ParameterStudyRow> parameter_study(const StabilityOptions& o, const StabilityInput& in) {
   std::vector<Parameters> ps(in.param_values.size(), in.s.parameters);
   for (std::size_t i = 0; i < ps.size(); ++i) set_parameter(ps[i], in.param_name, in.param_values[i]);
-  ParameterStudyOptions po;
+  sweeps::ParameterStudyOptions po;
   po.vcr_min = in.vcr_min, po.vcr_max = in.vcr_max, po.tol = in.tol, po.nonlinear = o.nonlinear;
   po.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   po.stop = &interrupt_flag();
   ProgressBar bar("stability --param", !o.no_progress && stderr_is_terminal());
   std::mutex mtx;
-  study::SweepRunner<ParameterStudyPoint> runner(point_distributor(), po.threads, po.stop, nullptr, false);
-  const auto records = wheelset::parameter_study(ps, in.param_values, po, [&](std::size_t done, std::size_t total) {
+  study::SweepRunner<sweeps::ParameterStudyPoint> runner(point_distributor(), po.threads, po.stop, nullptr, false);
+  const auto records = wheelset::sweeps::parameter_study(ps, in.param_values, po, [&](std::size_t done, std::size_t total) {
     std::lock_guard<std::mutex> lock(mtx);
     bar.update(double(done) / double(total), std::to_string(done) + "/" + std::to_string(total) + " values");
     if (o.log_progress) std::fprintf(stderr, "stability: %zu/%zu values of %s\n", done, total, in.param_name.c_str());
   }, &runner);
   bar.finish();
-  std::vector<io::ParameterStudyRow> study;
+  std::vector<results::ParameterStudyRow> study;
   for (const auto& r : records)
     if (r) study.push_back(*r);
   return study;
 }
 
-void print_stability_summary(const io::StabilitySummary& r, const std::filesystem::path& dir) {
+void print_stability_summary(const results::StabilitySummary& r, const std::filesystem::path& dir) {
   std::printf("wheelset stability: %s\n", r.name.c_str());
   const LinearCriticalSpeed& lin = r.linear;
   if (lin.found)
@@ -170,7 +170,7 @@ int stability_command(const StabilityOptions& o) {
   warn_ignored_keys(s, "stability", {{{"integrator.*", "run.derail_limit"},
                                       "the analyses use their own tolerances and limits, docs/stability.md"}});
   install_interrupt_handler();
-  io::StabilitySummary r{s.source, s.name, {}, in.vcr_min, in.vcr_max, in.tol, std::nullopt, std::nullopt,
+  results::StabilitySummary r{s.source, s.name, {}, in.vcr_min, in.vcr_max, in.tol, std::nullopt, std::nullopt,
                          "", 0, 0, speeds.front(), speeds.back(), speeds.size(), s.parameters, "", std::nullopt};
   auto check_stop = [&](const char* stage) {
     if (r.stopped_in.empty() && interrupted()) r.stopped_in = stage;
@@ -189,7 +189,7 @@ int stability_command(const StabilityOptions& o) {
     // 2. forced response (e != 0): Floquet multipliers over the speeds and v_cr(e)
     if (writer && (p.e_L != 0.0 || p.e_R != 0.0)) {
       const double tol_f = std::max(in.tol, 0.01);
-      r.forced = io::ForcedStability{
+      r.forced = results::ForcedStability{
           forced_critical_speed(p, speeds.front(), speeds.back(), static_cast<int>(speeds.size()), tol_f, {}),
           speeds.front(), speeds.back(), tol_f};
     }
@@ -200,7 +200,7 @@ int stability_command(const StabilityOptions& o) {
       if (!check_stop("nonlinear critical speed")) r.nonlinear = std::move(nl);
     }
     // 4. parameter study
-    std::vector<io::ParameterStudyRow> study;
+    std::vector<results::ParameterStudyRow> study;
     // every rank takes part in the study or none (a collective decision: rank 0 may have
     // been interrupted in an earlier stage)
     if (!in.param_values.empty() && point_distributor().all_ok(r.stopped_in.empty())) {
@@ -212,12 +212,12 @@ int stability_command(const StabilityOptions& o) {
     }
     if (!writer) return exit_ok;
     // write everything at the end, each file atomically
-    io::write_eigen_csv((dir / "eigen.csv").string(), locus);
-    if (r.forced) io::write_floquet_csv((dir / "floquet.csv").string(), r.forced->result.scan);
-    if (r.nonlinear) io::write_branch_csv((dir / "branch.csv").string(), r.nonlinear->continuation.branch);
+    results::write_eigen_csv((dir / "eigen.csv").string(), locus);
+    if (r.forced) results::write_floquet_csv((dir / "floquet.csv").string(), r.forced->result.scan);
+    if (r.nonlinear) results::write_branch_csv((dir / "branch.csv").string(), r.nonlinear->continuation.branch);
     if (!study.empty())
-      io::write_parameter_study_csv((dir / "param_study.csv").string(), in.param_name, o.nonlinear, study);
-    io::write_stability_summary_json((dir / "summary.json").string(), r);
+      results::write_parameter_study_csv((dir / "param_study.csv").string(), in.param_name, o.nonlinear, study);
+    results::write_stability_summary_json((dir / "summary.json").string(), r);
     if (!r.stopped_in.empty()) {
       std::fprintf(stderr, "wheelset: interrupted in the %s; wrote what was finished to %s\n", r.stopped_in.c_str(),
                    o.out.c_str());

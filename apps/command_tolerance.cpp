@@ -16,12 +16,12 @@
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
 #include "sweep_runs.hpp"
-#include "wheelset/analysis/gpe_tolerance.hpp"
-#include "wheelset/analysis/monte_carlo.hpp"
+#include "wheelset/sweeps/gpe_tolerance.hpp"
+#include "wheelset/sweeps/monte_carlo.hpp"
 #include "wheelset/input/scenario_file.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/monte_carlo_csv.hpp"
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/number_format.hpp"
 #include "wheelset/results/sweep_summary_json.hpp"
 #include "wheelset/results/tolerance_csv.hpp"
 #include "wheelset/study/sweep_run.hpp"
@@ -46,8 +46,8 @@ struct ToleranceCliOptions {
   bool plot = false;
 };
 
-ToleranceOptions search_options(const Scenario& s, const ToleranceCliOptions& o) {
-  ToleranceOptions t;
+sweeps::ToleranceOptions search_options(const Scenario& s, const ToleranceCliOptions& o) {
+  sweeps::ToleranceOptions t;
   t.gpe_max = parse_value(o.gpe_max, "length", "--gpe-max");
   if (!(t.gpe_max > 0.0)) throw std::invalid_argument("--gpe-max: must be > 0");
   t.gpe_resolution = parse_value(o.resolution, "length", "--gpe-resolution");
@@ -61,20 +61,20 @@ ToleranceOptions search_options(const Scenario& s, const ToleranceCliOptions& o)
   return t;
 }
 
-MonteCarloOptions sampling_options(const ToleranceCliOptions& o) {
-  MonteCarloOptions m;
+sweeps::MonteCarloOptions sampling_options(const ToleranceCliOptions& o) {
+  sweeps::MonteCarloOptions m;
   if (o.monte_carlo < 1) throw std::invalid_argument("--monte-carlo: the sample count must be >= 1");
   m.samples = static_cast<std::uint64_t>(o.monte_carlo);
-  m.distribution = parse_gpe_distribution(o.distribution);
+  m.distribution = sweeps::parse_gpe_distribution(o.distribution);
   m.seed = o.seed;
   if (!o.e_tol.empty()) m.e_tol = parse_value(o.e_tol, "length", "--e-tol");
   if (!o.sigma.empty()) m.sigma = parse_value(o.sigma, "length", "--sigma");
-  if (m.distribution == GpeDistribution::uniform && !(m.e_tol > 0.0))
+  if (m.distribution == sweeps::GpeDistribution::uniform && !(m.e_tol > 0.0))
     throw std::invalid_argument("--e-tol: the uniform distribution needs a tolerance > 0");
   if (!o.e_tol.empty() && !(m.e_tol > 0.0)) throw std::invalid_argument("--e-tol: must be > 0");
-  if (m.distribution == GpeDistribution::rayleigh && !(m.sigma > 0.0))
+  if (m.distribution == sweeps::GpeDistribution::rayleigh && !(m.sigma > 0.0))
     throw std::invalid_argument("--sigma: the rayleigh distribution needs a scale > 0");
-  if (m.distribution == GpeDistribution::uniform && !o.sigma.empty())
+  if (m.distribution == sweeps::GpeDistribution::uniform && !o.sigma.empty())
     throw std::invalid_argument("--sigma: only the rayleigh distribution has a scale");
   return m;
 }
@@ -87,7 +87,7 @@ struct SweepReporter {
   std::mutex mtx;
   SweepReporter(const char* name, const ToleranceCliOptions& o)
       : bar(name, !o.no_progress && stderr_is_terminal()), log(o.runs.log_progress), what(name) {}
-  PointProgress callback(const char* unit) {
+  sweeps::PointProgress callback(const char* unit) {
     return [this, unit](std::size_t done, std::size_t total) {
       std::lock_guard<std::mutex> lock(mtx);
       const std::string text = std::to_string(done) + "/" + std::to_string(total) + " " + unit;
@@ -104,13 +104,13 @@ int interrupted_message(const std::string& out) {
 }
 
 // The sweep's identity beyond the scenario and the speeds.
-std::string search_settings_text(const ToleranceOptions& t) {
+std::string search_settings_text(const sweeps::ToleranceOptions& t) {
   return "gpe_max " + io::format_number(t.gpe_max) + "\ngpe_resolution " + io::format_number(t.gpe_resolution) +
          "\nbeta_points " + std::to_string(t.beta_points) + "\nrefine " + std::to_string(t.refine_levels) +
          "\nreference_beta " + io::format_number(t.reference_beta) + "\n";
 }
 
-std::string sampling_settings_text(const MonteCarloOptions& m) {
+std::string sampling_settings_text(const sweeps::MonteCarloOptions& m) {
   return "samples " + std::to_string(m.samples) + "\ndistribution " + to_string(m.distribution) + "\ne_tol " +
          io::format_number(m.e_tol) + "\nsigma " + io::format_number(m.sigma) + "\nseed " + std::to_string(m.seed) +
          "\n";
@@ -119,28 +119,28 @@ std::string sampling_settings_text(const MonteCarloOptions& m) {
 // A tolerance or Monte Carlo sweep once its input is accepted: where it writes and its checkpoint.
 struct ToleranceSweep {
   std::string out;
-  std::unique_ptr<io::SweepCheckpoint> checkpoint;
+  std::unique_ptr<results::SweepCheckpoint> checkpoint;
 };
 
-int run_search(const Scenario& s, ToleranceOptions t, const ToleranceCliOptions& o, ToleranceSweep& sweep) {
+int run_search(const Scenario& s, sweeps::ToleranceOptions t, const ToleranceCliOptions& o, ToleranceSweep& sweep) {
   SweepReporter reporter("tolerance", o);
   study::PointDistributor& where = point_distributor();
-  study::SweepRunner<PhaseLimit> runner(where, t.point.threads, t.point.attractor.stop, sweep.checkpoint.get(), true);
-  const auto results = gpe_tolerance(s.parameters, t, reporter.callback("phase searches"), &runner);
+  study::SweepRunner<sweeps::PhaseLimit> runner(where, t.point.threads, t.point.attractor.stop, sweep.checkpoint.get(), true);
+  const auto results = sweeps::gpe_tolerance(s.parameters, t, reporter.callback("phase searches"), &runner);
   reporter.bar.finish();
   if (!where.writes()) return exit_ok;
   if (results.empty()) return interrupted_message(sweep.out);
   const auto dir = std::filesystem::path(sweep.out);
-  io::write_tolerance_csv((dir / "tolerance.csv").string(), results);
-  io::write_tolerance_phases_csv((dir / "tolerance_phases.csv").string(), results);
-  io::write_tolerance_summary_json((dir / "summary.json").string(),
+  results::write_tolerance_csv((dir / "tolerance.csv").string(), results);
+  results::write_tolerance_phases_csv((dir / "tolerance_phases.csv").string(), results);
+  results::write_tolerance_summary_json((dir / "summary.json").string(),
                                    {s.source, s.name, {false, "speeds", results.size(), results.size(), ""}, t,
-                                    sumy_limit(s.parameters), t.point.threads, results});
+                                    sweeps::sumy_limit(s.parameters), t.point.threads, results});
   sweep.checkpoint->finish();
   if (o.quiet) return exit_ok;
   std::printf("wheelset tolerance: %zu speeds, phases 0..180 deg (%d + refinement), e up to %.4g mm, on %d threads\n",
               results.size(), t.beta_points, t.gpe_max * 1e3, t.point.threads);
-  for (const ToleranceResult& r : results) {
+  for (const sweeps::ToleranceResult& r : results) {
     if (!r.any) {
       std::printf("  v = %8.3f m/s: no admissible GPE (%s at e = 0)\n", r.speed, to_string(r.limited_by));
       continue;
@@ -153,28 +153,28 @@ int run_search(const Scenario& s, ToleranceOptions t, const ToleranceCliOptions&
   return exit_ok;
 }
 
-int run_sampling(const Scenario& s, MonteCarloOptions m, const ToleranceCliOptions& o, ToleranceSweep& sweep) {
+int run_sampling(const Scenario& s, sweeps::MonteCarloOptions m, const ToleranceCliOptions& o, ToleranceSweep& sweep) {
   SweepReporter reporter("monte-carlo", o);
   study::PointDistributor& where = point_distributor();
-  study::SweepRunner<MonteCarloSample> runner(where, m.point.threads, m.point.attractor.stop, sweep.checkpoint.get(),
+  study::SweepRunner<sweeps::MonteCarloSample> runner(where, m.point.threads, m.point.attractor.stop, sweep.checkpoint.get(),
                                               false);
-  const auto samples = monte_carlo(s.parameters, m, reporter.callback("samples"), &runner);
+  const auto samples = sweeps::monte_carlo(s.parameters, m, reporter.callback("samples"), &runner);
   reporter.bar.finish();
   if (!where.writes()) return exit_ok;
   if (samples.size() < m.samples * m.speeds.size()) return interrupted_message(sweep.out);
   const auto dir = std::filesystem::path(sweep.out);
-  const auto probability = violation_probability(samples);
-  io::write_mc_samples_csv((dir / "mc_samples.csv").string(), samples);
-  io::write_mc_probability_csv((dir / "mc_probability.csv").string(), probability);
-  io::write_mc_probability_csv((dir / "mc_convergence.csv").string(), violation_convergence(samples));
-  io::write_monte_carlo_summary_json((dir / "summary.json").string(),
+  const auto probability = sweeps::violation_probability(samples);
+  results::write_mc_samples_csv((dir / "mc_samples.csv").string(), samples);
+  results::write_mc_probability_csv((dir / "mc_probability.csv").string(), probability);
+  results::write_mc_probability_csv((dir / "mc_convergence.csv").string(), sweeps::violation_convergence(samples));
+  results::write_monte_carlo_summary_json((dir / "summary.json").string(),
                                      {s.source, s.name, {false, "samples", samples.size(), samples.size(), ""}, m,
-                                      sumy_limit(s.parameters), m.point.threads, probability});
+                                      sweeps::sumy_limit(s.parameters), m.point.threads, probability});
   sweep.checkpoint->finish();
   if (o.quiet) return exit_ok;
   std::printf("wheelset tolerance --monte-carlo: %llu samples per speed (%s), on %d threads\n",
               static_cast<unsigned long long>(m.samples), to_string(m.distribution), m.point.threads);
-  for (const ViolationProbability& q : probability)
+  for (const sweeps::ViolationProbability& q : probability)
     std::printf("  v = %8.3f m/s: P(violation) = %.4g (95 %% Wilson %.4g..%.4g, %llu of %llu)\n", q.speed,
                 q.probability.p, q.probability.lo, q.probability.hi, static_cast<unsigned long long>(q.violations),
                 static_cast<unsigned long long>(q.samples));
@@ -184,16 +184,16 @@ int run_sampling(const Scenario& s, MonteCarloOptions m, const ToleranceCliOptio
 
 int tolerance_command(const ToleranceCliOptions& o) {
   Scenario s;
-  MapOptions point;
-  ToleranceOptions search;
-  MonteCarloOptions sampling;
+  sweeps::MapOptions point;
+  sweeps::ToleranceOptions search;
+  sweeps::MonteCarloOptions sampling;
   ToleranceSweep sweep{sweep_directory(o.runs, o.out), nullptr};
   const bool sample = o.monte_carlo != -1;
   std::string error;
   try {
-    s = load_scenario(o.scenario);
-    const std::vector<double> speeds = parse_count_range(o.speeds, "speed", "--speeds");
-    require_positive(speeds, "--speeds");
+    s = input::load_scenario(o.scenario);
+    const std::vector<double> speeds = input::parse_count_range(o.speeds, "speed", "--speeds");
+    input::require_positive(speeds, "--speeds");
     point = sweep_point_options(s, o.runs);
     std::string settings = "speeds";
     for (double v : speeds) settings += " " + io::format_number(v);
@@ -207,7 +207,7 @@ int tolerance_command(const ToleranceCliOptions& o) {
       search = search_options(s, o);
       search.speeds = speeds;
       sweep.checkpoint = open_sweep(o.runs, sweep.out, s, "tolerance", settings + search_settings_text(search),
-                                    first_grid_searches(search));
+                                    sweeps::first_grid_searches(search));
     }
   } catch (const std::exception& e) {
     error = e.what();

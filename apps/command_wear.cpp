@@ -38,7 +38,7 @@ int wear_command(const WearOptions& o) {
     std::fprintf(stderr, "wheelset: error: wear: --resume continues in its own directory; drop --out\n");
     return exit_input_error;
   }
-  wear::WearRunOptions ro;
+  study::WearRunOptions ro;
   ro.resume = !o.resume.empty();
   ro.scenario = o.scenario;
   ro.out_dir = ro.resume ? o.resume : (o.out.empty() ? std::string("out/wear") : o.out);
@@ -64,9 +64,9 @@ int wear_command(const WearOptions& o) {
     return !interrupted();
   };
   install_interrupt_handler();
-  wear::WearRunReport r;
+  study::WearRunReport r;
   try {
-    r = wear::run_wear(ro);
+    r = study::run_wear(ro);
   } catch (const ScenarioError& e) {
     bar.finish();
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());

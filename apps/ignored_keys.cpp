@@ -30,7 +30,7 @@ std::string as_written(const std::string& key) {
 void check_pattern(const std::string& pattern) {
   const auto dot = pattern.find('.');
   const std::string section = pattern.substr(0, dot), key = dot == std::string::npos ? "" : pattern.substr(dot + 1);
-  const bool known = std::any_of(scenario_keys().begin(), scenario_keys().end(), [&](const ScenarioKey& k) {
+  const bool known = std::any_of(input::scenario_keys().begin(), input::scenario_keys().end(), [&](const input::ScenarioKey& k) {
     return k.section == section && (key == "*" || k.name == key);
   });
   if (!known) throw std::logic_error("ignored-key pattern '" + pattern + "' names no key of the scenario schema");

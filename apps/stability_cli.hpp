@@ -10,13 +10,13 @@
 #include "wheelset/analysis/nonlinear_critical_speed.hpp"
 #include "wheelset/config/attractor_runs.hpp"
 #include "wheelset/input/range_text.hpp"
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/number_format.hpp"
 
 namespace wheelset::app {
 
 // A quantity option (input/range_text.hpp).
 inline double parse_value(const std::string& text, const char* kind, const std::string& option) {
-  return parse_option_quantity(text, kind, option);
+  return input::parse_option_quantity(text, kind, option);
 }
 
 // --settle and --window of the attractor runs (map, bifurcation) [s].

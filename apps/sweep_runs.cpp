@@ -7,8 +7,8 @@
 
 #include "ignored_keys.hpp"
 #include "stability_cli.hpp"
-#include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/io/number_format.hpp"
 #include "wheelset/results/scenario_toml.hpp"
 
 namespace wheelset::app {
@@ -27,8 +27,8 @@ void add_sweep_run_options(CLI::App* c, SweepRunOptions& o) {
   c->add_flag("--log-progress", o.log_progress, "Print a line per finished point on stderr (for logs)");
 }
 
-MapOptions sweep_point_options(const Scenario& s, const SweepRunOptions& o) {
-  MapOptions mo;
+sweeps::MapOptions sweep_point_options(const Scenario& s, const SweepRunOptions& o) {
+  sweeps::MapOptions mo;
   double settle = 0.0, window = 0.0;
   if (o.threads < 0) throw std::invalid_argument("--threads: must be >= 0");
   parse_run_windows(o.settle, o.window, settle, window);
@@ -57,12 +57,12 @@ std::string sweep_directory(const SweepRunOptions& o, const std::string& out) {
   return o.resume.empty() ? out : o.resume;
 }
 
-std::string point_settings_text(const MapOptions& mo) {
+std::string point_settings_text(const sweeps::MapOptions& mo) {
   return "settle " + io::format_number(mo.attractor.settle) + "\nwindow " + io::format_number(mo.attractor.window) +
          "\nhunting_y0 " + io::format_number(mo.hunting_y0) + "\n";
 }
 
-std::unique_ptr<io::SweepCheckpoint> open_sweep(const SweepRunOptions& o, const std::string& out, const Scenario& s,
+std::unique_ptr<results::SweepCheckpoint> open_sweep(const SweepRunOptions& o, const std::string& out, const Scenario& s,
                                               const std::string& kind, const std::string& settings,
                                               std::size_t points) {
   const int processes = point_distributor().processes();
@@ -70,10 +70,10 @@ std::unique_ptr<io::SweepCheckpoint> open_sweep(const SweepRunOptions& o, const 
     throw std::invalid_argument("mpirun: " + std::to_string(processes) + " ranks for " + std::to_string(points) +
                                 " points of this " + kind + "; use at most " + std::to_string(points) + " ranks");
   if (!point_distributor().writes()) return nullptr;
-  const io::SweepIdentity id{kind, io::sweep_hash(kind, io::scenario_toml(s), settings)};
-  if (!o.resume.empty()) return std::make_unique<io::SweepCheckpoint>(io::SweepCheckpoint::resume(o.resume, id));
+  const results::SweepIdentity id{kind, results::sweep_hash(kind, results::scenario_toml(s), settings)};
+  if (!o.resume.empty()) return std::make_unique<results::SweepCheckpoint>(results::SweepCheckpoint::resume(o.resume, id));
   io::prepare_output_directory(out);
-  return std::make_unique<io::SweepCheckpoint>(io::SweepCheckpoint::start(out, id));
+  return std::make_unique<results::SweepCheckpoint>(results::SweepCheckpoint::start(out, id));
 }
 
 bool every_process_accepts(const std::string& error) {

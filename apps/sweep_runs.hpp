@@ -11,7 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/config/scenario.hpp"
 #include "wheelset/results/sweep_checkpoint.hpp"
 #include "wheelset/study/point_distributor.hpp"
@@ -31,7 +31,7 @@ void add_sweep_run_options(CLI::App* command, SweepRunOptions& o);
 
 // The point settings from the scenario's integrator tolerances and the options; throws
 // std::invalid_argument naming the option on bad input.
-MapOptions sweep_point_options(const Scenario& s, const SweepRunOptions& o);
+sweeps::MapOptions sweep_point_options(const Scenario& s, const SweepRunOptions& o);
 
 // Says which scenario keys the point runs ignore (apps/ignored_keys.hpp).
 void warn_keys_ignored_by_sweep(const Scenario& s, const std::string& command);
@@ -46,13 +46,13 @@ std::string sweep_directory(const SweepRunOptions& o, const std::string& out);
 
 // The settings of the point runs as text, for the sweep's hash: the runs' windows and the
 // hunting start (the rest of a point's settings comes from the scenario).
-std::string point_settings_text(const MapOptions& mo);
+std::string point_settings_text(const sweeps::MapOptions& mo);
 
 // On the writer, the sweep's directory and checkpoint: afresh, or for --resume the one of
 // the same kind, scenario (as scenario_toml) and settings (refused otherwise, nothing
 // touched). Refuses more processes than the sweep has points. Throws on bad input; returns
 // null on the other processes.
-std::unique_ptr<io::SweepCheckpoint> open_sweep(const SweepRunOptions& o, const std::string& out, const Scenario& s,
+std::unique_ptr<results::SweepCheckpoint> open_sweep(const SweepRunOptions& o, const std::string& out, const Scenario& s,
                                               const std::string& kind, const std::string& settings,
                                               std::size_t points);
 

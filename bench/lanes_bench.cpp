@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "wheelset/analysis/lane_step.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/lanes/lane_step.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/results/map_csv.hpp"
 
 namespace {
@@ -21,22 +21,22 @@ using namespace wheelset;
 
 struct Timing {
   double wall_s, cpu_s;
-  std::vector<MapPoint> map;
+  std::vector<sweeps::MapPoint> map;
 };
 
-Timing timed_map(const MapOptions& o) {
+Timing timed_map(const sweeps::MapOptions& o) {
   const auto w0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   Timing t;
-  t.map = stability_map(Parameters{}, o);
+  t.map = sweeps::stability_map(Parameters{}, o);
   t.cpu_s = double(std::clock() - c0) / CLOCKS_PER_SEC;
   t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   return t;
 }
 
-std::string csv_text(const std::vector<MapPoint>& map, const char* name) {
+std::string csv_text(const std::vector<sweeps::MapPoint>& map, const char* name) {
   const std::string path = std::string("/tmp/") + name;
-  io::write_map_csv(path, map);
+  results::write_map_csv(path, map);
   std::FILE* f = std::fopen(path.c_str(), "rb");
   std::string text;
   char buf[65536];
@@ -50,7 +50,7 @@ std::string csv_text(const std::vector<MapPoint>& map, const char* name) {
 
 int main(int argc, char** argv) {
   const int ns = argc > 1 ? std::atoi(argv[1]) : 32, ng = argc > 2 ? std::atoi(argv[2]) : 32;
-  MapOptions o;
+  sweeps::MapOptions o;
   for (int i = 0; i < ns; ++i) o.speeds.push_back(ns > 1 ? 20.0 + 220.0 * i / (ns - 1) : 20.0);
   for (int j = 0; j < ng; ++j) o.gpes.push_back(ng > 1 ? 1e-3 * j / (ng - 1) : 0.0);
   o.beta = std::numbers::pi / 4;

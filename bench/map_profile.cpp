@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "wheelset/analysis/attractor_observer.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/integrate/dispatch.hpp"
 
 namespace {

@@ -49,8 +49,8 @@ std::vector<double> range(double a, double b, int n) {
 }
 
 int cost(int n_speed, int n_gpe, double settle, double window) {
-  const Scenario s = load_scenario(WHEELSET_SOURCE_DIR "/examples/stability_gpe_map.toml");
-  MapOptions mo;
+  const Scenario s = input::load_scenario(WHEELSET_SOURCE_DIR "/examples/stability_gpe_map.toml");
+  sweeps::MapOptions mo;
   mo.speeds = range(20.0, 240.0, n_speed);
   mo.gpes = range(0.0, 1e-3, n_gpe);
   mo.beta = std::numbers::pi / 4.0;
@@ -61,7 +61,7 @@ int cost(int n_speed, int n_gpe, double settle, double window) {
     for (double g : mo.gpes) {
       const auto t0 = Clock::now();
       const double c0 = thread_cpu_seconds();
-      const MapPoint q = classify_point(s.parameters, v, g, mo);
+      const sweeps::MapPoint q = sweeps::classify_point(s.parameters, v, g, mo);
       t.push_back(thread_cpu_seconds() - c0);
       std::printf("%g,%g,%s,%.6f,%.6f\n", v, g, to_string(q.map_class), t.back(), seconds_since(t0));
     }
@@ -80,26 +80,26 @@ int dispatch(int argc, char** argv, std::size_t points, int threads) {
   auto mpi = mpi::start_if_launched(argc, argv);
   study::ThreadDistributor local;
   study::PointDistributor& where = mpi ? *mpi : static_cast<study::PointDistributor&>(local);
-  MapPoint q;
+  sweeps::MapPoint q;
   q.speed = 123.456789012345;
   q.gpe = 3.3333333333333335e-4;
   q.beta = 0.7853981633974483;
-  q.map_class = MapClass::stable;
+  q.map_class = sweeps::MapClass::stable;
   q.from_rest.max_abs_y = 1.0159e-4, q.from_rest.max_YQ = 0.00927382681860484, q.from_rest.max_SumY = 1002.1107651330224;
   q.from_hunting_state = q.from_rest;
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wheelset_bench_sweep";
-  std::unique_ptr<io::SweepCheckpoint> checkpoint;
+  std::unique_ptr<results::SweepCheckpoint> checkpoint;
   if (where.writes()) {
     std::filesystem::create_directories(dir);
-    checkpoint = std::make_unique<io::SweepCheckpoint>(io::SweepCheckpoint::start(dir.string(), {"map", 1}));
+    checkpoint = std::make_unique<results::SweepCheckpoint>(results::SweepCheckpoint::start(dir.string(), {"map", 1}));
   }
-  study::SweepRunner<MapPoint> runner(where, threads, nullptr, checkpoint.get(), false);
+  study::SweepRunner<sweeps::MapPoint> runner(where, threads, nullptr, checkpoint.get(), false);
   if (mpi && where.processes() > 1) runner.set_writer_threads(0);  // rank 0 only hands out and writes
   if (mpi) MPI_Barrier(MPI_COMM_WORLD);                               // every rank up before the clock starts
-  std::vector<std::optional<MapPoint>> records;
+  std::vector<std::optional<sweeps::MapPoint>> records;
   std::atomic<long long> here{0};
   const auto t0 = Clock::now();
-  runner.run(points, [&](std::size_t) -> std::optional<MapPoint> {
+  runner.run(points, [&](std::size_t) -> std::optional<sweeps::MapPoint> {
     ++here;
     return q;
   }, records, {});

@@ -21,7 +21,7 @@ wheelset::Scenario paper_case(double km, const std::string& extra_wear = "") {
                                "atol = 1e-13\n[wear]\nmax_depth_per_step = \"1 um\"\nn_rev = 5\n"
                                "settle_revolutions = 60\nresettle_revolutions = 10\ndistance = \"") +
                            std::to_string(km) + " km\"\noutput_interval = \"" + std::to_string(km) + " km\"\n" + extra_wear;
-  return wheelset::parse_scenario(text, "bench");
+  return wheelset::input::parse_scenario(text, "bench");
 }
 
 void BM_WearPaperCase(benchmark::State& state) {
@@ -78,7 +78,7 @@ void BM_WearFig8MillionKm(benchmark::State& state) {
       "[parameters]\ne_L = \"0.2 mm\"\ne_R = \"0.2 mm\"\nbeta = \"45 deg\"\n[run]\nspeed = \"25 m/s\"\n"
       "[integrator]\nmethod = \"dopri5\"\nrtol = 1e-9\natol = 1e-13\n[wear]\ndistance = \"1000000 km\"\n"
       "output_interval = \"1000000 km\"\nlimits = false\n" + per_step;
-  run_to_its_end(state, wheelset::parse_scenario(text, "bench"));
+  run_to_its_end(state, wheelset::input::parse_scenario(text, "bench"));
 }
 BENCHMARK(BM_WearFig8MillionKm)->Arg(15)->Arg(5)->Arg(3)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
@@ -92,7 +92,7 @@ void BM_LifeGrid20x12(benchmark::State& state) {
   const std::string wear = variant == 0   ? "distance = \"200000 km\"\nlimit_oor = \"10 um\"\n"
                            : variant == 1 ? "distance = \"1000000 km\"\n"
                                           : "distance = \"1000000 km\"\nn_rev = 1\nnewton_resettle = true\n";
-  const wheelset::Scenario s = wheelset::parse_scenario(
+  const wheelset::Scenario s = wheelset::input::parse_scenario(
       "[run]\nspeed = \"25 m/s\"\n[integrator]\nmethod = \"dopri5\"\nrtol = 1e-9\natol = 1e-13\n"
       "[wear]\nmax_depth_per_step = \"1 um\"\n" + wear,
       "bench");

@@ -21,7 +21,7 @@ std::shared_ptr<FileResult> bifurcation(py::object scenario, py::object speeds_a
                                         py::object settle, py::object window, py::object hunting_y0, bool branch) {
   const Scenario& s = as_scenario(scenario);
   const std::vector<double> speeds = quantity_list(speeds_arg, "speed", "speeds", true);
-  require_positive(speeds, "speeds");
+  input::require_positive(speeds, "speeds");
   if (direction != "up" && direction != "down" && direction != "both")
     throw std::invalid_argument("direction: must be up, down or both");
   const AttractorOptions ao = attractor_runs(s, settle, window);
@@ -53,13 +53,13 @@ std::shared_ptr<FileResult> bifurcation(py::object scenario, py::object speeds_a
     continued = true;
   });
   return std::make_shared<FileResult>("bifurcation", [&](const std::filesystem::path& dir) {
-    io::write_bifurcation_csv((dir / "bifurcation.csv").string(), all, forced);
-    io::write_sweep_sections_csv((dir / "poincare.csv").string(), all, forced);
-    if (continued) io::write_branch_csv((dir / "branch.csv").string(), c.branch);
-    io::SweepSummary summary{s.source, s.name, {false, "speeds", all.size(), all.size(), ""}, forced,
+    results::write_bifurcation_csv((dir / "bifurcation.csv").string(), all, forced);
+    results::write_sweep_sections_csv((dir / "poincare.csv").string(), all, forced);
+    if (continued) results::write_branch_csv((dir / "branch.csv").string(), c.branch);
+    results::SweepSummary summary{s.source, s.name, {false, "speeds", all.size(), all.size(), ""}, forced,
                              ao.settle, ao.window, std::nullopt, std::nullopt, std::nullopt};
     if (continued) summary.branch = c;
-    io::write_sweep_summary_json((dir / "summary.json").string(), summary);
+    results::write_sweep_summary_json((dir / "summary.json").string(), summary);
   });
 }
 

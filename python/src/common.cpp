@@ -16,14 +16,14 @@
 #include "wheelset/config/attractor_runs.hpp"
 #include "wheelset/input/range_text.hpp"
 #include "wheelset/units/units.hpp"
-#include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/csv.hpp"
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/io/csv.hpp"
+#include "wheelset/io/number_format.hpp"
 
 namespace wheelset::python {
 
 double quantity(py::handle value, const char* kind, const std::string& name) {
-  if (py::isinstance<py::str>(value)) return parse_option_quantity(value.cast<std::string>(), kind, name);
+  if (py::isinstance<py::str>(value)) return input::parse_option_quantity(value.cast<std::string>(), kind, name);
   // bool is an int in Python; a flag for a quantity is a mistake, not 0 or 1
   if (py::isinstance<py::bool_>(value) || !PyNumber_Check(value.ptr()))
     throw std::invalid_argument(name + ": expected a number (SI) or a quantity string such as \"0.2 mm\", got " +
@@ -41,7 +41,7 @@ double quantity(py::handle value, const char* kind, const std::string& name) {
 std::vector<double> quantity_list(py::handle value, const char* kind, const std::string& name, bool step_range) {
   if (py::isinstance<py::str>(value)) {
     const std::string text = value.cast<std::string>();
-    return step_range ? parse_step_range(text, kind, name) : parse_count_range(text, kind, name);
+    return step_range ? input::parse_step_range(text, kind, name) : input::parse_count_range(text, kind, name);
   }
   if (!py::isinstance<py::iterable>(value))
     throw std::invalid_argument(name + ": expected \"A:B:" + (step_range ? "step" : "n") + "\" or a sequence of quantities");

@@ -34,12 +34,12 @@ std::shared_ptr<FileResult> creep(const std::string& law, py::object a, py::obje
   const CreepPoint point = creep_point(patch, quantity(xi_x, "dimensionless", "xi_x"),
                                        quantity(xi_y, "dimensionless", "xi_y"), quantity(phi, "dimensionless", "phi"));
   std::optional<CreepSweep> swept;
-  if (!sweep.is_none()) swept = parse_creep_sweep(py::cast<std::string>(sweep), "sweep");
+  if (!sweep.is_none()) swept = input::parse_creep_sweep(py::cast<std::string>(sweep), "sweep");
   return std::make_shared<FileResult>(
       "creep",
       [&](const std::filesystem::path& dir) {
-        if (swept) io::write_creep_curve_csv((dir / "creep_curve.csv").string(), swept->swept, creep_curve(patch, point, *swept));
-        io::write_creep_json((dir / "creep.json").string(), patch, point, swept);
+        if (swept) results::write_creep_curve_csv((dir / "creep_curve.csv").string(), swept->swept, creep_curve(patch, point, *swept));
+        results::write_creep_json((dir / "creep.json").string(), patch, point, swept);
       },
       "creep.json");
 }

@@ -29,14 +29,14 @@ std::shared_ptr<FileResult> life(py::object scenario, py::object gpe, py::object
     points = wear::life_map(s, o);
   });
   return std::make_shared<FileResult>("life", [&](const std::filesystem::path& dir) {
-    io::write_life_csv((dir / "life.csv").string(), points);
+    results::write_life_csv((dir / "life.csv").string(), points);
     // by field: an aggregate initializer here trips GCC 12's -Wmaybe-uninitialized
-    io::LifeSummary summary;
+    results::LifeSummary summary;
     summary.source = s.source, summary.name = s.name;
     summary.progress = {false, "points", points.size(), points.size(), ""};
     summary.speed = s.speed, summary.gpes = lo.gpes, summary.betas = lo.betas;
     summary.limits = s.wear.limits, summary.distance = s.wear.distance, summary.points = points;
-    io::write_life_summary_json((dir / "summary.json").string(), summary);
+    results::write_life_summary_json((dir / "summary.json").string(), summary);
   });
 }
 

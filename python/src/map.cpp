@@ -4,8 +4,8 @@
 
 #include "common.hpp"
 #include "wheelset/input/range_text.hpp"
-#include "wheelset/analysis/map_refinement.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/map_refinement.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/results/map_csv.hpp"
 #include "wheelset/results/sweep_summary_json.hpp"
 
@@ -18,9 +18,9 @@ std::shared_ptr<FileResult> stability_map_result(py::object scenario, py::object
                                                  py::object window, py::object hunting_y0, bool early_decisions,
                                                  py::object refine) {
   const Scenario& s = as_scenario(scenario);
-  MapOptions mo;
+  sweeps::MapOptions mo;
   mo.speeds = quantity_list(speeds, "speed", "speeds");
-  require_positive(mo.speeds, "speeds");
+  input::require_positive(mo.speeds, "speeds");
   mo.gpes = quantity_list(gpe, "length", "gpe");
   for (double g : mo.gpes)
     if (!(g >= 0.0)) throw std::invalid_argument("gpe: every value must be >= 0");
@@ -33,28 +33,28 @@ std::shared_ptr<FileResult> stability_map_result(py::object scenario, py::object
     if (!py::isinstance<py::int_>(refine) || py::isinstance<py::bool_>(refine))
       throw std::invalid_argument("refine: must be a whole number of levels or None");
     mo.refine_levels = refine.cast<int>();
-    check_refine_levels(mo.refine_levels, mo.speeds.size(), mo.gpes.size(), "refine");
+    sweeps::check_refine_levels(mo.refine_levels, mo.speeds.size(), mo.gpes.size(), "refine");
   }
 
-  std::vector<MapPoint> grid;
+  std::vector<sweeps::MapPoint> grid;
   run_interruptible([&](const std::atomic<bool>& stop) {
-    MapOptions o = mo;
+    sweeps::MapOptions o = mo;
     o.attractor.stop = &stop;
-    grid = stability_map(s.parameters, o);
+    grid = sweeps::stability_map(s.parameters, o);
   });
-  const std::vector<GpeLimit> limits = gpe_limits(grid, mo);
+  const std::vector<sweeps::GpeLimit> limits = sweeps::gpe_limits(grid, mo);
   return std::make_shared<FileResult>("map", [&](const std::filesystem::path& dir) {
-    io::write_map_csv((dir / "map.csv").string(), grid);
-    io::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
+    results::write_map_csv((dir / "map.csv").string(), grid);
+    results::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
     // by field: an aggregate initializer here trips GCC 12's -Wmaybe-uninitialized
-    io::MapSummary summary;
+    results::MapSummary summary;
     summary.source = s.source, summary.name = s.name;
     summary.progress.done = summary.progress.total = grid.size();
-    summary.options = mo, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = mo.threads;
+    summary.options = mo, summary.sumy_limit = sweeps::sumy_limit(s.parameters), summary.threads = mo.threads;
     summary.gpe_limits = limits;
     summary.points_inferred = static_cast<std::size_t>(
-        std::count_if(grid.begin(), grid.end(), [](const MapPoint& q) { return q.inferred; }));
-    io::write_map_summary_json((dir / "summary.json").string(), summary);
+        std::count_if(grid.begin(), grid.end(), [](const sweeps::MapPoint& q) { return q.inferred; }));
+    results::write_map_summary_json((dir / "summary.json").string(), summary);
   });
 }
 

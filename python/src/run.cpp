@@ -11,7 +11,7 @@
 
 #include "common.hpp"
 #include "wheelset/analysis/simulation.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/summary_json.hpp"
 #include "wheelset/results/timeseries_csv.hpp"
 
@@ -82,14 +82,14 @@ struct RunResult {
 
   void save(const std::string& dir) const {
     io::prepare_output_directory(dir);
-    io::TimeseriesWriter writer((std::filesystem::path(dir) / "timeseries.csv").string(), vertical);
+    results::TimeseriesWriter writer((std::filesystem::path(dir) / "timeseries.csv").string(), vertical);
     std::vector<double> row(columns.size());
     for (std::size_t i = 0; i < columns[0].size(); ++i) {
       for (std::size_t k = 0; k < row.size(); ++k) row[k] = columns[k][i];
       writer.write_row(row);
     }
     writer.commit();
-    io::write_file_atomically((std::filesystem::path(dir) / "summary.json").string(), io::summary_json(scenario, summary));
+    io::write_file_atomically((std::filesystem::path(dir) / "summary.json").string(), results::summary_json(scenario, summary));
   }
 };
 
@@ -97,7 +97,7 @@ std::shared_ptr<RunResult> run(const Scenario& s) {
   auto r = std::make_shared<RunResult>();
   r->scenario = s;
   r->vertical = s.parameters.vertical.model == VerticalModel::Track;
-  r->names = io::timeseries_columns_of(r->vertical);
+  r->names = results::timeseries_columns_of(r->vertical);
   r->columns.resize(r->names.size());
   const double rows = std::min(1e7, s.duration / s.output_interval + 2.0);
   for (auto& c : r->columns) c = column_pool().take(static_cast<std::size_t>(rows));
@@ -108,10 +108,10 @@ std::shared_ptr<RunResult> run(const Scenario& s) {
     r->summary = simulate(
         s,
         [&](double t, const State& x, const Outputs& o) {
-          const io::TimeseriesValues v = io::timeseries_values(t, x, o);
+          const results::TimeseriesValues v = results::timeseries_values(t, x, o);
           for (std::size_t k = 0; k < v.size(); ++k) r->columns[k].push_back(v[k]);
           if (!r->vertical) return;
-          const io::TimeseriesVerticalValues z = io::timeseries_vertical_values(o);
+          const results::TimeseriesVerticalValues z = results::timeseries_vertical_values(o);
           for (std::size_t k = 0; k < z.size(); ++k) r->columns[v.size() + k].push_back(z[k]);
         },
         [&](double) {
@@ -170,7 +170,7 @@ void bind_run(py::module_& m) {
                              "completed, derailed, blow_up, ...")
       .def_property_readonly("summary",
                              [](const RunResult& r) {
-                               return py::module_::import("json").attr("loads")(io::summary_json(r.scenario, r.summary));
+                               return py::module_::import("json").attr("loads")(results::summary_json(r.scenario, r.summary));
                              },
                              "summary.json as a dict (results, statistics, the resolved input in SI units)")
       .def_property_readonly("scenario", [](const RunResult& r) { return r.scenario; })

@@ -4,7 +4,7 @@
 #include "common.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/input/scenario_schema.hpp"
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/number_format.hpp"
 #include "wheelset/results/scenario_toml.hpp"
 
 namespace wheelset::python {
@@ -13,19 +13,19 @@ namespace {
 
 // A Python value as the schema reads it; a float stays a float (the reader refuses a float
 // where a whole number belongs, as in a file), an integer of any integral type an integer.
-SourceValue source_value(py::handle v, const std::string& key) {
+input::SourceValue source_value(py::handle v, const std::string& key) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
   if (PyIndex_Check(v.ptr())) {
     const py::int_ i(py::reinterpret_borrow<py::object>(v));
     int overflow = 0;
     const long long value = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
-    if (overflow != 0) return OtherValue{py::repr(i).cast<std::string>()};
+    if (overflow != 0) return input::OtherValue{py::repr(i).cast<std::string>()};
     return value;
   }
   if (PyFloat_Check(v.ptr()) || PyNumber_Check(v.ptr())) return v.cast<double>();
-  if (py::isinstance<py::dict>(v)) return OtherValue{"a table"};
-  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) return OtherValue{"an array"};
+  if (py::isinstance<py::dict>(v)) return input::OtherValue{"a table"};
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) return input::OtherValue{"an array"};
   throw std::invalid_argument(key + ": a " + std::string(py::str(py::type::of(v).attr("__name__"))) +
                               " cannot be a scenario value (give a number, a string or a bool)");
 }
@@ -33,7 +33,7 @@ SourceValue source_value(py::handle v, const std::string& key) {
 // start with the keys of `sections` ({section: {key: value}}) set, checked and validated.
 Scenario with_sections(Scenario start, const py::dict& sections) {
   const std::string where = start.source;
-  ScenarioBuilder builder(std::move(start));
+  input::ScenarioBuilder builder(std::move(start));
   for (auto [k, v] : sections) {
     const std::string name = py::str(k);
     builder.check_section(name, where);
@@ -65,7 +65,7 @@ Scenario make_scenario(py::object source, const py::dict& sections) {
     return sections.empty() ? s : with_sections(std::move(s), sections);
   }
   const std::string path = py::str(py::module_::import("os").attr("fspath")(source));
-  Scenario s = load_scenario(path);  // the file as the CLI reads it (and its messages)
+  Scenario s = input::load_scenario(path);  // the file as the CLI reads it (and its messages)
   if (sections.empty()) return s;
   return with_sections(std::move(s), sections);
 }
@@ -74,13 +74,13 @@ Scenario make_scenario(py::object source, const py::dict& sections) {
 // (it reads back exactly, an angle with its unit), whole numbers, bools and text as such.
 py::dict scenario_dict(const Scenario& s) {
   py::dict d;
-  for (const WrittenValue& w : scenario_values(s)) {
+  for (const input::WrittenValue& w : input::scenario_values(s)) {
     const py::str section(w.key->section);
     if (!d.contains(section)) d[section] = py::dict();
     py::dict sec = d[section];
     struct Value {
-      const ScenarioKey& key;
-      py::object operator()(double v) const { return py::str(io::quantity_text(v, key.quantity)); }
+      const input::ScenarioKey& key;
+      py::object operator()(double v) const { return py::str(results::quantity_text(v, key.quantity)); }
       py::object operator()(long long v) const { return py::int_(v); }
       py::object operator()(bool v) const { return py::bool_(v); }
       py::object operator()(const std::string& v) const { return py::str(v); }
@@ -130,7 +130,7 @@ void bind_scenario(py::module_& m) {
       .def_property_readonly("derail_limit", [](const Scenario& s) { return s.derail_limit; }, "[m]")
       .def_property_readonly("output_interval", [](const Scenario& s) { return s.output_interval; }, "[s]")
       .def_property_readonly("parameters", &parameters_dict, "Model parameters by name, SI units (docs/model.md §2)")
-      .def("to_toml", [](const Scenario& s) { return io::scenario_toml(s); },
+      .def("to_toml", [](const Scenario& s) { return results::scenario_toml(s); },
            "The scenario as TOML text that reads back to the same values")
       .def("to_dict", &scenario_dict,
            "{section: {key: value}} of every field: quantities as strings in SI units (\"0.0002 m\"), which read back exactly")

@@ -23,14 +23,14 @@ std::shared_ptr<FileResult> stability(py::object scenario, py::object speeds_arg
                                       py::object vcr_max, py::object tol_arg, bool nonlinear) {
   const Scenario& s = as_scenario(scenario);
   const std::vector<double> speeds = quantity_list(speeds_arg, "speed", "speeds");
-  require_positive(speeds, "speeds");
+  input::require_positive(speeds, "speeds");
   const double v_min = quantity(vcr_min, "speed", "vcr_min"), v_max = quantity(vcr_max, "speed", "vcr_max");
   const double tol = quantity(tol_arg, "speed", "tol");
   if (!(v_min > 0.0)) throw std::invalid_argument("vcr_min: must be > 0");
   if (!(v_max > v_min)) throw std::invalid_argument("vcr_max: must be larger than vcr_min");
   if (!(tol > 0.0)) throw std::invalid_argument("tol: must be > 0");
   const Parameters& p = s.parameters;
-  io::StabilitySummary r{s.source, s.name, {}, v_min, v_max, tol, std::nullopt, std::nullopt, "", 0, 0,
+  results::StabilitySummary r{s.source, s.name, {}, v_min, v_max, tol, std::nullopt, std::nullopt, "", 0, 0,
                          speeds.front(), speeds.back(), speeds.size(), p, "", std::nullopt};
   std::vector<RootLocusPoint> locus;
   // the stages of the CLI, in its order and with its settings
@@ -41,7 +41,7 @@ std::shared_ptr<FileResult> stability(py::object scenario, py::object speeds_arg
     if (p.vertical.model == VerticalModel::Track) r.vertical = vertical_modes(p, 4, speeds.back());
     if (p.e_L != 0.0 || p.e_R != 0.0) {
       const double tol_f = std::max(tol, 0.01);
-      r.forced = io::ForcedStability{
+      r.forced = results::ForcedStability{
           forced_critical_speed(p, speeds.front(), speeds.back(), static_cast<int>(speeds.size()), tol_f, {}),
           speeds.front(), speeds.back(), tol_f};
     }
@@ -49,10 +49,10 @@ std::shared_ptr<FileResult> stability(py::object scenario, py::object speeds_arg
       r.nonlinear = nonlinear_critical_speed(p, r.linear, std::max(speeds.back(), r.linear.v_cr + 50.0), &stop);
   });
   return std::make_shared<FileResult>("stability", [&](const std::filesystem::path& dir) {
-    io::write_eigen_csv((dir / "eigen.csv").string(), locus);
-    if (r.forced) io::write_floquet_csv((dir / "floquet.csv").string(), r.forced->result.scan);
-    if (r.nonlinear) io::write_branch_csv((dir / "branch.csv").string(), r.nonlinear->continuation.branch);
-    io::write_stability_summary_json((dir / "summary.json").string(), r);
+    results::write_eigen_csv((dir / "eigen.csv").string(), locus);
+    if (r.forced) results::write_floquet_csv((dir / "floquet.csv").string(), r.forced->result.scan);
+    if (r.nonlinear) results::write_branch_csv((dir / "branch.csv").string(), r.nonlinear->continuation.branch);
+    results::write_stability_summary_json((dir / "summary.json").string(), r);
   });
 }
 

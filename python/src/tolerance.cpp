@@ -4,8 +4,8 @@
 // the CLI, written by the same writers.
 #include "common.hpp"
 #include "wheelset/input/range_text.hpp"
-#include "wheelset/analysis/gpe_tolerance.hpp"
-#include "wheelset/analysis/monte_carlo.hpp"
+#include "wheelset/sweeps/gpe_tolerance.hpp"
+#include "wheelset/sweeps/monte_carlo.hpp"
 #include "wheelset/results/monte_carlo_csv.hpp"
 #include "wheelset/results/sweep_summary_json.hpp"
 #include "wheelset/results/tolerance_csv.hpp"
@@ -15,8 +15,8 @@ namespace wheelset::python {
 namespace {
 
 // The point runs of both analyses, as the CLI's --threads, --settle, --window, --hunting-y0.
-MapOptions point_runs(const Scenario& s, int threads, py::object settle, py::object window, py::object hunting_y0) {
-  MapOptions mo;
+sweeps::MapOptions point_runs(const Scenario& s, int threads, py::object settle, py::object window, py::object hunting_y0) {
+  sweeps::MapOptions mo;
   mo.threads = worker_threads(threads);
   mo.hunting_y0 = hunting_y0.is_none() ? -1.0 : quantity(hunting_y0, "length", "hunting_y0");
   mo.attractor = attractor_runs(s, settle, window);
@@ -28,30 +28,30 @@ std::shared_ptr<FileResult> tolerance_result(py::object scenario, py::object spe
                                              py::object reference_beta, int threads, py::object settle,
                                              py::object window, py::object hunting_y0) {
   const Scenario& s = as_scenario(scenario);
-  ToleranceOptions t;
+  sweeps::ToleranceOptions t;
   t.speeds = quantity_list(speeds, "speed", "speeds");
-  require_positive(t.speeds, "speeds");
+  input::require_positive(t.speeds, "speeds");
   t.gpe_max = quantity(gpe_max, "length", "gpe_max");
   t.gpe_resolution = quantity(gpe_resolution, "length", "gpe_resolution");
   t.beta_points = beta_points;
   t.refine_levels = refine;
   t.reference_beta = reference_beta.is_none() ? s.parameters.beta : quantity(reference_beta, "angle", "reference_beta");
   t.point = point_runs(s, threads, settle, window, hunting_y0);
-  std::vector<ToleranceResult> results;
+  std::vector<sweeps::ToleranceResult> results;
   run_interruptible([&](const std::atomic<bool>& stop) {
-    ToleranceOptions o = t;
+    sweeps::ToleranceOptions o = t;
     o.point.attractor.stop = &stop;
-    results = gpe_tolerance(s.parameters, o);
+    results = sweeps::gpe_tolerance(s.parameters, o);
   });
   return std::make_shared<FileResult>("tolerance", [&](const std::filesystem::path& dir) {
-    io::write_tolerance_csv((dir / "tolerance.csv").string(), results);
-    io::write_tolerance_phases_csv((dir / "tolerance_phases.csv").string(), results);
-    io::ToleranceSummary summary;
+    results::write_tolerance_csv((dir / "tolerance.csv").string(), results);
+    results::write_tolerance_phases_csv((dir / "tolerance_phases.csv").string(), results);
+    results::ToleranceSummary summary;
     summary.source = s.source, summary.name = s.name;
     summary.progress = {false, "speeds", results.size(), results.size(), ""};
-    summary.options = t, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = t.point.threads;
+    summary.options = t, summary.sumy_limit = sweeps::sumy_limit(s.parameters), summary.threads = t.point.threads;
     summary.results = results;
-    io::write_tolerance_summary_json((dir / "summary.json").string(), summary);
+    results::write_tolerance_summary_json((dir / "summary.json").string(), summary);
   });
 }
 
@@ -60,33 +60,33 @@ std::shared_ptr<FileResult> monte_carlo_result(py::object scenario, py::object s
                                                unsigned long long seed, int threads, py::object settle,
                                                py::object window, py::object hunting_y0) {
   const Scenario& s = as_scenario(scenario);
-  MonteCarloOptions m;
+  sweeps::MonteCarloOptions m;
   m.speeds = quantity_list(speeds, "speed", "speeds");
-  require_positive(m.speeds, "speeds");
+  input::require_positive(m.speeds, "speeds");
   if (samples < 1) throw std::invalid_argument("samples: the sample count must be >= 1");
   m.samples = static_cast<std::uint64_t>(samples);
-  m.distribution = parse_gpe_distribution(distribution);
+  m.distribution = sweeps::parse_gpe_distribution(distribution);
   if (!e_tol.is_none()) m.e_tol = quantity(e_tol, "length", "e_tol");
   if (!sigma.is_none()) m.sigma = quantity(sigma, "length", "sigma");
   m.seed = seed;
   m.point = point_runs(s, threads, settle, window, hunting_y0);
-  std::vector<MonteCarloSample> drawn;
+  std::vector<sweeps::MonteCarloSample> drawn;
   run_interruptible([&](const std::atomic<bool>& stop) {
-    MonteCarloOptions o = m;
+    sweeps::MonteCarloOptions o = m;
     o.point.attractor.stop = &stop;
-    drawn = monte_carlo(s.parameters, o);
+    drawn = sweeps::monte_carlo(s.parameters, o);
   });
-  const std::vector<ViolationProbability> probability = violation_probability(drawn);
+  const std::vector<sweeps::ViolationProbability> probability = sweeps::violation_probability(drawn);
   return std::make_shared<FileResult>("monte_carlo", [&](const std::filesystem::path& dir) {
-    io::write_mc_samples_csv((dir / "mc_samples.csv").string(), drawn);
-    io::write_mc_probability_csv((dir / "mc_probability.csv").string(), probability);
-    io::write_mc_probability_csv((dir / "mc_convergence.csv").string(), violation_convergence(drawn));
-    io::MonteCarloSummary summary;
+    results::write_mc_samples_csv((dir / "mc_samples.csv").string(), drawn);
+    results::write_mc_probability_csv((dir / "mc_probability.csv").string(), probability);
+    results::write_mc_probability_csv((dir / "mc_convergence.csv").string(), sweeps::violation_convergence(drawn));
+    results::MonteCarloSummary summary;
     summary.source = s.source, summary.name = s.name;
     summary.progress = {false, "samples", drawn.size(), drawn.size(), ""};
-    summary.options = m, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = m.point.threads;
+    summary.options = m, summary.sumy_limit = sweeps::sumy_limit(s.parameters), summary.threads = m.point.threads;
     summary.probability = probability;
-    io::write_monte_carlo_summary_json((dir / "summary.json").string(), summary);
+    results::write_monte_carlo_summary_json((dir / "summary.json").string(), summary);
   });
 }
 

@@ -13,7 +13,7 @@ std::shared_ptr<FileResult> wear(py::object scenario, py::object out, py::object
   if (!resume.is_none() && !out.is_none())
     throw std::invalid_argument("wear: resume continues in its own directory; drop out");
   const py::object fspath = py::module_::import("os").attr("fspath");
-  wear::WearRunOptions ro;
+  study::WearRunOptions ro;
   ro.resume = !resume.is_none();
   const bool own_dir = out.is_none() && !ro.resume;
   ro.out_dir = ro.resume ? std::string(py::str(fspath(resume)))
@@ -21,10 +21,10 @@ std::shared_ptr<FileResult> wear(py::object scenario, py::object out, py::object
   const Scenario* fresh = ro.resume ? nullptr : &as_scenario(scenario);  // with the GIL
   try {
     run_interruptible([&](const std::atomic<bool>& stop) {
-      wear::WearRunOptions o = ro;
+      study::WearRunOptions o = ro;
       o.progress = [&stop](double, double) { return !stop; };
-      if (fresh == nullptr) wear::run_wear(o);
-      else wear::run_wear(*fresh, o);
+      if (fresh == nullptr) study::run_wear(o);
+      else study::run_wear(*fresh, o);
     });
   } catch (...) {
     std::error_code ec;

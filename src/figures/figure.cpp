@@ -19,12 +19,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/io/csv.hpp"
 
 extern char** environ;
 
-namespace wheelset::io {
+namespace wheelset::figures {
 
 namespace fs = std::filesystem;
 
@@ -136,8 +136,8 @@ std::string gnuplot_quote(const std::string& text) {
 }
 
 void write_figure_data(const std::string& dir, const FigureData& d) {
-  CsvWriter w((fs::path(dir) / d.file).string(), d.columns, d.comments);
-  CsvRow r;
+  io::CsvWriter w((fs::path(dir) / d.file).string(), d.columns, d.comments);
+  io::CsvRow r;
   for (const auto& row : d.rows) {
     r.clear();
     for (double v : row) r.number(v);
@@ -202,7 +202,7 @@ RenderedFigure render_figure(const Figure& f, const std::string& dir, const Rend
     throw FigureError("figure name '" + f.name + "' must be a plain file stem");
   if (f.panels.empty()) throw FigureError(f.name + ": a figure needs at least one panel");
   find_gnuplot(o);
-  write_file_atomically((fs::path(dir) / (f.name + ".gp")).string(), gnuplot_script(f));
+  io::write_file_atomically((fs::path(dir) / (f.name + ".gp")).string(), gnuplot_script(f));
   return run_gnuplot_script(dir, f.name, o);
 }
 
@@ -269,4 +269,4 @@ RenderedFigure run_gnuplot_script(const std::string& dir, const std::string& nam
   return r;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::figures

@@ -10,10 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "wheelset/figures/plot_dir.hpp"
-#include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/io/json_file.hpp"
 
-namespace wheelset::io {
+namespace wheelset::figures {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
@@ -55,7 +55,7 @@ std::vector<PlottedFigure> read_manifest(const std::string& fig_dir) {
   const fs::path p = fs::path(fig_dir) / "figures.json";
   std::error_code ec;
   if (!fs::exists(p, ec)) return v;
-  const json j = read_json_file(p.string());  // names the file if unreadable or not JSON
+  const json j = io::read_json_file(p.string());  // names the file if unreadable or not JSON
   if (!j.is_object() || !j.contains("figures") || !j["figures"].is_array())
     throw std::runtime_error(p.string() + ": no list \"figures\" (not a figures manifest)");
   for (const json& e : j["figures"]) {
@@ -80,7 +80,7 @@ void write_manifest(const std::string& fig_dir, const std::vector<PlottedFigure>
                             {"script", f.name + ".gp"},
                             {"data", f.data},
                             {"composite", f.composite}});
-  write_file_atomically((fs::path(fig_dir) / "figures.json").string(), j.dump(2) + "\n");
+  io::write_file_atomically((fs::path(fig_dir) / "figures.json").string(), j.dump(2) + "\n");
 }
 
 PlottedFigure render_and_record(const Figure& f, const std::vector<std::string>& data, const std::string& fig_dir,
@@ -99,4 +99,4 @@ PlottedFigure render_and_record(const Figure& f, const std::vector<std::string>&
   return pf;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::figures

@@ -11,7 +11,7 @@
 #include "wheelset/results/branch_csv.hpp"
 #include "wheelset/results/poincare_csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::figures {
 
 using plot::c_blue;
 using plot::c_green;
@@ -61,18 +61,18 @@ void add_bifurcation_series(FigurePanel& p, const std::string& file_prefix, cons
 std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, const std::string& prefix,
                                                 bool& with_branch) {
   const plot::fs::path dir(result_dir);
-  const std::vector<SweepRow> c = read_bifurcation_csv((dir / "bifurcation.csv").string());
+  const std::vector<results::SweepRow> c = results::read_bifurcation_csv((dir / "bifurcation.csv").string());
   FigureData ext{prefix + "_extrema.csv", {"max |y| of the attractor reached at each speed, by sweep direction"},
                  {"speed_m_s", "up_max_y_mm", "down_max_y_mm"}, {}};
-  for (const SweepRow& r : c)
+  for (const results::SweepRow& r : c)
     ext.rows.push_back({r.speed, r.down ? nan : r.envelope.max_abs_y * 1e3, r.down ? r.envelope.max_abs_y * 1e3 : nan});
   FigureData sec{prefix + "_sections.csv", {"lateral displacement y of the Poincare section points, by sweep direction"},
                  {"speed_m_s", "y_up_mm", "y_down_mm"}, {}};
   const plot::fs::path sections = dir / "poincare.csv";
-  if (plot::file_present(sections) && is_sweep_sections_csv(sections.string())) {
+  if (plot::file_present(sections) && results::is_sweep_sections_csv(sections.string())) {
     // at most 200 points per speed and direction keep the file small
     std::map<std::pair<bool, double>, int> count;
-    for (const SweepSectionRow& q : read_sweep_sections_csv(sections.string())) {
+    for (const results::SweepSectionRow& q : results::read_sweep_sections_csv(sections.string())) {
       if (++count[{q.down, q.speed}] > 200) continue;
       const double y = q.point.x[Y] * 1e3;
       sec.rows.push_back({q.speed, q.down ? nan : y, q.down ? y : nan});
@@ -82,7 +82,7 @@ std::vector<FigureData> bifurcation_figure_data(const std::string& result_dir, c
   std::vector<FigureData> out{ext, sec};
   with_branch = false;
   if (plot::file_present(dir / "branch.csv")) {
-    const std::vector<BranchPoint> b = read_branch_csv((dir / "branch.csv").string());
+    const std::vector<BranchPoint> b = results::read_branch_csv((dir / "branch.csv").string());
     if (!b.empty()) {
       out.push_back(plot::branch_figure_data(prefix + "_branch.csv",
                                              "continuation branch of the hunting cycle; NaN splits stable/unstable",
@@ -120,4 +120,4 @@ void plot_bifurcation(Plotter& plotter, const fs::path& dir) {
 
 }  // namespace plot
 
-}  // namespace wheelset::io
+}  // namespace wheelset::figures

@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/io/json_file.hpp"
 #include "wheelset/results/parameters_json.hpp"
 #include "wheelset/results/sweep_summary_json.hpp"
 
-namespace wheelset::io::plot {
+namespace wheelset::figures::plot {
 
 using json = nlohmann::json;
 
@@ -27,7 +27,7 @@ bool file_present(const fs::path& path) {
 json read_optional_json_object(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return nullptr;
-  json j = read_json_file(path.string());  // names the file if unreadable or not JSON
+  json j = io::read_json_file(path.string());  // names the file if unreadable or not JSON
   if (!j.is_object()) throw std::runtime_error(path.string() + ": not a JSON object");
   return j;
 }
@@ -51,7 +51,7 @@ ScenarioInfo read_scenario_info(const fs::path& summary) {
   if (j.contains("input")) {
     try {
       Scenario s;
-      i.p = scenario_from_json(j["input"], std::move(s)).parameters;
+      i.p = results::scenario_from_json(j["input"], std::move(s)).parameters;
     } catch (const std::exception& e) {
       throw std::runtime_error(summary.string() + ": " + e.what());
     }
@@ -74,14 +74,14 @@ std::vector<std::string> speed_marks(const fs::path& summary) {
   std::vector<std::string> v;
   const json j = read_optional_json_object(summary);
   if (j.is_null()) return v;
-  for (const SpeedMark& m : read_speed_marks(j)) v.push_back(vertical_marker(m.speed, m.label));
+  for (const results::SpeedMark& m : results::read_speed_marks(j)) v.push_back(vertical_marker(m.speed, m.label));
   return v;
 }
 
 void Plotter::add(const Figure& f, const std::vector<FigureData>& data) {
   try {
     if (!made_) {
-      prepare_output_directory(fig_.string());
+      io::prepare_output_directory(fig_.string());
       made_ = true;
     }
     std::vector<std::string> files;
@@ -155,4 +155,4 @@ double half_cell(const std::vector<double>& u, double x) {
   return 0.5 * std::min(lo, hi);
 }
 
-}  // namespace wheelset::io::plot
+}  // namespace wheelset::figures::plot

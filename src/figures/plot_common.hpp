@@ -17,7 +17,7 @@
 #include "wheelset/figures/plot_dir.hpp"
 #include "wheelset/model/parameters.hpp"
 
-namespace wheelset::io::plot {
+namespace wheelset::figures::plot {
 
 namespace fs = std::filesystem;
 
@@ -138,4 +138,4 @@ void plot_monte_carlo(Plotter& plotter, const fs::path& dir);
 void plot_creep(Plotter& plotter, const fs::path& dir);
 void plot_life(Plotter& plotter, const fs::path& dir);
 
-}  // namespace wheelset::io::plot
+}  // namespace wheelset::figures::plot

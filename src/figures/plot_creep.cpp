@@ -10,7 +10,7 @@
 #include "wheelset/results/creep_curve_csv.hpp"
 #include "wheelset/results/creep_json.hpp"
 
-namespace wheelset::io::plot {
+namespace wheelset::figures::plot {
 
 namespace {
 
@@ -27,12 +27,12 @@ std::string creepage_label(Creepage c) {
 
 void plot_creep(Plotter& plotter, const fs::path& dir) {
   Creepage swept = Creepage::xi_y;
-  const auto rows = read_creep_curve_csv((dir / "creep_curve.csv").string(), &swept);
+  const auto rows = results::read_creep_curve_csv((dir / "creep_curve.csv").string(), &swept);
   const fs::path json = dir / "creep.json";
   std::string law = "creep law";
   std::string patch;
   if (file_present(json)) {
-    const CreepJson c = read_creep_json(json.string());
+    const results::CreepJson c = results::read_creep_json(json.string());
     law = to_string(c.law);
     patch = ", a = " + fmtg(c.a * 1e3) + " mm, b = " + fmtg(c.b * 1e3) + " mm, N = " + fmtg(c.N * 1e-3) +
             " kN, mu = " + fmtg(c.mu);
@@ -64,4 +64,4 @@ void plot_creep(Plotter& plotter, const fs::path& dir) {
   plotter.add(fig, {d});
 }
 
-}  // namespace wheelset::io::plot
+}  // namespace wheelset::figures::plot

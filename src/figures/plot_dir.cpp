@@ -12,7 +12,7 @@
 
 #include "plot_common.hpp"
 
-namespace wheelset::io {
+namespace wheelset::figures {
 
 namespace fs = std::filesystem;
 
@@ -136,4 +136,4 @@ PlotResult plot_directory(const std::string& dir, const PlotOptions& o) {
   return out;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::figures

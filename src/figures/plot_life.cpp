@@ -7,10 +7,10 @@
 #include "plot_common.hpp"
 #include "wheelset/results/life_csv.hpp"
 
-namespace wheelset::io::plot {
+namespace wheelset::figures::plot {
 
 void plot_life(Plotter& plotter, const fs::path& dir) {
-  const std::vector<wear::LifePoint> points = read_life_csv((dir / "life.csv").string());
+  const std::vector<wear::LifePoint> points = results::read_life_csv((dir / "life.csv").string());
   const std::vector<double> ub = sorted_unique(pick(points, &wear::LifePoint::beta));
   const std::vector<double> ug = sorted_unique(pick(points, &wear::LifePoint::gpe));
   FigureData d{"life_map.csv",
@@ -46,4 +46,4 @@ void plot_life(Plotter& plotter, const fs::path& dir) {
   plotter.add(fig, {d});
 }
 
-}  // namespace wheelset::io::plot
+}  // namespace wheelset::figures::plot

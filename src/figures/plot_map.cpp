@@ -8,29 +8,29 @@
 #include "plot_common.hpp"
 #include "wheelset/results/map_csv.hpp"
 
-namespace wheelset::io::plot {
+namespace wheelset::figures::plot {
 
 namespace {
 
 struct MapClassStyle {
-  MapClass map_class;
+  sweeps::MapClass map_class;
   const char* colour;
   const char* legend;
 };
 constexpr int map_class_count = 5;
 const MapClassStyle map_classes[map_class_count] = {
-    {MapClass::stable, "'#2ca02c'", "stable (no flange contact)"},
-    {MapClass::forced_flange, "'#ffbf00'", "forced response with flange contact"},
-    {MapClass::bistable, "'#1f77b4'", "bistable (hunting from a disturbed state)"},
-    {MapClass::hunting, "'#d62728'", "hunting from rest"},
-    {MapClass::derailed, "'#000000'", "derailed / blow-up"},
+    {sweeps::MapClass::stable, "'#2ca02c'", "stable (no flange contact)"},
+    {sweeps::MapClass::forced_flange, "'#ffbf00'", "forced response with flange contact"},
+    {sweeps::MapClass::bistable, "'#1f77b4'", "bistable (hunting from a disturbed state)"},
+    {sweeps::MapClass::hunting, "'#d62728'", "hunting from rest"},
+    {sweeps::MapClass::derailed, "'#000000'", "derailed / blow-up"},
 };
 
 FigureData gpe_limit_data(const fs::path& file) {
   FigureData lim{"stability_map_gpe_limit.csv", {"largest admissible GPE per speed (gpe_limit.csv); NaN: none admissible"},
                  {"speed_m_s", "gpe_limit_mm"}, {}};
   if (file_present(file))
-    for (const GpeLimit& l : read_gpe_limit_csv(file.string()))
+    for (const sweeps::GpeLimit& l : results::read_gpe_limit_csv(file.string()))
       lim.rows.push_back({l.speed, l.any ? l.gpe_limit * 1e3 : nan});
   if (lim.rows.empty()) lim.rows.push_back({nan, nan});
   return lim;
@@ -39,13 +39,13 @@ FigureData gpe_limit_data(const fs::path& file) {
 }  // namespace
 
 void plot_map(Plotter& plotter, const fs::path& dir) {
-  const std::vector<MapPoint> c = read_map_csv((dir / "map.csv").string());
-  const std::vector<double> us = sorted_unique(pick(c, &MapPoint::speed)), ug = sorted_unique(pick(c, &MapPoint::gpe));
+  const std::vector<sweeps::MapPoint> c = results::read_map_csv((dir / "map.csv").string());
+  const std::vector<double> us = sorted_unique(pick(c, &sweeps::MapPoint::speed)), ug = sorted_unique(pick(c, &sweeps::MapPoint::gpe));
   FigureData d{"stability_map.csv", {"class codes: 0 stable, 1 forced_flange, 2 bistable, 3 hunting, 4 derailed; "
                                      "flag: Y/Q > 0.8, SumY > 10 kN + 2 N0/3 or wheel lift (docs/model.md §10.3, §10.4)"},
                {"speed_m_s", "gpe_mm", "half_dv", "half_de", "class", "flag"}, {}};
   std::vector<bool> present(map_class_count, false);
-  for (const MapPoint& q : c) {
+  for (const sweeps::MapPoint& q : c) {
     int k = map_class_count - 1;  // a point not computed is drawn as derailed
     for (int m = 0; m < map_class_count; ++m)
       if (q.map_class == map_classes[m].map_class) k = m;
@@ -84,4 +84,4 @@ void plot_map(Plotter& plotter, const fs::path& dir) {
   plotter.add(fig, {d, gpe_limit_data(dir / "gpe_limit.csv")});
 }
 
-}  // namespace wheelset::io::plot
+}  // namespace wheelset::figures::plot

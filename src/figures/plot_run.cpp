@@ -13,7 +13,7 @@
 #include "wheelset/results/poincare_csv.hpp"
 #include "wheelset/results/timeseries_csv.hpp"
 
-namespace wheelset::io::plot {
+namespace wheelset::figures::plot {
 
 namespace {
 
@@ -77,12 +77,12 @@ void plot_phase(Plotter& plotter, const std::string& title, const std::vector<do
   plotter.add(fig, {d});
 }
 
-void plot_poincare(Plotter& plotter, const std::string& title, const RunSections& sections) {
+void plot_poincare(Plotter& plotter, const std::string& title, const results::RunSections& sections) {
   if (sections.points.empty()) {
     plotter.note("poincare: no section points (the motion has come to rest); figure left out");
     return;
   }
-  const bool forced = sections.kind == SectionKind::Stroboscopic;
+  const bool forced = sections.kind == results::SectionKind::Stroboscopic;
   FigureData d{"poincare.csv",
                {forced ? "stroboscopic section at the rotation period (docs/model.md §10.5)"
                        : "section ydot = 0, y > 0 (maxima of y; docs/model.md §10.5)"},
@@ -103,7 +103,7 @@ void plot_poincare(Plotter& plotter, const std::string& title, const RunSections
   plotter.add(fig, {d});
 }
 
-void plot_time_series(Plotter& plotter, const std::string& title, const ScenarioInfo& info, const TimeseriesTable& c) {
+void plot_time_series(Plotter& plotter, const std::string& title, const ScenarioInfo& info, const results::TimeseriesTable& c) {
   const auto &t = c.column("t"), &y = c.column("y"), &psi = c.column("psi"), &x = c.column("x");
   const auto &yql = c.column("YQ_L"), &yqr = c.column("YQ_R"), &ydd = c.column("yddot");
   FigureData d{"time_series.csv", {"columns from timeseries.csv scaled to the units in their names"},
@@ -137,7 +137,7 @@ void plot_time_series(Plotter& plotter, const std::string& title, const Scenario
 void plot_run(Plotter& plotter, const fs::path& dir) {
   const ScenarioInfo info = read_scenario_info(dir / "summary.json");
   const std::string title = title_of(info, "run");
-  const TimeseriesTable c = read_timeseries_csv((dir / "timeseries.csv").string());
+  const results::TimeseriesTable c = results::read_timeseries_csv((dir / "timeseries.csv").string());
   const auto &t = c.column("t"), &y = c.column("y"), &ydot = c.column("ydot");
   if (t.size() < 2) {
     plotter.error((dir / "timeseries.csv").string() + ": fewer than 2 rows; nothing to plot");
@@ -152,7 +152,7 @@ void plot_run(Plotter& plotter, const fs::path& dir) {
 // The running estimate of the largest exponent (lyapunov.csv) and the spectrum at the end
 // of the averaging (analysis.json, "lyapunov"), docs/stability.md §6.
 void plot_lyapunov(Plotter& plotter, const std::string& title, const fs::path& dir) {
-  const std::vector<std::pair<double, double>> history = read_lyapunov_csv((dir / "lyapunov.csv").string());
+  const std::vector<std::pair<double, double>> history = results::read_lyapunov_csv((dir / "lyapunov.csv").string());
   if (history.size() < 2) return;
   FigureData h{"lyapunov_history.csv", {"running estimate of the largest Lyapunov exponent [1/s], as lyapunov.csv"},
                {"t_s", "largest_1_s"}, {}};
@@ -194,18 +194,18 @@ void plot_analyze(Plotter& plotter, const fs::path& dir) {
   const ScenarioInfo info = read_scenario_info(dir / ".." / "summary.json");
   const std::string title = title_of(info, "analyze");
   if (file_present(dir / "psd.csv")) {
-    const PsdTable c = read_psd_csv((dir / "psd.csv").string());
+    const results::PsdTable c = results::read_psd_csv((dir / "psd.csv").string());
     if (!c.density.empty()) plot_psd_figure(plotter, title, c.frequency_hz, c.density, "Computed by wheelset analyze.");
   }
   if (file_present(dir / "phase_portrait.csv")) {
-    const PhasePortrait c = read_phase_portrait_csv((dir / "phase_portrait.csv").string());
+    const results::PhasePortrait c = results::read_phase_portrait_csv((dir / "phase_portrait.csv").string());
     if (c.t.size() >= 2)
       plot_phase(plotter, title, c.t, pick(c.x, [](const State& x) { return x[Y]; }),
                  pick(c.x, [](const State& x) { return x[YDOT]; }));
   }
-  if (file_present(dir / "poincare.csv") && !is_sweep_sections_csv((dir / "poincare.csv").string()))
-    plot_poincare(plotter, title, read_run_sections_csv((dir / "poincare.csv").string()));
+  if (file_present(dir / "poincare.csv") && !results::is_sweep_sections_csv((dir / "poincare.csv").string()))
+    plot_poincare(plotter, title, results::read_run_sections_csv((dir / "poincare.csv").string()));
   if (file_present(dir / "lyapunov.csv")) plot_lyapunov(plotter, title, dir);
 }
 
-}  // namespace wheelset::io::plot
+}  // namespace wheelset::figures::plot

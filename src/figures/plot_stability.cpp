@@ -16,7 +16,7 @@
 #include "wheelset/results/floquet_csv.hpp"
 #include "wheelset/results/parameter_study_csv.hpp"
 
-namespace wheelset::io::plot {
+namespace wheelset::figures::plot {
 
 namespace {
 
@@ -64,7 +64,7 @@ void plot_max_real_part(Plotter& plotter, const std::string& title, const Eigenv
 }
 
 void plot_floquet(Plotter& plotter, const std::string& title, const fs::path& file, double v_cr_e) {
-  const std::vector<ForcedScanPoint> f = read_floquet_csv(file.string());
+  const std::vector<ForcedScanPoint> f = results::read_floquet_csv(file.string());
   FigureData d{"floquet.csv", {"largest Floquet multiplier modulus of the forced periodic response"},
                {"speed_m_s", "max_modulus", "converged"}, {}};
   const auto s = pick(f, &ForcedScanPoint::speed), m = pick(f, &ForcedScanPoint::max_modulus),
@@ -83,7 +83,7 @@ void plot_floquet(Plotter& plotter, const std::string& title, const fs::path& fi
 }
 
 void plot_branch(Plotter& plotter, const std::string& title, const fs::path& file) {
-  const std::vector<BranchPoint> b = read_branch_csv(file.string());
+  const std::vector<BranchPoint> b = results::read_branch_csv(file.string());
   if (b.empty()) return;
   const FigureData d =
       branch_figure_data("branch.csv", "continuation branch of the hunting limit cycle, e = 0; NaN splits stable/unstable",
@@ -102,14 +102,14 @@ void plot_branch(Plotter& plotter, const std::string& title, const fs::path& fil
 
 // v_cr (and v_lim) and the hunting frequency over the studied parameter (param_study.csv).
 void plot_parameter_study(Plotter& plotter, const std::string& title, const fs::path& file) {
-  const ParameterStudy st = read_parameter_study_csv(file.string());
+  const results::ParameterStudy st = results::read_parameter_study_csv(file.string());
   if (st.rows.empty()) return;
   std::string unit = "SI";
   for (const ParameterInfo& i : parameter_table())
     if (i.name == st.parameter) unit = i.dimension == "dimensionless" ? "-" : units::si_unit(i.dimension);
   FigureData d{"param_study.csv", {"as param_study.csv: v_cr [m/s], hunting frequency [Hz], v_lim [m/s] (nan: none found)"},
                {"value", "v_cr_m_s", "hunting_frequency_hz", "v_lim_continuation_m_s", "v_lim_ramp_m_s"}, {}};
-  for (const ParameterStudyRow& r : st.rows)
+  for (const results::ParameterStudyRow& r : st.rows)
     d.rows.push_back({r.value, r.v_cr, r.hunting_frequency_hz, r.v_lim_continuation, r.v_lim_ramp});
   const std::string x = st.parameter + " [" + unit + "]";
   Figure fig{"param_study", "param_study", title + " - parameter study of " + st.parameter, "", {}, 1000, 820};
@@ -146,7 +146,7 @@ void plot_stability(Plotter& plotter, const fs::path& dir) {
   centred.e_L = centred.e_R = 0.0;  // the root locus is that of the centred wheelset, e = 0
   const std::string title = title_of(centred, "linear stability");
   Eigenvalues e;
-  for (const RootLocusPoint& pt : read_eigen_csv((dir / "eigen.csv").string()))
+  for (const RootLocusPoint& pt : results::read_eigen_csv((dir / "eigen.csv").string()))
     for (std::size_t k = 0; k < pt.modes.size(); ++k) {
       e.speed.push_back(pt.speed), e.mode.push_back(double(k));
       e.re.push_back(pt.modes[k].lambda.real()), e.im.push_back(pt.modes[k].lambda.imag());
@@ -163,4 +163,4 @@ void plot_stability(Plotter& plotter, const fs::path& dir) {
   if (file_present(dir / "param_study.csv")) plot_parameter_study(plotter, title, dir / "param_study.csv");
 }
 
-}  // namespace wheelset::io::plot
+}  // namespace wheelset::figures::plot

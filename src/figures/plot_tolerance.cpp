@@ -10,7 +10,7 @@
 #include "wheelset/results/monte_carlo_csv.hpp"
 #include "wheelset/results/tolerance_csv.hpp"
 
-namespace wheelset::io::plot {
+namespace wheelset::figures::plot {
 
 namespace {
 
@@ -28,25 +28,25 @@ const std::string palette[max_phase_curves] = {c_blue, c_orange, c_green, c_red,
                                                "'#9467bd'", "'#8c564b'", "'#e377c2'"};
 
 // The one-wheel limit of a speed [m] (NaN if it was not searched).
-double one_wheel_limit(const std::vector<SpeedPhaseLimit>& phases, double speed) {
-  for (const SpeedPhaseLimit& s : phases)
-    if (s.speed == speed && s.limit.worst_case == WorstCase::one_wheel) return s.limit.e_lim;
+double one_wheel_limit(const std::vector<results::SpeedPhaseLimit>& phases, double speed) {
+  for (const results::SpeedPhaseLimit& s : phases)
+    if (s.speed == speed && s.limit.worst_case == sweeps::WorstCase::one_wheel) return s.limit.e_lim;
   return nan;
 }
 
-FigurePanel phase_panel(const std::vector<SpeedPhaseLimit>& phases, FigureData& data) {
+FigurePanel phase_panel(const std::vector<results::SpeedPhaseLimit>& phases, FigureData& data) {
   FigurePanel p = panel("limit per phase, equal eccentricities on both wheels",
                         "phase beta between the eccentric masses [deg]", "largest admissible e [mm]");
   p.x.min = 0.0, p.x.max = 180.0;
   p.settings = {"set key bottom right opaque box"};
   std::vector<double> speeds;
-  for (const SpeedPhaseLimit& s : phases)
-    if (s.limit.worst_case == WorstCase::both_wheels) speeds.push_back(s.speed);
+  for (const results::SpeedPhaseLimit& s : phases)
+    if (s.limit.worst_case == sweeps::WorstCase::both_wheels) speeds.push_back(s.speed);
   speeds = distinct_speeds(speeds);
   if (speeds.size() > max_phase_curves) speeds.resize(max_phase_curves);
-  for (const SpeedPhaseLimit& s : phases) {
+  for (const results::SpeedPhaseLimit& s : phases) {
     const auto it = std::find(speeds.begin(), speeds.end(), s.speed);
-    if (s.limit.worst_case != WorstCase::both_wheels || it == speeds.end()) continue;
+    if (s.limit.worst_case != sweeps::WorstCase::both_wheels || it == speeds.end()) continue;
     data.rows.push_back({double(it - speeds.begin()), s.limit.beta * rad2deg, s.limit.e_lim * 1e3});
   }
   for (std::size_t k = 0; k < speeds.size(); ++k)
@@ -60,15 +60,15 @@ FigurePanel phase_panel(const std::vector<SpeedPhaseLimit>& phases, FigureData& 
 }  // namespace
 
 void plot_tolerance(Plotter& plotter, const fs::path& dir) {
-  const auto results = read_tolerance_csv((dir / "tolerance.csv").string());
+  const auto results = results::read_tolerance_csv((dir / "tolerance.csv").string());
   const fs::path phase_file = dir / "tolerance_phases.csv";
-  const auto phases = file_present(phase_file) ? read_tolerance_phases_csv(phase_file.string())
-                                               : std::vector<SpeedPhaseLimit>{};
+  const auto phases = file_present(phase_file) ? results::read_tolerance_phases_csv(phase_file.string())
+                                               : std::vector<results::SpeedPhaseLimit>{};
   FigureData d{"gpe_tolerance.csv",
                {"e_tol: over every phase and the one-wheel vertex; e_ref: e_L = e_R at the reference phase; "
                 "e_one: e_L = e, e_R = 0; NaN: none admissible"},
                {"speed_m_s", "e_tol_mm", "e_ref_mm", "e_one_mm"}, {}};
-  for (const ToleranceResult& r : results)
+  for (const sweeps::ToleranceResult& r : results)
     d.rows.push_back({r.speed, r.any ? r.e_tol * 1e3 : nan, r.any ? r.e_limit_reference_beta * 1e3 : nan,
                       r.any ? one_wheel_limit(phases, r.speed) * 1e3 : nan});
   const double beta_ref = results.empty() ? 0.0 : results.front().reference_beta;
@@ -94,10 +94,10 @@ void plot_tolerance(Plotter& plotter, const fs::path& dir) {
 }
 
 void plot_monte_carlo(Plotter& plotter, const fs::path& dir) {
-  const auto probability = read_mc_probability_csv((dir / "mc_probability.csv").string());
+  const auto probability = results::read_mc_probability_csv((dir / "mc_probability.csv").string());
   FigureData d{"violation_probability.csv", {"probability that any criterion is violated, 95 % Wilson interval"},
                {"speed_m_s", "p", "lo", "hi"}, {}};
-  for (const ViolationProbability& q : probability)
+  for (const sweeps::ViolationProbability& q : probability)
     d.rows.push_back({q.speed, q.probability.p, q.probability.lo, q.probability.hi});
   Figure fig{"violation_probability", "violation_probability", "Monte Carlo: probability of a violated criterion", "",
              {}, 1000, 900};
@@ -113,10 +113,10 @@ void plot_monte_carlo(Plotter& plotter, const fs::path& dir) {
   bottom.x.log = true;
   bottom.y.min = 0.0, bottom.y.max = 1.0;
   const std::string conv_file = (dir / "mc_convergence.csv").string();
-  const auto rows = file_present(conv_file) ? read_mc_probability_csv(conv_file) : std::vector<ViolationProbability>{};
-  std::vector<double> speeds = distinct_speeds(pick(rows, &ViolationProbability::speed));
+  const auto rows = file_present(conv_file) ? results::read_mc_probability_csv(conv_file) : std::vector<sweeps::ViolationProbability>{};
+  std::vector<double> speeds = distinct_speeds(pick(rows, &sweeps::ViolationProbability::speed));
   if (speeds.size() > max_phase_curves) speeds.resize(max_phase_curves);
-  for (const ViolationProbability& q : rows) {
+  for (const sweeps::ViolationProbability& q : rows) {
     const auto it = std::find(speeds.begin(), speeds.end(), q.speed);
     if (it != speeds.end())
       conv.rows.push_back({double(it - speeds.begin()), double(q.samples), q.probability.p, q.probability.lo,
@@ -136,4 +136,4 @@ void plot_monte_carlo(Plotter& plotter, const fs::path& dir) {
   plotter.add(fig, {d, conv});
 }
 
-}  // namespace wheelset::io::plot
+}  // namespace wheelset::figures::plot

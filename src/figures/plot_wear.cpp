@@ -14,7 +14,7 @@
 #include "wheelset/results/growth_csv.hpp"
 #include "wheelset/results/wear_csv.hpp"
 
-namespace wheelset::io::plot {
+namespace wheelset::figures::plot {
 
 namespace {
 
@@ -29,10 +29,10 @@ WorkUnit work_unit(double max_abs) {
 }
 
 // The work of the first wear step around the wheel, closed (360 deg repeats 0) [u].
-FigureData work_polar_data(const std::vector<FrictionalWorkRow>& c, double first_step, const WorkUnit& u) {
+FigureData work_polar_data(const std::vector<results::FrictionalWorkRow>& c, double first_step, const WorkUnit& u) {
   FigureData closed{"work_polar.csv", {std::string("as frictional_work.csv, first step, closed (360 deg repeats 0) [") + u.name + "]"},
                     {"sigma_deg", "W_L", "W_R"}, {}};
-  for (const FrictionalWorkRow& r : c)
+  for (const results::FrictionalWorkRow& r : c)
     if (double(r.step) == first_step) closed.rows.push_back({r.sigma_deg, r.W_L * u.scale, r.W_R * u.scale});
   if (!closed.rows.empty()) {
     auto first = closed.rows.front();
@@ -60,19 +60,19 @@ void plot_work_polar(Plotter& plotter, const std::string& title, const FigureDat
 }
 
 void plot_work(Plotter& plotter, const std::string& title, const fs::path& file) {
-  const std::vector<FrictionalWorkRow> c = read_frictional_work_csv(file.string());
+  const std::vector<results::FrictionalWorkRow> c = results::read_frictional_work_csv(file.string());
   if (c.empty()) return;
   double mx = 0.0;
-  for (const FrictionalWorkRow& r : c) mx = std::max({mx, std::abs(r.W_L), std::abs(r.W_R)});
+  for (const results::FrictionalWorkRow& r : c) mx = std::max({mx, std::abs(r.W_L), std::abs(r.W_R)});
   const WorkUnit u = work_unit(mx);
-  std::vector<double> steps = pick(c, &FrictionalWorkRow::step);
+  std::vector<double> steps = pick(c, &results::FrictionalWorkRow::step);
   std::sort(steps.begin(), steps.end());
   steps.erase(std::unique(steps.begin(), steps.end()), steps.end());
   FigureData d{"frictional_work.csv", {std::string("frictional work per segment per revolution [") + u.name +
                                        "], averaged over n_rev revolutions (docs/model.md §8, paper eqs. 20-22)"},
                {"segment", "sigma_deg", "W_L", "W_R", "step", "distance_km"}, {}};
   long long last_segment = 0;
-  for (const FrictionalWorkRow& r : c) {
+  for (const results::FrictionalWorkRow& r : c) {
     d.rows.push_back({double(r.segment), r.sigma_deg, r.W_L * u.scale, r.W_R * u.scale, double(r.step), r.distance_km});
     last_segment = std::max(last_segment, r.segment);
   }
@@ -81,7 +81,7 @@ void plot_work(Plotter& plotter, const std::string& title, const fs::path& file)
               300 + 300 * static_cast<int>(steps.size())};
   for (double stp : steps) {
     double dk = 0.0;
-    for (const FrictionalWorkRow& r : c)
+    for (const results::FrictionalWorkRow& r : c)
       if (double(r.step) == stp) dk = r.distance_km;
     FigurePanel p;
     p.title = "wear step " + fmtg(stp) + " (simulated at " + fmtg(dk) + " km)";
@@ -107,13 +107,13 @@ struct EggScale {
   double magnification = 0.0;  // deviation magnified this much against the mean radius
 };
 
-EggScale egg_scale(const std::vector<ProfileRow>& worn, const std::vector<ProfileRow>& initial) {
+EggScale egg_scale(const std::vector<results::ProfileRow>& worn, const std::vector<results::ProfileRow>& initial) {
   EggScale e;
-  for (const ProfileRow& r : worn) e.mean += 0.5 * (r.R_L + r.R_R);
+  for (const results::ProfileRow& r : worn) e.mean += 0.5 * (r.R_L + r.R_R);
   e.mean /= double(std::max<std::size_t>(1, worn.size()));
   double dev = 0.0;
-  for (const ProfileRow& r : worn) dev = std::max({dev, std::abs(r.R_L - e.mean), std::abs(r.R_R - e.mean)});
-  for (const ProfileRow& r : initial) dev = std::max({dev, std::abs(r.R_L - e.mean), std::abs(r.R_R - e.mean)});
+  for (const results::ProfileRow& r : worn) dev = std::max({dev, std::abs(r.R_L - e.mean), std::abs(r.R_R - e.mean)});
+  for (const results::ProfileRow& r : initial) dev = std::max({dev, std::abs(r.R_L - e.mean), std::abs(r.R_R - e.mean)});
   if (!(dev > 0.0)) dev = 1e-6;  // round wheels: any scale shows a circle
   // plotted radius 1 + (R - mean)/unit with the largest deviation at 0.3 (grid rings 0.1 apart)
   e.unit = dev / 0.3;
@@ -122,19 +122,19 @@ EggScale egg_scale(const std::vector<ProfileRow>& worn, const std::vector<Profil
 }
 
 // The profile at distance 0 of profile_snapshots.csv, if it has one row per segment of worn.
-std::vector<ProfileRow> initial_profile(const fs::path& snapshots, std::size_t segments) {
-  std::vector<ProfileRow> initial;
+std::vector<results::ProfileRow> initial_profile(const fs::path& snapshots, std::size_t segments) {
+  std::vector<results::ProfileRow> initial;
   if (!file_present(snapshots)) return initial;
-  for (const ProfileRow& r : read_profile_snapshots_csv(snapshots.string()))
+  for (const results::ProfileRow& r : results::read_profile_snapshots_csv(snapshots.string()))
     if (r.distance_km == 0.0) initial.push_back(r);
   if (initial.size() != segments) initial.clear();
   return initial;
 }
 
 void plot_egg(Plotter& plotter, const std::string& title, const fs::path& dir) {
-  const std::vector<ProfileRow> c = read_profiles_csv((dir / "profiles.csv").string());
+  const std::vector<results::ProfileRow> c = results::read_profiles_csv((dir / "profiles.csv").string());
   if (c.empty()) return;
-  const std::vector<ProfileRow> init = initial_profile(dir / "profile_snapshots.csv", c.size());
+  const std::vector<results::ProfileRow> init = initial_profile(dir / "profile_snapshots.csv", c.size());
   const EggScale e = egg_scale(c, init);
   FigureData d{"egg.csv",
                {"plotted radius rho = 1 + (R - R_mean)/" + fmtg(e.unit, 6) + " m; R_mean = " + fmtg(e.mean, 10) +
@@ -183,12 +183,12 @@ void plot_egg(Plotter& plotter, const std::string& title, const fs::path& dir) {
 
 constexpr int plotted_orders = 8;  // harmonic orders drawn (1 eccentricity, 2 ovality, ...)
 
-void plot_harmonics(Plotter& plotter, const std::string& title, const std::vector<WearHistoryRow>& c) {
+void plot_harmonics(Plotter& plotter, const std::string& title, const std::vector<results::WearHistoryRow>& c) {
   FigureData d{"harmonics.csv", {"out-of-roundness harmonic amplitudes [um] (order 1 eccentricity, 2 ovality)"},
                {"distance_km", "revolutions", "oor_pp_L_um", "oor_pp_R_um"}, {}};
   for (int n = 1; n <= plotted_orders; ++n) d.columns.push_back("H" + std::to_string(n) + "_L_um");
   for (int n = 1; n <= plotted_orders; ++n) d.columns.push_back("H" + std::to_string(n) + "_R_um");
-  for (const WearHistoryRow& h : c) {
+  for (const results::WearHistoryRow& h : c) {
     std::vector<double> r{h.distance_km, h.revolutions, h.oor_pp[0] * 1e6, h.oor_pp[1] * 1e6};
     for (std::size_t j = 0; j < 2; ++j)
       for (std::size_t n = 0; n < plotted_orders; ++n) r.push_back(h.harmonic[j][n] * 1e6);
@@ -216,10 +216,10 @@ void plot_harmonics(Plotter& plotter, const std::string& title, const std::vecto
   plotter.add(fig, {d});
 }
 
-void plot_wear_load(Plotter& plotter, const std::string& title, const std::vector<WearHistoryRow>& c) {
+void plot_wear_load(Plotter& plotter, const std::string& title, const std::vector<results::WearHistoryRow>& c) {
   FigureData w{"wear_load.csv", {"frictional work per revolution summed over the segments [J], per wear step"},
                {"revolutions_1e6", "distance_km", "work_per_rev_L_J", "work_per_rev_R_J", "worn_mass_L_g", "worn_mass_R_g"}, {}};
-  for (const WearHistoryRow& h : c)
+  for (const results::WearHistoryRow& h : c)
     w.rows.push_back({h.revolutions * 1e-6, h.distance_km, h.work_per_rev[0], h.work_per_rev[1], h.worn_mass[0] * 1e3,
                       h.worn_mass[1] * 1e3});
   Figure wf{"wear_load", "wear_load", title + " - wear load", "", {}, 1000, 800};
@@ -237,13 +237,13 @@ void plot_wear_load(Plotter& plotter, const std::string& title, const std::vecto
 
 // growth.csv: the doubling distance and the runaway onset per order (0: the OOR), both
 // wheels; a fit that never doubles or an order without runaway is left out (NaN).
-void plot_growth(Plotter& plotter, const std::string& title, const std::vector<GrowthRow>& g) {
+void plot_growth(Plotter& plotter, const std::string& title, const std::vector<results::GrowthRow>& g) {
   FigureData d{"growth.csv", {"fitted OOR growth per order (0: peak-to-peak OOR), growth.csv; NaN: never / none"},
                {"order", "doubling_L_km", "doubling_R_km", "onset_L_km", "onset_R_km"}, {}};
   const double nan = std::nan("");
   for (int order = 0; order <= plotted_orders; ++order) {
     std::vector<double> r{double(order), nan, nan, nan, nan};
-    for (const GrowthRow& row : g)
+    for (const results::GrowthRow& row : g)
       if (row.order == order) {
         const double dd = row.fit.doubling_distance_km;
         r[std::size_t(1 + row.wheel)] = std::isfinite(dd) ? dd : nan;
@@ -284,16 +284,16 @@ void plot_wear(Plotter& plotter, const fs::path& dir) {
   if (file_present(dir / "frictional_work.csv")) plot_work(plotter, title, dir / "frictional_work.csv");
   if (file_present(dir / "profiles.csv")) plot_egg(plotter, title, dir);
   if (file_present(dir / "wear_history.csv")) {
-    const std::vector<WearHistoryRow> c = read_wear_history_csv((dir / "wear_history.csv").string());
+    const std::vector<results::WearHistoryRow> c = results::read_wear_history_csv((dir / "wear_history.csv").string());
     if (!c.empty()) {
       plot_harmonics(plotter, title, c);
       plot_wear_load(plotter, title, c);
     }
   }
   if (file_present(dir / "growth.csv")) {
-    const std::vector<GrowthRow> g = read_growth_csv((dir / "growth.csv").string());
+    const std::vector<results::GrowthRow> g = results::read_growth_csv((dir / "growth.csv").string());
     if (!g.empty()) plot_growth(plotter, title, g);
   }
 }
 
-}  // namespace wheelset::io::plot
+}  // namespace wheelset::figures::plot

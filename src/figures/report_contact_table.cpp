@@ -6,7 +6,7 @@
 
 #include "report_text.hpp"
 
-namespace wheelset::io::report {
+namespace wheelset::figures::report {
 
 namespace {
 
@@ -56,4 +56,4 @@ std::string contact_table_html(const json& study) {
   return h + "</table>\n</section>\n";
 }
 
-}  // namespace wheelset::io::report
+}  // namespace wheelset::figures::report

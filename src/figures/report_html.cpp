@@ -14,9 +14,9 @@
 #include "wheelset/figures/plot_dir.hpp"
 #include "wheelset/units/units.hpp"
 #include "wheelset/model/parameters.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 
-namespace wheelset::io {
+namespace wheelset::figures {
 
 namespace fs = std::filesystem;
 using report::json;
@@ -296,7 +296,7 @@ void write_report_html(const std::string& dir) {
   h += claims_html(j) + choices_html(j, study);
   h += supplementary_html(root, items, shown);
   h += files_html(root) + "</body>\n</html>\n";
-  write_file_atomically((root / "report.html").string(), h);
+  io::write_file_atomically((root / "report.html").string(), h);
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::figures

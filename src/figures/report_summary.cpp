@@ -9,7 +9,7 @@
 
 #include "report_text.hpp"
 
-namespace wheelset::io::report {
+namespace wheelset::figures::report {
 
 const json* at_path(const json& numbers, const std::string& key) {
   const json* j = &numbers;
@@ -220,4 +220,4 @@ std::string summary_html(const json& study, const std::function<bool(const std::
   return h;
 }
 
-}  // namespace wheelset::io::report
+}  // namespace wheelset::figures::report

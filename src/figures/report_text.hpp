@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace wheelset::io::report {
+namespace wheelset::figures::report {
 
 using json = nlohmann::json;
 
@@ -68,4 +68,4 @@ std::string summary_html(const json& study, const std::function<bool(const std::
 // nothing where the study has none.
 std::string contact_table_html(const json& study);
 
-}  // namespace wheelset::io::report
+}  // namespace wheelset::figures::report

@@ -4,7 +4,7 @@
 
 #include "wheelset/units/units.hpp"
 
-namespace wheelset {
+namespace wheelset::input {
 
 CreepSweep parse_creep_sweep(const std::string& text, const std::string& option) {
   const auto eq = text.find('=');
@@ -35,4 +35,4 @@ CreepSweep parse_creep_sweep(const std::string& text, const std::string& option)
   return s;
 }
 
-}  // namespace wheelset
+}  // namespace wheelset::input

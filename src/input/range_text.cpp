@@ -5,7 +5,7 @@
 
 #include "wheelset/units/units.hpp"
 
-namespace wheelset {
+namespace wheelset::input {
 
 namespace {
 
@@ -71,4 +71,4 @@ void require_positive(const std::vector<double>& v, const std::string& option) {
     if (!(x > 0.0)) throw std::invalid_argument(option + ": every value must be > 0");
 }
 
-}  // namespace wheelset
+}  // namespace wheelset::input

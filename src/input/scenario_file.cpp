@@ -9,7 +9,7 @@
 
 #include "wheelset/input/scenario_schema.hpp"
 
-namespace wheelset {
+namespace wheelset::input {
 
 namespace {
 
@@ -71,4 +71,4 @@ Scenario load_scenario(const std::string& path) {
   return s;
 }
 
-}  // namespace wheelset
+}  // namespace wheelset::input

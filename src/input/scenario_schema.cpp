@@ -12,7 +12,7 @@
 #include "scenario_keys.hpp"
 #include "wheelset/units/units.hpp"
 
-namespace wheelset {
+namespace wheelset::input {
 
 namespace {
 
@@ -181,4 +181,4 @@ std::vector<WrittenValue> scenario_values(const Scenario& s, const std::vector<S
   return out;
 }
 
-}  // namespace wheelset
+}  // namespace wheelset::input

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 const std::vector<std::string> columns = {"direction", "speed",          "max_abs_y", "flange_fraction", "hunting",
@@ -12,7 +12,7 @@ const std::vector<std::string> columns = {"direction", "speed",          "max_ab
 }  // namespace
 
 void write_bifurcation_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced) {
-  write_csv(path, columns, sweep, [forced](CsvRow& r, const SweepPoint& sp) {
+  io::write_csv(path, columns, sweep, [forced](io::CsvRow& r, const SweepPoint& sp) {
     const AttractorResult& a = sp.attractor;
     const SafetyEnvelope& e = a.envelope;
     r.text(sp.down ? "down" : "up").number(sp.speed).number(e.max_abs_y).number(e.flange_contact_fraction);
@@ -23,7 +23,7 @@ void write_bifurcation_csv(const std::string& path, const std::vector<SweepPoint
 }
 
 std::vector<SweepRow> read_bifurcation_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(columns);
   std::vector<SweepRow> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -45,4 +45,4 @@ std::vector<SweepRow> read_bifurcation_csv(const std::string& path) {
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -1,9 +1,10 @@
 #include "wheelset/results/branch_csv.hpp"
 
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
+#include "wheelset/results/named_cell.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -21,7 +22,7 @@ std::vector<std::string> branch_columns() {
 }  // namespace
 
 void write_branch_csv(const std::string& path, const std::vector<BranchPoint>& branch) {
-  write_csv_rows(path, branch_columns(), branch.size(), [&](CsvRow& r, std::size_t i) {
+  io::write_csv_rows(path, branch_columns(), branch.size(), [&](io::CsvRow& r, std::size_t i) {
     const BranchPoint& b = branch[i];
     r.integer(static_cast<long long>(i)).number(b.speed).number(b.period).number(b.amplitude).number(b.arclength);
     r.flag(b.stable).number(b.floquet.max_modulus).text(to_string(b.bifurcation));
@@ -32,7 +33,7 @@ void write_branch_csv(const std::string& path, const std::vector<BranchPoint>& b
 }
 
 std::vector<BranchPoint> read_branch_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(branch_columns());
   std::vector<BranchPoint> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -43,7 +44,7 @@ std::vector<BranchPoint> read_branch_csv(const std::string& path) {
     b.arclength = c.number(i, k[4]);
     b.stable = c.flag(i, k[5]);
     b.floquet.max_modulus = c.number(i, k[6]);
-    b.bifurcation = c.named<CycleBifurcation>(i, k[7]);
+    b.bifurcation = named_cell<CycleBifurcation>(c, i, k[7]);
     b.newton_iterations = static_cast<int>(c.integer(i, k[8]));
     for (int m = 0; m < state_size; ++m)
       b.floquet.mu[static_cast<std::size_t>(m)] = {c.number(i, k[9 + 2 * m]), c.number(i, k[10 + 2 * m])};
@@ -52,4 +53,4 @@ std::vector<BranchPoint> read_branch_csv(const std::string& path) {
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -2,17 +2,17 @@
 
 #include <stdexcept>
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 const std::vector<std::string> columns = {"xi_x", "xi_y", "phi", "Fx", "Fy", "Mz", "Fx_over_muN", "Fy_over_muN"};
 }
 
 void write_creep_curve_csv(const std::string& path, Creepage swept, const std::vector<CreepPoint>& rows) {
-  CsvWriter w(path, columns, {std::string("swept = ") + to_string(swept)});
-  CsvRow row;
+  io::CsvWriter w(path, columns, {std::string("swept = ") + to_string(swept)});
+  io::CsvRow row;
   for (const CreepPoint& r : rows) {
     row.clear();
     for (double v : {r.xi_x, r.xi_y, r.phi, r.Fx, r.Fy, r.Mz, r.Fx_over_muN, r.Fy_over_muN}) row.number(v);
@@ -22,7 +22,7 @@ void write_creep_curve_csv(const std::string& path, Creepage swept, const std::v
 }
 
 std::vector<CreepPoint> read_creep_curve_csv(const std::string& path, Creepage* swept) {
-  const CsvTable t = read_csv(path);
+  const io::CsvTable t = io::read_csv(path);
   const std::vector<std::size_t> c = t.column_indices(columns);
   if (swept != nullptr) {
     bool named = false;
@@ -39,4 +39,4 @@ std::vector<CreepPoint> read_creep_curve_csv(const std::string& path, Creepage* 
   return rows;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/json_file.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -31,27 +31,27 @@ double number_at(const nlohmann::json& j, const char* key, const std::string& wh
 
 void write_creep_json(const std::string& path, const CreepPatch& patch, const CreepPoint& r,
                       const std::optional<CreepSweep>& sweep) {
-  nlohmann::ordered_json j{{"Fx", json_number(r.Fx)},
-                           {"Fy", json_number(r.Fy)},
-                           {"Mz", json_number(r.Mz)},
-                           {"Fx_over_muN", json_number(r.Fx_over_muN)},
-                           {"Fy_over_muN", json_number(r.Fy_over_muN)},
+  nlohmann::ordered_json j{{"Fx", io::json_number(r.Fx)},
+                           {"Fy", io::json_number(r.Fy)},
+                           {"Mz", io::json_number(r.Mz)},
+                           {"Fx_over_muN", io::json_number(r.Fx_over_muN)},
+                           {"Fy_over_muN", io::json_number(r.Fy_over_muN)},
                            {"xi_x", r.xi_x},
                            {"xi_y", r.xi_y},
                            {"phi", r.phi},
                            {"settings", settings_json(patch)}};
   if (sweep) j["sweep"] = {{"creepage", to_string(sweep->swept)}, {"from", sweep->from}, {"to", sweep->to}, {"n", sweep->n}};
-  write_json_file(path, j);
+  io::write_json_file(path, j);
 }
 
 CreepJson read_creep_json(const std::string& path) {
-  const nlohmann::json j = read_json_file(path);
+  const nlohmann::json j = io::read_json_file(path);
   if (!j.is_object() || !j.contains("settings") || !j["settings"].is_object())
     throw std::runtime_error(path + ": no object \"settings\" (not a creep.json)");
   CreepJson c;
   CreepPoint& r = c.point;
-  r.Fx = number_or_nan(j, "Fx"), r.Fy = number_or_nan(j, "Fy"), r.Mz = number_or_nan(j, "Mz");
-  r.Fx_over_muN = number_or_nan(j, "Fx_over_muN"), r.Fy_over_muN = number_or_nan(j, "Fy_over_muN");
+  r.Fx = io::number_or_nan(j, "Fx"), r.Fy = io::number_or_nan(j, "Fy"), r.Mz = io::number_or_nan(j, "Mz");
+  r.Fx_over_muN = io::number_or_nan(j, "Fx_over_muN"), r.Fy_over_muN = io::number_or_nan(j, "Fy_over_muN");
   r.xi_x = number_at(j, "xi_x", path), r.xi_y = number_at(j, "xi_y", path), r.phi = number_at(j, "phi", path);
   const nlohmann::json& s = j["settings"];
   const std::string where = path + ": settings";
@@ -79,4 +79,4 @@ CreepJson read_creep_json(const std::string& path) {
   return c;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -2,17 +2,17 @@
 
 #include <stdexcept>
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 const std::vector<std::string> columns = {"speed", "mode", "re", "im", "frequency_hz", "damping_ratio"};
 }  // namespace
 
 void write_eigen_csv(const std::string& path, const std::vector<RootLocusPoint>& locus) {
-  CsvWriter w(path, columns);
-  CsvRow r;
+  io::CsvWriter w(path, columns);
+  io::CsvRow r;
   for (const RootLocusPoint& pt : locus)
     for (int k = 0; k < state_size; ++k) {
       const Eigenmode& m = pt.modes[static_cast<std::size_t>(k)];
@@ -25,7 +25,7 @@ void write_eigen_csv(const std::string& path, const std::vector<RootLocusPoint>&
 }
 
 std::vector<RootLocusPoint> read_eigen_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(columns);
   if (c.rows() % state_size != 0)
     throw std::runtime_error(path + ": " + std::to_string(c.rows()) + " rows, not " + std::to_string(state_size) +
@@ -46,4 +46,4 @@ std::vector<RootLocusPoint> read_eigen_csv(const std::string& path) {
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -1,8 +1,8 @@
 #include "wheelset/results/floquet_csv.hpp"
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 std::vector<std::string> columns() {
@@ -16,14 +16,14 @@ std::vector<std::string> columns() {
 }  // namespace
 
 void write_floquet_csv(const std::string& path, const std::vector<ForcedScanPoint>& scan) {
-  write_csv(path, columns(), scan, [](CsvRow& r, const ForcedScanPoint& sp) {
+  io::write_csv(path, columns(), scan, [](io::CsvRow& r, const ForcedScanPoint& sp) {
     r.number(sp.speed).flag(sp.converged).number(sp.max_modulus).integer(sp.orbit.flange_events);
     for (const auto& z : sp.orbit.floquet.mu) r.number(z.real()).number(z.imag());
   });
 }
 
 std::vector<ForcedScanPoint> read_floquet_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(columns());
   std::vector<ForcedScanPoint> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -38,4 +38,4 @@ std::vector<ForcedScanPoint> read_floquet_csv(const std::string& path) {
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -17,7 +17,7 @@ const char* side[2] = {"L", "R"};
 }  // namespace
 
 void write_growth_csv(const std::string& path, const std::vector<GrowthRow>& rows) {
-  write_csv(path, growth_columns, rows, [](CsvRow& r, const GrowthRow& g) {
+  io::write_csv(path, growth_columns, rows, [](io::CsvRow& r, const GrowthRow& g) {
     const wear::GrowthFit& f = g.fit;
     r.text(side[g.wheel]).integer(g.order).text(wear::to_string(f.model));
     for (double v : {f.coefficients[0], f.coefficients[1], f.coefficients[2], f.rms_residual, f.growth_rate,
@@ -28,7 +28,7 @@ void write_growth_csv(const std::string& path, const std::vector<GrowthRow>& row
 }
 
 std::vector<GrowthRow> read_growth_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(growth_columns);
   std::vector<GrowthRow> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -49,4 +49,4 @@ std::vector<GrowthRow> read_growth_csv(const std::string& path) {
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -3,9 +3,9 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -15,14 +15,14 @@ const std::vector<std::string> life_columns = {"speed", "gpe",      "beta",     
 }  // namespace
 
 void write_life_csv(const std::string& path, const std::vector<wear::LifePoint>& points) {
-  write_csv(path, life_columns, points, [](CsvRow& r, const wear::LifePoint& q) {
+  io::write_csv(path, life_columns, points, [](io::CsvRow& r, const wear::LifePoint& q) {
     r.number(q.speed).number(q.gpe).number(q.beta).text(wear::to_string(q.end)).text(wear::to_string(q.status));
     r.flag(wear::is_reprofiling_limit(q.end)).number(q.distance / 1000.0).integer(q.wear_steps).number(q.oor_pp);
   });
 }
 
 std::vector<wear::LifePoint> read_life_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(life_columns);
   std::vector<wear::LifePoint> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -41,4 +41,4 @@ std::vector<wear::LifePoint> read_life_csv(const std::string& path) {
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

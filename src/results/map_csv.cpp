@@ -2,9 +2,10 @@
 
 #include <algorithm>
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
+#include "wheelset/results/named_cell.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -31,7 +32,7 @@ std::vector<std::string> map_columns_of(bool unloading, bool refined = false) {
 
 const std::vector<std::string> gpe_limit_columns = {"speed", "gpe_limit", "any_admissible", "next_gpe", "limited_by"};
 
-void fill_map_row(CsvRow& r, const MapPoint& q) {
+void fill_map_row(io::CsvRow& r, const sweeps::MapPoint& q) {
   r.number(q.speed).number(q.gpe).number(q.beta).text(to_string(q.map_class));
   const SafetyEnvelope &a = q.from_rest, &h = q.from_hunting_state;
   r.number(a.max_abs_y).number(a.flange_contact_fraction).number(a.max_YQ).number(a.max_SumY).flag(a.wheel_lift);
@@ -41,16 +42,16 @@ void fill_map_row(CsvRow& r, const MapPoint& q) {
   if (q.has_unloading) r.number(q.max_unloading).flag(q.flag_unloading);
 }
 
-std::vector<MapPoint> map_points_from(const CsvTable& c) {
+std::vector<sweeps::MapPoint> map_points_from(const io::CsvTable& c) {
   const std::vector<std::size_t> k = c.column_indices(map_columns);
-  std::vector<MapPoint> map(c.rows());
+  std::vector<sweeps::MapPoint> map(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
-    MapPoint& q = map[i];
+    sweeps::MapPoint& q = map[i];
     std::size_t j = 0;
     auto num = [&] { return c.number(i, k[j++]); };
     auto flag = [&] { return c.flag(i, k[j++]); };
     q.speed = num(), q.gpe = num(), q.beta = num();
-    q.map_class = c.named<MapClass>(i, k[j++]);
+    q.map_class = named_cell<sweeps::MapClass>(c, i, k[j++]);
     SafetyEnvelope &a = q.from_rest, &h = q.from_hunting_state;
     a.max_abs_y = num(), a.flange_contact_fraction = num(), a.max_YQ = num(), a.max_SumY = num(), a.wheel_lift = flag();
     q.flag_YQ = flag(), q.flag_SumY = flag(), q.flag_lift = flag();
@@ -77,40 +78,40 @@ std::vector<MapPoint> map_points_from(const CsvTable& c) {
 
 }  // namespace
 
-void write_map_csv(const std::string& path, const std::vector<MapPoint>& map) {
+void write_map_csv(const std::string& path, const std::vector<sweeps::MapPoint>& map) {
   const bool refined = !map.empty() && map.front().in_refined_map;
-  write_csv(path, map_columns_of(!map.empty() && map.front().has_unloading, refined), map,
-            [refined](CsvRow& r, const MapPoint& q) {
+  io::write_csv(path, map_columns_of(!map.empty() && map.front().has_unloading, refined), map,
+            [refined](io::CsvRow& r, const sweeps::MapPoint& q) {
               fill_map_row(r, q);
               if (refined) r.flag(q.inferred);
             });
 }
 
-std::vector<MapPoint> read_map_csv(const std::string& path) { return map_points_from(read_csv(path)); }
+std::vector<sweeps::MapPoint> read_map_csv(const std::string& path) { return map_points_from(io::read_csv(path)); }
 
-std::string map_point_record(const MapPoint& q) { return csv_row_text(q, fill_map_row); }
+std::string map_point_record(const sweeps::MapPoint& q) { return io::csv_row_text(q, fill_map_row); }
 
-std::vector<MapPoint> parse_map_point_records(std::string_view lines, const std::string& where) {
+std::vector<sweeps::MapPoint> parse_map_point_records(std::string_view lines, const std::string& where) {
   // a record has the unloading fields if its point ran the track model (all of a sweep's do)
   const std::string_view first = lines.substr(0, lines.find('\n'));
   const bool unloading = std::size_t(std::count(first.begin(), first.end(), ',')) + 1 > map_columns.size();
-  return map_points_from(parse_csv_rows(map_columns_of(unloading), lines, where));
+  return map_points_from(io::parse_csv_rows(map_columns_of(unloading), lines, where));
 }
 
-void write_gpe_limit_csv(const std::string& path, const std::vector<GpeLimit>& limits) {
-  write_csv(path, gpe_limit_columns, limits, [](CsvRow& r, const GpeLimit& g) {
+void write_gpe_limit_csv(const std::string& path, const std::vector<sweeps::GpeLimit>& limits) {
+  io::write_csv(path, gpe_limit_columns, limits, [](io::CsvRow& r, const sweeps::GpeLimit& g) {
     r.number(g.speed).number(g.gpe_limit).flag(g.any).number(g.next_gpe).text(to_string(g.limited_by));
   });
 }
 
-std::vector<GpeLimit> read_gpe_limit_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+std::vector<sweeps::GpeLimit> read_gpe_limit_csv(const std::string& path) {
+  const io::CsvTable c = io::read_csv(path);
   const std::size_t ks = c.column("speed"), kg = c.column("gpe_limit"), ka = c.column("any_admissible"),
                     kn = c.column("next_gpe"), kl = c.column("limited_by");
-  std::vector<GpeLimit> v(c.rows());
+  std::vector<sweeps::GpeLimit> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i)
-    v[i] = {c.number(i, ks), c.flag(i, ka), c.number(i, kg), c.number(i, kn), c.named<LimitingCriterion>(i, kl)};
+    v[i] = {c.number(i, ks), c.flag(i, ka), c.number(i, kg), c.number(i, kn), named_cell<sweeps::LimitingCriterion>(c, i, kl)};
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

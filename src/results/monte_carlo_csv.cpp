@@ -1,8 +1,9 @@
 #include "wheelset/results/monte_carlo_csv.hpp"
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
+#include "wheelset/results/named_cell.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -10,54 +11,54 @@ const std::vector<std::string> sample_columns = {"speed", "sample", "e_L", "e_R"
 const std::vector<std::string> probability_columns = {"speed", "samples", "violations", "probability", "wilson_lo",
                                                       "wilson_hi"};
 
-void fill_sample_row(CsvRow& r, const MonteCarloSample& s) {
+void fill_sample_row(io::CsvRow& r, const sweeps::MonteCarloSample& s) {
   r.number(s.speed).integer(static_cast<long long>(s.sample)).number(s.gpe.e_L).number(s.gpe.e_R);
   r.number(s.gpe.beta).flag(s.admissible).text(to_string(s.limited_by));
 }
 
-std::vector<MonteCarloSample> samples_from(const CsvTable& c) {
+std::vector<sweeps::MonteCarloSample> samples_from(const io::CsvTable& c) {
   const std::vector<std::size_t> k = c.column_indices(sample_columns);
-  std::vector<MonteCarloSample> v(c.rows());
+  std::vector<sweeps::MonteCarloSample> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
-    MonteCarloSample& s = v[i];
+    sweeps::MonteCarloSample& s = v[i];
     s.speed = c.number(i, k[0]);
     s.sample = static_cast<std::uint64_t>(c.number(i, k[1]));
     s.gpe = {c.number(i, k[2]), c.number(i, k[3]), c.number(i, k[4])};
     s.admissible = c.flag(i, k[5]);
-    s.limited_by = c.named<LimitingCriterion>(i, k[6]);
+    s.limited_by = named_cell<sweeps::LimitingCriterion>(c, i, k[6]);
   }
   return v;
 }
 
 }  // namespace
 
-void write_mc_samples_csv(const std::string& path, const std::vector<MonteCarloSample>& samples) {
-  write_csv(path, sample_columns, samples, fill_sample_row);
+void write_mc_samples_csv(const std::string& path, const std::vector<sweeps::MonteCarloSample>& samples) {
+  io::write_csv(path, sample_columns, samples, fill_sample_row);
 }
 
-std::vector<MonteCarloSample> read_mc_samples_csv(const std::string& path) { return samples_from(read_csv(path)); }
+std::vector<sweeps::MonteCarloSample> read_mc_samples_csv(const std::string& path) { return samples_from(io::read_csv(path)); }
 
-std::string mc_sample_record(const MonteCarloSample& s) { return csv_row_text(s, fill_sample_row); }
+std::string mc_sample_record(const sweeps::MonteCarloSample& s) { return io::csv_row_text(s, fill_sample_row); }
 
-std::vector<MonteCarloSample> parse_mc_sample_records(std::string_view lines, const std::string& where) {
-  return samples_from(parse_csv_rows(sample_columns, lines, where));
+std::vector<sweeps::MonteCarloSample> parse_mc_sample_records(std::string_view lines, const std::string& where) {
+  return samples_from(io::parse_csv_rows(sample_columns, lines, where));
 }
 
-void write_mc_probability_csv(const std::string& path, const std::vector<ViolationProbability>& rows) {
-  write_csv(path, probability_columns, rows, [](CsvRow& r, const ViolationProbability& q) {
+void write_mc_probability_csv(const std::string& path, const std::vector<sweeps::ViolationProbability>& rows) {
+  io::write_csv(path, probability_columns, rows, [](io::CsvRow& r, const sweeps::ViolationProbability& q) {
     r.number(q.speed).integer(static_cast<long long>(q.samples)).integer(static_cast<long long>(q.violations));
     r.number(q.probability.p).number(q.probability.lo).number(q.probability.hi);
   });
 }
 
-std::vector<ViolationProbability> read_mc_probability_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+std::vector<sweeps::ViolationProbability> read_mc_probability_csv(const std::string& path) {
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(probability_columns);
-  std::vector<ViolationProbability> v(c.rows());
+  std::vector<sweeps::ViolationProbability> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i)
     v[i] = {c.number(i, k[0]), static_cast<std::uint64_t>(c.number(i, k[1])),
             static_cast<std::uint64_t>(c.number(i, k[2])), {c.number(i, k[3]), c.number(i, k[4]), c.number(i, k[5])}};
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

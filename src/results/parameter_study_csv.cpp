@@ -2,9 +2,10 @@
 
 #include <stdexcept>
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
+#include "wheelset/results/named_cell.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -12,12 +13,12 @@ namespace {
 const std::vector<std::string> linear_columns = {"v_cr", "hunting_frequency_hz"};
 const std::vector<std::string> nonlinear_columns = {"v_lim_continuation", "criticality", "v_lim_ramp"};
 
-void fill_row(CsvRow& r, const ParameterStudyRow& q, bool nonlinear) {
+void fill_row(io::CsvRow& r, const ParameterStudyRow& q, bool nonlinear) {
   r.number(q.value).number(q.v_cr).number(q.hunting_frequency_hz);
   if (nonlinear) r.number(q.v_lim_continuation).text(to_string(q.criticality)).number(q.v_lim_ramp);
 }
 
-std::vector<ParameterStudyRow> rows_from(const CsvTable& c, bool nonlinear) {
+std::vector<ParameterStudyRow> rows_from(const io::CsvTable& c, bool nonlinear) {
   const std::size_t kv = c.column("v_cr"), kf = c.column("hunting_frequency_hz");
   std::vector<ParameterStudyRow> rows(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -27,7 +28,7 @@ std::vector<ParameterStudyRow> rows_from(const CsvTable& c, bool nonlinear) {
     q.hunting_frequency_hz = c.number(i, kf);
     if (nonlinear) {
       q.v_lim_continuation = c.number(i, c.column("v_lim_continuation"));
-      q.criticality = c.named<HopfCriticality>(i, c.column("criticality"));
+      q.criticality = named_cell<HopfCriticality>(c, i, c.column("criticality"));
       q.v_lim_ramp = c.number(i, c.column("v_lim_ramp"));
     }
   }
@@ -45,12 +46,12 @@ std::vector<std::string> columns_of(const std::string& parameter, bool nonlinear
 
 void write_parameter_study_csv(const std::string& path, const std::string& parameter, bool nonlinear,
                                const std::vector<ParameterStudyRow>& rows) {
-  write_csv(path, columns_of(parameter, nonlinear), rows,
-            [nonlinear](CsvRow& r, const ParameterStudyRow& q) { fill_row(r, q, nonlinear); });
+  io::write_csv(path, columns_of(parameter, nonlinear), rows,
+            [nonlinear](io::CsvRow& r, const ParameterStudyRow& q) { fill_row(r, q, nonlinear); });
 }
 
 ParameterStudy read_parameter_study_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   if (c.columns().size() < 3) throw std::runtime_error(path + ": fewer than 3 columns");
   ParameterStudy s;
   s.parameter = c.columns()[0];
@@ -60,11 +61,11 @@ ParameterStudy read_parameter_study_csv(const std::string& path) {
 }
 
 std::string parameter_study_record(const ParameterStudyRow& q) {
-  return csv_row_text(q, [](CsvRow& r, const ParameterStudyRow& row) { fill_row(r, row, true); });
+  return io::csv_row_text(q, [](io::CsvRow& r, const ParameterStudyRow& row) { fill_row(r, row, true); });
 }
 
 std::vector<ParameterStudyRow> parse_parameter_study_records(std::string_view lines, const std::string& where) {
-  return rows_from(parse_csv_rows(columns_of("value", true), lines, where), true);
+  return rows_from(io::parse_csv_rows(columns_of("value", true), lines, where), true);
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -5,9 +5,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/json_file.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 const std::vector<std::string>& model_sections() {
   static const std::vector<std::string> s = {"parameters", "contact", "model", "vertical"};
@@ -16,7 +16,7 @@ const std::vector<std::string>& model_sections() {
 
 namespace {
 std::vector<std::string> sections_but(std::initializer_list<const char*> left_out) {
-  std::vector<std::string> all = scenario_sections();
+  std::vector<std::string> all = input::scenario_sections();
   for (const char* name : left_out) all.erase(std::remove(all.begin(), all.end(), name), all.end());
   return all;
 }
@@ -34,7 +34,7 @@ const std::vector<std::string>& wear_run_sections() {
 
 nlohmann::ordered_json scenario_json(const Scenario& s, const std::vector<std::string>& sections) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const WrittenValue& w : scenario_values(s)) {
+  for (const input::WrittenValue& w : input::scenario_values(s)) {
     if (std::find(sections.begin(), sections.end(), w.key->section) == sections.end()) continue;
     nlohmann::ordered_json& section = j[w.key->section];
     std::visit([&](const auto& v) { section[w.key->name] = v; }, w.value);
@@ -44,13 +44,13 @@ nlohmann::ordered_json scenario_json(const Scenario& s, const std::vector<std::s
 
 namespace {
 
-SourceValue source_value(const nlohmann::json& v) {
+input::SourceValue source_value(const nlohmann::json& v) {
   if (v.is_boolean()) return v.get<bool>();
   if (v.is_number_integer()) return v.get<long long>();
-  if (v.is_number()) return SiNumber{v.get<double>()};
+  if (v.is_number()) return input::SiNumber{v.get<double>()};
   if (v.is_string()) return v.get<std::string>();
-  if (v.is_null()) return OtherValue{"null"};
-  return OtherValue{v.is_object() ? "an object" : "an array"};
+  if (v.is_null()) return input::OtherValue{"null"};
+  return input::OtherValue{v.is_object() ? "an object" : "an array"};
 }
 
 }  // namespace
@@ -59,7 +59,7 @@ Scenario scenario_from_json(const nlohmann::json& input, Scenario start) {
   if (!input.is_object()) throw std::runtime_error("input: not a JSON object");
   const std::string where = "input";
   try {
-    ScenarioBuilder builder(std::move(start));
+    input::ScenarioBuilder builder(std::move(start));
     for (const auto& [section, keys] : input.items()) {
       builder.check_section(section, where);
       if (!keys.is_object()) throw std::runtime_error("input." + section + ": not a JSON object");
@@ -86,7 +86,7 @@ Parameters parameters_from_json(const nlohmann::json& input) {
 
 nlohmann::ordered_json state_json(const State& x) {
   nlohmann::ordered_json j;
-  for (int i = 0; i < state_size; ++i) j[std::string(state_names[i])] = json_number(x[i]);
+  for (int i = 0; i < state_size; ++i) j[std::string(state_names[i])] = io::json_number(x[i]);
   return j;
 }
 
@@ -99,4 +99,4 @@ State state_from_json(const nlohmann::json& j) {
   return x;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

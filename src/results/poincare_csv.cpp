@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -17,31 +17,31 @@ std::vector<std::string> columns(bool sweep) {
   return c;
 }
 
-void put(CsvRow& r, SectionKind kind, const SectionPoint& q) {
+void put(io::CsvRow& r, SectionKind kind, const SectionPoint& q) {
   r.text(to_string(kind)).number(q.t);
   for (int k = 0; k < state_size; ++k) r.number(q.x[k]);
 }
 
-SectionKind kind_at(const CsvTable& c, std::size_t row, std::size_t column) {
+SectionKind kind_at(const io::CsvTable& c, std::size_t row, std::size_t column) {
   if (const std::optional<SectionKind> k = parse<SectionKind>(c.cell(row, column))) return *k;
   throw std::runtime_error(c.path() + ":" + std::to_string(c.line(row)) + ": section must be stroboscopic or ydot0");
 }
 
 // Reads the section columns of a row, from column k[first] on.
-SectionPoint point_at(const CsvTable& c, std::size_t row, const std::vector<std::size_t>& k, std::size_t first) {
+SectionPoint point_at(const io::CsvTable& c, std::size_t row, const std::vector<std::size_t>& k, std::size_t first) {
   SectionPoint q;
   q.t = c.number(row, k[first]);
   for (int m = 0; m < state_size; ++m) q.x[m] = c.number(row, k[first + 1 + static_cast<std::size_t>(m)]);
   return q;
 }
 
-std::vector<std::size_t> indices(const CsvTable& c, bool sweep) { return c.column_indices(columns(sweep)); }
+std::vector<std::size_t> indices(const io::CsvTable& c, bool sweep) { return c.column_indices(columns(sweep)); }
 
 }  // namespace
 
 void write_sweep_sections_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced) {
-  CsvWriter w(path, columns(true));
-  CsvRow r;
+  io::CsvWriter w(path, columns(true));
+  io::CsvRow r;
   for (const SweepPoint& sp : sweep)
     for (const SectionPoint& q : sp.section(forced)) {
       r.clear();
@@ -53,7 +53,7 @@ void write_sweep_sections_csv(const std::string& path, const std::vector<SweepPo
 }
 
 std::vector<SweepSectionRow> read_sweep_sections_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = indices(c, true);
   std::vector<SweepSectionRow> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -66,11 +66,11 @@ std::vector<SweepSectionRow> read_sweep_sections_csv(const std::string& path) {
 }
 
 void write_run_sections_csv(const std::string& path, const RunSections& s) {
-  write_csv(path, columns(false), s.points, [&](CsvRow& r, const SectionPoint& q) { put(r, s.kind, q); });
+  io::write_csv(path, columns(false), s.points, [&](io::CsvRow& r, const SectionPoint& q) { put(r, s.kind, q); });
 }
 
 RunSections read_run_sections_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = indices(c, false);
   RunSections s;
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -80,6 +80,6 @@ RunSections read_run_sections_csv(const std::string& path) {
   return s;
 }
 
-bool is_sweep_sections_csv(const std::string& path) { return read_csv(path).has("direction"); }
+bool is_sweep_sections_csv(const std::string& path) { return io::read_csv(path).has("direction"); }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -2,9 +2,9 @@
 
 #include <stdexcept>
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -16,7 +16,7 @@ const std::vector<std::string> reprofiling_columns = {
 
 void write_reprofiling_csv(const std::string& path, const std::vector<wear::Reprofiling>& rows) {
   long index = 0;
-  write_csv(path, reprofiling_columns, rows, [&index](CsvRow& r, const wear::Reprofiling& e) {
+  io::write_csv(path, reprofiling_columns, rows, [&index](io::CsvRow& r, const wear::Reprofiling& e) {
     r.integer(++index).integer(e.step).text(wear::to_string(e.trigger));
     for (double v : {e.distance / 1000.0, e.interval / 1000.0, e.worn_mass[0], e.worn_mass[1], e.machined_mass[0],
                      e.machined_mass[1], e.radius_after})
@@ -25,7 +25,7 @@ void write_reprofiling_csv(const std::string& path, const std::vector<wear::Repr
 }
 
 std::vector<wear::Reprofiling> read_reprofiling_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(reprofiling_columns);
   std::vector<wear::Reprofiling> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -42,4 +42,4 @@ std::vector<wear::Reprofiling> read_reprofiling_csv(const std::string& path) {
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

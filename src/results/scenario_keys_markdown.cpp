@@ -1,34 +1,34 @@
 // The key tables of docs/scenario.md, generated from the schema (results/scenario_toml.hpp).
 #include <algorithm>
 
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/number_format.hpp"
 #include "wheelset/results/scenario_toml.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
-std::string type_text(const ScenarioKey& k) {
+std::string type_text(const input::ScenarioKey& k) {
   switch (k.type) {
-    case KeyType::Quantity: {
+    case input::KeyType::Quantity: {
       std::string q = k.quantity;
       std::replace(q.begin(), q.end(), '_', ' ');
       return q;
     }
-    case KeyType::Integer: return "whole number";
-    case KeyType::Boolean: return "true/false";
-    case KeyType::Text: return "text";
+    case input::KeyType::Integer: return "whole number";
+    case input::KeyType::Boolean: return "true/false";
+    case input::KeyType::Text: return "text";
   }
   return {};
 }
 
-std::string default_text(const ScenarioKey& k, const Scenario& defaults) {
+std::string default_text(const input::ScenarioKey& k, const Scenario& defaults) {
   if (!k.get) return "-";
-  const std::optional<KeyValue> v = k.get(defaults);
+  const std::optional<input::KeyValue> v = k.get(defaults);
   if (!v) return "-";
   // built by append: `"`" + std::string` trips GCC 12's -Wrestrict false positive (GCC bug 105329)
   struct Text {
-    const ScenarioKey& k;
+    const input::ScenarioKey& k;
     std::string operator()(double d) const { return quantity_text(d, k.quantity); }
     std::string operator()(long long i) const { return std::to_string(i); }
     std::string operator()(bool b) const { return b ? "true" : "false"; }
@@ -47,12 +47,12 @@ std::string cell(std::string text) {
 
 }  // namespace
 
-std::string scenario_keys_markdown(const std::vector<ScenarioKey>& keys) {
+std::string scenario_keys_markdown(const std::vector<input::ScenarioKey>& keys) {
   const Scenario defaults;  // a file's defaults: docs/model.md §2 and those of the run
   std::string md;
-  for (const std::string& section : scenario_sections(keys)) {
+  for (const std::string& section : input::scenario_sections(keys)) {
     std::string rows;
-    for (const ScenarioKey& k : keys)
+    for (const input::ScenarioKey& k : keys)
       if (k.section == section && k.documented)
         rows.append("| `").append(k.name).append("` | ").append(type_text(k)).append(" | ")
             .append(default_text(k, defaults)).append(" | ").append(cell(k.rule)).append(" | ")
@@ -65,4 +65,4 @@ std::string scenario_keys_markdown(const std::vector<ScenarioKey>& keys) {
   return md;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -5,24 +5,24 @@
 #include <toml++/toml.h>
 
 #include "wheelset/units/units.hpp"
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/number_format.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 std::string quantity_text(double v, std::string_view quantity) {
-  std::string t = format_number(v);
+  std::string t = io::format_number(v);
   if (quantity != "dimensionless") t.append(" ").append(units::si_unit(quantity));
   return t;
 }
 
-std::string scenario_toml(const Scenario& s, const std::vector<ScenarioKey>& keys) {
+std::string scenario_toml(const Scenario& s, const std::vector<input::ScenarioKey>& keys) {
   toml::table root;
-  for (const WrittenValue& w : scenario_values(s, keys)) {
+  for (const input::WrittenValue& w : input::scenario_values(s, keys)) {
     if (!root.contains(w.key->section)) root.insert(w.key->section, toml::table{});
     toml::table& section = *root[w.key->section].as_table();
     struct Insert {
       toml::table& section;
-      const ScenarioKey& key;
+      const input::ScenarioKey& key;
       void operator()(double v) const { section.insert(key.name, quantity_text(v, key.quantity)); }
       void operator()(long long v) const { section.insert(key.name, static_cast<int64_t>(v)); }
       void operator()(bool v) const { section.insert(key.name, v); }
@@ -36,4 +36,4 @@ std::string scenario_toml(const Scenario& s, const std::vector<ScenarioKey>& key
   return out.str();
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

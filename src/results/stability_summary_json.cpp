@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/json_file.hpp"
 #include "wheelset/results/parameters_json.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -133,7 +133,7 @@ void write_stability_summary_json(const std::string& path, const StabilitySummar
       j["interrupted"]["param_values_total"] = s.study_values;
     }
   }
-  write_json_file(path, j);
+  io::write_json_file(path, j);
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

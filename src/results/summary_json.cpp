@@ -6,13 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/json_file.hpp"
 #include "wheelset/results/parameters_json.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
-nlohmann::ordered_json num(double v) { return json_number(v); }
+nlohmann::ordered_json num(double v) { return io::json_number(v); }
 }  // namespace
 
 std::string summary_json(const Scenario& s, const RunSummary& r) {
@@ -47,9 +47,9 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   return j.dump(2) + "\n";
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -100,7 +100,7 @@ void read_results(const nlohmann::json& j, RunSummary& r) {
 }  // namespace
 
 RunSummaryFile read_summary_json(const std::string& path) {
-  const nlohmann::json j = read_json_file(path);
+  const nlohmann::json j = io::read_json_file(path);
   RunSummaryFile f;
   try {
     read_scenario(j, f.scenario);
@@ -113,4 +113,4 @@ RunSummaryFile read_summary_json(const std::string& path) {
   return f;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

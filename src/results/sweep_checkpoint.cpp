@@ -12,10 +12,10 @@
 #include <unistd.h>
 
 #include "wheelset/config/scenario.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/wear_checkpoint.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace fs = std::filesystem;
 
@@ -61,7 +61,7 @@ bool parse_line(std::string_view line, SweepCheckpointRecord& r) {
   const auto ps = std::from_chars(line.data() + b + 1, line.data() + c, sum, 16);
   if (pb.ptr != line.data() + a || pi.ptr != line.data() + b || ps.ptr != line.data() + c) return false;
   r.record = std::string(line.substr(c + 1));
-  return wear::fnv1a(checked_part(r.batch, r.index, r.record)) == sum;
+  return results::fnv1a(checked_part(r.batch, r.index, r.record)) == sum;
 }
 
 }  // namespace
@@ -72,7 +72,7 @@ std::uint64_t sweep_hash(std::string_view kind, std::string_view scenario_text, 
   all += scenario_text;
   all += '\n';
   all += settings_text;
-  return wear::fnv1a(all);
+  return results::fnv1a(all);
 }
 
 SweepCheckpoint::SweepCheckpoint(std::string dir, SweepIdentity id)
@@ -145,7 +145,7 @@ void SweepCheckpoint::open_points(long valid_length) {
 }
 
 void SweepCheckpoint::write_state(bool finished) const {
-  write_file_atomically(state_path(dir_), std::string(format_line) + "\nkind " + id_.kind + "\nhash " + hex(id_.hash) +
+  io::write_file_atomically(state_path(dir_), std::string(format_line) + "\nkind " + id_.kind + "\nhash " + hex(id_.hash) +
                                               "\nfinished " + (finished ? "1" : "0") + "\n");
 }
 
@@ -158,7 +158,7 @@ std::vector<std::pair<std::size_t, std::string>> SweepCheckpoint::records(int ba
 
 void SweepCheckpoint::append(int batch, std::size_t index, std::string_view record) {
   const std::string part = checked_part(batch, index, record);
-  std::string line = std::to_string(batch) + ' ' + std::to_string(index) + ' ' + hex(wear::fnv1a(part)) + ' ';
+  std::string line = std::to_string(batch) + ' ' + std::to_string(index) + ' ' + hex(results::fnv1a(part)) + ' ';
   line += record;
   line += '\n';
   if (!error_.empty()) return;
@@ -188,4 +188,4 @@ void SweepCheckpoint::finish() {
   finished_ = true;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -1,10 +1,10 @@
 #include "wheelset/results/sweep_summary_json.hpp"
 
 #include "wheelset/analysis/early_decision.hpp"
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/json_file.hpp"
 #include "wheelset/results/parameters_json.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -27,7 +27,7 @@ void put_progress(json& j, const SweepProgress& p) {
 }  // namespace
 
 void write_map_summary_json(const std::string& path, const MapSummary& s) {
-  const MapOptions& mo = s.options;
+  const sweeps::MapOptions& mo = s.options;
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}};
@@ -50,16 +50,16 @@ void write_map_summary_json(const std::string& path, const MapSummary& s) {
     j["refine"] = {{"levels", mo.refine_levels}, {"points_run", points - s.points_inferred},
                    {"points_inferred", s.points_inferred}};
   }
-  j["limits"] = {{"YQ", yq_limit}, {"SumY", s.sumy_limit}};
+  j["limits"] = {{"YQ", sweeps::yq_limit}, {"SumY", s.sumy_limit}};
   if (s.gpe_limits) {
     json jl = json::array();
-    for (const GpeLimit& g : *s.gpe_limits)
+    for (const sweeps::GpeLimit& g : *s.gpe_limits)
       jl.push_back({{"speed", g.speed}, {"gpe_limit", g.any ? json(g.gpe_limit) : json(nullptr)},
                     {"limited_by", to_string(g.limited_by)}});
     j["gpe_limit"] = jl;
   }
   if (s.marks) j["marks"] = marks_json(*s.marks);
-  write_json_file(path, j);
+  io::write_json_file(path, j);
 }
 
 void write_sweep_summary_json(const std::string& path, const SweepSummary& s) {
@@ -77,7 +77,7 @@ void write_sweep_summary_json(const std::string& path, const SweepSummary& s) {
   }
   if (s.parameters) j["input"] = parameters_json(*s.parameters);
   if (s.marks) j["marks"] = marks_json(*s.marks);
-  write_json_file(path, j);
+  io::write_json_file(path, j);
 }
 
 std::vector<SpeedMark> read_speed_marks(const nlohmann::json& summary) {
@@ -90,15 +90,15 @@ std::vector<SpeedMark> read_speed_marks(const nlohmann::json& summary) {
 
 namespace {
 
-json attractor_json(const MapOptions& o, double sumy_limit) {
+json attractor_json(const sweeps::MapOptions& o, double sumy_limit) {
   return {{"settle", o.attractor.settle}, {"window", o.attractor.window},
-          {"limits", {{"YQ", yq_limit}, {"SumY", sumy_limit}}}};
+          {"limits", {{"YQ", sweeps::yq_limit}, {"SumY", sumy_limit}}}};
 }
 
 }  // namespace
 
 void write_tolerance_summary_json(const std::string& path, const ToleranceSummary& s) {
-  const ToleranceOptions& o = s.options;
+  const sweeps::ToleranceOptions& o = s.options;
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}};
@@ -109,12 +109,12 @@ void write_tolerance_summary_json(const std::string& path, const ToleranceSummar
   j["runs"] = attractor_json(o.point, s.sumy_limit);
   j["threads"] = s.threads;
   json a = json::array();
-  for (const ToleranceResult& r : s.results)
+  for (const sweeps::ToleranceResult& r : s.results)
     a.push_back({{"speed", r.speed}, {"e_tol", r.any ? json(r.e_tol) : json(nullptr)}, {"worst_beta", r.worst_beta},
                  {"worst_case", to_string(r.worst_case)}, {"limited_by", to_string(r.limited_by)},
                  {"e_limit_reference_beta", r.any ? json(r.e_limit_reference_beta) : json(nullptr)}});
   j["tolerance"] = a;
-  write_json_file(path, j);
+  io::write_json_file(path, j);
 }
 
 void write_life_summary_json(const std::string& path, const LifeSummary& s) {
@@ -139,11 +139,11 @@ void write_life_summary_json(const std::string& path, const LifeSummary& s) {
                      {"distance_km", shortest->distance / 1000.0}};
   else
     j["shortest"] = nullptr;
-  write_json_file(path, j);
+  io::write_json_file(path, j);
 }
 
 void write_monte_carlo_summary_json(const std::string& path, const MonteCarloSummary& s) {
-  const MonteCarloOptions& o = s.options;
+  const sweeps::MonteCarloOptions& o = s.options;
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}};
@@ -154,11 +154,11 @@ void write_monte_carlo_summary_json(const std::string& path, const MonteCarloSum
   j["runs"] = attractor_json(o.point, s.sumy_limit);
   j["threads"] = s.threads;
   json a = json::array();
-  for (const ViolationProbability& q : s.probability)
+  for (const sweeps::ViolationProbability& q : s.probability)
     a.push_back({{"speed", q.speed}, {"samples", q.samples}, {"violations", q.violations},
                  {"probability", q.probability.p}, {"wilson_lo", q.probability.lo}, {"wilson_hi", q.probability.hi}});
   j["violation_probability"] = a;
-  write_json_file(path, j);
+  io::write_json_file(path, j);
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

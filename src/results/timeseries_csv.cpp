@@ -4,7 +4,7 @@
 #include <array>
 #include <stdexcept>
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 const std::vector<std::string>& timeseries_columns() {
   static const std::vector<std::string> c = {
@@ -14,7 +14,7 @@ const std::vector<std::string>& timeseries_columns() {
 }
 
 const std::string& timeseries_header() {
-  static const std::string h = csv_header(timeseries_columns());
+  static const std::string h = io::csv_header(timeseries_columns());
   return h;
 }
 
@@ -93,7 +93,7 @@ const std::vector<double>& TimeseriesTable::column(std::string_view name) const 
 }
 
 TimeseriesTable read_timeseries_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   for (const char* required : {"t", "x", "y", "psi", "xdot", "ydot", "psidot"})
     if (!c.has(required)) throw std::runtime_error(path + ": no column '" + required + "'");
   TimeseriesTable t;
@@ -102,4 +102,4 @@ TimeseriesTable read_timeseries_csv(const std::string& path) {
   return t;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

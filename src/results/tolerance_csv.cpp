@@ -1,8 +1,9 @@
 #include "wheelset/results/tolerance_csv.hpp"
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
+#include "wheelset/results/named_cell.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -14,46 +15,46 @@ const std::vector<std::string> phase_columns = {"speed", "beta", "worst_case", "
 // a phase limit alone: the phase columns after the speed
 const std::vector<std::string> limit_columns(phase_columns.begin() + 1, phase_columns.end());
 
-void fill_limit(CsvRow& r, const PhaseLimit& l) {
+void fill_limit(io::CsvRow& r, const sweeps::PhaseLimit& l) {
   r.number(l.beta).text(to_string(l.worst_case)).number(l.e_lim);
   r.number(l.next_gpe).text(to_string(l.limited_by)).integer(l.points);
 }
 
 // The limit from the cells k[first..first+5] of row i.
-PhaseLimit limit_from(const CsvTable& c, std::size_t i, const std::vector<std::size_t>& k, std::size_t first) {
-  PhaseLimit l;
+sweeps::PhaseLimit limit_from(const io::CsvTable& c, std::size_t i, const std::vector<std::size_t>& k, std::size_t first) {
+  sweeps::PhaseLimit l;
   l.beta = c.number(i, k[first]);
-  l.worst_case = parse_worst_case(std::string(c.cell(i, k[first + 1])));
+  l.worst_case = sweeps::parse_worst_case(std::string(c.cell(i, k[first + 1])));
   l.e_lim = c.number(i, k[first + 2]);
   l.next_gpe = c.number(i, k[first + 3]);
-  l.limited_by = c.named<LimitingCriterion>(i, k[first + 4]);
+  l.limited_by = named_cell<sweeps::LimitingCriterion>(c, i, k[first + 4]);
   l.points = static_cast<int>(c.number(i, k[first + 5]));
   return l;
 }
 
 }  // namespace
 
-void write_tolerance_csv(const std::string& path, const std::vector<ToleranceResult>& results) {
-  write_csv(path, tolerance_columns, results, [](CsvRow& r, const ToleranceResult& t) {
+void write_tolerance_csv(const std::string& path, const std::vector<sweeps::ToleranceResult>& results) {
+  io::write_csv(path, tolerance_columns, results, [](io::CsvRow& r, const sweeps::ToleranceResult& t) {
     r.number(t.speed).flag(t.any).number(t.e_tol).number(t.worst_beta).text(to_string(t.worst_case));
     r.number(t.next_gpe).text(to_string(t.limited_by)).number(t.reference_beta).number(t.e_limit_reference_beta);
     r.integer(t.points);
   });
 }
 
-std::vector<ToleranceResult> read_tolerance_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+std::vector<sweeps::ToleranceResult> read_tolerance_csv(const std::string& path) {
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(tolerance_columns);
-  std::vector<ToleranceResult> v(c.rows());
+  std::vector<sweeps::ToleranceResult> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
-    ToleranceResult& t = v[i];
+    sweeps::ToleranceResult& t = v[i];
     t.speed = c.number(i, k[0]);
     t.any = c.flag(i, k[1]);
     t.e_tol = c.number(i, k[2]);
     t.worst_beta = c.number(i, k[3]);
-    t.worst_case = parse_worst_case(std::string(c.cell(i, k[4])));
+    t.worst_case = sweeps::parse_worst_case(std::string(c.cell(i, k[4])));
     t.next_gpe = c.number(i, k[5]);
-    t.limited_by = c.named<LimitingCriterion>(i, k[6]);
+    t.limited_by = named_cell<sweeps::LimitingCriterion>(c, i, k[6]);
     t.reference_beta = c.number(i, k[7]);
     t.e_limit_reference_beta = c.number(i, k[8]);
     t.points = static_cast<int>(c.number(i, k[9]));
@@ -61,18 +62,18 @@ std::vector<ToleranceResult> read_tolerance_csv(const std::string& path) {
   return v;
 }
 
-void write_tolerance_phases_csv(const std::string& path, const std::vector<ToleranceResult>& results) {
+void write_tolerance_phases_csv(const std::string& path, const std::vector<sweeps::ToleranceResult>& results) {
   std::vector<SpeedPhaseLimit> rows;
-  for (const ToleranceResult& t : results)
-    for (const PhaseLimit& l : t.phases) rows.push_back({t.speed, l});
-  write_csv(path, phase_columns, rows, [](CsvRow& r, const SpeedPhaseLimit& s) {
+  for (const sweeps::ToleranceResult& t : results)
+    for (const sweeps::PhaseLimit& l : t.phases) rows.push_back({t.speed, l});
+  io::write_csv(path, phase_columns, rows, [](io::CsvRow& r, const SpeedPhaseLimit& s) {
     r.number(s.speed);
     fill_limit(r, s.limit);
   });
 }
 
 std::vector<SpeedPhaseLimit> read_tolerance_phases_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(phase_columns);
   std::vector<SpeedPhaseLimit> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -82,14 +83,14 @@ std::vector<SpeedPhaseLimit> read_tolerance_phases_csv(const std::string& path) 
   return v;
 }
 
-std::string phase_limit_record(const PhaseLimit& l) { return csv_row_text(l, fill_limit); }
+std::string phase_limit_record(const sweeps::PhaseLimit& l) { return io::csv_row_text(l, fill_limit); }
 
-std::vector<PhaseLimit> parse_phase_limit_records(std::string_view lines, const std::string& where) {
-  const CsvTable c = parse_csv_rows(limit_columns, lines, where);
+std::vector<sweeps::PhaseLimit> parse_phase_limit_records(std::string_view lines, const std::string& where) {
+  const io::CsvTable c = io::parse_csv_rows(limit_columns, lines, where);
   const std::vector<std::size_t> k = c.column_indices(limit_columns);
-  std::vector<PhaseLimit> v;
+  std::vector<sweeps::PhaseLimit> v;
   for (std::size_t i = 0; i < c.rows(); ++i) v.push_back(limit_from(c, i, k, 0));
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -1,8 +1,8 @@
 #include "wheelset/results/vertical_response_csv.hpp"
 
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -13,13 +13,13 @@ const std::vector<std::string> vertical_response_columns = {"speed", "rotation_f
 }  // namespace
 
 void write_vertical_response_csv(const std::string& path, const std::vector<LoadAmplitudePoint>& points) {
-  write_csv(path, vertical_response_columns, points, [](CsvRow& r, const LoadAmplitudePoint& a) {
+  io::write_csv(path, vertical_response_columns, points, [](io::CsvRow& r, const LoadAmplitudePoint& a) {
     r.number(a.speed).number(a.rotation_frequency).number(a.rigid).number(a.in_phase).number(a.anti_phase);
   });
 }
 
 std::vector<LoadAmplitudePoint> read_vertical_response_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(vertical_response_columns);
   std::vector<LoadAmplitudePoint> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i)
@@ -27,4 +27,4 @@ std::vector<LoadAmplitudePoint> read_vertical_response_csv(const std::string& pa
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace wheelset::wear {
+namespace wheelset::results {
 
 std::uint64_t fnv1a(std::string_view text) noexcept {
   std::uint64_t h = 14695981039346656037ULL;
@@ -55,7 +55,7 @@ void line(std::string& out, std::string_view key, long value) {
 
 // The reprofilings of a version-3 checkpoint (each field one array, all of one length).
 template <class Doubles, class Array, class Fail>
-void read_reprofilings(WearState& st, const Doubles& doubles, const Array& array, const Fail& fail) {
+void read_reprofilings(wear::WearState& st, const Doubles& doubles, const Array& array, const Fail& fail) {
   const std::vector<double> machined = doubles("machined_mass");
   if (machined.size() != 2) fail("'machined_mass' must hold 2 numbers");
   st.machined_mass[0] = machined[0];
@@ -69,10 +69,10 @@ void read_reprofilings(WearState& st, const Doubles& doubles, const Array& array
   }
   st.reprofilings.clear();
   for (std::size_t i = 0; i < field.front().size(); ++i) {
-    Reprofiling r;
+    wear::Reprofiling r;
     r.step = static_cast<long>(field[0][i]);
-    const auto trigger = static_cast<WearEnd>(static_cast<int>(field[1][i]));
-    if (trigger != WearEnd::LimitOor && trigger != WearEnd::LimitHarmonic) fail("bad 'reprofiling_trigger'");
+    const auto trigger = static_cast<wear::WearEnd>(static_cast<int>(field[1][i]));
+    if (trigger != wear::WearEnd::LimitOor && trigger != wear::WearEnd::LimitHarmonic) fail("bad 'reprofiling_trigger'");
     r.trigger = trigger;
     r.distance = field[2][i];
     r.interval = field[3][i];
@@ -87,7 +87,7 @@ void read_reprofilings(WearState& st, const Doubles& doubles, const Array& array
 
 }  // namespace
 
-std::string checkpoint_text(const WearState& st, const CheckpointMeta& meta) {
+std::string checkpoint_text(const wear::WearState& st, const CheckpointMeta& meta) {
   std::string o;
   o += magic;
   o += '\n';
@@ -113,7 +113,7 @@ std::string checkpoint_text(const WearState& st, const CheckpointMeta& meta) {
   line(o, "machined_mass", {st.machined_mass[0], st.machined_mass[1]});
   // one array per field of the reprofilings, in order
   std::vector<double> rp_step, rp_trigger, rp_distance, rp_interval, rp_worn_L, rp_worn_R, rp_cut_L, rp_cut_R, rp_radius;
-  for (const Reprofiling& r : st.reprofilings) {
+  for (const wear::Reprofiling& r : st.reprofilings) {
     rp_step.push_back(static_cast<double>(r.step));
     rp_trigger.push_back(static_cast<double>(r.trigger));
     rp_distance.push_back(r.distance);
@@ -138,7 +138,7 @@ std::string checkpoint_text(const WearState& st, const CheckpointMeta& meta) {
   line(o, "last_step_revolutions", {st.last_step_revolutions});
   line(o, "last_max_dr", {st.last_max_dr});
   line(o, "snapshots", st.snapshots);
-  const SegmentWorkStatistics& s = st.stats;
+  const wear::SegmentWorkStatistics& s = st.stats;
   line(o, "stat_steps", s.steps);
   line(o, "stat_rejected", s.rejected_steps);
   line(o, "stat_events", s.flange_events);
@@ -158,7 +158,7 @@ std::string checkpoint_text(const WearState& st, const CheckpointMeta& meta) {
   return o;
 }
 
-void parse_checkpoint(std::string_view text, const std::string& where, WearState& st, CheckpointMeta& meta) {
+void parse_checkpoint(std::string_view text, const std::string& where, wear::WearState& st, CheckpointMeta& meta) {
   auto fail = [&](const std::string& why) -> void {
     throw std::runtime_error(where + ": corrupt checkpoint: " + why);
   };
@@ -226,9 +226,9 @@ void parse_checkpoint(std::string_view text, const std::string& where, WearState
   meta.finished = integer("finished") != 0;
   st.step = integer("step");
   const long status = integer("status");
-  if (status < 0 || status > static_cast<long>(SimulationStatus::StepUnderflow)) fail("bad 'status'");
-  st.status = static_cast<SimulationStatus>(status);
-  if (!parse_wear_end(get("end"), st.end)) fail("bad 'end'");
+  if (status < 0 || status > static_cast<long>(wear::SimulationStatus::StepUnderflow)) fail("bad 'status'");
+  st.status = static_cast<wear::SimulationStatus>(status);
+  if (!wear::parse_wear_end(get("end"), st.end)) fail("bad 'end'");
   st.limit_distance = scalar("limit_distance");
   st.distance = scalar("distance");
   st.revolutions = scalar("revolutions");
@@ -253,7 +253,7 @@ void parse_checkpoint(std::string_view text, const std::string& where, WearState
   st.last_step_revolutions = scalar("last_step_revolutions");
   st.last_max_dr = scalar("last_max_dr");
   st.snapshots = integer("snapshots");
-  SegmentWorkStatistics& s = st.stats;
+  wear::SegmentWorkStatistics& s = st.stats;
   s.steps = integer("stat_steps");
   s.rejected_steps = integer("stat_rejected");
   s.flange_events = integer("stat_events");
@@ -272,4 +272,4 @@ void parse_checkpoint(std::string_view text, const std::string& where, WearState
   }
 }
 
-}  // namespace wheelset::wear
+}  // namespace wheelset::results

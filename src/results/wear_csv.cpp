@@ -2,10 +2,10 @@
 
 #include <numbers>
 
-#include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/atomic_file.hpp"
+#include "wheelset/io/csv.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -29,14 +29,14 @@ const std::vector<std::string> snapshot_columns = {"distance_km", "segment", "si
 const std::vector<std::string> profile_columns = {"segment", "sigma_deg", "R_L", "R_R"};
 const std::vector<std::string> work_columns = {"segment", "sigma_deg", "W_L", "W_R", "step", "distance_km"};
 
-std::string with_line_break(const CsvRow& r) { return r.line() + "\n"; }
+std::string with_line_break(const io::CsvRow& r) { return r.line() + "\n"; }
 
-void work_rows(CsvWriter& w, const wear::WearState& st, bool first) {
+void work_rows(io::CsvWriter& w, const wear::WearState& st, bool first) {
   const auto& W = first ? st.first_work : st.last_work;
   const double d = first ? st.first_work_distance : st.last_work_distance;
   const long step = first ? 1 : st.step;
   const int n = static_cast<int>(W[0].size());
-  CsvRow r;
+  io::CsvRow r;
   for (int k = 0; k < n; ++k) {
     const std::size_t kk = static_cast<std::size_t>(k);
     r.clear();
@@ -47,7 +47,7 @@ void work_rows(CsvWriter& w, const wear::WearState& st, bool first) {
 }
 
 std::vector<ProfileRow> read_profile_rows(const std::string& path, bool snapshots) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::size_t kd = snapshots ? c.column("distance_km") : 0, ks = c.column("segment"),
                     kg = c.column("sigma_deg"), kl = c.column("R_L"), kr = c.column("R_R");
   std::vector<ProfileRow> v(c.rows());
@@ -59,13 +59,13 @@ std::vector<ProfileRow> read_profile_rows(const std::string& path, bool snapshot
 }  // namespace
 
 const std::string& wear_history_header() {
-  static const std::string h = csv_header(history_columns());
+  static const std::string h = io::csv_header(history_columns());
   return h;
 }
 
 std::string wear_history_row(const wear::WearState& st) {
   const wear::ProfileStats a[2] = {wear::analyse_profile(st.radius[0]), wear::analyse_profile(st.radius[1])};
-  CsvRow r;
+  io::CsvRow r;
   r.integer(st.step).number(st.distance / 1000.0);
   for (double v : {st.revolutions, st.worn_mass[0], st.worn_mass[1], a[0].mean, a[1].mean, a[0].oor_pp, a[1].oor_pp})
     r.number(v);
@@ -79,11 +79,11 @@ std::string wear_history_row(const wear::WearState& st) {
 }
 
 void write_wear_history_csv(const std::string& path, std::string_view rows) {
-  write_file_atomically(path, wear_history_header() + "\n" + std::string(rows));
+  io::write_file_atomically(path, wear_history_header() + "\n" + std::string(rows));
 }
 
 std::vector<WearHistoryRow> read_wear_history_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(history_columns());
   std::vector<WearHistoryRow> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i) {
@@ -107,7 +107,7 @@ std::vector<WearHistoryRow> read_wear_history_csv(const std::string& path) {
 std::string profile_snapshot_rows(const wear::WearState& st, double distance) {
   std::string o;
   const int n = static_cast<int>(st.radius[0].size());
-  CsvRow r;
+  io::CsvRow r;
   for (int k = 0; k < n; ++k) {
     const std::size_t kk = static_cast<std::size_t>(k);
     r.clear();
@@ -119,14 +119,14 @@ std::string profile_snapshot_rows(const wear::WearState& st, double distance) {
 }
 
 void write_profile_snapshots_csv(const std::string& path, std::string_view rows) {
-  write_file_atomically(path, csv_header(snapshot_columns) + "\n" + std::string(rows));
+  io::write_file_atomically(path, io::csv_header(snapshot_columns) + "\n" + std::string(rows));
 }
 
 std::vector<ProfileRow> read_profile_snapshots_csv(const std::string& path) { return read_profile_rows(path, true); }
 
 void write_profiles_csv(const std::string& path, const wear::WearState& st) {
   const int n = static_cast<int>(st.radius[0].size());
-  write_csv_rows(path, profile_columns, static_cast<std::size_t>(n), [&](CsvRow& r, std::size_t row) {
+  io::write_csv_rows(path, profile_columns, static_cast<std::size_t>(n), [&](io::CsvRow& r, std::size_t row) {
     const int k = static_cast<int>(row);
     const std::size_t kk = static_cast<std::size_t>(k);
     r.integer(k).number(wear::segment_centre(k, n) * rad2deg).number(st.radius[0][kk]).number(st.radius[1][kk]);
@@ -136,14 +136,14 @@ void write_profiles_csv(const std::string& path, const wear::WearState& st) {
 std::vector<ProfileRow> read_profiles_csv(const std::string& path) { return read_profile_rows(path, false); }
 
 void write_frictional_work_csv(const std::string& path, const wear::WearState& st) {
-  CsvWriter w(path, work_columns);
+  io::CsvWriter w(path, work_columns);
   if (st.step > 0) work_rows(w, st, true);
   if (st.step > 1) work_rows(w, st, false);
   w.commit();
 }
 
 std::vector<FrictionalWorkRow> read_frictional_work_csv(const std::string& path) {
-  const CsvTable c = read_csv(path);
+  const io::CsvTable c = io::read_csv(path);
   const std::vector<std::size_t> k = c.column_indices(work_columns);
   std::vector<FrictionalWorkRow> v(c.rows());
   for (std::size_t i = 0; i < c.rows(); ++i)
@@ -152,4 +152,4 @@ std::vector<FrictionalWorkRow> read_frictional_work_csv(const std::string& path)
   return v;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -6,11 +6,11 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/json_file.hpp"
 #include "wheelset/results/parameters_json.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 namespace {
 
@@ -111,20 +111,20 @@ void write_wear_summary_json(const std::string& path, const Scenario& s, const w
   j["input"] = scenario_json(s, wear_run_sections());
   j["units"] = "SI (m, kg, J, rad); distance_km in km";
   if (resume_dir) j["interrupted"] = {{"wear_steps_done", st.step}, {"resume", "wheelset wear --resume " + *resume_dir}};
-  write_json_file(path, j);
+  io::write_json_file(path, j);
 }
 
 namespace {
 
 WearProfileSummary profile_of(const nlohmann::json& j) {
   WearProfileSummary p;
-  p.mean_radius = number_or_nan(j, "mean_radius");
-  p.oor_pp = number_or_nan(j, "oor_pp");
+  p.mean_radius = io::number_or_nan(j, "mean_radius");
+  p.oor_pp = io::number_or_nan(j, "oor_pp");
   p.harmonic_amplitude = j.at("harmonic_amplitude").get<std::vector<double>>();
   p.harmonic_phase_deg = j.at("harmonic_phase_deg").get<std::vector<double>>();
-  p.worn_mass = number_or_nan(j, "worn_mass");
-  p.frictional_work = number_or_nan(j, "frictional_work");
-  p.max_wear_depth = number_or_nan(j, "max_wear_depth");
+  p.worn_mass = io::number_or_nan(j, "worn_mass");
+  p.frictional_work = io::number_or_nan(j, "frictional_work");
+  p.max_wear_depth = io::number_or_nan(j, "max_wear_depth");
   return p;
 }
 
@@ -139,24 +139,24 @@ void read_input(const nlohmann::json& j, Scenario& s) {
 }  // namespace
 
 WearSummaryFile read_wear_summary_json(const std::string& path) {
-  const nlohmann::json j = read_json_file(path);
+  const nlohmann::json j = io::read_json_file(path);
   WearSummaryFile f;
   try {
     read_input(j, f.scenario);
     f.status = j.at("status").get<std::string>();
     if (!wear::parse_wear_end(j.at("end").get<std::string>(), f.end))
       throw std::runtime_error(path + ": not a wear summary: unknown end '" + j.at("end").get<std::string>() + "'");
-    f.limit_distance_km = number_or_nan(j, "limit_distance_km");
-    f.runaway_onset_km = number_or_nan(j, "runaway_onset_km");
+    f.limit_distance_km = io::number_or_nan(j, "limit_distance_km");
+    f.runaway_onset_km = io::number_or_nan(j, "runaway_onset_km");
     if (j.contains("interrupted")) f.wear_steps_done = j.at("interrupted").at("wear_steps_done").get<long>();
-    f.distance_km = number_or_nan(j, "distance_km");
-    f.requested_distance_km = number_or_nan(j, "requested_distance_km");
-    f.revolutions = number_or_nan(j, "revolutions");
+    f.distance_km = io::number_or_nan(j, "distance_km");
+    f.requested_distance_km = io::number_or_nan(j, "requested_distance_km");
+    f.revolutions = io::number_or_nan(j, "revolutions");
     f.wear_steps = j.at("wear_steps").get<long>();
     // summaries written before the reprofiling cycles have no "reprofiling"
     const nlohmann::json rp = j.contains("reprofiling") ? j.at("reprofiling") : nlohmann::json::object();
     f.reprofilings = rp.contains("reprofilings") ? rp.at("reprofilings").get<long>() : 0;
-    f.life_km = number_or_nan(rp, "life_km");
+    f.life_km = io::number_or_nan(rp, "life_km");
     const char* side[2] = {"L", "R"};
     for (int w = 0; w < 2; ++w) {
       f.final_profile[w] = profile_of(j.at("final").at(side[w]));
@@ -168,7 +168,7 @@ WearSummaryFile read_wear_summary_json(const std::string& path) {
     f.statistics.rejected_steps = t.at("rejected_steps").get<long>();
     f.statistics.flange_events = t.at("flange_events").get<long>();
     f.statistics.rhs_evaluations = t.at("rhs_evaluations").get<long>();
-    f.statistics.max_abs_y = number_or_nan(t, "max_abs_y");
+    f.statistics.max_abs_y = io::number_or_nan(t, "max_abs_y");
     f.statistics.wheel_lift = t.at("wheel_lift").get<bool>();
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not a wear summary: " + e.what());
@@ -176,4 +176,4 @@ WearSummaryFile read_wear_summary_json(const std::string& path) {
   return f;
 }
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

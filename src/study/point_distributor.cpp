@@ -2,13 +2,13 @@
 
 #include <mutex>
 
-#include "wheelset/analysis/point_pool.hpp"
+#include "wheelset/sweeps/point_pool.hpp"
 
 namespace wheelset::study {
 
 std::size_t ThreadDistributor::run(const PointBatch& batch) {
   std::mutex writer;
-  return run_point_pool(batch.todo.size(), batch.threads, batch.stop, [&](std::size_t k) {
+  return sweeps::run_point_pool(batch.todo.size(), batch.threads, batch.stop, [&](std::size_t k) {
     std::optional<std::string> record = batch.compute(batch.todo[k]);
     if (!record) return false;
     std::lock_guard<std::mutex> lock(writer);

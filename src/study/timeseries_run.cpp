@@ -4,7 +4,7 @@
 
 #include "wheelset/results/timeseries_csv.hpp"
 
-namespace wheelset {
+namespace wheelset::study {
 
 // If a sample's outputs are not finite where its state is (simulate ends the run there as
 // a blow-up; simulate_states cannot know and goes on), the writer commits nothing and the
@@ -15,7 +15,7 @@ RunSummary run_to_timeseries(const RunSpec& spec, const std::string& csv_path, c
   const bool vertical = spec.parameters.vertical.model == VerticalModel::Track;
   {
     const SampleOutputs outputs(spec);
-    io::TimeseriesWriter writer(
+    results::TimeseriesWriter writer(
         csv_path, vertical,
         [&outputs](double t, std::span<const double> state, State& x, Outputs& o) {
           return outputs.evaluate(t, state, x, o);
@@ -25,11 +25,11 @@ RunSummary run_to_timeseries(const RunSpec& spec, const std::string& csv_path, c
         spec, outputs, [&writer](double t, std::span<const double> state) { writer.write_state(t, state); }, progress);
     if (writer.commit()) return r;
   }
-  io::TimeseriesWriter writer(csv_path, vertical);
+  results::TimeseriesWriter writer(csv_path, vertical);
   const RunSummary r =
       simulate(spec, [&writer](double t, const State& x, const Outputs& o) { writer.write(t, x, o); }, progress);
   writer.commit();
   return r;
 }
 
-}  // namespace wheelset
+}  // namespace wheelset::study

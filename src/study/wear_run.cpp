@@ -15,7 +15,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/growth_csv.hpp"
 #include "wheelset/results/reprofiling_csv.hpp"
 #include "wheelset/results/scenario_toml.hpp"
@@ -23,7 +23,7 @@
 #include "wheelset/results/wear_checkpoint.hpp"
 #include "wheelset/results/wear_summary_json.hpp"
 
-namespace wheelset::wear {
+namespace wheelset::study {
 
 namespace fs = std::filesystem;
 
@@ -96,43 +96,43 @@ void remove_stale_temporaries(const fs::path& dir) {
 
 // The OOR growth of each wheel and order over the history (wear/growth_analysis.hpp). An
 // amplitude below 1e-3 of the wear step's depth is round-off of the step, not growth.
-std::vector<io::GrowthRow> growth_of(const std::vector<io::WearHistoryRow>& history, double max_depth) {
+std::vector<results::GrowthRow> growth_of(const std::vector<results::WearHistoryRow>& history, double max_depth) {
   std::vector<double> d, y(history.size());
-  for (const io::WearHistoryRow& h : history) d.push_back(h.distance_km);
-  std::vector<io::GrowthRow> rows;
+  for (const results::WearHistoryRow& h : history) d.push_back(h.distance_km);
+  std::vector<results::GrowthRow> rows;
   for (int w = 0; w < 2; ++w)
-    for (int order = 0; order <= harmonic_orders; ++order) {
+    for (int order = 0; order <= wear::harmonic_orders; ++order) {
       const std::size_t ww = static_cast<std::size_t>(w);
       for (std::size_t i = 0; i < history.size(); ++i)
         y[i] = order == 0 ? history[i].oor_pp[ww] : history[i].harmonic[ww][static_cast<std::size_t>(order - 1)];
-      rows.push_back({w, order, fit_growth(d, y, 1e-3 * max_depth)});
+      rows.push_back({w, order, wear::fit_growth(d, y, 1e-3 * max_depth)});
     }
   return rows;
 }
 
-void write_results(const Paths& P, const Scenario& s, const WearState& st, const CheckpointMeta& meta,
+void write_results(const Paths& P, const Scenario& s, const wear::WearState& st, const results::CheckpointMeta& meta,
                    const std::optional<std::string>& resume_dir = std::nullopt) {
   const std::string hist = read_text(P.history()).substr(0, static_cast<std::size_t>(meta.history_bytes));
   const std::string snaps = read_text(P.snapshots()).substr(0, static_cast<std::size_t>(meta.snapshot_bytes));
-  io::write_wear_history_csv(P.out("wear_history.csv"), hist);
-  io::write_profile_snapshots_csv(P.out("profile_snapshots.csv"), snaps);
-  io::write_profiles_csv(P.out("profiles.csv"), st);
-  io::write_frictional_work_csv(P.out("frictional_work.csv"), st);
-  const std::vector<io::GrowthRow> growth = growth_of(io::read_wear_history_csv(P.out("wear_history.csv")), s.wear.max_depth);
-  io::write_growth_csv(P.out("growth.csv"), growth);
-  if (s.wear.reprofile) io::write_reprofiling_csv(P.out("reprofiling.csv"), st.reprofilings);
-  io::write_wear_summary_json(P.out("summary.json"), s, st, resume_dir, growth);
+  results::write_wear_history_csv(P.out("wear_history.csv"), hist);
+  results::write_profile_snapshots_csv(P.out("profile_snapshots.csv"), snaps);
+  results::write_profiles_csv(P.out("profiles.csv"), st);
+  results::write_frictional_work_csv(P.out("frictional_work.csv"), st);
+  const std::vector<results::GrowthRow> growth = growth_of(results::read_wear_history_csv(P.out("wear_history.csv")), s.wear.max_depth);
+  results::write_growth_csv(P.out("growth.csv"), growth);
+  if (s.wear.reprofile) results::write_reprofiling_csv(P.out("reprofiling.csv"), st.reprofilings);
+  results::write_wear_summary_json(P.out("summary.json"), s, st, resume_dir, growth);
 }
 
 // Reads the run in P back from its checkpoint and its copy of the scenario.
-void resume_checkpoint(const Paths& P, const std::string& out_dir, Scenario& s, WearState& st, CheckpointMeta& meta) {
+void resume_checkpoint(const Paths& P, const std::string& out_dir, Scenario& s, wear::WearState& st, results::CheckpointMeta& meta) {
   std::error_code ec;
   if (!fs::exists(P.state(), ec))
     throw ScenarioError(out_dir + ": no wear checkpoint to resume (checkpoint/state.txt is missing)");
-  parse_checkpoint(read_text(P.state()), P.state(), st, meta);
+  results::parse_checkpoint(read_text(P.state()), P.state(), st, meta);
   const std::string text = read_text(P.scenario());
-  if (fnv1a(text) != meta.scenario_hash) throw ScenarioError(P.scenario() + ": does not match the checkpoint (edited?)");
-  s = parse_scenario(text, meta.source);
+  if (results::fnv1a(text) != meta.scenario_hash) throw ScenarioError(P.scenario() + ": does not match the checkpoint (edited?)");
+  s = input::parse_scenario(text, meta.source);
   const int n = s.parameters.n_seg;
   for (int j = 0; j < 2; ++j)
     if (static_cast<int>(st.radius[static_cast<std::size_t>(j)].size()) != n)
@@ -143,7 +143,7 @@ void resume_checkpoint(const Paths& P, const std::string& out_dir, Scenario& s, 
 
 // A fresh checkpoint in P for scenario s, whose text `scenario_text` is kept for resume.
 void start_checkpoint(const Paths& P, const std::string& out_dir, const Scenario& s, const std::string& scenario_text,
-                      WearState& st, CheckpointMeta& meta) {
+                      wear::WearState& st, results::CheckpointMeta& meta) {
   try {
     io::prepare_output_directory(out_dir);
   } catch (const std::runtime_error& e) {
@@ -151,11 +151,11 @@ void start_checkpoint(const Paths& P, const std::string& out_dir, const Scenario
   }
   std::error_code ec;
   if (fs::exists(P.state(), ec)) {
-    WearState old;
-    CheckpointMeta old_meta;
+    wear::WearState old;
+    results::CheckpointMeta old_meta;
     bool unfinished = true;
     try {
-      parse_checkpoint(read_text(P.state()), P.state(), old, old_meta);
+      results::parse_checkpoint(read_text(P.state()), P.state(), old, old_meta);
       unfinished = !old_meta.finished;
     } catch (const std::exception&) {
     }
@@ -167,36 +167,36 @@ void start_checkpoint(const Paths& P, const std::string& out_dir, const Scenario
   fs::remove_all(P.cp, ec);
   fs::create_directories(P.cp, ec);
   if (ec) throw std::runtime_error(P.cp.string() + ": cannot create: " + ec.message());
-  st = initial_wear_state(s);
+  st = wear::initial_wear_state(s);
   io::write_file_atomically(P.scenario(), scenario_text);
   meta.source = s.source;
-  meta.scenario_hash = fnv1a(scenario_text);
+  meta.scenario_hash = results::fnv1a(scenario_text);
   {
     AppendLog hist(P.history(), 0);
     hist.sync();
     AppendLog snaps(P.snapshots(), 0);
-    snaps.append(io::profile_snapshot_rows(st, 0.0));
+    snaps.append(results::profile_snapshot_rows(st, 0.0));
     snaps.sync();
     meta.snapshot_bytes = snaps.length();
   }
-  io::write_file_atomically(P.state(), checkpoint_text(st, meta));
+  io::write_file_atomically(P.state(), results::checkpoint_text(st, meta));
 }
 
 // Writes the checkpoint: first the rows appended since the last one are made durable, then
 // state.txt, which counts them, is replaced (docs/wear.md §5).
-void write_checkpoint(const Paths& P, const WearState& st, CheckpointMeta& meta, AppendLog& hist, AppendLog& snaps) {
+void write_checkpoint(const Paths& P, const wear::WearState& st, results::CheckpointMeta& meta, AppendLog& hist, AppendLog& snaps) {
   hist.sync();
   snaps.sync();
   meta.history_bytes = hist.length();
   meta.snapshot_bytes = snaps.length();
-  io::write_file_atomically(P.state(), checkpoint_text(st, meta));
+  io::write_file_atomically(P.state(), results::checkpoint_text(st, meta));
 }
 
 // The wear steps from the checkpoint on, then the result files. A checkpoint is written
 // when wear.checkpoint_interval of wall time has passed since the last one, after a
 // reprofiling, before an interruption and at the end; the steps in between are recomputed
 // bit for bit by a resumed run, so where the checkpoints fall changes no result.
-void run_steps(const Paths& P, const WearRunOptions& o, const Scenario& s, WearState& st, CheckpointMeta& meta,
+void run_steps(const Paths& P, const WearRunOptions& o, const Scenario& s, wear::WearState& st, results::CheckpointMeta& meta,
                WearRunReport& rep) {
   if (meta.finished) {
     write_results(P, s, st, meta);  // idempotent: the same bytes again
@@ -207,16 +207,16 @@ void run_steps(const Paths& P, const WearRunOptions& o, const Scenario& s, WearS
   using Clock = std::chrono::steady_clock;
   const auto interval = std::chrono::duration<double>(s.wear.checkpoint_interval);
   auto last_checkpoint = Clock::now();
-  while (!wear_finished(s, st)) {
+  while (!wear::wear_finished(s, st)) {
     const std::size_t turnings = st.reprofilings.size();
-    const WearStepResult r = wear_step(s, st);
-    if (st.status == SimulationStatus::Ok) {
-      hist.append(io::wear_history_row(st));
-      if (r.on_snapshot) snaps.append(io::profile_snapshot_rows(st, st.distance));
+    const wear::WearStepResult r = wear::wear_step(s, st);
+    if (st.status == wear::SimulationStatus::Ok) {
+      hist.append(results::wear_history_row(st));
+      if (r.on_snapshot) snaps.append(results::profile_snapshot_rows(st, st.distance));
     }
     ++rep.steps_this_session;
     if (o.on_step) o.on_step(st);
-    const bool stop = o.progress && !o.progress(st.distance, s.wear.distance) && !wear_finished(s, st);
+    const bool stop = o.progress && !o.progress(st.distance, s.wear.distance) && !wear::wear_finished(s, st);
     const auto now = Clock::now();
     if (stop || st.reprofilings.size() != turnings || now - last_checkpoint >= interval) {
       write_checkpoint(P, st, meta, hist, snaps);
@@ -231,10 +231,10 @@ void run_steps(const Paths& P, const WearRunOptions& o, const Scenario& s, WearS
   write_checkpoint(P, st, meta, hist, snaps);
   write_results(P, s, st, meta);
   meta.finished = true;
-  io::write_file_atomically(P.state(), checkpoint_text(st, meta));
+  io::write_file_atomically(P.state(), results::checkpoint_text(st, meta));
 }
 
-WearRunReport run_from(const Paths& P, const WearRunOptions& o, const Scenario& s, WearState& st, CheckpointMeta& meta,
+WearRunReport run_from(const Paths& P, const WearRunOptions& o, const Scenario& s, wear::WearState& st, results::CheckpointMeta& meta,
                        long resumed_from_step) {
   WearRunReport rep;
   rep.resumed_from_step = resumed_from_step;
@@ -253,14 +253,14 @@ WearRunReport run_from(const Paths& P, const WearRunOptions& o, const Scenario& 
 WearRunReport run_wear(const WearRunOptions& o) {
   const Paths P{fs::path(o.out_dir), fs::path(o.out_dir) / "checkpoint"};
   Scenario s;
-  WearState st;
-  CheckpointMeta meta;
+  wear::WearState st;
+  results::CheckpointMeta meta;
   if (o.resume) {
     resume_checkpoint(P, o.out_dir, s, st, meta);
     return run_from(P, o, s, st, meta, st.step);
   }
   const std::string text = read_text(o.scenario);
-  s = parse_scenario(text, o.scenario);
+  s = input::parse_scenario(text, o.scenario);
   validate_for_wear(s);
   start_checkpoint(P, o.out_dir, s, text, st, meta);
   return run_from(P, o, s, st, meta, -1);
@@ -272,14 +272,14 @@ WearRunReport run_wear(const Scenario& s, const WearRunOptions& o) {
   validate(s);
   validate_for_wear(s);
   // resume reads the checkpoint's copy: it must give this scenario again, value for value
-  const std::string text = io::scenario_toml(s);
-  if (io::scenario_toml(parse_scenario(text, s.source)) != text)
+  const std::string text = results::scenario_toml(s);
+  if (results::scenario_toml(input::parse_scenario(text, s.source)) != text)
     throw std::logic_error("run_wear: the scenario does not read back from its TOML copy");
   const Paths P{fs::path(o.out_dir), fs::path(o.out_dir) / "checkpoint"};
-  WearState st;
-  CheckpointMeta meta;
+  wear::WearState st;
+  results::CheckpointMeta meta;
   start_checkpoint(P, o.out_dir, s, text, st, meta);
   return run_from(P, o, s, st, meta, -1);
 }
 
-}  // namespace wheelset::wear
+}  // namespace wheelset::study

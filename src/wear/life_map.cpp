@@ -27,10 +27,10 @@ LifePoint life_point(const WearSpec& base, double gpe, double beta) {
   return q;
 }
 
-std::vector<LifePoint> life_map(const WearSpec& base, const LifeMapOptions& o, const PointProgress& progress) {
+std::vector<LifePoint> life_map(const WearSpec& base, const LifeMapOptions& o, const sweeps::PointProgress& progress) {
   const std::size_t nb = o.betas.size();
   std::vector<LifePoint> points(o.gpes.size() * nb);
-  run_point_pool(
+  sweeps::run_point_pool(
       points.size(), o.threads, o.stop,
       [&](std::size_t i) {
         points[i] = life_point(base, o.gpes[i / nb], o.betas[i % nb]);

@@ -8,7 +8,7 @@ string and character literals are skipped. Prints every breach; exits 1 if there
    check_sizes.py ROOT [--max-file N] [--max-function N]"""
 import argparse, pathlib, re, sys
 
-DIRS = ("src", "include", "apps", "tests", "bench", "python", "mpi")
+DIRS = ("src", "include", "apps", "tests", "bench", "python", "mpi", "paper")
 
 def strip(text):
     """The text with comments and literals blanked (newlines kept)."""

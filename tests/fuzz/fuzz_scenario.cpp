@@ -10,7 +10,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    const wheelset::Scenario s = wheelset::parse_scenario(text, "fuzz.toml");
+    const wheelset::Scenario s = wheelset::input::parse_scenario(text, "fuzz.toml");
     wheelset::validate(s);  // an accepted scenario must also pass its own validation
   } catch (const wheelset::ScenarioError&) {
   }

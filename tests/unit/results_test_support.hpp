@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "wheelset/model/state.hpp"
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/number_format.hpp"
 
 namespace wheelset::results_test {
 
@@ -36,7 +36,7 @@ inline double value(std::size_t k) { return edge[k % n_edge]; }
 inline ::testing::AssertionResult same(double a, double b) {
   if (std::isnan(a) && std::isnan(b)) return ::testing::AssertionSuccess();
   if (std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b)) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << format_number(a) << " != " << format_number(b);
+  return ::testing::AssertionFailure() << io::format_number(a) << " != " << io::format_number(b);
 }
 
 inline fs::path dir() {

@@ -1,4 +1,4 @@
-// The SIMD lanes of the map path (analysis/lane_step.hpp, analysis/attractor_lanes.hpp)
+// The SIMD lanes of the map path (lanes/lane_step.hpp, lanes/attractor_lanes.hpp)
 // against the scalar path. The claim is bitwise equality (docs/performance.md, "SIMD
 // lanes"), so every comparison here is of the bits: no tolerance.
 #include <gtest/gtest.h>
@@ -15,9 +15,9 @@
 #include <unistd.h>
 
 #include "wheelset/analysis/attractor.hpp"
-#include "wheelset/analysis/attractor_lanes.hpp"
-#include "wheelset/analysis/lane_step.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/lanes/attractor_lanes.hpp"
+#include "wheelset/lanes/lane_step.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/integrate/dispatch.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
 #include "wheelset/model/wheel_angle.hpp"
@@ -185,7 +185,7 @@ AttractorOptions short_runs() {
 // jobs: lanes finish at different times and are refilled.
 struct JobSet {
   std::vector<Model> models;
-  std::vector<AttractorJob> jobs;
+  std::vector<lanes::AttractorJob> jobs;
 };
 JobSet map_jobs() {
   JobSet s;
@@ -207,8 +207,8 @@ TEST(AttractorLanes, RunsEqualScalarRunsWithRefills) {
   for (double derail_limit : {30e-3, 9.6e-3}) {
     AttractorOptions o = short_runs();
     o.derail_limit = derail_limit;
-    for (const AttractorJob& j : s.jobs) ASSERT_TRUE(lanes_apply(*j.model, o));
-    const std::vector<AttractorResult> lane = run_attractors_in_lanes(s.jobs, o, 3);
+    for (const lanes::AttractorJob& j : s.jobs) ASSERT_TRUE(lanes::lanes_apply(*j.model, o));
+    const std::vector<AttractorResult> lane = lanes::run_attractors_in_lanes(s.jobs, o, 3);
     for (std::size_t i = 0; i < s.jobs.size(); ++i) {
       const AttractorResult scalar = run_attractor(*s.jobs[i].model, s.jobs[i].x0, o);
       expect_same_result(lane[i], scalar, "job " + std::to_string(i));
@@ -234,7 +234,7 @@ TEST(AttractorLanes, EarlyDecisionsEqualScalarRuns) {
   o.settle = 1.0;
   o.window = 0.6;
   o.early_decisions = true;
-  const std::vector<AttractorResult> lane = run_attractors_in_lanes(s.jobs, o, 3);
+  const std::vector<AttractorResult> lane = lanes::run_attractors_in_lanes(s.jobs, o, 3);
   bool decayed = false, hunting = false, decaying = false;
   for (std::size_t i = 0; i < s.jobs.size(); ++i) {
     const AttractorResult scalar = run_attractor(*s.jobs[i].model, s.jobs[i].x0, o);
@@ -261,7 +261,7 @@ TEST(AttractorLanes, EveryTargetGivesTheSameRuns) {
     std::vector<AttractorResult> first;
     for (std::int64_t target : targets()) {
       ForcedTarget forced(target);
-      const std::vector<AttractorResult> r = run_attractors_in_lanes(s.jobs, o, lanes::max_lanes);
+      const std::vector<AttractorResult> r = lanes::run_attractors_in_lanes(s.jobs, o, lanes::max_lanes);
       if (first.empty()) {
         first = r;
         continue;
@@ -275,9 +275,9 @@ TEST(AttractorLanes, EveryTargetGivesTheSameRuns) {
   }
 }
 
-std::string map_csv_text(const std::vector<MapPoint>& map, const std::string& name) {
+std::string map_csv_text(const std::vector<sweeps::MapPoint>& map, const std::string& name) {
   const auto path = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
-  io::write_map_csv(path.string(), map);
+  results::write_map_csv(path.string(), map);
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
@@ -286,15 +286,15 @@ std::string map_csv_text(const std::vector<MapPoint>& map, const std::string& na
 }
 
 TEST(AttractorLanes, SmallMapIsByteIdenticalToTheScalarMap) {
-  MapOptions o;
+  sweeps::MapOptions o;
   for (int i = 0; i < 6; ++i) o.speeds.push_back(20.0 + 44.0 * i);
   for (int j = 0; j < 5; ++j) o.gpes.push_back(0.5e-3 * j);
   o.beta = std::numbers::pi / 4;
   o.attractor = short_runs();
   o.threads = 2;
-  const std::vector<MapPoint> lanes_map = stability_map(Parameters{}, o);
+  const std::vector<sweeps::MapPoint> lanes_map = sweeps::stability_map(Parameters{}, o);
   o.simd_lanes = false;
-  const std::vector<MapPoint> scalar_map = stability_map(Parameters{}, o);
+  const std::vector<sweeps::MapPoint> scalar_map = sweeps::stability_map(Parameters{}, o);
   const std::string a = map_csv_text(lanes_map, "wheelset_lanes_map.csv");
   const std::string b = map_csv_text(scalar_map, "wheelset_scalar_map.csv");
   EXPECT_EQ(a, b);
@@ -310,8 +310,8 @@ TEST(AttractorLanes, ApplyOnlyToTheRigidPaperModel) {
   wheelset::Parameters p;
   p.e_L = p.e_R = 0.2e-3;
   const wheelset::AttractorOptions o;
-  EXPECT_TRUE(wheelset::lanes_apply(wheelset::make_model(p, 90.0), o));
+  EXPECT_TRUE(wheelset::lanes::lanes_apply(wheelset::make_model(p, 90.0), o));
   wheelset::Parameters track = p;
   track.vertical.model = wheelset::VerticalModel::Track;
-  EXPECT_FALSE(wheelset::lanes_apply(wheelset::make_model(track, 90.0), o));
+  EXPECT_FALSE(wheelset::lanes::lanes_apply(wheelset::make_model(track, 90.0), o));
 }

@@ -63,7 +63,7 @@ TEST(CreepCurve, PatchSpecIsChecked) {
 }
 
 TEST(CreepSweepText, ParsesAndRefuses) {
-  const CreepSweep s = parse_creep_sweep("phi=-2:3.5:7", "--sweep");
+  const CreepSweep s = input::parse_creep_sweep("phi=-2:3.5:7", "--sweep");
   EXPECT_EQ(s.swept, Creepage::phi);
   EXPECT_EQ(s.from, -2.0);
   EXPECT_EQ(s.to, 3.5);
@@ -71,7 +71,7 @@ TEST(CreepSweepText, ParsesAndRefuses) {
   for (const char* bad : {"xi_z=0:1:3", "xi_y0:1:3", "xi_y=0:1", "xi_y=0:1:1", "xi_y=0:1:3x", "xi_y=0:1:200000",
                           "xi_y=a:1:3", "xi_y=0:1:"}) {
     try {
-      parse_creep_sweep(bad, "--sweep");
+      input::parse_creep_sweep(bad, "--sweep");
       ADD_FAILURE() << bad << " was accepted";
     } catch (const std::invalid_argument& e) {
       EXPECT_EQ(std::string(e.what()).rfind("--sweep: ", 0), 0u) << e.what();
@@ -89,10 +89,10 @@ TEST(CreepResults, JsonAndCurveRoundTrip) {
   const CreepPoint point = creep_point(patch, 2e-3, -1e-3, 0.5);
   const CreepSweep sweep{Creepage::xi_x, -0.02, 0.02, 9};
   const auto curve = creep_curve(patch, point, sweep);
-  io::write_creep_curve_csv((dir / "creep_curve.csv").string(), sweep.swept, curve);
-  io::write_creep_json((dir / "creep.json").string(), patch, point, sweep);
+  results::write_creep_curve_csv((dir / "creep_curve.csv").string(), sweep.swept, curve);
+  results::write_creep_json((dir / "creep.json").string(), patch, point, sweep);
 
-  const io::CreepJson j = io::read_creep_json((dir / "creep.json").string());
+  const results::CreepJson j = results::read_creep_json((dir / "creep.json").string());
   EXPECT_EQ(j.law, CreepLaw::polach);
   EXPECT_EQ(j.point.Fx, point.Fx);  // shortest round-trip numbers: exact
   EXPECT_EQ(j.point.Fy, point.Fy);
@@ -106,7 +106,7 @@ TEST(CreepResults, JsonAndCurveRoundTrip) {
   EXPECT_EQ(j.sweep->n, 9);
 
   Creepage swept = Creepage::phi;
-  const auto back = io::read_creep_curve_csv((dir / "creep_curve.csv").string(), &swept);
+  const auto back = results::read_creep_curve_csv((dir / "creep_curve.csv").string(), &swept);
   EXPECT_EQ(swept, Creepage::xi_x);
   ASSERT_EQ(back.size(), curve.size());
   for (std::size_t i = 0; i < back.size(); ++i) {
@@ -127,7 +127,7 @@ TEST(CreepResults, ReaderNamesWhatIsWrong) {
     std::fclose(f);
   }
   try {
-    io::read_creep_json(p.string());
+    results::read_creep_json(p.string());
     ADD_FAILURE() << "accepted an unknown law";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("creep_law"), std::string::npos) << e.what();

@@ -22,8 +22,8 @@
 
 #include <sys/resource.h>
 
-#include "wheelset/results/background_csv_writer.hpp"
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/background_csv_writer.hpp"
+#include "wheelset/io/csv.hpp"
 
 using namespace wheelset;
 using namespace wheelset::io;
@@ -43,7 +43,7 @@ std::vector<std::string> data_lines(const std::string& path, const std::vector<s
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, csv_header(columns));
+  EXPECT_EQ(line, io::csv_header(columns));
   std::vector<std::string> lines;
   while (std::getline(in, line)) lines.push_back(line);
   return lines;
@@ -59,11 +59,11 @@ TEST(Csv, NumberRowsAreCsvRowTextAcrossBufferRefills) {
   std::vector<double> values(std::begin(edge), std::end(edge));
   for (double v : {0.0, -0.0, 66670.0, 0.001, -2.2250738585072014e-308}) values.push_back(v);
   const std::vector<std::string> columns = numbered_columns(values.size());
-  CsvRow expected;
+  io::CsvRow expected;
   for (double v : values) expected.number(v);
   const long rows = 200000;
   {
-    CsvWriter w(p, columns);
+    io::CsvWriter w(p, columns);
     for (long i = 0; i < rows; ++i) {
       if (i % 1000 == 0) w.write(expected);
       else w.write_numbers(values);
@@ -82,11 +82,11 @@ TEST(Csv, RowsLongerThanTheBufferAreWrittenWhole) {
   const std::vector<std::string> wide = numbered_columns(3000);
   std::vector<double> values(wide.size());
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = edge[i % std::size(edge)] * (1.0 + 1e-15 * double(i));
-  CsvRow numbers;
+  io::CsvRow numbers;
   for (double v : values) numbers.number(v);
   const std::string p = file("wide.csv");
   {
-    CsvWriter w(p, wide);
+    io::CsvWriter w(p, wide);
     for (int i = 0; i < 3; ++i) w.write_numbers(values);
     w.commit();
   }
@@ -95,12 +95,12 @@ TEST(Csv, RowsLongerThanTheBufferAreWrittenWhole) {
   for (const std::string& line : lines) EXPECT_EQ(line, numbers.line());
 
   const std::vector<std::string> columns = numbered_columns(4000);
-  CsvRow words, short_row;
+  io::CsvRow words, short_row;
   for (std::size_t i = 0; i < columns.size(); ++i) words.text("abcdefghijklmnopqrs" + std::to_string(i % 10));
   for (std::size_t i = 0; i < columns.size(); ++i) short_row.flag(i % 2 == 0);
   const std::string q = file("long_words.csv");
   {
-    CsvWriter w(q, columns);
+    io::CsvWriter w(q, columns);
     for (int i = 0; i < 40; ++i) w.write(i % 4 == 1 ? words : short_row);
     w.commit();
   }
@@ -121,10 +121,10 @@ TEST(Csv, RepeatedAndChangedNumbersAreCsvRowText) {
   const std::string p = file("repeats.csv");
   std::vector<std::string> expected;
   {
-    CsvWriter w(p, columns);
+    io::CsvWriter w(p, columns);
     std::vector<double> row(columns.size());
     for (std::size_t i = 0; i < 5000; ++i) {
-      CsvRow r;
+      io::CsvRow r;
       for (std::size_t c = 0; c < row.size(); ++c) {
         row[c] = sequence[(i / (c % 5 + 1) + c) % sequence.size()];
         r.number(row[c]);
@@ -164,12 +164,12 @@ TEST(BackgroundCsv, SameBytesAsCsvWriter) {
     const std::vector<std::vector<double>> rows = varied_rows(n);
     const std::string direct = file("direct.csv"), background = file("background.csv");
     {
-      CsvWriter w(direct, columns, {"units: SI"});
+      io::CsvWriter w(direct, columns, {"units: SI"});
       for (const auto& r : rows) w.write_numbers(r);
       w.commit();
     }
     {
-      BackgroundCsvWriter w(background, columns, {"units: SI"});
+      io::BackgroundCsvWriter w(background, columns, {"units: SI"});
       for (const auto& r : rows) w.write_numbers(r);
       EXPECT_EQ(w.rows(), static_cast<long>(n));
       const std::vector<double> short_row(23, 0.0);
@@ -198,7 +198,7 @@ TEST(BackgroundCsv, RowsComputedOnTheThreadAreTheRowsOfTheCaller) {
       for (auto& r : records) r.resize(width, 0.5);
       const std::string direct = file("direct.csv"), background = file("background.csv");
       {
-        CsvWriter w(direct, columns);
+        io::CsvWriter w(direct, columns);
         std::vector<double> row(columns.size());
         for (const auto& r : records) {
           row_of_record(r, row);
@@ -207,7 +207,7 @@ TEST(BackgroundCsv, RowsComputedOnTheThreadAreTheRowsOfTheCaller) {
         w.commit();
       }
       {
-        BackgroundCsvWriter w(
+        io::BackgroundCsvWriter w(
             background, columns,
             [](std::span<const double> record, std::span<double> row) {
               row_of_record(record, row);
@@ -231,7 +231,7 @@ TEST(BackgroundCsv, ARejectedRowCommitsNoFile) {
   fs::remove(p);
   {
     long transformed = 0;
-    BackgroundCsvWriter w(
+    io::BackgroundCsvWriter w(
         p, numbered_columns(24),
         [&transformed](std::span<const double> record, std::span<double> row) {
           ++transformed;
@@ -252,7 +252,7 @@ TEST(BackgroundCsv, NoFileWithoutCommit) {
   const std::string p = file("abandoned.csv");
   fs::remove(p);
   {
-    BackgroundCsvWriter w(p, numbered_columns(24));
+    io::BackgroundCsvWriter w(p, numbered_columns(24));
     for (const auto& r : varied_rows(3000)) w.write_numbers(r);
   }
   EXPECT_FALSE(fs::exists(p));
@@ -274,14 +274,14 @@ TEST(BackgroundCsv, AWriteErrorOnTheThreadReachesTheCaller) {
   // rows given, and rows computed on the thread from records
   std::string error, error_of_records;
   try {
-    BackgroundCsvWriter w(p, numbered_columns(24));
+    io::BackgroundCsvWriter w(p, numbered_columns(24));
     for (const auto& r : varied_rows(20000)) w.write_numbers(r);
     w.commit();
   } catch (const std::runtime_error& e) {
     error = e.what();
   }
   try {
-    BackgroundCsvWriter w(
+    io::BackgroundCsvWriter w(
         p, numbered_columns(24),
         [](std::span<const double> record, std::span<double> row) {
           row_of_record(record, row);

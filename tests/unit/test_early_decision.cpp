@@ -11,7 +11,7 @@
 
 #include "wheelset/analysis/attractor.hpp"
 #include "wheelset/analysis/early_decision.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset {
@@ -192,8 +192,8 @@ TEST(EarlyDecision, HuntingRunsStopEarlyWithTheWholeWindowsClassAndFlags) {
     EXPECT_TRUE(whole.hunting);
     EXPECT_TRUE(early.hunting);
     EXPECT_FALSE(early.derailed);
-    EXPECT_EQ(early.envelope.max_YQ > yq_limit, whole.envelope.max_YQ > yq_limit);
-    EXPECT_EQ(early.envelope.max_SumY > sumy_limit(p), whole.envelope.max_SumY > sumy_limit(p));
+    EXPECT_EQ(early.envelope.max_YQ > sweeps::yq_limit, whole.envelope.max_YQ > sweeps::yq_limit);
+    EXPECT_EQ(early.envelope.max_SumY > sweeps::sumy_limit(p), whole.envelope.max_SumY > sweeps::sumy_limit(p));
     EXPECT_EQ(early.envelope.wheel_lift, whole.envelope.wheel_lift);
     EXPECT_GT(early.envelope.flange_contact_fraction, 0.0);
     EXPECT_NEAR(early.envelope.max_abs_y, whole.envelope.max_abs_y, o.early_rules.hunting_envelope_tol * whole.envelope.max_abs_y);
@@ -229,8 +229,8 @@ TEST(EarlyDecision, DecayingRunStopsEarlyWithTheWholeWindowsMaxima) {
 // examples/stability_gpe_map.toml with the CLI's point runs (settle 3 s, window 2 s): 20-240
 // m/s x 0-1 mm in 32 x 32, beta = 45 deg; here the points (3i, 3j), 11 x 11 of them, which
 // cross every class of that map (stable, forced_flange, bistable, hunting, derailed).
-MapOptions map_subset(bool early) {
-  MapOptions o;
+sweeps::MapOptions map_subset(bool early) {
+  sweeps::MapOptions o;
   for (int i = 0; i < 32; i += 3) o.speeds.push_back(20.0 + 220.0 * i / 31);
   for (int j = 0; j < 32; j += 3) o.gpes.push_back(1e-3 * j / 31);
   o.beta = 45.0 * std::numbers::pi / 180.0;
@@ -242,13 +242,13 @@ MapOptions map_subset(bool early) {
 }
 
 TEST(EarlyDecision, MapClassesAndFlagsAreUnchanged) {
-  const MapOptions o = map_subset(false);
-  const auto full = stability_map(Parameters{}, o);
-  const auto early = stability_map(Parameters{}, map_subset(true));
+  const sweeps::MapOptions o = map_subset(false);
+  const auto full = sweeps::stability_map(Parameters{}, o);
+  const auto early = sweeps::stability_map(Parameters{}, map_subset(true));
   ASSERT_EQ(full.size(), early.size());
   std::size_t stable = 0;
   for (std::size_t i = 0; i < full.size(); ++i) {
-    const MapPoint &a = full[i], &b = early[i];
+    const sweeps::MapPoint &a = full[i], &b = early[i];
     SCOPED_TRACE("v = " + std::to_string(a.speed) + " m/s, e = " + std::to_string(a.gpe * 1e3) + " mm");
     EXPECT_EQ(a.map_class, b.map_class);
     EXPECT_EQ(a.flag_YQ, b.flag_YQ);
@@ -258,7 +258,7 @@ TEST(EarlyDecision, MapClassesAndFlagsAreUnchanged) {
     EXPECT_EQ(a.admissible, b.admissible);
     EXPECT_EQ(a.from_rest.flange_contact_fraction > 0.0, b.from_rest.flange_contact_fraction > 0.0);
     EXPECT_EQ(a.from_hunting_state.flange_contact_fraction > 0.0, b.from_hunting_state.flange_contact_fraction > 0.0);
-    if (a.map_class != MapClass::stable) continue;
+    if (a.map_class != sweeps::MapClass::stable) continue;
     ++stable;
     // a decided run reports the maxima of one period of its periodic response: the whole
     // window's up to the transient left at the decision, whose steps were below

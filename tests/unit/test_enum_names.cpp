@@ -10,11 +10,11 @@
 #include "wheelset/analysis/creep_curve.hpp"
 #include "wheelset/analysis/early_decision.hpp"
 #include "wheelset/analysis/floquet.hpp"
-#include "wheelset/analysis/gpe_tolerance.hpp"
+#include "wheelset/sweeps/gpe_tolerance.hpp"
 #include "wheelset/analysis/hopf_criticality.hpp"
 #include "wheelset/analysis/lyapunov.hpp"
-#include "wheelset/analysis/map_class.hpp"
-#include "wheelset/analysis/monte_carlo.hpp"
+#include "wheelset/sweeps/map_class.hpp"
+#include "wheelset/sweeps/monte_carlo.hpp"
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/integrate/settings.hpp"
 #include "wheelset/model/vertical.hpp"
@@ -44,32 +44,32 @@ TEST(EnumNames, EveryNameReadsBackAsItsValue) {
   expect_round_trip<VerticalModel>();
   expect_round_trip<RunStatus>();
   expect_round_trip<EarlyClass>();
-  expect_round_trip<GpeDistribution>();
-  expect_round_trip<WorstCase>();
+  expect_round_trip<sweeps::GpeDistribution>();
+  expect_round_trip<sweeps::WorstCase>();
   expect_round_trip<Creepage>();
-  expect_round_trip<MapClass>();
-  expect_round_trip<LimitingCriterion>();
+  expect_round_trip<sweeps::MapClass>();
+  expect_round_trip<sweeps::LimitingCriterion>();
   expect_round_trip<HopfCriticality>();
   expect_round_trip<MotionType>();
   expect_round_trip<CycleBifurcation>();
   expect_round_trip<wear::GrowthModel>();
   expect_round_trip<wear::SimulationStatus>();
-  expect_round_trip<io::SectionKind>();
+  expect_round_trip<results::SectionKind>();
 }
 
 TEST(EnumNames, TheNamesInFilesStayAsTheyWere) {
   EXPECT_STREQ(to_string(Method::DormandPrince), "dopri5");
   EXPECT_STREQ(to_string(RunStatus::StepUnderflow), "step_size_underflow");
-  EXPECT_STREQ(to_string(MapClass::not_computed), "");
-  EXPECT_STREQ(to_string(LimitingCriterion::yq), "YQ");
-  EXPECT_STREQ(to_string(LimitingCriterion::sum_y), "SumY");
-  EXPECT_STREQ(to_string(LimitingCriterion::none), "");
+  EXPECT_STREQ(to_string(sweeps::MapClass::not_computed), "");
+  EXPECT_STREQ(to_string(sweeps::LimitingCriterion::yq), "YQ");
+  EXPECT_STREQ(to_string(sweeps::LimitingCriterion::sum_y), "SumY");
+  EXPECT_STREQ(to_string(sweeps::LimitingCriterion::none), "");
   EXPECT_STREQ(to_string(HopfCriticality::not_computed), "none");
   EXPECT_STREQ(to_string(HopfCriticality::undetermined), "");
   EXPECT_STREQ(to_string(MotionType::quasi_periodic), "quasi_periodic");
   EXPECT_STREQ(to_string(CycleBifurcation::none), "none");  // branch.csv's text
   EXPECT_STREQ(wear::to_string(wear::SimulationStatus::Ok), "completed");
-  EXPECT_STREQ(to_string(io::SectionKind::YdotZero), "ydot0");
+  EXPECT_STREQ(to_string(results::SectionKind::YdotZero), "ydot0");
 }
 
 TEST(EnumNames, UnknownNamesAreRefusedWithTheKnownOnes) {
@@ -77,10 +77,10 @@ TEST(EnumNames, UnknownNamesAreRefusedWithTheKnownOnes) {
   EXPECT_FALSE(parse_method("rk45", method));
   EXPECT_EQ(method, Method::RK4);  // unchanged
   try {
-    parse_worst_case("two_wheels");
+    sweeps::parse_worst_case("two_wheels");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "unknown worst case 'two_wheels' (both_wheels, one_wheel)");
   }
-  EXPECT_THROW(parse_gpe_distribution("normal"), std::invalid_argument);
+  EXPECT_THROW(sweeps::parse_gpe_distribution("normal"), std::invalid_argument);
 }

@@ -20,6 +20,7 @@
 #include "wheelset/results/timeseries_csv.hpp"
 
 namespace fs = std::filesystem;
+using namespace wheelset;
 using namespace wheelset::io;
 
 namespace {
@@ -39,12 +40,12 @@ std::string read(const fs::path& p) {
 }
 
 // A sine over one period: data file and a one-panel line figure of it.
-Figure sine_figure(const fs::path& dir) {
-  FigureData d{"sine.csv", {"test data"}, {"t_s", "y_mm"}, {}};
+figures::Figure sine_figure(const fs::path& dir) {
+  figures::FigureData d{"sine.csv", {"test data"}, {"t_s", "y_mm"}, {}};
   for (int i = 0; i <= 100; ++i) d.rows.push_back({i * 0.01, std::sin(2 * std::numbers::pi * i * 0.01)});
-  write_figure_data(dir.string(), d);
-  Figure f{"sine", "time_series", "test: v = 25 m/s", "a sine", {}, 640, 480};
-  FigurePanel p;
+  figures::write_figure_data(dir.string(), d);
+  figures::Figure f{"sine", "time_series", "test: v = 25 m/s", "a sine", {}, 640, 480};
+  figures::FigurePanel p;
   p.x = {"time t [s]"};
   p.y = {"y [mm]"};
   p.series.push_back({"sine.csv", "\"t_s\":\"y_mm\"", "lines lw 2", "sine"});
@@ -56,7 +57,7 @@ Figure sine_figure(const fs::path& dir) {
 
 TEST(FigureScript, RendersBothTerminalsWithLabelsAndTitle) {
   const fs::path dir = fresh_dir("script");
-  const std::string s = gnuplot_script(sine_figure(dir));
+  const std::string s = figures::gnuplot_script(sine_figure(dir));
   for (const char* needle : {"set terminal pngcairo size 640,480", "set terminal svg size 640,480",
                              "set output \"sine.png\"", "set output \"sine.svg\"", "set xlabel \"time t [s]\"",
                              "set ylabel \"y [mm]\"", "test: v = 25 m/s", "plot \"sine.csv\" using \"t_s\":\"y_mm\"",
@@ -65,13 +66,13 @@ TEST(FigureScript, RendersBothTerminalsWithLabelsAndTitle) {
 }
 
 TEST(FigureScript, MultiplotForSeveralPanelsAndPolarSettings) {
-  Figure f{"m", "egg", "two", "", {}, 800, 800};
-  FigurePanel a, b;
+  figures::Figure f{"m", "egg", "two", "", {}, 800, 800};
+  figures::FigurePanel a, b;
   a.polar = true;
   a.series.push_back({"", "1", "lines", "circle"});
   b.series.push_back({"", "x", "lines", ""});
   f.panels = {a, b};
-  const std::string s = gnuplot_script(f);
+  const std::string s = figures::gnuplot_script(f);
   EXPECT_NE(s.find("set multiplot layout 2,1"), std::string::npos);
   EXPECT_NE(s.find("set polar"), std::string::npos);
   // every panel resets what another may have set, so a polar panel does not leak
@@ -80,48 +81,48 @@ TEST(FigureScript, MultiplotForSeveralPanelsAndPolarSettings) {
 }
 
 TEST(FigureScript, QuotesForGnuplotStrings) {
-  EXPECT_EQ(gnuplot_quote("a\"b\\c\nd"), "\"a\\\"b\\\\c\\nd\"");
+  EXPECT_EQ(figures::gnuplot_quote("a\"b\\c\nd"), "\"a\\\"b\\\\c\\nd\"");
 }
 
 TEST(FigureData, WritesCommentsHeaderAndNonFiniteValues) {
   const fs::path dir = fresh_dir("data");
-  write_figure_data(dir.string(), {"d.csv", {"unit: mm"}, {"a", "b"},
+  figures::write_figure_data(dir.string(), {"d.csv", {"unit: mm"}, {"a", "b"},
                                    {{1.5, std::numeric_limits<double>::quiet_NaN()},
                                     {-0.0, std::numeric_limits<double>::infinity()}}});
   EXPECT_EQ(read(dir / "d.csv"), "# unit: mm\na,b\n1.5,nan\n-0,inf\n");  // gnuplot draws a gap at each
-  EXPECT_THROW(write_figure_data(dir.string(), {"e.csv", {}, {"a", "b"}, {{1.0}}}), std::invalid_argument);
+  EXPECT_THROW(figures::write_figure_data(dir.string(), {"e.csv", {}, {"a", "b"}, {{1.0}}}), std::invalid_argument);
 }
 
 TEST(FigureRender, WritesScriptPngAndSvg) {
   const fs::path dir = fresh_dir("render");
-  const RenderedFigure r = render_figure(sine_figure(dir), dir.string());
+  const figures::RenderedFigure r = figures::render_figure(sine_figure(dir), dir.string());
   const std::string png = read(r.png), svg = read(r.svg);
   ASSERT_GT(png.size(), 2000u);  // a 640x480 line plot with text; an empty PNG is ~200 bytes
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_NE(svg.find("<svg"), std::string::npos);
   EXPECT_NE(svg.find("time t [s]"), std::string::npos);  // the axis label is text in the SVG
-  EXPECT_EQ(read(r.script), gnuplot_script(sine_figure(dir)));
+  EXPECT_EQ(read(r.script), figures::gnuplot_script(sine_figure(dir)));
 }
 
 TEST(FigureRender, RerunsAnEditedScript) {
   const fs::path dir = fresh_dir("rerun");
-  const RenderedFigure r = render_figure(sine_figure(dir), dir.string());
+  const figures::RenderedFigure r = figures::render_figure(sine_figure(dir), dir.string());
   std::string s = read(r.script);
   const std::string from = "test: v = 25 m/s", to = "restyled by a user";
   s.replace(s.find(from), from.size(), to);
   std::ofstream(r.script) << s;
-  run_gnuplot_script(dir.string(), "sine");
+  figures::run_gnuplot_script(dir.string(), "sine");
   EXPECT_NE(read(r.svg).find(to), std::string::npos);
 }
 
 TEST(FigureRender, GnuplotErrorIsReportedAndLeavesNoImage) {
   const fs::path dir = fresh_dir("error");
-  Figure f = sine_figure(dir);
+  figures::Figure f = sine_figure(dir);
   f.panels[0].series[0].using_spec = "\"t_s\":\"no_such_column\"";
   try {
-    render_figure(f, dir.string());
+    figures::render_figure(f, dir.string());
     FAIL() << "expected a FigureError";
-  } catch (const FigureError& e) {
+  } catch (const figures::FigureError& e) {
     EXPECT_NE(std::string(e.what()).find("gnuplot failed"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir / "sine.png"));
@@ -130,15 +131,15 @@ TEST(FigureRender, GnuplotErrorIsReportedAndLeavesNoImage) {
 
 TEST(FigureRender, HangingGnuplotIsKilledAfterTheTimeout) {
   const fs::path dir = fresh_dir("timeout");
-  Figure f = sine_figure(dir);
+  figures::Figure f = sine_figure(dir);
   f.panels[0].settings.push_back("pause 30");
-  RenderOptions o;
+  figures::RenderOptions o;
   o.timeout_s = 0.5;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    render_figure(f, dir.string(), o);
+    figures::render_figure(f, dir.string(), o);
     FAIL() << "expected a FigureError";
-  } catch (const FigureError& e) {
+  } catch (const figures::FigureError& e) {
     EXPECT_NE(std::string(e.what()).find("did not finish within"), std::string::npos) << e.what();
   }
   // 0.5 s timeout plus the 5 ms polling and the kill; far below the 30 s pause
@@ -147,12 +148,12 @@ TEST(FigureRender, HangingGnuplotIsKilledAfterTheTimeout) {
 
 TEST(FigureRender, MissingGnuplotIsOneClearError) {
   const fs::path dir = fresh_dir("missing");
-  RenderOptions o;
+  figures::RenderOptions o;
   o.gnuplot = "/nonexistent/gnuplot";
   try {
-    render_figure(sine_figure(dir), dir.string(), o);
+    figures::render_figure(sine_figure(dir), dir.string(), o);
     FAIL() << "expected a FigureError";
-  } catch (const FigureError& e) {
+  } catch (const figures::FigureError& e) {
     EXPECT_NE(std::string(e.what()).find("gnuplot-nox"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir / "sine.gp"));  // nothing is written before gnuplot is found
@@ -160,11 +161,11 @@ TEST(FigureRender, MissingGnuplotIsOneClearError) {
 
 TEST(PlotDirectory, RecordsFiguresInTheManifest) {
   const fs::path dir = fresh_dir("manifest");
-  Figure f = sine_figure(dir);
-  render_and_record(f, {"sine.csv"}, dir.string(), false);
+  figures::Figure f = sine_figure(dir);
+  figures::render_and_record(f, {"sine.csv"}, dir.string(), false);
   f.caption = "updated";
-  render_and_record(f, {"sine.csv"}, dir.string(), false);
-  const auto m = read_manifest(dir.string());
+  figures::render_and_record(f, {"sine.csv"}, dir.string(), false);
+  const auto m = figures::read_manifest(dir.string());
   ASSERT_EQ(m.size(), 1u);  // the same name replaces its entry
   EXPECT_EQ(m[0].caption, "updated");
   EXPECT_EQ(m[0].kind, "time_series");
@@ -173,14 +174,14 @@ TEST(PlotDirectory, RecordsFiguresInTheManifest) {
 
 TEST(PlotDirectory, NothingToPlotAndNotADirectory) {
   const fs::path dir = fresh_dir("empty");
-  EXPECT_TRUE(plot_directory(dir.string()).result_dirs.empty());
-  EXPECT_THROW(plot_directory((dir / "nope").string()), FigureError);
+  EXPECT_TRUE(figures::plot_directory(dir.string()).result_dirs.empty());
+  EXPECT_THROW(figures::plot_directory((dir / "nope").string()), figures::FigureError);
 }
 
 TEST(PlotDirectory, ScenarioLabelStatesSpeedGpeAndPhase) {
-  EXPECT_EQ(scenario_label(25.0, 0.2e-3, 0.2e-3, std::numbers::pi / 4), "v = 25 m/s, e_L = e_R = 0.2 mm, beta = 45 deg");
-  EXPECT_EQ(scenario_label(25.0, 0.0, 0.0, 0.0), "v = 25 m/s, e_L = e_R = 0 mm");
-  EXPECT_EQ(scenario_label(std::numeric_limits<double>::quiet_NaN(), 0.4e-3, 0.1e-3, std::numbers::pi),
+  EXPECT_EQ(figures::scenario_label(25.0, 0.2e-3, 0.2e-3, std::numbers::pi / 4), "v = 25 m/s, e_L = e_R = 0.2 mm, beta = 45 deg");
+  EXPECT_EQ(figures::scenario_label(25.0, 0.0, 0.0, 0.0), "v = 25 m/s, e_L = e_R = 0 mm");
+  EXPECT_EQ(figures::scenario_label(std::numeric_limits<double>::quiet_NaN(), 0.4e-3, 0.1e-3, std::numbers::pi),
             "e_L = 0.4 mm, e_R = 0.1 mm, beta = 180 deg");
 }
 
@@ -188,7 +189,7 @@ TEST(PlotDirectory, ScenarioLabelStatesSpeedGpeAndPhase) {
 // and, unless summary is empty, summary.json with the text given.
 fs::path hand_made_run(const std::string& name, const std::string& summary) {
   const fs::path dir = fresh_dir(name);
-  const std::vector<std::string>& cols = timeseries_columns();
+  const std::vector<std::string>& cols = results::timeseries_columns();
   std::ofstream ts(dir / "timeseries.csv");
   for (std::size_t k = 0; k < cols.size(); ++k) ts << (k ? "," : "") << cols[k];
   ts << "\n";
@@ -204,15 +205,15 @@ fs::path hand_made_run(const std::string& name, const std::string& summary) {
   return dir;
 }
 
-bool has_figure(const PlotResult& r, const std::string& name) {
-  for (const PlottedFigure& f : r.figures)
+bool has_figure(const figures::PlotResult& r, const std::string& name) {
+  for (const figures::PlottedFigure& f : r.figures)
     if (f.name == name) return true;
   return false;
 }
 
 TEST(PlotDirectory, CorruptSummaryIsOneErrorNamingTheFile) {
   const fs::path dir = hand_made_run("corrupt-summary", "{\"input\": {\"run\": ");
-  const PlotResult r = plot_directory(dir.string());
+  const figures::PlotResult r = figures::plot_directory(dir.string());
   ASSERT_EQ(r.errors.size(), 1u);
   EXPECT_NE(r.errors[0].find((dir / "summary.json").string()), std::string::npos) << r.errors[0];
   EXPECT_EQ(r.errors[0].find('\n'), std::string::npos) << r.errors[0];
@@ -222,7 +223,7 @@ TEST(PlotDirectory, CorruptSummaryIsOneErrorNamingTheFile) {
 TEST(PlotDirectory, SummaryWithAParameterThatIsNoNumberIsAnError) {
   const fs::path dir =
       hand_made_run("bad-parameter", R"({"input": {"run": {"speed": 25.0}, "parameters": {"e_L": true}}})");
-  const PlotResult r = plot_directory(dir.string());
+  const figures::PlotResult r = figures::plot_directory(dir.string());
   ASSERT_EQ(r.errors.size(), 1u);
   EXPECT_NE(r.errors[0].find("summary.json"), std::string::npos) << r.errors[0];
   EXPECT_NE(r.errors[0].find("e_L"), std::string::npos) << r.errors[0];
@@ -230,7 +231,7 @@ TEST(PlotDirectory, SummaryWithAParameterThatIsNoNumberIsAnError) {
 
 TEST(PlotDirectory, AbsentSummaryDrawsTheRunWithoutItsScenario) {
   const fs::path dir = hand_made_run("no-summary", "");
-  const PlotResult r = plot_directory(dir.string());
+  const figures::PlotResult r = figures::plot_directory(dir.string());
   EXPECT_TRUE(r.errors.empty()) << r.errors[0];
   EXPECT_TRUE(has_figure(r, "time_series"));
   EXPECT_TRUE(has_figure(r, "phase_portrait"));
@@ -245,8 +246,8 @@ TEST(PlotDirectory, CorruptManifestIsAnErrorNamingIt) {
   const fs::path dir = hand_made_run("corrupt-manifest", "");
   fs::create_directories(dir / "figures");
   std::ofstream(dir / "figures" / "figures.json") << "[1, 2";
-  EXPECT_THROW(read_manifest((dir / "figures").string()), std::runtime_error);
-  const PlotResult r = plot_directory(dir.string());
+  EXPECT_THROW(figures::read_manifest((dir / "figures").string()), std::runtime_error);
+  const figures::PlotResult r = figures::plot_directory(dir.string());
   ASSERT_FALSE(r.errors.empty());
   for (const std::string& e : r.errors) EXPECT_NE(e.find("figures.json"), std::string::npos) << e;
 }

@@ -17,8 +17,8 @@
 #include <utility>
 #include <vector>
 
-#include "wheelset/analysis/map_refinement.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/map_refinement.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/results/map_csv.hpp"
 
 namespace wheelset {
@@ -26,14 +26,14 @@ namespace {
 
 TEST(MapRefinement, LevelsAreBoundedByTheGrid) {
   // 2^L reaches the longer axis' extent n - 1 at L = ceil(log2(n - 1))
-  EXPECT_EQ(max_refine_levels(100, 100), 7);  // 2^7 = 128 >= 99
-  EXPECT_EQ(max_refine_levels(9, 9), 3);      // 2^3 = 8 = 8
-  EXPECT_EQ(max_refine_levels(3, 100), 7);
-  EXPECT_EQ(max_refine_levels(2, 2), 0);
-  EXPECT_EQ(max_refine_levels(1, 1), 0);
-  EXPECT_NO_THROW(check_refine_levels(3, 9, 9, "--refine"));
-  EXPECT_THROW(check_refine_levels(4, 9, 9, "--refine"), std::invalid_argument);
-  EXPECT_THROW(check_refine_levels(-1, 9, 9, "--refine"), std::invalid_argument);
+  EXPECT_EQ(sweeps::max_refine_levels(100, 100), 7);  // 2^7 = 128 >= 99
+  EXPECT_EQ(sweeps::max_refine_levels(9, 9), 3);      // 2^3 = 8 = 8
+  EXPECT_EQ(sweeps::max_refine_levels(3, 100), 7);
+  EXPECT_EQ(sweeps::max_refine_levels(2, 2), 0);
+  EXPECT_EQ(sweeps::max_refine_levels(1, 1), 0);
+  EXPECT_NO_THROW(sweeps::check_refine_levels(3, 9, 9, "--refine"));
+  EXPECT_THROW(sweeps::check_refine_levels(4, 9, 9, "--refine"), std::invalid_argument);
+  EXPECT_THROW(sweeps::check_refine_levels(-1, 9, 9, "--refine"), std::invalid_argument);
 }
 
 // A grid whose class is known everywhere: refine it, with run() recording the points.
@@ -45,8 +45,8 @@ struct Synthetic {
   std::vector<std::size_t> run_points;
   int batches = 0;
 
-  GridRefinement refine(int levels) {
-    const auto plan = refine_grid(rows, cols, levels, [&](const std::vector<std::size_t>& batch) {
+  sweeps::GridRefinement refine(int levels) {
+    const auto plan = sweeps::refine_grid(rows, cols, levels, [&](const std::vector<std::size_t>& batch) {
       ++batches;
       run_points.insert(run_points.end(), batch.begin(), batch.end());
       return true;
@@ -73,7 +73,7 @@ TEST(MapRefinement, RegionsWiderThanACellComeOutRight) {
       const double x = double(r) / rows - 0.4, y = double(c) / cols - 0.55;
       return (x * x + y * y < 0.09 ? 1 : 0) + (double(c) / cols > 0.8 - 0.3 * double(r) / rows ? 2 : 0);
     }};
-    const GridRefinement plan = g.refine(levels);
+    const sweeps::GridRefinement plan = g.refine(levels);
     const std::set<std::size_t> unique(g.run_points.begin(), g.run_points.end());
     EXPECT_EQ(unique.size(), g.run_points.size());
     std::size_t wrong = 0;
@@ -93,7 +93,7 @@ TEST(MapRefinement, RegionsWiderThanACellComeOutRight) {
 
 TEST(MapRefinement, LevelZeroRunsEveryPointAtOnce) {
   Synthetic g{7, 5, [](std::size_t r, std::size_t c) { return int(r + c) % 2; }};
-  const GridRefinement plan = g.refine(0);
+  const sweeps::GridRefinement plan = g.refine(0);
   EXPECT_EQ(g.batches, 1);
   EXPECT_EQ(g.run_points.size(), 35u);
   for (std::size_t i = 0; i < 35; ++i) EXPECT_EQ(plan.class_source[i], i);
@@ -103,12 +103,12 @@ TEST(MapRefinement, AnIslandInsideACellIsMissed) {
   // the stated limit (docs/model.md §24): one point of another class inside a cell whose
   // corners agree is never run; from 17 x 17 at L = 3 only the 3 x 3 coarse grid runs
   Synthetic g{17, 17, [](std::size_t r, std::size_t c) { return r == 4 && c == 5 ? 1 : 0; }};
-  const GridRefinement plan = g.refine(3);
+  const sweeps::GridRefinement plan = g.refine(3);
   EXPECT_EQ(g.run_points.size(), 9u);
   EXPECT_EQ(g.class_of(plan.class_source[4 * 17 + 5]), 0);
   // on the coarse grid it would be found and its cells refined down to it
   Synthetic on_grid{17, 17, [](std::size_t r, std::size_t c) { return r == 8 && c == 8 ? 1 : 0; }};
-  const GridRefinement found = on_grid.refine(3);
+  const sweeps::GridRefinement found = on_grid.refine(3);
   for (std::size_t i = 0; i < 17 * 17; ++i) EXPECT_EQ(on_grid.class_of(found.class_source[i]), on_grid.class_of(i));
 }
 
@@ -116,15 +116,15 @@ TEST(MapRefinement, AnEdgePointRunByANeighbourRefinesTheCell) {
   // the cell [0,8] x [0,8] has equal corners, but its neighbour [0,8] x [8,16] is refined
   // and runs (4, 8) on the shared edge, of the other class: the first cell is then refined too
   Synthetic g{9, 17, [](std::size_t r, std::size_t c) { return (c >= 8 && r >= 3 && r <= 5) || c == 16 ? 1 : 0; }};
-  const GridRefinement plan = g.refine(3);
+  const sweeps::GridRefinement plan = g.refine(3);
   for (std::size_t r = 0; r < 9; ++r) EXPECT_EQ(g.class_of(plan.class_source[r * 17 + 7]), g.truth(r, 7)) << r;
   EXPECT_TRUE(std::count(g.run_points.begin(), g.run_points.end(), std::size_t(4 * 17 + 4)));
 }
 
 // A map.csv row with its `inferred` column, as the file holds it.
-std::string refined_rows(const std::vector<MapPoint>& map, const std::string& name) {
+std::string refined_rows(const std::vector<sweeps::MapPoint>& map, const std::string& name) {
   const std::string path = testing::TempDir() + name;
-  io::write_map_csv(path, map);
+  results::write_map_csv(path, map);
   std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
@@ -134,8 +134,8 @@ std::string refined_rows(const std::vector<MapPoint>& map, const std::string& na
 // 9 x 9 over the example map's range (20-240 m/s x 0-1 mm, beta = 45 deg) with short runs at
 // rtol 1e-6: cheap (CTest, 0.5 s), with the example's boundaries (hunting above v_cr, lift
 // at large GPE and speed).
-MapOptions small_map(int threads) {
-  MapOptions o;
+sweeps::MapOptions small_map(int threads) {
+  sweeps::MapOptions o;
   for (int i = 0; i < 9; ++i) o.speeds.push_back(20.0 + 220.0 * i / 8);
   for (int j = 0; j < 9; ++j) o.gpes.push_back(1e-3 * j / 8);
   o.beta = std::numbers::pi / 4;
@@ -147,12 +147,12 @@ MapOptions small_map(int threads) {
 }
 
 TEST(MapRefinement, SmallMapAgreesWithTheFullMap) {
-  const std::vector<MapPoint> full = stability_map(Parameters{}, small_map(2));
-  MapOptions o = small_map(2);
+  const std::vector<sweeps::MapPoint> full = sweeps::stability_map(Parameters{}, small_map(2));
+  sweeps::MapOptions o = small_map(2);
   o.refine_levels = 2;
-  const std::vector<MapPoint> refined = stability_map(Parameters{}, o);
+  const std::vector<sweeps::MapPoint> refined = sweeps::stability_map(Parameters{}, o);
   o.threads = 1;
-  const std::vector<MapPoint> one_thread = stability_map(Parameters{}, o);
+  const std::vector<sweeps::MapPoint> one_thread = sweeps::stability_map(Parameters{}, o);
   // the refined map does not depend on the threads
   EXPECT_EQ(refined_rows(refined, "refined_2.csv"), refined_rows(one_thread, "refined_1.csv"));
   ASSERT_EQ(refined.size(), full.size());
@@ -160,13 +160,13 @@ TEST(MapRefinement, SmallMapAgreesWithTheFullMap) {
   std::size_t inferred = 0, wrong = 0;
   for (std::size_t i = 0; i < 9; ++i)
     for (std::size_t j = 0; j < 9; ++j) {
-      const MapPoint& a = refined[i * 9 + j];
-      const MapPoint& b = full[i * 9 + j];
+      const sweeps::MapPoint& a = refined[i * 9 + j];
+      const sweeps::MapPoint& b = full[i * 9 + j];
       classes.insert(std::string(to_string(b.map_class)) + (b.flag_lift ? " lift" : "") + (b.flag_YQ ? " YQ" : "") + (b.flag_SumY ? " SumY" : ""));
       EXPECT_TRUE(a.in_refined_map);
       if (!a.inferred) {
         // a run point is the full map's point (docs/model.md §18)
-        EXPECT_EQ(io::map_point_record(a), io::map_point_record(b));
+        EXPECT_EQ(results::map_point_record(a), results::map_point_record(b));
         continue;
       }
       ++inferred;
@@ -174,16 +174,16 @@ TEST(MapRefinement, SmallMapAgreesWithTheFullMap) {
       bool neighbours_agree = true;
       for (std::size_t k = i == 0 ? 0 : i - 1; k <= std::min<std::size_t>(i + 1, 8); ++k)
         for (std::size_t l = j == 0 ? 0 : j - 1; l <= std::min<std::size_t>(j + 1, 8); ++l)
-          neighbours_agree = neighbours_agree && same_class_and_flags(full[k * 9 + l], b);
-      if (neighbours_agree) wrong += !same_class_and_flags(a, b);
+          neighbours_agree = neighbours_agree && sweeps::same_class_and_flags(full[k * 9 + l], b);
+      if (neighbours_agree) wrong += !sweeps::same_class_and_flags(a, b);
     }
   EXPECT_EQ(wrong, 0u);
   EXPECT_GT(inferred, 0u);
   // where every point agrees, gpe_limit.csv is the full map's
   std::size_t differ = 0;
-  for (std::size_t i = 0; i < full.size(); ++i) differ += !same_class_and_flags(refined[i], full[i]);
+  for (std::size_t i = 0; i < full.size(); ++i) differ += !sweeps::same_class_and_flags(refined[i], full[i]);
   if (differ == 0) {
-    const auto a = gpe_limits(refined, o), b = gpe_limits(full, o);
+    const auto a = sweeps::gpe_limits(refined, o), b = sweeps::gpe_limits(full, o);
     for (std::size_t i = 0; i < a.size(); ++i)
       EXPECT_TRUE(a[i].any == b[i].any && a[i].gpe_limit == b[i].gpe_limit && a[i].limited_by == b[i].limited_by);
   }
@@ -194,8 +194,8 @@ TEST(MapRefinement, SmallMapAgreesWithTheFullMap) {
   std::printf("%zu of 81 inferred\n", inferred);
   // map.csv keeps the column: read back, the inferred points are marked and their numbers nan
   const std::string path = testing::TempDir() + "refined_read.csv";
-  io::write_map_csv(path, refined);
-  const std::vector<MapPoint> back = io::read_map_csv(path);
+  results::write_map_csv(path, refined);
+  const std::vector<sweeps::MapPoint> back = results::read_map_csv(path);
   for (std::size_t i = 0; i < back.size(); ++i) {
     EXPECT_EQ(back[i].inferred, refined[i].inferred);
     EXPECT_EQ(back[i].map_class, refined[i].map_class);

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/number_format.hpp"
 
 using namespace wheelset::io;
 

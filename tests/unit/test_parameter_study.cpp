@@ -1,4 +1,4 @@
-// The parameter study (analysis/parameter_study.hpp): a value's record reads back to the
+// The parameter study (sweeps/parameter_study.hpp): a value's record reads back to the
 // same bits, nan and "none" included, so a value computed on another rank writes the same
 // param_study.csv; the study does not depend on the thread count; each value's v_cr is the
 // linear critical speed of its own parameter set (the lateral stiffness raises v_cr, docs/
@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "wheelset/analysis/linear_stability.hpp"
-#include "wheelset/analysis/parameter_study.hpp"
+#include "wheelset/sweeps/parameter_study.hpp"
 #include "wheelset/results/parameter_study_csv.hpp"
 #include "wheelset/study/sweep_run.hpp"
 
@@ -22,7 +22,7 @@ namespace {
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
-void expect_same_bits(const ParameterStudyPoint& a, const ParameterStudyPoint& b) {
+void expect_same_bits(const sweeps::ParameterStudyPoint& a, const sweeps::ParameterStudyPoint& b) {
   EXPECT_EQ(bits(a.value), bits(b.value));
   EXPECT_EQ(bits(a.v_cr), bits(b.v_cr));
   EXPECT_EQ(bits(a.hunting_frequency_hz), bits(b.hunting_frequency_hz));
@@ -40,16 +40,16 @@ std::vector<Parameters> with_s_y(const std::vector<double>& values) {
 }  // namespace
 
 TEST(ParameterStudyRecord, ReadsBackToTheSameBits) {
-  ParameterStudyPoint found;
+  sweeps::ParameterStudyPoint found;
   found.value = 1.0 / 3.0;
   found.v_cr = std::nextafter(127.0, 200.0);
   found.hunting_frequency_hz = std::numeric_limits<double>::denorm_min();
   found.v_lim_continuation = 126.5;
   found.criticality = HopfCriticality::subcritical;
   found.v_lim_ramp = -0.0;
-  const ParameterStudyPoint none;  // nothing found: nan and "none"
-  const std::string lines = io::parameter_study_record(found) + "\n" + io::parameter_study_record(none);
-  const auto back = io::parse_parameter_study_records(lines, "test");
+  const sweeps::ParameterStudyPoint none;  // nothing found: nan and "none"
+  const std::string lines = results::parameter_study_record(found) + "\n" + results::parameter_study_record(none);
+  const auto back = results::parse_parameter_study_records(lines, "test");
   ASSERT_EQ(back.size(), 2u);
   expect_same_bits(back[0], found);
   EXPECT_EQ(bits(back[1].value), bits(none.value));
@@ -60,14 +60,14 @@ TEST(ParameterStudyRecord, ReadsBackToTheSameBits) {
 TEST(ParameterStudy, DoesNotDependOnTheThreadsAndGivesEachValuesOwnCriticalSpeed) {
   const std::vector<double> values = {2e5, 1e6, 3e6};
   const auto ps = with_s_y(values);
-  ParameterStudyOptions o;
+  sweeps::ParameterStudyOptions o;
   o.vcr_min = 1.0, o.vcr_max = 1000.0, o.tol = 1e-3;
   o.threads = 1;
-  const auto one = parameter_study(ps, values, o);
+  const auto one = sweeps::parameter_study(ps, values, o);
   o.threads = 3;
   study::ThreadDistributor threads;
-  study::SweepRunner<ParameterStudyPoint> runner(threads, o.threads, nullptr, nullptr, false);
-  const auto three = parameter_study(ps, values, o, {}, &runner);  // through the records, as under MPI
+  study::SweepRunner<sweeps::ParameterStudyPoint> runner(threads, o.threads, nullptr, nullptr, false);
+  const auto three = sweeps::parameter_study(ps, values, o, {}, &runner);  // through the records, as under MPI
   ASSERT_EQ(one.size(), values.size());
   ASSERT_EQ(three.size(), values.size());
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -85,9 +85,9 @@ TEST(ParameterStudy, DoesNotDependOnTheThreadsAndGivesEachValuesOwnCriticalSpeed
 TEST(ParameterStudy, AStoppedStudyKeepsNoRecord) {
   const std::vector<double> values = {2e5, 1e6};
   std::atomic<bool> stop{true};
-  ParameterStudyOptions o;
+  sweeps::ParameterStudyOptions o;
   o.stop = &stop;
-  const auto r = parameter_study(with_s_y(values), values, o);
+  const auto r = sweeps::parameter_study(with_s_y(values), values, o);
   ASSERT_EQ(r.size(), values.size());
   EXPECT_FALSE(r[0] || r[1]);
 }

@@ -18,15 +18,15 @@
 #include <unistd.h>
 
 #include "wheelset/results/analysis_csv.hpp"
-#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/io/atomic_file.hpp"
 #include "wheelset/results/bifurcation_csv.hpp"
 #include "wheelset/results/branch_csv.hpp"
-#include "wheelset/results/csv.hpp"
+#include "wheelset/io/csv.hpp"
 #include "wheelset/results/eigen_csv.hpp"
 #include "wheelset/results/floquet_csv.hpp"
-#include "wheelset/results/json_file.hpp"
+#include "wheelset/io/json_file.hpp"
 #include "wheelset/results/map_csv.hpp"
-#include "wheelset/results/number_format.hpp"
+#include "wheelset/io/number_format.hpp"
 #include "wheelset/results/parameter_study_csv.hpp"
 #include "wheelset/results/parameters_json.hpp"
 #include "wheelset/results/poincare_csv.hpp"
@@ -44,31 +44,31 @@ namespace fs = std::filesystem;
 using namespace wheelset::results_test;
 
 TEST(NumberFormat, EdgeValuesRoundTripExactly) {
-  EXPECT_EQ(format_number(0.1), "0.1");
-  EXPECT_EQ(format_number(-0.0), "-0");
-  EXPECT_EQ(format_number(1e308), "1e+308");
-  EXPECT_EQ(format_number(nan_), "nan");
-  EXPECT_EQ(format_number(-nan_), "nan");
-  EXPECT_EQ(format_number(inf_), "inf");
-  EXPECT_EQ(format_number(-inf_), "-inf");
-  EXPECT_EQ(format_number(denormal), "5e-324");
+  EXPECT_EQ(io::format_number(0.1), "0.1");
+  EXPECT_EQ(io::format_number(-0.0), "-0");
+  EXPECT_EQ(io::format_number(1e308), "1e+308");
+  EXPECT_EQ(io::format_number(nan_), "nan");
+  EXPECT_EQ(io::format_number(-nan_), "nan");
+  EXPECT_EQ(io::format_number(inf_), "inf");
+  EXPECT_EQ(io::format_number(-inf_), "-inf");
+  EXPECT_EQ(io::format_number(denormal), "5e-324");
   for (double v : edge) {
-    const auto back = parse_number(format_number(v));
-    ASSERT_TRUE(back.has_value()) << format_number(v);
+    const auto back = io::parse_number(io::format_number(v));
+    ASSERT_TRUE(back.has_value()) << io::format_number(v);
     EXPECT_TRUE(same(v, *back));
   }
-  EXPECT_TRUE(std::signbit(*parse_number("-0")));
-  EXPECT_TRUE(same(*parse_number("+2.5"), 2.5));
-  EXPECT_TRUE(same(*parse_number("1e-400"), 0.0));  // underflow reads as strtod reads it
-  EXPECT_TRUE(same(*parse_number("1e400"), inf_));
-  for (const char* bad : {"", "1,5", "abc", "1.5x", " 1", "--1"}) EXPECT_FALSE(parse_number(bad).has_value()) << bad;
+  EXPECT_TRUE(std::signbit(*io::parse_number("-0")));
+  EXPECT_TRUE(same(*io::parse_number("+2.5"), 2.5));
+  EXPECT_TRUE(same(*io::parse_number("1e-400"), 0.0));  // underflow reads as strtod reads it
+  EXPECT_TRUE(same(*io::parse_number("1e400"), inf_));
+  for (const char* bad : {"", "1,5", "abc", "1.5x", " 1", "--1"}) EXPECT_FALSE(io::parse_number(bad).has_value()) << bad;
 }
 
 TEST(Csv, WritesCommentsHeaderRowsAndRefusesARowOfTheWrongLength) {
   const std::string p = file("plain.csv");
   {
-    CsvWriter w(p, {"a", "word", "n", "f"}, {"units: SI"});
-    CsvRow r;
+    io::CsvWriter w(p, {"a", "word", "n", "f"}, {"units: SI"});
+    io::CsvRow r;
     r.number(nan_).text("up").integer(-3).flag(true);
     w.write(r);
     r.clear();
@@ -80,7 +80,7 @@ TEST(Csv, WritesCommentsHeaderRowsAndRefusesARowOfTheWrongLength) {
   std::ifstream in(p);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text, "# units: SI\na,word,n,f\nnan,up,-3,1\n");
-  const CsvTable t = read_csv(p);
+  const io::CsvTable t = io::read_csv(p);
   EXPECT_EQ(t.comments(), std::vector<std::string>{"units: SI"});
   ASSERT_EQ(t.rows(), 1u);
   EXPECT_TRUE(std::isnan(t.numbers("a")[0]));
@@ -93,7 +93,7 @@ TEST(NumberFormat, ZerosAreToCharsText) {
   // write_number writes exact zeros itself; the text must stay std::to_chars's
   for (double z : {0.0, -0.0}) {
     char ours[number_chars], theirs[number_chars];
-    const std::string_view a(ours, write_number(ours, ours + number_chars, z) - ours);
+    const std::string_view a(ours, io::write_number(ours, ours + number_chars, z) - ours);
     const std::string_view b(theirs, std::to_chars(theirs, theirs + number_chars, z).ptr - theirs);
     EXPECT_EQ(a, b);
   }
@@ -103,13 +103,13 @@ TEST(Csv, NamesFileAndLineOfAMalformedRow) {
   const std::string p = file("bad.csv");
   write_text(p, "# c\na,b\n1,2\n3\n");
   try {
-    read_csv(p);
+    io::read_csv(p);
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), p + ":4: 1 fields, the header has 2");
   }
   write_text(p, "a,b\n1,2\n3,x\n");
-  const CsvTable t = read_csv(p);
+  const io::CsvTable t = io::read_csv(p);
   try {
     t.numbers("b");
     FAIL() << "no error";
@@ -117,14 +117,14 @@ TEST(Csv, NamesFileAndLineOfAMalformedRow) {
     EXPECT_EQ(std::string(e.what()), p + ":3: column 'b': 'x' is not a number");
   }
   EXPECT_THROW(t.column("c"), std::runtime_error);
-  EXPECT_THROW(read_csv(file("missing.csv")), std::runtime_error);
+  EXPECT_THROW(io::read_csv(file("missing.csv")), std::runtime_error);
 }
 
 TEST(ResultRoundTrip, Timeseries) {
   const std::string p = file("timeseries.csv");
   std::vector<std::vector<double>> written;
   {
-    TimeseriesWriter w(p);
+    results::TimeseriesWriter w(p);
     for (std::size_t k = 0; k < 20; ++k) {
       Outputs o;
       o.N[0] = value(k), o.N[1] = value(k + 1);
@@ -145,18 +145,18 @@ TEST(ResultRoundTrip, Timeseries) {
     }
     w.commit();
   }
-  const TimeseriesTable t = read_timeseries_csv(p);
-  ASSERT_EQ(t.names, timeseries_columns());
+  const results::TimeseriesTable t = results::read_timeseries_csv(p);
+  ASSERT_EQ(t.names, results::timeseries_columns());
   ASSERT_EQ(t.rows(), written.size());
   for (std::size_t c = 0; c < t.names.size(); ++c)
     for (std::size_t i = 0; i < written.size(); ++i) EXPECT_TRUE(same(t.columns[c][i], written[i][c])) << t.names[c];
 }
 
 TEST(ResultRoundTrip, MapAndGpeLimit) {
-  std::vector<MapPoint> map(15);
+  std::vector<sweeps::MapPoint> map(15);
   for (std::size_t k = 0; k < map.size(); ++k) {
-    MapPoint& q = map[k];
-    q.speed = value(k), q.gpe = value(k + 1), q.beta = value(k + 2), q.map_class = k % 2 ? MapClass::hunting : MapClass::stable;
+    sweeps::MapPoint& q = map[k];
+    q.speed = value(k), q.gpe = value(k + 1), q.beta = value(k + 2), q.map_class = k % 2 ? sweeps::MapClass::hunting : sweeps::MapClass::stable;
     SafetyEnvelope &r = q.from_rest, &h = q.from_hunting_state;
     r.max_abs_y = value(k + 3), r.flange_contact_fraction = value(k + 4), r.max_YQ = value(k + 5), r.max_SumY = value(k + 6);
     h.max_abs_y = value(k + 7), h.flange_contact_fraction = value(k + 8), h.max_YQ = value(k + 9);
@@ -164,27 +164,27 @@ TEST(ResultRoundTrip, MapAndGpeLimit) {
     r.wheel_lift = k & 1, q.flag_YQ = k & 2, q.flag_SumY = k & 4, q.flag_lift = k & 8, h.wheel_lift = k % 3 == 0;
     q.hunting_from_hunting_state = k % 5 == 0, q.admissible = k % 7 == 0;
   }
-  write_map_csv(file("map.csv"), map);
-  const std::vector<MapPoint> back = read_map_csv(file("map.csv"));
+  results::write_map_csv(file("map.csv"), map);
+  const std::vector<sweeps::MapPoint> back = results::read_map_csv(file("map.csv"));
   ASSERT_EQ(back.size(), map.size());
   for (std::size_t k = 0; k < map.size(); ++k) {
-    const MapPoint &a = map[k], &b = back[k];
-    for (auto f : {&MapPoint::speed, &MapPoint::gpe, &MapPoint::beta}) EXPECT_TRUE(same(a.*f, b.*f));
-    for (auto run : {&MapPoint::from_rest, &MapPoint::from_hunting_state}) {
+    const sweeps::MapPoint &a = map[k], &b = back[k];
+    for (auto f : {&sweeps::MapPoint::speed, &sweeps::MapPoint::gpe, &sweeps::MapPoint::beta}) EXPECT_TRUE(same(a.*f, b.*f));
+    for (auto run : {&sweeps::MapPoint::from_rest, &sweeps::MapPoint::from_hunting_state}) {
       for (auto f : {&SafetyEnvelope::max_abs_y, &SafetyEnvelope::flange_contact_fraction, &SafetyEnvelope::max_YQ,
                      &SafetyEnvelope::max_SumY})
         EXPECT_TRUE(same(a.*run.*f, b.*run.*f));
       EXPECT_EQ((a.*run).wheel_lift, (b.*run).wheel_lift);
     }
     EXPECT_EQ(a.map_class, b.map_class);
-    for (auto f : {&MapPoint::flag_YQ, &MapPoint::flag_SumY, &MapPoint::flag_lift, &MapPoint::hunting_from_hunting_state,
-                   &MapPoint::admissible})
+    for (auto f : {&sweeps::MapPoint::flag_YQ, &sweeps::MapPoint::flag_SumY, &sweeps::MapPoint::flag_lift, &sweeps::MapPoint::hunting_from_hunting_state,
+                   &sweeps::MapPoint::admissible})
       EXPECT_EQ(a.*f, b.*f);
   }
-  std::vector<GpeLimit> lim;
-  for (std::size_t k = 0; k < n_edge; ++k) lim.push_back({value(k), k % 2 == 0, value(k + 1), value(k + 2), LimitingCriterion::yq});
-  write_gpe_limit_csv(file("gpe_limit.csv"), lim);
-  const std::vector<GpeLimit> lb = read_gpe_limit_csv(file("gpe_limit.csv"));
+  std::vector<sweeps::GpeLimit> lim;
+  for (std::size_t k = 0; k < n_edge; ++k) lim.push_back({value(k), k % 2 == 0, value(k + 1), value(k + 2), sweeps::LimitingCriterion::yq});
+  results::write_gpe_limit_csv(file("gpe_limit.csv"), lim);
+  const std::vector<sweeps::GpeLimit> lb = results::read_gpe_limit_csv(file("gpe_limit.csv"));
   ASSERT_EQ(lb.size(), lim.size());
   for (std::size_t k = 0; k < lim.size(); ++k) {
     EXPECT_TRUE(same(lim[k].speed, lb[k].speed));
@@ -207,10 +207,10 @@ TEST(ResultRoundTrip, Branch) {
     b.bifurcation = k == 3 ? CycleBifurcation::fold : CycleBifurcation::none;
     b.newton_iterations = static_cast<int>(k);
   }
-  write_branch_csv(file("branch.csv"), br);
-  const std::vector<BranchPoint> back = read_branch_csv(file("branch.csv"));
+  results::write_branch_csv(file("branch.csv"), br);
+  const std::vector<BranchPoint> back = results::read_branch_csv(file("branch.csv"));
   ASSERT_EQ(back.size(), br.size());
-  EXPECT_EQ(read_csv(file("branch.csv")).columns().size(), 27u);
+  EXPECT_EQ(io::read_csv(file("branch.csv")).columns().size(), 27u);
   for (std::size_t k = 0; k < br.size(); ++k) {
     const BranchPoint &a = br[k], &b = back[k];
     for (auto f : {&BranchPoint::speed, &BranchPoint::period, &BranchPoint::amplitude, &BranchPoint::arclength})
@@ -240,12 +240,12 @@ TEST(ResultRoundTrip, BifurcationAndSweepSections) {
     a.strobe.push_back({value(k + 7), state(k)});
   }
   for (bool forced : {false, true}) {
-    write_bifurcation_csv(file("bifurcation.csv"), sweep, forced);
-    write_sweep_sections_csv(file("poincare.csv"), sweep, forced);
-    const std::vector<SweepRow> rows = read_bifurcation_csv(file("bifurcation.csv"));
-    const std::vector<SweepSectionRow> sec = read_sweep_sections_csv(file("poincare.csv"));
+    results::write_bifurcation_csv(file("bifurcation.csv"), sweep, forced);
+    results::write_sweep_sections_csv(file("poincare.csv"), sweep, forced);
+    const std::vector<results::SweepRow> rows = results::read_bifurcation_csv(file("bifurcation.csv"));
+    const std::vector<results::SweepSectionRow> sec = results::read_sweep_sections_csv(file("poincare.csv"));
     ASSERT_EQ(rows.size(), sweep.size());
-    EXPECT_TRUE(is_sweep_sections_csv(file("poincare.csv")));
+    EXPECT_TRUE(results::is_sweep_sections_csv(file("poincare.csv")));
     std::size_t j = 0;
     for (std::size_t k = 0; k < sweep.size(); ++k) {
       const SweepPoint& sp = sweep[k];
@@ -264,7 +264,7 @@ TEST(ResultRoundTrip, BifurcationAndSweepSections) {
         ASSERT_LT(j, sec.size());
         EXPECT_EQ(sec[j].down, sp.down);
         EXPECT_TRUE(same(sec[j].speed, sp.speed));
-        EXPECT_EQ(sec[j].kind, section_kind(forced));
+        EXPECT_EQ(sec[j].kind, results::section_kind(forced));
         EXPECT_TRUE(same(sec[j].point.t, q.t));
         expect_same_state(sec[j].point.x, q.x);
         ++j;
@@ -275,9 +275,9 @@ TEST(ResultRoundTrip, BifurcationAndSweepSections) {
 }
 
 TEST(ResultRoundTrip, RunSectionsPsdPhasePortraitLyapunov) {
-  RunSections s{SectionKind::Stroboscopic, {}};
-  PhasePortrait pp;
-  PsdTable psd;
+  results::RunSections s{results::SectionKind::Stroboscopic, {}};
+  results::PhasePortrait pp;
+  results::PsdTable psd;
   std::vector<std::pair<double, double>> ly;
   psd.density = {{"psd_y", {}}, {"psd_x", {}}};
   for (std::size_t k = 0; k < n_edge; ++k) {
@@ -289,15 +289,15 @@ TEST(ResultRoundTrip, RunSectionsPsdPhasePortraitLyapunov) {
     psd.density[1].second.push_back(value(k + 2));
     ly.emplace_back(value(k), value(k + 4));
   }
-  write_run_sections_csv(file("sections.csv"), s);
-  write_phase_portrait_csv(file("phase.csv"), pp);
-  write_psd_csv(file("psd.csv"), psd);
-  write_lyapunov_csv(file("lyapunov.csv"), ly);
-  const RunSections sb = read_run_sections_csv(file("sections.csv"));
-  const PhasePortrait pb = read_phase_portrait_csv(file("phase.csv"));
-  const PsdTable db = read_psd_csv(file("psd.csv"));
-  const auto lb = read_lyapunov_csv(file("lyapunov.csv"));
-  EXPECT_FALSE(is_sweep_sections_csv(file("sections.csv")));
+  results::write_run_sections_csv(file("sections.csv"), s);
+  results::write_phase_portrait_csv(file("phase.csv"), pp);
+  results::write_psd_csv(file("psd.csv"), psd);
+  results::write_lyapunov_csv(file("lyapunov.csv"), ly);
+  const results::RunSections sb = results::read_run_sections_csv(file("sections.csv"));
+  const results::PhasePortrait pb = results::read_phase_portrait_csv(file("phase.csv"));
+  const results::PsdTable db = results::read_psd_csv(file("psd.csv"));
+  const auto lb = results::read_lyapunov_csv(file("lyapunov.csv"));
+  EXPECT_FALSE(results::is_sweep_sections_csv(file("sections.csv")));
   EXPECT_EQ(sb.kind, s.kind);
   ASSERT_EQ(sb.points.size(), n_edge);
   ASSERT_EQ(pb.t.size(), n_edge);
@@ -319,7 +319,7 @@ TEST(ResultRoundTrip, RunSectionsPsdPhasePortraitLyapunov) {
 TEST(ResultRoundTrip, EigenFloquetParameterStudy) {
   std::vector<RootLocusPoint> locus(4);
   std::vector<ForcedScanPoint> scan(n_edge);
-  std::vector<ParameterStudyRow> study;
+  std::vector<results::ParameterStudyRow> study;
   for (std::size_t k = 0; k < locus.size(); ++k) {
     locus[k].speed = value(k);
     for (std::size_t m = 0; m < locus[k].modes.size(); ++m) {
@@ -336,12 +336,12 @@ TEST(ResultRoundTrip, EigenFloquetParameterStudy) {
       scan[k].orbit.floquet.mu[m] = {value(k + m), value(k + m + 5)};
     study.push_back({value(k), value(k + 1), value(k + 2), value(k + 3), k % 2 ? HopfCriticality::subcritical : HopfCriticality::not_computed, value(k + 4)});
   }
-  write_eigen_csv(file("eigen.csv"), locus);
-  write_floquet_csv(file("floquet.csv"), scan);
-  write_parameter_study_csv(file("param_study.csv"), "s_y", true, study);
-  const auto lb = read_eigen_csv(file("eigen.csv"));
-  const auto sb = read_floquet_csv(file("floquet.csv"));
-  const ParameterStudy pb = read_parameter_study_csv(file("param_study.csv"));
+  results::write_eigen_csv(file("eigen.csv"), locus);
+  results::write_floquet_csv(file("floquet.csv"), scan);
+  results::write_parameter_study_csv(file("param_study.csv"), "s_y", true, study);
+  const auto lb = results::read_eigen_csv(file("eigen.csv"));
+  const auto sb = results::read_floquet_csv(file("floquet.csv"));
+  const results::ParameterStudy pb = results::read_parameter_study_csv(file("param_study.csv"));
   ASSERT_EQ(lb.size(), locus.size());
   for (std::size_t k = 0; k < locus.size(); ++k) {
     EXPECT_TRUE(same(lb[k].speed, locus[k].speed));
@@ -366,9 +366,9 @@ TEST(ResultRoundTrip, EigenFloquetParameterStudy) {
       EXPECT_TRUE(same(sb[k].orbit.floquet.mu[m].real(), scan[k].orbit.floquet.mu[m].real()));
       EXPECT_TRUE(same(sb[k].orbit.floquet.mu[m].imag(), scan[k].orbit.floquet.mu[m].imag()));
     }
-    const ParameterStudyRow &a = study[k], &b = pb.rows[k];
-    for (auto f : {&ParameterStudyRow::value, &ParameterStudyRow::v_cr, &ParameterStudyRow::hunting_frequency_hz,
-                   &ParameterStudyRow::v_lim_continuation, &ParameterStudyRow::v_lim_ramp})
+    const results::ParameterStudyRow &a = study[k], &b = pb.rows[k];
+    for (auto f : {&results::ParameterStudyRow::value, &results::ParameterStudyRow::v_cr, &results::ParameterStudyRow::hunting_frequency_hz,
+                   &results::ParameterStudyRow::v_lim_continuation, &results::ParameterStudyRow::v_lim_ramp})
       EXPECT_TRUE(same(a.*f, b.*f));
     EXPECT_EQ(a.criticality, b.criticality);
   }
@@ -387,14 +387,14 @@ TEST(ResultRoundTrip, WearFiles) {
     }
   }
   st.step = 2, st.distance = 1234.5, st.first_work_distance = 0.1, st.last_work_distance = 1e308;
-  write_profiles_csv(file("profiles.csv"), st);
-  write_frictional_work_csv(file("frictional_work.csv"), st);
-  write_profile_snapshots_csv(file("profile_snapshots.csv"), profile_snapshot_rows(st, 0.0) + profile_snapshot_rows(st, -0.0));
-  write_wear_history_csv(file("wear_history.csv"), wear_history_row(st));
-  const auto prof = read_profiles_csv(file("profiles.csv"));
-  const auto snaps = read_profile_snapshots_csv(file("profile_snapshots.csv"));
-  const auto work = read_frictional_work_csv(file("frictional_work.csv"));
-  const auto hist = read_wear_history_csv(file("wear_history.csv"));
+  results::write_profiles_csv(file("profiles.csv"), st);
+  results::write_frictional_work_csv(file("frictional_work.csv"), st);
+  results::write_profile_snapshots_csv(file("profile_snapshots.csv"), results::profile_snapshot_rows(st, 0.0) + results::profile_snapshot_rows(st, -0.0));
+  results::write_wear_history_csv(file("wear_history.csv"), results::wear_history_row(st));
+  const auto prof = results::read_profiles_csv(file("profiles.csv"));
+  const auto snaps = results::read_profile_snapshots_csv(file("profile_snapshots.csv"));
+  const auto work = results::read_frictional_work_csv(file("frictional_work.csv"));
+  const auto hist = results::read_wear_history_csv(file("wear_history.csv"));
   ASSERT_EQ(prof.size(), static_cast<std::size_t>(n));
   ASSERT_EQ(snaps.size(), 2u * n);
   ASSERT_EQ(work.size(), 2u * n);
@@ -427,16 +427,16 @@ TEST(ResultRoundTrip, ParametersJson) {
   p.e_L = 0.1, p.e_R = denormal, p.beta = -0.0, p.lambda = 1.0 / 3.0, p.n_seg = 72;
   const std::string path = file("summary.json");
   nlohmann::ordered_json j;
-  j["parameters"] = parameters_json(p);
-  j["missing"] = json_number(nan_);
-  write_json_file(path, j);
-  const nlohmann::json back = read_json_file(path);
-  const Parameters q = parameters_from_json(back.at("parameters"));
+  j["parameters"] = results::parameters_json(p);
+  j["missing"] = io::json_number(nan_);
+  io::write_json_file(path, j);
+  const nlohmann::json back = io::read_json_file(path);
+  const Parameters q = results::parameters_from_json(back.at("parameters"));
   for (const ParameterInfo& info : parameter_table())
     EXPECT_TRUE(same(get_parameter(p, info.name), get_parameter(q, info.name))) << info.name;
   EXPECT_TRUE(back.at("parameters").at("parameters").at("n_seg").is_number_integer());
-  EXPECT_TRUE(std::isnan(number_or_nan(back, "missing")));
-  EXPECT_THROW(parameters_from_json(nlohmann::json{{"mu", "0.1"}}), std::runtime_error);
+  EXPECT_TRUE(std::isnan(io::number_or_nan(back, "missing")));
+  EXPECT_THROW(results::parameters_from_json(nlohmann::json{{"mu", "0.1"}}), std::runtime_error);
 }
 
 // JSON holds no infinity (null, read back as NaN): the states of a summary stay finite or NaN.
@@ -463,8 +463,8 @@ TEST(ResultRoundTrip, RunSummaryJson) {
   r.steps = 7, r.rejected_steps = 1, r.flange_events = 2, r.rhs_evaluations = 99, r.samples = 3, r.wall_time_s = 0.5;
   r.final_state = without_infinity(state(5));
   const std::string path = file("run_summary.json");
-  write_file_atomically(path, summary_json(s, r));
-  const RunSummaryFile f = read_summary_json(path);
+  io::write_file_atomically(path, results::summary_json(s, r));
+  const results::RunSummaryFile f = results::read_summary_json(path);
   EXPECT_EQ(f.scenario.source, s.source);
   EXPECT_EQ(f.scenario.name, s.name);
   EXPECT_EQ(f.scenario.description, s.description);
@@ -496,16 +496,16 @@ TEST(ResultRoundTrip, RunSummaryJson) {
 }
 
 TEST(ResultRoundTrip, SpeedMarksOfMapAndSweepSummaries) {
-  MapSummary m;
+  results::MapSummary m;
   m.options.speeds = {20.0, 0.1}, m.options.gpes = {0.0, denormal};
-  m.marks = std::vector<SpeedMark>{{1.0 / 3.0, "v_cr = 0.333 m/s"}, {-0.0, "zero"}};
-  write_map_summary_json(file("map_summary.json"), m);
-  SweepSummary w;
+  m.marks = std::vector<results::SpeedMark>{{1.0 / 3.0, "v_cr = 0.333 m/s"}, {-0.0, "zero"}};
+  results::write_map_summary_json(file("map_summary.json"), m);
+  results::SweepSummary w;
   w.parameters = Parameters{};
-  w.marks = std::vector<SpeedMark>{{1e308, "far"}};
-  write_sweep_summary_json(file("sweep_summary.json"), w);
-  const auto mb = read_speed_marks(read_json_file(file("map_summary.json")));
-  const auto wb = read_speed_marks(read_json_file(file("sweep_summary.json")));
+  w.marks = std::vector<results::SpeedMark>{{1e308, "far"}};
+  results::write_sweep_summary_json(file("sweep_summary.json"), w);
+  const auto mb = results::read_speed_marks(io::read_json_file(file("map_summary.json")));
+  const auto wb = results::read_speed_marks(io::read_json_file(file("sweep_summary.json")));
   ASSERT_EQ(mb.size(), 2u);
   ASSERT_EQ(wb.size(), 1u);
   EXPECT_TRUE(same(mb[0].speed, 1.0 / 3.0));
@@ -513,7 +513,7 @@ TEST(ResultRoundTrip, SpeedMarksOfMapAndSweepSummaries) {
   EXPECT_EQ(mb[0].label, "v_cr = 0.333 m/s");
   EXPECT_TRUE(same(wb[0].speed, 1e308));
   EXPECT_EQ(wb[0].label, "far");
-  const nlohmann::json j = read_json_file(file("map_summary.json"));
+  const nlohmann::json j = io::read_json_file(file("map_summary.json"));
   EXPECT_TRUE(same(j.at("grid").at("gpe_to").get<double>(), denormal));
   EXPECT_FALSE(j.contains("threads"));
   // early decisions off (the default of AttractorOptions): the file as before they existed
@@ -522,12 +522,12 @@ TEST(ResultRoundTrip, SpeedMarksOfMapAndSweepSummaries) {
 
 // summary.json of a map names the early decisions its runs were stopped by (docs/model.md §20).
 TEST(ResultRoundTrip, MapSummaryNamesTheEarlyDecisions) {
-  MapSummary m;
+  results::MapSummary m;
   m.options.speeds = {20.0}, m.options.gpes = {0.0};
   m.options.attractor.early_decisions = true;
   m.options.attractor.early_rules.decide_hunting = false;
-  write_map_summary_json(file("map_summary_early.json"), m);
-  const nlohmann::json j = read_json_file(file("map_summary_early.json"));
+  results::write_map_summary_json(file("map_summary_early.json"), m);
+  const nlohmann::json j = io::read_json_file(file("map_summary_early.json"));
   EXPECT_EQ(j.at("early_decisions"), nlohmann::json::parse(R"(["decayed", "decaying"])"));
 }
 
@@ -545,8 +545,8 @@ TEST(ResultRoundTrip, ReprofilingAndLife) {
     r.machined_mass[0] = value(i + 2), r.machined_mass[1] = value(i + 3);
     r.radius_after = value(i + 4);
   }
-  write_reprofiling_csv(file("reprofiling.csv"), rp);
-  const auto back = read_reprofiling_csv(file("reprofiling.csv"));
+  results::write_reprofiling_csv(file("reprofiling.csv"), rp);
+  const auto back = results::read_reprofiling_csv(file("reprofiling.csv"));
   ASSERT_EQ(back.size(), rp.size());
   for (std::size_t i = 0; i < rp.size(); ++i) {
     EXPECT_EQ(back[i].step, rp[i].step);
@@ -567,8 +567,8 @@ TEST(ResultRoundTrip, ReprofilingAndLife) {
     q.status = i == 3 ? wear::SimulationStatus::Derailed : wear::SimulationStatus::Ok;
     q.distance = 17970e3 + 1e3 * static_cast<double>(i), q.wear_steps = static_cast<long>(i * 11);
   }
-  write_life_csv(file("life.csv"), life);
-  const auto points = read_life_csv(file("life.csv"));
+  results::write_life_csv(file("life.csv"), life);
+  const auto points = results::read_life_csv(file("life.csv"));
   ASSERT_EQ(points.size(), life.size());
   for (std::size_t i = 0; i < life.size(); ++i) {
     EXPECT_TRUE(points[i].done);

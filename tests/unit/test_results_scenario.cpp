@@ -55,9 +55,9 @@ Scenario awkward_scenario() {
 
 TEST(ResultRoundTrip, ScenarioToml) {
   const Scenario s = awkward_scenario();
-  const std::string text = scenario_toml(s);
+  const std::string text = results::scenario_toml(s);
   EXPECT_EQ(text.find("dt ="), std::string::npos) << "adaptive dopri5 without dt chooses its first step";
-  const Scenario q = parse_scenario(text, s.source);
+  const Scenario q = input::parse_scenario(text, s.source);
   EXPECT_EQ(q.source, s.source);
   EXPECT_EQ(q.name, s.name);
   EXPECT_EQ(q.description, s.description);
@@ -77,11 +77,11 @@ TEST(ResultRoundTrip, ScenarioToml) {
       EXPECT_TRUE(same(q.wear.harmonics[j][k].phase, s.wear.harmonics[j][k].phase));
     }
   }
-  EXPECT_EQ(scenario_toml(q), text);
+  EXPECT_EQ(results::scenario_toml(q), text);
   // a fixed-step method keeps its step
   Scenario f = s;
   f.integrator.method = Method::RK4, f.integrator.dt = 1e-3 / 3.0, f.output_interval = f.integrator.dt;
-  const Scenario g = parse_scenario(scenario_toml(f), f.source);
+  const Scenario g = input::parse_scenario(results::scenario_toml(f), f.source);
   expect_same_run(g, f);
 }
 
@@ -100,9 +100,9 @@ TEST(ResultRoundTrip, WearSummaryJson) {
   st.stats.revolutions = 41, st.stats.max_abs_y = 0.1, st.stats.wheel_lift = true;
   for (const bool interrupted : {false, true}) {
     const std::string path = file("wear_summary.json");
-    if (interrupted) write_wear_summary_json(path, s, st, std::string("out/wear"));
-    else write_wear_summary_json(path, s, st);
-    const WearSummaryFile f = read_wear_summary_json(path);
+    if (interrupted) results::write_wear_summary_json(path, s, st, std::string("out/wear"));
+    else results::write_wear_summary_json(path, s, st);
+    const results::WearSummaryFile f = results::read_wear_summary_json(path);
     EXPECT_EQ(f.status, interrupted ? "interrupted" : "derailed");
     EXPECT_EQ(f.wear_steps_done, interrupted ? 12 : -1);
     EXPECT_EQ(f.scenario.name, s.name);
@@ -145,15 +145,15 @@ TEST(ResultRoundTrip, TrackVerticalModelInScenarioTomlAndSummary) {
   s.parameters.vertical.k_p = 1.0 / 3.0 * 1e8;
   s.parameters.vertical.c_f = 0.1 + 0.2;
   s.parameters.vertical.I_x = 700.5;
-  const Scenario q = parse_scenario(scenario_toml(s), s.source);
+  const Scenario q = input::parse_scenario(results::scenario_toml(s), s.source);
   EXPECT_EQ(q.parameters.vertical.model, VerticalModel::Track);
-  const Parameters back = parameters_from_json(nlohmann::json::parse(parameters_json(s.parameters).dump()));
+  const Parameters back = results::parameters_from_json(nlohmann::json::parse(results::parameters_json(s.parameters).dump()));
   EXPECT_EQ(back.vertical.model, VerticalModel::Track);
   for (const VerticalKeyInfo& k : vertical_key_table()) {
     EXPECT_TRUE(same(q.parameters.vertical.*k.field, s.parameters.vertical.*k.field)) << k.name;
     EXPECT_TRUE(same(back.vertical.*k.field, s.parameters.vertical.*k.field)) << k.name;
   }
   const Scenario rigid;
-  EXPECT_EQ(scenario_toml(rigid).find("[vertical]"), std::string::npos);
-  EXPECT_FALSE(parameters_json(rigid.parameters).contains("vertical"));
+  EXPECT_EQ(results::scenario_toml(rigid).find("[vertical]"), std::string::npos);
+  EXPECT_FALSE(results::parameters_json(rigid.parameters).contains("vertical"));
 }

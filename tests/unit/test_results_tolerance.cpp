@@ -12,32 +12,32 @@ using namespace wheelset::io;
 using namespace wheelset::results_test;
 
 TEST(ResultRoundTrip, ToleranceAndPhases) {
-  std::vector<ToleranceResult> t(6);
+  std::vector<sweeps::ToleranceResult> t(6);
   for (std::size_t k = 0; k < t.size(); ++k) {
-    ToleranceResult& r = t[k];
+    sweeps::ToleranceResult& r = t[k];
     r.speed = value(k), r.any = k % 2 == 0, r.e_tol = value(k + 1), r.worst_beta = value(k + 2);
-    r.worst_case = k % 3 ? WorstCase::both_wheels : WorstCase::one_wheel;
-    r.next_gpe = value(k + 3), r.limited_by = k % 2 ? LimitingCriterion::lift : LimitingCriterion::none, r.reference_beta = value(k + 4);
+    r.worst_case = k % 3 ? sweeps::WorstCase::both_wheels : sweeps::WorstCase::one_wheel;
+    r.next_gpe = value(k + 3), r.limited_by = k % 2 ? sweeps::LimitingCriterion::lift : sweeps::LimitingCriterion::none, r.reference_beta = value(k + 4);
     r.e_limit_reference_beta = value(k + 5), r.points = int(k * 7);
-    r.phases.push_back({value(k + 6), r.worst_case, value(k + 7), value(k + 8), LimitingCriterion::yq, int(k)});
+    r.phases.push_back({value(k + 6), r.worst_case, value(k + 7), value(k + 8), sweeps::LimitingCriterion::yq, int(k)});
   }
-  write_tolerance_csv(file("tolerance.csv"), t);
-  write_tolerance_phases_csv(file("tolerance_phases.csv"), t);
-  const auto back = read_tolerance_csv(file("tolerance.csv"));
-  const auto phases = read_tolerance_phases_csv(file("tolerance_phases.csv"));
+  results::write_tolerance_csv(file("tolerance.csv"), t);
+  results::write_tolerance_phases_csv(file("tolerance_phases.csv"), t);
+  const auto back = results::read_tolerance_csv(file("tolerance.csv"));
+  const auto phases = results::read_tolerance_phases_csv(file("tolerance_phases.csv"));
   ASSERT_EQ(back.size(), t.size());
   ASSERT_EQ(phases.size(), t.size());
   for (std::size_t k = 0; k < t.size(); ++k) {
-    const ToleranceResult &a = t[k], &b = back[k];
-    for (auto f : {&ToleranceResult::speed, &ToleranceResult::e_tol, &ToleranceResult::worst_beta,
-                   &ToleranceResult::next_gpe, &ToleranceResult::reference_beta,
-                   &ToleranceResult::e_limit_reference_beta})
+    const sweeps::ToleranceResult &a = t[k], &b = back[k];
+    for (auto f : {&sweeps::ToleranceResult::speed, &sweeps::ToleranceResult::e_tol, &sweeps::ToleranceResult::worst_beta,
+                   &sweeps::ToleranceResult::next_gpe, &sweeps::ToleranceResult::reference_beta,
+                   &sweeps::ToleranceResult::e_limit_reference_beta})
       EXPECT_TRUE(same(a.*f, b.*f));
     EXPECT_EQ(a.any, b.any);
     EXPECT_EQ(a.worst_case, b.worst_case);
     EXPECT_EQ(a.limited_by, b.limited_by);
     EXPECT_EQ(a.points, b.points);
-    const PhaseLimit &p = a.phases[0], &q = phases[k].limit;
+    const sweeps::PhaseLimit &p = a.phases[0], &q = phases[k].limit;
     EXPECT_TRUE(same(a.speed, phases[k].speed));
     EXPECT_TRUE(same(p.beta, q.beta));
     EXPECT_TRUE(same(p.e_lim, q.e_lim));
@@ -49,16 +49,16 @@ TEST(ResultRoundTrip, ToleranceAndPhases) {
 }
 
 TEST(ResultRoundTrip, MonteCarloSamplesAndProbability) {
-  std::vector<MonteCarloSample> s(n_edge);
-  std::vector<ViolationProbability> p(n_edge);
+  std::vector<sweeps::MonteCarloSample> s(n_edge);
+  std::vector<sweeps::ViolationProbability> p(n_edge);
   for (std::size_t k = 0; k < n_edge; ++k) {
-    s[k] = {value(k), k * 1000003ull, {value(k + 1), value(k + 2), value(k + 3)}, k % 2 == 0, k % 2 ? LimitingCriterion::sum_y : LimitingCriterion::none};
+    s[k] = {value(k), k * 1000003ull, {value(k + 1), value(k + 2), value(k + 3)}, k % 2 == 0, k % 2 ? sweeps::LimitingCriterion::sum_y : sweeps::LimitingCriterion::none};
     p[k] = {value(k), k + 1, k, {value(k + 4), value(k + 5), value(k + 6)}};
   }
-  write_mc_samples_csv(file("mc_samples.csv"), s);
-  write_mc_probability_csv(file("mc_probability.csv"), p);
-  const auto sb = read_mc_samples_csv(file("mc_samples.csv"));
-  const auto pb = read_mc_probability_csv(file("mc_probability.csv"));
+  results::write_mc_samples_csv(file("mc_samples.csv"), s);
+  results::write_mc_probability_csv(file("mc_probability.csv"), p);
+  const auto sb = results::read_mc_samples_csv(file("mc_samples.csv"));
+  const auto pb = results::read_mc_probability_csv(file("mc_probability.csv"));
   ASSERT_EQ(sb.size(), s.size());
   ASSERT_EQ(pb.size(), p.size());
   for (std::size_t k = 0; k < n_edge; ++k) {

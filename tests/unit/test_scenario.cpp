@@ -12,7 +12,7 @@ using namespace wheelset;
 namespace {
 std::string error_of(const std::string& text) {
   try {
-    parse_scenario(text, "case.toml");
+    input::parse_scenario(text, "case.toml");
   } catch (const ScenarioError& e) {
     return e.what();
   }
@@ -31,7 +31,7 @@ void expect_error(const std::string& text, const std::string& fragment1, const s
 }  // namespace
 
 TEST(Scenario, EmptyFileGivesModelDefaults) {
-  const Scenario s = parse_scenario("", "empty.toml");
+  const Scenario s = input::parse_scenario("", "empty.toml");
   const Parameters d;
   EXPECT_EQ(s.parameters.m_w, d.m_w);
   EXPECT_EQ(s.parameters.G, 8.08e10);
@@ -42,7 +42,7 @@ TEST(Scenario, EmptyFileGivesModelDefaults) {
 }
 
 TEST(Scenario, ReadsUnitsAndSubsets) {
-  const Scenario s = parse_scenario(R"(
+  const Scenario s = input::parse_scenario(R"(
 [parameters]
 e_L = "0.2 mm"
 e_R = 0.0004
@@ -147,7 +147,7 @@ TEST(Scenario, MalformedTomlIsRefusedWithItsLine) {
 
 TEST(Scenario, MissingFileIsNamed) {
   try {
-    load_scenario("/nonexistent/dir/scenario.toml");
+    input::load_scenario("/nonexistent/dir/scenario.toml");
     FAIL() << "no error";
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/scenario.toml"), std::string::npos);
@@ -157,7 +157,7 @@ TEST(Scenario, MissingFileIsNamed) {
 TEST(Scenario, ExamplesLoad) {
   for (const char* f : {"paper_v25_centred.toml", "paper_v25_e02_beta45.toml", "paper_v25_e04_beta180.toml",
                         "flange_contact_rk4.toml"}) {
-    EXPECT_NO_THROW(load_scenario(std::string(WHEELSET_SOURCE_DIR) + "/examples/" + f)) << f;
+    EXPECT_NO_THROW(input::load_scenario(std::string(WHEELSET_SOURCE_DIR) + "/examples/" + f)) << f;
   }
 }
 
@@ -166,13 +166,13 @@ TEST(Scenario, BareNumberForAnAngleIsRefused) {
                "write \"45 deg\" or \"0.785 rad\"");
   expect_error("[initial]\npsi = 1\n", "initial.psi: a bare number is ambiguous for an angle");
   // other kinds: a bare number is SI, in a TOML number and in a string alike
-  const Scenario s = parse_scenario("[run]\nspeed = 30\nduration = \"2\"\n[initial]\npsi = 0\n", "case.toml");
+  const Scenario s = input::parse_scenario("[run]\nspeed = 30\nduration = \"2\"\n[initial]\npsi = 0\n", "case.toml");
   EXPECT_DOUBLE_EQ(s.speed, 30.0);
   EXPECT_DOUBLE_EQ(s.duration, 2.0);
 }
 
 TEST(Scenario, RecordsTheKeysTheFileSets) {
-  const Scenario s = parse_scenario("[run]\nspeed = \"25 m/s\"\n[wear]\nn_rev = 5\n[scenario]\nname = \"x\"\n", "case.toml");
+  const Scenario s = input::parse_scenario("[run]\nspeed = \"25 m/s\"\n[wear]\nn_rev = 5\n[scenario]\nname = \"x\"\n", "case.toml");
   EXPECT_EQ(s.keys_set, (std::set<std::string>{"run.speed", "wear.n_rev", "scenario.name"}));
-  EXPECT_TRUE(parse_scenario("", "empty.toml").keys_set.empty());
+  EXPECT_TRUE(input::parse_scenario("", "empty.toml").keys_set.empty());
 }

@@ -17,18 +17,18 @@ using namespace wheelset;
 namespace {
 
 // The schema with one key a test adds: [probe] length, stored in the run's derail limit.
-std::vector<ScenarioKey> schema_with_probe() {
-  std::vector<ScenarioKey> keys = scenario_keys();
-  ScenarioKey k;
+std::vector<input::ScenarioKey> schema_with_probe() {
+  std::vector<input::ScenarioKey> keys = input::scenario_keys();
+  input::ScenarioKey k;
   k.section = "probe";
   k.name = "length";
-  k.type = KeyType::Quantity;
+  k.type = input::KeyType::Quantity;
   k.quantity = "length";
   k.rule = "> 0";
   k.meaning = "a key only this test knows";
   k.check = [](double v) { return v > 0.0 ? std::string() : "must be > 0"; };
-  k.set = [](Scenario& s, const KeyValue& v) { s.derail_limit = std::get<double>(v); };
-  k.get = [](const Scenario& s) -> std::optional<KeyValue> { return KeyValue(s.derail_limit); };
+  k.set = [](Scenario& s, const input::KeyValue& v) { s.derail_limit = std::get<double>(v); };
+  k.get = [](const Scenario& s) -> std::optional<input::KeyValue> { return input::KeyValue(s.derail_limit); };
   keys.push_back(k);
   return keys;
 }
@@ -43,41 +43,41 @@ std::string file_text(const std::string& path) {
 }  // namespace
 
 TEST(ScenarioSchema, AKeyAddedToTheTableIsReadWrittenListedAndDocumented) {
-  const std::vector<ScenarioKey> keys = schema_with_probe();
+  const std::vector<input::ScenarioKey> keys = schema_with_probe();
   // read, with the unit converted and the rule applied
-  const Scenario s = parse_scenario("[probe]\nlength = \"45 mm\"\n", "probe.toml", keys);
+  const Scenario s = input::parse_scenario("[probe]\nlength = \"45 mm\"\n", "probe.toml", keys);
   EXPECT_DOUBLE_EQ(s.derail_limit, 0.045);
   EXPECT_EQ(s.keys_set.count("probe.length"), 1u);
   try {
-    (void)parse_scenario("[probe]\nlength = \"-1 mm\"\n", "probe.toml", keys);
+    (void)input::parse_scenario("[probe]\nlength = \"-1 mm\"\n", "probe.toml", keys);
     ADD_FAILURE() << "a negative length was accepted";
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("probe.toml:2: probe.length: must be > 0"), std::string::npos) << e.what();
   }
   // written: among the values (what Python's to_dict() gives), in the TOML text, read back
   bool listed = false;
-  for (const WrittenValue& w : scenario_values(s, keys)) listed = listed || w.key->full_name() == "probe.length";
+  for (const input::WrittenValue& w : input::scenario_values(s, keys)) listed = listed || w.key->full_name() == "probe.length";
   EXPECT_TRUE(listed);
-  const std::string toml = io::scenario_toml(s, keys);
+  const std::string toml = results::scenario_toml(s, keys);
   EXPECT_NE(toml.find("[probe]\nlength = \"0.045 m\""), std::string::npos) << toml;
-  EXPECT_EQ(parse_scenario(toml, "back.toml", keys).derail_limit, s.derail_limit);
+  EXPECT_EQ(input::parse_scenario(toml, "back.toml", keys).derail_limit, s.derail_limit);
   // documented
-  const std::string md = io::scenario_keys_markdown(keys);
+  const std::string md = results::scenario_keys_markdown(keys);
   EXPECT_NE(md.find("### `[probe]`"), std::string::npos);
   EXPECT_NE(md.find("| `length` | length | `0.03 m` | > 0 | a key only this test knows |"), std::string::npos) << md;
   // and the built-in schema does not know it
-  EXPECT_THROW((void)parse_scenario("[probe]\nlength = \"45 mm\"\n", "probe.toml"), ScenarioError);
+  EXPECT_THROW((void)input::parse_scenario("[probe]\nlength = \"45 mm\"\n", "probe.toml"), ScenarioError);
 }
 
 TEST(ScenarioSchema, EveryKeyIsUniqueAndEveryStoredKeyReadsBackWhatItWrites) {
   std::set<std::string> names;
-  for (const ScenarioKey& k : scenario_keys()) {
+  for (const input::ScenarioKey& k : input::scenario_keys()) {
     EXPECT_TRUE(names.insert(k.full_name()).second) << k.full_name() << " twice";
     EXPECT_TRUE(static_cast<bool>(k.set)) << k.full_name();
     if (k.documented) {
       EXPECT_FALSE(k.meaning.empty()) << k.full_name() << " has no meaning for the docs";
     }
-    if (k.type == KeyType::Quantity) {
+    if (k.type == input::KeyType::Quantity) {
       EXPECT_FALSE(k.quantity.empty()) << k.full_name();
     }
   }
@@ -85,10 +85,10 @@ TEST(ScenarioSchema, EveryKeyIsUniqueAndEveryStoredKeyReadsBackWhatItWrites) {
   Scenario s;
   s.parameters.vertical.model = VerticalModel::Track;
   s.integrator.dt_given = true;
-  const std::string toml = io::scenario_toml(s);
-  const Scenario back = parse_scenario(toml, "back.toml");
-  EXPECT_EQ(io::scenario_toml(back), toml);
-  for (const WrittenValue& w : scenario_values(back)) EXPECT_TRUE(names.count(w.key->full_name()) == 1);
+  const std::string toml = results::scenario_toml(s);
+  const Scenario back = input::parse_scenario(toml, "back.toml");
+  EXPECT_EQ(results::scenario_toml(back), toml);
+  for (const input::WrittenValue& w : input::scenario_values(back)) EXPECT_TRUE(names.count(w.key->full_name()) == 1);
 }
 
 TEST(ScenarioSchema, DocsScenarioMdHoldsTheGeneratedKeyTables) {
@@ -100,7 +100,7 @@ TEST(ScenarioSchema, DocsScenarioMdHoldsTheGeneratedKeyTables) {
   ASSERT_NE(e, std::string::npos) << "docs/scenario.md lacks the end marker";
   const std::string held = doc.substr(b + begin.size(), e - b - begin.size());
   // built by append: `"\n" + std::string` trips GCC 12's -Wrestrict false positive (GCC bug 105329)
-  const std::string generated = std::string("\n").append(io::scenario_keys_markdown()).append("\n");
+  const std::string generated = std::string("\n").append(results::scenario_keys_markdown()).append("\n");
   EXPECT_EQ(held, generated)
       << "docs/scenario.md's key tables differ from the schema: regenerate them with `wheelset keys --markdown`";
 }

@@ -15,17 +15,17 @@
 #include "wheelset/analysis/attractor.hpp"
 #include "wheelset/analysis/linear_stability.hpp"
 #include "wheelset/analysis/lyapunov.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset {
 namespace {
 
-// The Fig. 5 grid of `wheelset paper` (src/study/paper/fig5_map.cpp): 60 speeds from 25 m/s
+// The Fig. 5 grid of `wheelset paper` (paper/fig5_map.cpp): 60 speeds from 25 m/s
 // to 1.3 v_cr, 31 GPEs 0-3 mm, beta = 45 deg, settle 3 s and window 1.5 s.
 struct PaperGrid {
   std::vector<double> speeds, gpes;
-  MapOptions o;
+  sweeps::MapOptions o;
 };
 PaperGrid paper_grid() {
   PaperGrid g;
@@ -54,8 +54,8 @@ TEST(StabilityMapLift, CellsAboveTheLiftLimitAreForcedResponses) {
                 "from hunting: spread early %.3g m, late %.3g m, max|y| early %.3g late %.3g m\n",
                 v, e * 1e3, rest.spread_early, rest.spread_late, rest.max_abs_y_early, rest.max_abs_y_late,
                 hunt.spread_early, hunt.spread_late, hunt.max_abs_y_early, hunt.max_abs_y_late);
-    const MapPoint q = classify_point(Parameters{}, v, e, g.o);
-    EXPECT_EQ(q.map_class, MapClass::stable) << "v = " << v << " m/s, e = " << e * 1e3 << " mm";
+    const sweeps::MapPoint q = sweeps::classify_point(Parameters{}, v, e, g.o);
+    EXPECT_EQ(q.map_class, sweeps::MapClass::stable) << "v = " << v << " m/s, e = " << e * 1e3 << " mm";
     EXPECT_TRUE(q.flag_lift);
     EXPECT_FALSE(q.admissible);
   }
@@ -68,15 +68,15 @@ TEST(StabilityMapLift, CellsAboveTheLiftLimitAreForcedResponses) {
 // rtol: the offset is a maximum over steps that differ between the two tolerances, so the
 // bound is 1e-4 relative, the size of a step's interpolation error of the maximum).
 TEST(StabilityMapLift, LiftPointClassedAsAtATightTolerance) {
-  MapOptions o;
+  sweeps::MapOptions o;
   o.beta = std::numbers::pi / 4;
-  MapOptions tight = o;
+  sweeps::MapOptions tight = o;
   tight.attractor.flow.rtol *= 1e-2;
   tight.attractor.flow.atol *= 1e-2;
-  const MapPoint a = classify_point(Parameters{}, 220.0, 1e-3, o);
-  const MapPoint b = classify_point(Parameters{}, 220.0, 1e-3, tight);
+  const sweeps::MapPoint a = sweeps::classify_point(Parameters{}, 220.0, 1e-3, o);
+  const sweeps::MapPoint b = sweeps::classify_point(Parameters{}, 220.0, 1e-3, tight);
   ASSERT_TRUE(a.flag_lift);
-  auto class_and_flags = [](const MapPoint& q) {
+  auto class_and_flags = [](const sweeps::MapPoint& q) {
     return std::make_tuple(q.map_class, q.from_rest.wheel_lift, q.from_hunting_state.wheel_lift, q.hunting_from_hunting_state, q.flag_YQ, q.flag_SumY, q.flag_lift, q.admissible);
   };
   EXPECT_EQ(class_and_flags(a), class_and_flags(b));

@@ -17,7 +17,7 @@
 #include "wheelset/analysis/attractor.hpp"
 #include "wheelset/analysis/continuation.hpp"
 #include "wheelset/analysis/speed_ramp.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 using namespace wheelset;
@@ -189,16 +189,16 @@ TEST(StabilityMap, IdenticalForOneAndTwoThreads) {
 // Classification against what is known independently: far below v_cr without GPE the
 // wheelset is stable; far above it hunts from rest (the equilibrium is linearly unstable).
 TEST(StabilityMap, ClassesAtKnownPoints) {
-  MapOptions o;
+  sweeps::MapOptions o;
   o.attractor.settle = 2.0;
   o.attractor.window = 1.0;
   const double v_cr = linear_critical_speed(Parameters{}, 1.0, 400.0, 400, 1e-4).v_cr;
-  EXPECT_EQ(classify_point(Parameters{}, 0.5 * v_cr, 0.0, o).map_class, MapClass::stable);
-  EXPECT_EQ(classify_point(Parameters{}, v_cr + 20.0, 0.0, o).map_class, MapClass::hunting);
+  EXPECT_EQ(sweeps::classify_point(Parameters{}, 0.5 * v_cr, 0.0, o).map_class, sweeps::MapClass::stable);
+  EXPECT_EQ(sweeps::classify_point(Parameters{}, v_cr + 20.0, 0.0, o).map_class, sweeps::MapClass::hunting);
   // a large GPE at high speed lifts the wheel: F_c = m_w e Omega^2 > N0
   const double v = 150.0, Om = v / Parameters{}.r0;
   const double e_lift = 1.2 * Parameters{}.N0 / (Parameters{}.m_w * Om * Om);
-  const MapPoint q = classify_point(Parameters{}, v, e_lift, o);
+  const sweeps::MapPoint q = sweeps::classify_point(Parameters{}, v, e_lift, o);
   EXPECT_TRUE(q.flag_lift);
   EXPECT_FALSE(q.admissible);
 }

@@ -1,4 +1,4 @@
-// The tolerance search and the Monte Carlo sweep in SIMD lanes (analysis/point_searches_in_lanes.hpp)
+// The tolerance search and the Monte Carlo sweep in SIMD lanes (sweeps/point_searches_in_lanes.hpp)
 // against their scalar path. The claim is bitwise equality (docs/performance.md, "Sweeps in
 // SIMD lanes"): every comparison here is of the bits, with no tolerance. The runs are short
 // (settle and window 0.4-0.5 s): the claim does not depend on their length, and the points
@@ -13,16 +13,16 @@
 #include <string>
 #include <vector>
 
-#include "wheelset/analysis/gpe_tolerance.hpp"
-#include "wheelset/analysis/monte_carlo.hpp"
-#include "wheelset/analysis/point_searches_in_lanes.hpp"
+#include "wheelset/sweeps/gpe_tolerance.hpp"
+#include "wheelset/sweeps/monte_carlo.hpp"
+#include "wheelset/sweeps/point_searches_in_lanes.hpp"
 
 namespace wheelset {
 namespace {
 
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
-void expect_same_point(const MapPoint& a, const MapPoint& b, const std::string& what) {
+void expect_same_point(const sweeps::MapPoint& a, const sweeps::MapPoint& b, const std::string& what) {
   EXPECT_EQ(a.map_class, b.map_class) << what;
   for (auto [x, y] : {std::pair{a.speed, b.speed}, {a.gpe, b.gpe}, {a.beta, b.beta}, {a.max_unloading, b.max_unloading}})
     EXPECT_EQ(bits(x), bits(y)) << what;
@@ -39,8 +39,8 @@ void expect_same_point(const MapPoint& a, const MapPoint& b, const std::string& 
     EXPECT_EQ(x, y) << what;
 }
 
-MapOptions short_runs(int threads, bool lanes) {
-  MapOptions o;
+sweeps::MapOptions short_runs(int threads, bool lanes) {
+  sweeps::MapOptions o;
   o.attractor.settle = 0.4;
   o.attractor.window = 0.4;
   o.threads = threads;
@@ -48,8 +48,8 @@ MapOptions short_runs(int threads, bool lanes) {
   return o;
 }
 
-PointTrial trial(double speed, double e_L, double e_R, double beta_deg) {
-  PointTrial t;
+sweeps::PointTrial trial(double speed, double e_L, double e_R, double beta_deg) {
+  sweeps::PointTrial t;
   t.p.e_L = e_L;
   t.p.e_R = e_R;
   t.p.beta = beta_deg * std::numbers::pi / 180.0;
@@ -59,7 +59,7 @@ PointTrial trial(double speed, double e_L, double e_R, double beta_deg) {
 
 // Points of every kind: at rest-like small GPE, a lifted wheel (e above N0 r0^2 / (m_w v^2),
 // 2.7 mm at 100 m/s), flange contact, hunting above v_cr, one wheel alone.
-std::vector<PointTrial> mixed_points() {
+std::vector<sweeps::PointTrial> mixed_points() {
   return {trial(120.0, 0.1e-3, 0.1e-3, 45.0), trial(230.0, 0.0, 0.0, 0.0),    trial(190.0, 1.2e-3, 0.4e-3, 90.0),
           trial(100.0, 3.0e-3, 3.0e-3, 180.0), trial(215.0, 0.5e-3, 0.5e-3, 30.0), trial(160.0, 2.0e-3, 0.0, 0.0),
           trial(200.0, 0.8e-3, 0.8e-3, 135.0), trial(140.0, 1.5e-3, 1.5e-3, 10.0)};
@@ -69,12 +69,12 @@ std::vector<PointTrial> mixed_points() {
 // ended), so that lanes wait for runs that other lanes' ends add to the queue: each point
 // equals assess_point's, whatever ran beside it.
 TEST(PointSearchesInLanes, EachPointEqualsAssessPoint) {
-  const std::vector<PointTrial> pool = mixed_points();
-  const MapOptions o = short_runs(1, true);
+  const std::vector<sweeps::PointTrial> pool = mixed_points();
+  const sweeps::MapOptions o = short_runs(1, true);
   const std::size_t searches = 6;
-  std::vector<std::vector<MapPoint>> got(searches);
+  std::vector<std::vector<sweeps::MapPoint>> got(searches);
   std::vector<std::vector<std::size_t>> asked(searches);
-  run_point_searches_in_lanes(searches, [&](std::size_t k, const MapPoint* last) -> std::optional<PointTrial> {
+  sweeps::run_point_searches_in_lanes(searches, [&](std::size_t k, const sweeps::MapPoint* last) -> std::optional<sweeps::PointTrial> {
     if (last != nullptr) got[k].push_back(*last);
     if (asked[k].size() == k + 1) return std::nullopt;
     asked[k].push_back((3 * k + asked[k].size()) % pool.size());
@@ -84,8 +84,8 @@ TEST(PointSearchesInLanes, EachPointEqualsAssessPoint) {
   for (std::size_t k = 0; k < searches; ++k) {
     ASSERT_EQ(got[k].size(), k + 1);
     for (std::size_t j = 0; j <= k; ++j) {
-      const PointTrial& t = pool[asked[k][j]];
-      expect_same_point(got[k][j], assess_point(t.p, t.speed, o), "search " + std::to_string(k) + " point " +
+      const sweeps::PointTrial& t = pool[asked[k][j]];
+      expect_same_point(got[k][j], sweeps::assess_point(t.p, t.speed, o), "search " + std::to_string(k) + " point " +
                                                                       std::to_string(j));
       classes.push_back(to_string(got[k][j].map_class));
     }
@@ -99,14 +99,14 @@ TEST(PointSearchesInLanes, EachPointEqualsAssessPoint) {
 // class (the run was stopped), and the lanes return.
 TEST(PointSearchesInLanes, StopEndsEverySearch) {
   std::atomic<bool> stop{false};
-  MapOptions o = short_runs(1, true);
+  sweeps::MapOptions o = short_runs(1, true);
   o.attractor.stop = &stop;
-  const std::vector<PointTrial> pool = mixed_points();
+  const std::vector<sweeps::PointTrial> pool = mixed_points();
   std::vector<int> stopped(pool.size(), 0), finished(pool.size(), 0);
-  run_point_searches_in_lanes(pool.size(), [&](std::size_t k, const MapPoint* last) -> std::optional<PointTrial> {
+  sweeps::run_point_searches_in_lanes(pool.size(), [&](std::size_t k, const sweeps::MapPoint* last) -> std::optional<sweeps::PointTrial> {
     if (last == nullptr) return pool[k];
     stop = true;  // after the first point that ends
-    (last->map_class == MapClass::not_computed ? stopped : finished)[k] = 1;
+    (last->map_class == sweeps::MapClass::not_computed ? stopped : finished)[k] = 1;
     return std::nullopt;
   }, o);
   int ended = 0, cut = 0;
@@ -116,8 +116,8 @@ TEST(PointSearchesInLanes, StopEndsEverySearch) {
   EXPECT_EQ(ended + cut, static_cast<int>(pool.size()));
 }
 
-ToleranceOptions coarse_search(int threads, bool lanes) {
-  ToleranceOptions t;
+sweeps::ToleranceOptions coarse_search(int threads, bool lanes) {
+  sweeps::ToleranceOptions t;
   t.speeds = {130.0, 195.0, 230.0};  // 230 m/s: above v_cr, no GPE is admissible
   t.gpe_max = 3e-3;
   t.gpe_resolution = 2e-4;
@@ -131,15 +131,15 @@ ToleranceOptions coarse_search(int threads, bool lanes) {
 // The search in lanes on 1 and 3 threads (other blocks) equals the scalar search.
 TEST(GpeToleranceInLanes, EqualsTheScalarPathOnAnyThreadCount) {
   const Parameters p;
-  const auto scalar = gpe_tolerance(p, coarse_search(1, false));
+  const auto scalar = sweeps::gpe_tolerance(p, coarse_search(1, false));
   ASSERT_EQ(scalar.size(), 3u);
   EXPECT_FALSE(scalar[2].any);
   std::size_t phases = 0;
   for (int threads : {1, 3}) {
-    const auto lanes = gpe_tolerance(p, coarse_search(threads, true));
+    const auto lanes = sweeps::gpe_tolerance(p, coarse_search(threads, true));
     ASSERT_EQ(lanes.size(), scalar.size());
     for (std::size_t i = 0; i < scalar.size(); ++i) {
-      const ToleranceResult &a = scalar[i], &b = lanes[i];
+      const sweeps::ToleranceResult &a = scalar[i], &b = lanes[i];
       const std::string what = "speed " + std::to_string(a.speed) + ", " + std::to_string(threads) + " threads";
       EXPECT_EQ(a.any, b.any) << what;
       EXPECT_EQ(a.limited_by, b.limited_by) << what;
@@ -150,7 +150,7 @@ TEST(GpeToleranceInLanes, EqualsTheScalarPathOnAnyThreadCount) {
         EXPECT_EQ(bits(x), bits(y)) << what;
       ASSERT_EQ(a.phases.size(), b.phases.size()) << what;
       for (std::size_t k = 0; k < a.phases.size(); ++k) {
-        const PhaseLimit &x = a.phases[k], &y = b.phases[k];
+        const sweeps::PhaseLimit &x = a.phases[k], &y = b.phases[k];
         EXPECT_EQ(bits(x.beta), bits(y.beta)) << what;
         EXPECT_EQ(bits(x.e_lim), bits(y.e_lim)) << what;
         EXPECT_EQ(bits(x.next_gpe), bits(y.next_gpe)) << what;
@@ -168,17 +168,17 @@ TEST(GpeToleranceInLanes, EqualsTheScalarPathOnAnyThreadCount) {
 
 // Monte Carlo in lanes on 1 and 2 threads equals the scalar samples, below and above v_cr.
 TEST(MonteCarloInLanes, EqualsTheScalarPathOnAnyThreadCount) {
-  MonteCarloOptions o;
+  sweeps::MonteCarloOptions o;
   o.speeds = {150.0, 230.0};
   o.samples = 9;
   o.e_tol = 2.5e-3;  // straddles the lift limit at 150 m/s (1.2 mm)
   o.point = short_runs(1, false);
-  const auto scalar = monte_carlo(Parameters{}, o);
+  const auto scalar = sweeps::monte_carlo(Parameters{}, o);
   ASSERT_EQ(scalar.size(), 18u);
   std::size_t violations = 0;
   for (int threads : {1, 2}) {
     o.point = short_runs(threads, true);
-    const auto lanes = monte_carlo(Parameters{}, o);
+    const auto lanes = sweeps::monte_carlo(Parameters{}, o);
     ASSERT_EQ(lanes.size(), scalar.size());
     for (std::size_t i = 0; i < scalar.size(); ++i) {
       EXPECT_EQ(bits(lanes[i].speed), bits(scalar[i].speed)) << i;

@@ -32,12 +32,12 @@ fs::path scratch(const std::string& name) {
 }
 
 // A point whose numbers exercise the number format: thirds, tiny and huge values, -0.
-MapPoint synthetic_point(std::size_t i) {
-  MapPoint q;
+sweeps::MapPoint synthetic_point(std::size_t i) {
+  sweeps::MapPoint q;
   q.speed = 10.0 + static_cast<double>(i) / 3.0;
   q.gpe = 1e-3 * std::sqrt(static_cast<double>(i));
   q.beta = i % 2 ? -0.0 : std::numbers::pi / 7.0;
-  q.map_class = i % 3 ? MapClass::stable : MapClass::hunting;
+  q.map_class = i % 3 ? sweeps::MapClass::stable : sweeps::MapClass::hunting;
   q.from_rest.max_abs_y = std::numeric_limits<double>::denorm_min() * static_cast<double>(i + 1);
   q.from_rest.max_SumY = 1e300 / static_cast<double>(i + 1);
   q.from_hunting_state.max_YQ = std::nextafter(0.8, 1.0);
@@ -46,23 +46,23 @@ MapPoint synthetic_point(std::size_t i) {
   return q;
 }
 
-bool same_bits(const MapPoint& a, const MapPoint& b) {
+bool same_bits(const sweeps::MapPoint& a, const sweeps::MapPoint& b) {
   auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
   return bits(a.speed) == bits(b.speed) && bits(a.gpe) == bits(b.gpe) && bits(a.beta) == bits(b.beta) &&
          a.map_class == b.map_class && bits(a.from_rest.max_abs_y) == bits(b.from_rest.max_abs_y) && bits(a.from_rest.max_SumY) == bits(b.from_rest.max_SumY) &&
          bits(a.from_hunting_state.max_YQ) == bits(b.from_hunting_state.max_YQ) && a.flag_YQ == b.flag_YQ && a.admissible == b.admissible;
 }
 
-const io::SweepIdentity identity{"map", 0x1234abcdULL};
+const results::SweepIdentity identity{"map", 0x1234abcdULL};
 
 // One batch of n synthetic points on `threads` threads; compute fails (as a stopped point
 // does) from point `stop_at` on; counts the points computed.
-std::vector<std::optional<MapPoint>> run_batch(io::SweepCheckpoint* checkpoint, std::size_t n, std::size_t stop_at,
+std::vector<std::optional<sweeps::MapPoint>> run_batch(results::SweepCheckpoint* checkpoint, std::size_t n, std::size_t stop_at,
                                                int threads, std::atomic<int>& computed) {
   study::ThreadDistributor threads_here;
-  study::SweepRunner<MapPoint> runner(threads_here, threads, nullptr, checkpoint, false);
-  std::vector<std::optional<MapPoint>> records;
-  runner.run(n, [&](std::size_t i) -> std::optional<MapPoint> {
+  study::SweepRunner<sweeps::MapPoint> runner(threads_here, threads, nullptr, checkpoint, false);
+  std::vector<std::optional<sweeps::MapPoint>> records;
+  runner.run(n, [&](std::size_t i) -> std::optional<sweeps::MapPoint> {
     if (i >= stop_at) return std::nullopt;
     ++computed;
     return synthetic_point(i);
@@ -74,8 +74,8 @@ std::vector<std::optional<MapPoint>> run_batch(io::SweepCheckpoint* checkpoint, 
 
 TEST(SweepRecord, ReadsBackToTheSameBits) {
   std::string lines;
-  for (std::size_t i = 0; i < 12; ++i) lines += io::map_point_record(synthetic_point(i)) + "\n";
-  const std::vector<MapPoint> back = io::parse_map_point_records(lines, "test");
+  for (std::size_t i = 0; i < 12; ++i) lines += results::map_point_record(synthetic_point(i)) + "\n";
+  const std::vector<sweeps::MapPoint> back = results::parse_map_point_records(lines, "test");
   ASSERT_EQ(back.size(), 12u);
   for (std::size_t i = 0; i < 12; ++i) EXPECT_TRUE(same_bits(back[i], synthetic_point(i))) << i;
 }
@@ -83,18 +83,18 @@ TEST(SweepRecord, ReadsBackToTheSameBits) {
 TEST(SweepRunner, ResumeComputesOnlyTheMissingPointsAndEndsAsAnUninterruptedRun) {
   const fs::path whole = scratch("whole"), cut = scratch("cut");
   std::atomic<int> computed{0};
-  auto reference_checkpoint = io::SweepCheckpoint::start(whole.string(), identity);
+  auto reference_checkpoint = results::SweepCheckpoint::start(whole.string(), identity);
   const auto reference = run_batch(&reference_checkpoint, 20, 20, 3, computed);
   EXPECT_EQ(computed.load(), 20);
   {
     // one thread, stopped at point 7: points 0..6 are finished and checkpointed
-    auto first = io::SweepCheckpoint::start(cut.string(), identity);
+    auto first = results::SweepCheckpoint::start(cut.string(), identity);
     computed = 0;
     const auto partial = run_batch(&first, 20, 7, 1, computed);
     EXPECT_EQ(computed.load(), 7);
     EXPECT_FALSE(partial[7].has_value());
   }
-  auto again = io::SweepCheckpoint::resume(cut.string(), identity);
+  auto again = results::SweepCheckpoint::resume(cut.string(), identity);
   computed = 0;
   const auto resumed = run_batch(&again, 20, 20, 2, computed);
   EXPECT_EQ(computed.load(), 13);
@@ -107,8 +107,8 @@ TEST(SweepRunner, ResumeComputesOnlyTheMissingPointsAndEndsAsAnUninterruptedRun)
 TEST(SweepCheckpoint, KeepsWholeLinesWithTheirChecksumOnly) {
   const fs::path d = scratch("torn");
   {
-    auto c = io::SweepCheckpoint::start(d.string(), identity);
-    for (std::size_t i = 0; i < 4; ++i) c.append(0, i, io::map_point_record(synthetic_point(i)));
+    auto c = results::SweepCheckpoint::start(d.string(), identity);
+    for (std::size_t i = 0; i < 4; ++i) c.append(0, i, results::map_point_record(synthetic_point(i)));
   }
   const fs::path points = d / "checkpoint" / "points.part";
   std::string text;
@@ -121,10 +121,10 @@ TEST(SweepCheckpoint, KeepsWholeLinesWithTheirChecksumOnly) {
   std::string corrupt = text;
   corrupt[corrupt.find(',', third) - 1] ^= 1;
   std::ofstream(points, std::ios::binary | std::ios::trunc) << corrupt;
-  EXPECT_EQ(io::SweepCheckpoint::resume(d.string(), identity).records(0).size(), 2u);
+  EXPECT_EQ(results::SweepCheckpoint::resume(d.string(), identity).records(0).size(), 2u);
   // a torn last line (a kill within the write) is cut; the whole lines before it stay
   std::ofstream(points, std::ios::binary | std::ios::trunc) << text.substr(0, text.size() - 5);
-  auto c = io::SweepCheckpoint::resume(d.string(), identity);
+  auto c = results::SweepCheckpoint::resume(d.string(), identity);
   EXPECT_EQ(c.records(0).size(), 3u);
   EXPECT_EQ(c.records(1).size(), 0u);
   EXPECT_EQ(fs::file_size(points), text.find('\n', third) + 1);
@@ -133,25 +133,25 @@ TEST(SweepCheckpoint, KeepsWholeLinesWithTheirChecksumOnly) {
 TEST(SweepCheckpoint, RefusesAnotherSweepAndChangesNothing) {
   const fs::path d = scratch("other");
   {
-    auto c = io::SweepCheckpoint::start(d.string(), identity);
-    c.append(0, 0, io::map_point_record(synthetic_point(0)));
+    auto c = results::SweepCheckpoint::start(d.string(), identity);
+    c.append(0, 0, results::map_point_record(synthetic_point(0)));
   }
   const auto size = fs::file_size(d / "checkpoint" / "points.part");
-  EXPECT_THROW(io::SweepCheckpoint::resume(d.string(), {"map", identity.hash + 1}), ScenarioError);
-  EXPECT_THROW(io::SweepCheckpoint::resume(d.string(), {"tolerance", identity.hash}), ScenarioError);
-  EXPECT_THROW(io::SweepCheckpoint::resume(scratch("none").string(), identity), ScenarioError);
+  EXPECT_THROW(results::SweepCheckpoint::resume(d.string(), {"map", identity.hash + 1}), ScenarioError);
+  EXPECT_THROW(results::SweepCheckpoint::resume(d.string(), {"tolerance", identity.hash}), ScenarioError);
+  EXPECT_THROW(results::SweepCheckpoint::resume(scratch("none").string(), identity), ScenarioError);
   EXPECT_EQ(fs::file_size(d / "checkpoint" / "points.part"), size);
-  EXPECT_EQ(io::SweepCheckpoint::resume(d.string(), identity).records(0).size(), 1u);
+  EXPECT_EQ(results::SweepCheckpoint::resume(d.string(), identity).records(0).size(), 1u);
 }
 
 TEST(SweepCheckpoint, AFailedAppendIsReportedAtTheEndAndKeepsTheWholeLines) {
   const fs::path d = scratch("full");
-  auto c = io::SweepCheckpoint::start(d.string(), identity);
+  auto c = results::SweepCheckpoint::start(d.string(), identity);
   // a file size limit stands in for a full disk: write(2) fails with EFBIG (SIGXFSZ ignored)
   rlimit old{};
   ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &old), 0);
   const auto previous = std::signal(SIGXFSZ, SIG_IGN);
-  const std::string record = io::map_point_record(synthetic_point(1));
+  const std::string record = results::map_point_record(synthetic_point(1));
   rlimit small = old;
   small.rlim_cur = 3 * (record.size() + 30);
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
@@ -160,7 +160,7 @@ TEST(SweepCheckpoint, AFailedAppendIsReportedAtTheEndAndKeepsTheWholeLines) {
   std::signal(SIGXFSZ, previous);
   EXPECT_THROW(c.finish(), std::runtime_error);
   // what was written is whole lines and a torn one at most: resume keeps the whole ones
-  const auto kept = io::SweepCheckpoint::resume(d.string(), identity).records(0);
+  const auto kept = results::SweepCheckpoint::resume(d.string(), identity).records(0);
   EXPECT_GE(kept.size(), 2u);
   EXPECT_LT(kept.size(), 10u);
   for (const auto& [i, text] : kept) EXPECT_EQ(text, record) << i;

@@ -37,7 +37,7 @@ std::string text_of(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-Scenario scenario(const std::string& toml) { return parse_scenario(toml, "case.toml"); }
+Scenario scenario(const std::string& toml) { return input::parse_scenario(toml, "case.toml"); }
 Scenario example(const char* name, const std::string& extra) {
   return scenario(text_of(fs::path(WHEELSET_SOURCE_DIR) / "examples" / name) + extra);
 }
@@ -48,15 +48,15 @@ RunSummary expect_same_as_simulate(const Scenario& s, const char* name) {
   const fs::path on_run = d / (std::string(name) + "_run_thread.csv"), on_writer = d / (std::string(name) + ".csv");
   RunSummary a;
   {
-    io::TimeseriesWriter w(on_run.string(), s.parameters.vertical.model == VerticalModel::Track);
+    results::TimeseriesWriter w(on_run.string(), s.parameters.vertical.model == VerticalModel::Track);
     a = simulate(s, [&](double t, const State& x, const Outputs& o) { w.write(t, x, o); });
     w.commit();
   }
-  RunSummary b = run_to_timeseries(s, on_writer.string());
+  RunSummary b = study::run_to_timeseries(s, on_writer.string());
   EXPECT_EQ(a.samples, b.samples) << name;
   EXPECT_EQ(text_of(on_writer), text_of(on_run)) << name;
   a.wall_time_s = b.wall_time_s = 0.0;
-  EXPECT_EQ(io::summary_json(s, b), io::summary_json(s, a)) << name;
+  EXPECT_EQ(results::summary_json(s, b), results::summary_json(s, a)) << name;
   return b;
 }
 
@@ -96,5 +96,5 @@ TEST(TimeseriesRun, FiniteStateWithOutputsThatAreNot) {
   ASSERT_FALSE(outputs.evaluate(0.0, std::span<const double>(x0.data(), 6), x, o));
   const RunSummary r = expect_same_as_simulate(s, "overflow");
   EXPECT_EQ(r.samples, 0);
-  EXPECT_EQ(text_of(scratch() / "overflow.csv"), io::timeseries_header() + "\n");
+  EXPECT_EQ(text_of(scratch() / "overflow.csv"), results::timeseries_header() + "\n");
 }

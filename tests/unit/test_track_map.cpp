@@ -18,9 +18,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "wheelset/analysis/gpe_tolerance.hpp"
+#include "wheelset/sweeps/gpe_tolerance.hpp"
 #include "wheelset/analysis/simulation.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/analysis/vertical_response.hpp"
 #include "wheelset/results/map_csv.hpp"
 #include "wheelset/results/vertical_response_csv.hpp"
@@ -71,12 +71,12 @@ TEST(TrackMap, LinearLoadResponseMatchesTheNumpyReference) {
 
 TEST(TrackMap, TinyGpePointIsStableAndAdmissible) {
   const double v = 50.0, e = 1e-5, beta = std::numbers::pi / 4;
-  MapOptions o;
+  sweeps::MapOptions o;
   o.beta = beta;
-  const MapPoint q = classify_point(track_parameters(0.0, 0.0), v, e, o);
-  EXPECT_EQ(q.map_class, MapClass::stable);
+  const sweeps::MapPoint q = sweeps::classify_point(track_parameters(0.0, 0.0), v, e, o);
+  EXPECT_EQ(q.map_class, sweeps::MapClass::stable);
   EXPECT_TRUE(q.admissible);
-  EXPECT_EQ(limiting_criterion(q), LimitingCriterion::none);
+  EXPECT_EQ(sweeps::limiting_criterion(q), sweeps::LimitingCriterion::none);
   ASSERT_TRUE(q.has_unloading);
   const double lin = linear_unloading(track_parameters(e, beta), v);
   std::printf("v %.0f m/s, e %.3g m: max unloading %.6g, linear amplitude %.6g\n", v, e, q.max_unloading, lin);
@@ -86,7 +86,7 @@ TEST(TrackMap, TinyGpePointIsStableAndAdmissible) {
   EXPECT_NEAR(q.max_unloading, lin, 1e-3 * lin);
   EXPECT_FALSE(q.flag_unloading);
   // the rigid model's point: the paper's criteria, no unloading fields
-  const MapPoint rigid = classify_point(Parameters{}, v, e, o);
+  const sweeps::MapPoint rigid = sweeps::classify_point(Parameters{}, v, e, o);
   EXPECT_FALSE(rigid.has_unloading);
   EXPECT_TRUE(rigid.admissible);
 }
@@ -96,9 +96,9 @@ TEST(TrackMap, UnloadingCriterionBindsAboveTheLimit) {
   // linear unloading amplitude is 0.75 unloads the wheels beyond 0.6 without lifting them
   const double v = 86.0, beta = 0.0;
   const double e = 1e-5 * 0.75 / linear_unloading(track_parameters(1e-5, beta), v);
-  MapOptions o;
+  sweeps::MapOptions o;
   o.beta = beta;
-  const MapPoint q = classify_point(track_parameters(0.0, 0.0), v, e, o);
+  const sweeps::MapPoint q = sweeps::classify_point(track_parameters(0.0, 0.0), v, e, o);
   RunSpec s;
   s.parameters = track_parameters(e, beta);
   s.speed = v;
@@ -113,22 +113,22 @@ TEST(TrackMap, UnloadingCriterionBindsAboveTheLimit) {
   });
   std::printf("e %.4g mm: map max unloading %.6g (lift %d), run's window %.6g, whole run %.6g\n", e * 1e3,
               q.max_unloading, int(q.flag_lift), window_unloading, run.envelope.max_unloading);
-  EXPECT_EQ(q.map_class, MapClass::stable);
+  EXPECT_EQ(q.map_class, sweeps::MapClass::stable);
   EXPECT_FALSE(q.flag_lift);
   EXPECT_TRUE(q.flag_unloading);
   EXPECT_FALSE(q.admissible);
-  EXPECT_EQ(limiting_criterion(q), LimitingCriterion::unloading);
+  EXPECT_EQ(sweeps::limiting_criterion(q), sweeps::LimitingCriterion::unloading);
   // the map's window is the last second of the same run; its peak (at step ends) is the
   // run's over that window (samples every 10 us) to the sampling of the peak: (Omega h)^2 / 8
   // <~ 1e-3 for steps h <~ 0.5 ms at Omega = 200 1/s; the whole run's peak, with the start
   // transient, is at least as large
   EXPECT_NEAR(q.max_unloading, window_unloading, 1e-3 * window_unloading);
   EXPECT_GE(run.envelope.max_unloading, window_unloading);
-  EXPECT_GT(window_unloading, unloading_limit);
+  EXPECT_GT(window_unloading, sweeps::unloading_limit);
   // the same GPE on the rigid model unloads by F_c / N0 and is decided by the paper's criteria
-  const MapPoint rigid = classify_point(Parameters{}, v, e, o);
+  const sweeps::MapPoint rigid = sweeps::classify_point(Parameters{}, v, e, o);
   EXPECT_FALSE(rigid.has_unloading);
-  EXPECT_NE(limiting_criterion(rigid), LimitingCriterion::unloading);
+  EXPECT_NE(sweeps::limiting_criterion(rigid), sweeps::LimitingCriterion::unloading);
 }
 
 TEST(TrackMap, ToleranceBisectionStopsAtTheUnloadingLimit) {
@@ -136,54 +136,54 @@ TEST(TrackMap, ToleranceBisectionStopsAtTheUnloadingLimit) {
   // 0.6, which the linear response places at e_06 (the Hertz nonlinearity moves it by
   // O(dQ^2) ~ 10 %: checked by the criterion's own value at both ends instead)
   const double v = 86.0;
-  ToleranceOptions o;
+  sweeps::ToleranceOptions o;
   o.gpe_max = 1e-3;
   o.gpe_resolution = 2e-5;
   bool stopped = false;
-  const PhaseLimit l = phase_limit(track_parameters(0.0, 0.0), v, 0.0, WorstCase::both_wheels, o, stopped);
+  const sweeps::PhaseLimit l = sweeps::phase_limit(track_parameters(0.0, 0.0), v, 0.0, sweeps::WorstCase::both_wheels, o, stopped);
   ASSERT_FALSE(stopped);
-  EXPECT_EQ(l.limited_by, LimitingCriterion::unloading);
-  const double e06 = 1e-5 * unloading_limit / linear_unloading(track_parameters(1e-5, 0.0), v);
+  EXPECT_EQ(l.limited_by, sweeps::LimitingCriterion::unloading);
+  const double e06 = 1e-5 * sweeps::unloading_limit / linear_unloading(track_parameters(1e-5, 0.0), v);
   std::printf("e_lim %.4g mm, next %.4g mm, linear e(0.6) %.4g mm\n", l.e_lim * 1e3, l.next_gpe * 1e3, e06 * 1e3);
   EXPECT_LE(l.next_gpe - l.e_lim, o.gpe_resolution);
-  const MapPoint below = assess_point(track_parameters(l.e_lim, 0.0), v, o.point);
-  const MapPoint above = assess_point(track_parameters(l.next_gpe, 0.0), v, o.point);
-  EXPECT_LE(below.max_unloading, unloading_limit);
-  EXPECT_GT(above.max_unloading, unloading_limit);
+  const sweeps::MapPoint below = sweeps::assess_point(track_parameters(l.e_lim, 0.0), v, o.point);
+  const sweeps::MapPoint above = sweeps::assess_point(track_parameters(l.next_gpe, 0.0), v, o.point);
+  EXPECT_LE(below.max_unloading, sweeps::unloading_limit);
+  EXPECT_GT(above.max_unloading, sweeps::unloading_limit);
   EXPECT_NEAR(l.e_lim, e06, 0.2 * e06);
 }
 
 TEST(TrackMap, UnloadingColumnsOnlyForTheTrackModel) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("track_map_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
-  std::vector<MapPoint> map(3);
+  std::vector<sweeps::MapPoint> map(3);
   for (std::size_t k = 0; k < map.size(); ++k) {
-    map[k].speed = 10.0 + double(k), map[k].gpe = 1e-4 * double(k), map[k].map_class = MapClass::stable;
+    map[k].speed = 10.0 + double(k), map[k].gpe = 1e-4 * double(k), map[k].map_class = sweeps::MapClass::stable;
     map[k].has_unloading = true, map[k].max_unloading = 0.3 + 0.2 * double(k) + 1e-17 * double(k);
-    map[k].flag_unloading = map[k].max_unloading > unloading_limit;
+    map[k].flag_unloading = map[k].max_unloading > sweeps::unloading_limit;
   }
   const std::string track = (dir / "track.csv").string(), rigid = (dir / "rigid.csv").string();
-  io::write_map_csv(track, map);
-  const std::vector<MapPoint> back = io::read_map_csv(track);
+  results::write_map_csv(track, map);
+  const std::vector<sweeps::MapPoint> back = results::read_map_csv(track);
   ASSERT_EQ(back.size(), map.size());
   std::string lines;
-  for (const MapPoint& q : map) lines += io::map_point_record(q) + "\n";
-  const std::vector<MapPoint> records = io::parse_map_point_records(lines, "test");
+  for (const sweeps::MapPoint& q : map) lines += results::map_point_record(q) + "\n";
+  const std::vector<sweeps::MapPoint> records = results::parse_map_point_records(lines, "test");
   for (std::size_t k = 0; k < map.size(); ++k)
-    for (const MapPoint* b : {&back[k], &records[k]}) {
+    for (const sweeps::MapPoint* b : {&back[k], &records[k]}) {
       EXPECT_TRUE(b->has_unloading);
       EXPECT_EQ(b->max_unloading, map[k].max_unloading);  // the shortest round-trip text
       EXPECT_EQ(b->flag_unloading, map[k].flag_unloading);
     }
-  for (MapPoint& q : map) q.has_unloading = false;
-  io::write_map_csv(rigid, map);
+  for (sweeps::MapPoint& q : map) q.has_unloading = false;
+  results::write_map_csv(rigid, map);
   const std::string header = command_output("head -n 1 " + rigid);
   EXPECT_EQ(header.find("unloading"), std::string::npos) << header;
-  EXPECT_FALSE(io::read_map_csv(rigid).front().has_unloading);
+  EXPECT_FALSE(results::read_map_csv(rigid).front().has_unloading);
   // the load amplitude file reads back to the same bits
   const std::vector<LoadAmplitudePoint> load = load_amplitude_per_gpe(track_parameters(0.0, 0.0), {30.0, 86.0, 1.0 / 3.0});
-  io::write_vertical_response_csv((dir / "vertical_response.csv").string(), load);
-  const std::vector<LoadAmplitudePoint> lb = io::read_vertical_response_csv((dir / "vertical_response.csv").string());
+  results::write_vertical_response_csv((dir / "vertical_response.csv").string(), load);
+  const std::vector<LoadAmplitudePoint> lb = results::read_vertical_response_csv((dir / "vertical_response.csv").string());
   ASSERT_EQ(lb.size(), load.size());
   for (std::size_t k = 0; k < load.size(); ++k)
     for (auto f : {&LoadAmplitudePoint::speed, &LoadAmplitudePoint::rotation_frequency, &LoadAmplitudePoint::rigid,

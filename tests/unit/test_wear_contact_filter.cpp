@@ -85,7 +85,7 @@ TEST(ContactFilter, ResolvesOnlySegmentsShorterThanThePatch) {
 TEST(ContactFilter, WearRunWithTheFilterBalancesItsMass) {
   // worn mass = k_w x work = rho T x removed radius, as tests/unit/test_wear_loop.cpp's
   // MassBalance, now with the wear spread by the filter (kernel sum 1 to round-off): 1e-9.
-  const wheelset::Scenario s = wheelset::parse_scenario(
+  const wheelset::Scenario s = wheelset::input::parse_scenario(
       "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\nn_seg = 240\n[run]\nspeed = \"25 m/s\"\n"
       "[integrator]\nrtol = 1e-9\natol = 1e-13\n[wear]\ndistance = \"3000 km\"\ncontact_filter = true\n",
       "test.toml");

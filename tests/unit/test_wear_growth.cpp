@@ -85,10 +85,10 @@ TEST(WearGrowth, ExponentialSeriesIsRecoveredAndItsOnsetIsWhereDefined) {
 
 TEST(WearGrowth, GrowthCsvReadsBack) {
   const Series s = sample([](double d) { return 1e-7 * std::exp(1e-4 * d); }, 1000, 60000, 1000);
-  std::vector<io::GrowthRow> rows = {{0, 0, fit_growth(s.d, s.y, 0.0)}, {1, 3, fit_growth({1, 2}, {1, 2}, 0.0)}};
+  std::vector<results::GrowthRow> rows = {{0, 0, fit_growth(s.d, s.y, 0.0)}, {1, 3, fit_growth({1, 2}, {1, 2}, 0.0)}};
   const auto path = (std::filesystem::temp_directory_path() / ("wheelset_growth_test_" + std::to_string(::getpid()) + ".csv")).string();
-  io::write_growth_csv(path, rows);
-  const std::vector<io::GrowthRow> back = io::read_growth_csv(path);
+  results::write_growth_csv(path, rows);
+  const std::vector<results::GrowthRow> back = results::read_growth_csv(path);
   ASSERT_EQ(back.size(), 2u);
   EXPECT_EQ(back[0].fit.model, GrowthModel::Exponential);
   EXPECT_EQ(back[0].fit.coefficients[1], rows[0].fit.coefficients[1]);  // shortest round trip: exact
@@ -104,20 +104,20 @@ TEST(WearGrowth, EggCaseOorRunsAwayAfterItsSteadyGrowth) {
   // runs in seconds. Measured on main (the issue): OOR grows steadily to 0.23 mm at
   // 400,000 km, then runs away (0.31 mm at 440,000 km, 0.8 mm at 461,000 km). So the
   // onset of the OOR lies after 400,000 km and before the validity guard ends the run.
-  const Scenario s = parse_scenario(
+  const Scenario s = input::parse_scenario(
       "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n[run]\nspeed = \"25 m/s\"\n"
       "[integrator]\nrtol = 1e-9\natol = 1e-13\n[wear]\ndistance = \"1000000 km\"\noutput_interval = \"100000 km\"\n"
       "max_depth_per_step = \"4 um\"\nlimits = false\n",
       "egg.toml");
   const auto dir = std::filesystem::temp_directory_path() / ("wheelset_growth_egg_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
-  WearRunOptions o;
+  study::WearRunOptions o;
   o.out_dir = dir.string();
-  const WearRunReport r = run_wear(s, o);
+  const study::WearRunReport r = study::run_wear(s, o);
   EXPECT_EQ(r.state.end, WearEnd::GuardOor);
-  const std::vector<io::GrowthRow> g = io::read_growth_csv((dir / "growth.csv").string());
+  const std::vector<results::GrowthRow> g = results::read_growth_csv((dir / "growth.csv").string());
   ASSERT_EQ(g.size(), 18u);
-  for (const io::GrowthRow& row : g) {
+  for (const results::GrowthRow& row : g) {
     if (row.order != 0) continue;
     std::printf("wheel %d: OOR %s fit, runaway onset %.0f km, end %.0f km\n", row.wheel, to_string(row.fit.model),
                 row.fit.runaway_onset_km, r.distance / 1e3);

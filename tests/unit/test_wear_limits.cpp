@@ -44,7 +44,7 @@ WearLimits only(WearEnd which, double value) {
 }
 
 Scenario egg(const std::string& wear) {
-  return parse_scenario("[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
+  return input::parse_scenario("[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
                         "[run]\nspeed = \"25 m/s\"\n[integrator]\nrtol = 1e-9\natol = 1e-13\n[wear]\n" + wear,
                         "test.toml");
 }

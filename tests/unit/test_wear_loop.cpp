@@ -29,7 +29,7 @@ WearState run(const Scenario& s) {
 }
 
 Scenario paper(const std::string& wear, const std::string& extra_params = "") {
-  return parse_scenario("[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n" + extra_params +
+  return input::parse_scenario("[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n" + extra_params +
                             "[run]\nspeed = \"25 m/s\"\n[integrator]\nrtol = 1e-9\natol = 1e-13\n[wear]\n" + wear,
                         "test.toml");
 }
@@ -62,7 +62,7 @@ TEST(WearLoop, NoGpeGivesUniformWear) {
   // revolutions, decayed to ~1e-11) and round-off (measured: OOR exactly 0, the segment
   // passages are equally long and the state is constant);
   // the bound is 1e-3 of the mean wear depth.
-  const Scenario s = parse_scenario(
+  const Scenario s = input::parse_scenario(
       "[wear]\ndistance = \"2000 km\"\nradius_offset_L = \"0.05 mm\"\nradius_offset_R = \"-0.05 mm\"\n", "test.toml");
   const WearState st = run(s);
   ASSERT_GT(st.step, 2);
@@ -89,8 +89,8 @@ TEST(WearLoop, TurningTheGpesTurnsTheWearPattern) {
   const std::string common =
       "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.3 mm\"\nbeta = \"45 deg\"\n[integrator]\nrtol = 1e-9\n"
       "atol = 1e-13\n[wear]\ndistance = \"3000 km\"\n";
-  const Scenario a = parse_scenario(common + "harmonics_L = \"3: 20 um, 10 deg\"\n", "a.toml");
-  const Scenario b = parse_scenario(common + "harmonics_L = \"3: 20 um, 136 deg\"\ngpe_angle = \"42 deg\"\n", "b.toml");
+  const Scenario a = input::parse_scenario(common + "harmonics_L = \"3: 20 um, 10 deg\"\n", "a.toml");
+  const Scenario b = input::parse_scenario(common + "harmonics_L = \"3: 20 um, 136 deg\"\ngpe_angle = \"42 deg\"\n", "b.toml");
   ASSERT_EQ(gpe_shift_segments(b.parameters.n_seg, b.wear.gpe_angle), 7);
   const WearState A = run(a), B = run(b);
   const int n = a.parameters.n_seg;
@@ -119,7 +119,7 @@ TEST(WearLoop, GpeAngleIsTheLeftMassPhaseParameter) {
   char a[512], b[512];
   std::snprintf(a, sizeof a, common.c_str(), "", "gpe_angle = \"42 deg\"\n");
   std::snprintf(b, sizeof b, common.c_str(), "sigma_L = \"42 deg\"\n", "");
-  const WearState A = run(parse_scenario(a, "a.toml")), B = run(parse_scenario(b, "b.toml"));
+  const WearState A = run(input::parse_scenario(a, "a.toml")), B = run(input::parse_scenario(b, "b.toml"));
   ASSERT_GT(A.step, 0);
   EXPECT_EQ(A.radius[0], B.radius[0]);
   EXPECT_EQ(A.radius[1], B.radius[1]);

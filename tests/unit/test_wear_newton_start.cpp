@@ -21,7 +21,7 @@ namespace {
 // of order 3 on the left, so the work changes from step to step and the carried state is
 // off the new orbit by a step's move. 0.1 um per step: 10+ steps over 2,000 km.
 Scenario fig8(const std::string& wear) {
-  return parse_scenario(
+  return input::parse_scenario(
       "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"45 deg\"\n[run]\nspeed = \"25 m/s\"\n"
       "[integrator]\nrtol = 1e-9\natol = 1e-13\n[wear]\ndistance = \"2000 km\"\noutput_interval = \"2000 km\"\n"
       "max_depth_per_step = \"0.1 um\"\nharmonics_L = \"2: 20 um; 3: 5 um, 40 deg\"\n" + wear,
@@ -79,9 +79,9 @@ TEST(WearNewtonStart, CheckpointCarriesTheMonodromyBitForBit) {
   for (int i = 0; i < 4 && !wear_finished(s, st); ++i) wear_step(s, st);
   ASSERT_FALSE(wear_finished(s, st));
   ASSERT_TRUE(st.has_monodromy);
-  CheckpointMeta meta;
+  results::CheckpointMeta meta;
   WearState back;
-  parse_checkpoint(checkpoint_text(st, meta), "test", back, meta);
+  results::parse_checkpoint(results::checkpoint_text(st, meta), "test", back, meta);
   EXPECT_TRUE(back.monodromy == st.monodromy);
   while (!wear_finished(s, back)) wear_step(s, back);
   EXPECT_EQ(back.step, through.step);

@@ -59,7 +59,7 @@ TEST(WearProfile, HarmonicAnalysisRecoversEveryOrder) {
 }
 
 TEST(WearProfile, ParsesHarmonicList) {
-  const auto h = parse_harmonics("2: 20 um, 30 deg; 3: 0.005 mm");
+  const auto h = input::parse_harmonics("2: 20 um, 30 deg; 3: 0.005 mm");
   ASSERT_EQ(h.size(), 2u);
   EXPECT_EQ(h[0].order, 2);
   EXPECT_DOUBLE_EQ(h[0].amplitude, 20e-6);
@@ -67,15 +67,15 @@ TEST(WearProfile, ParsesHarmonicList) {
   EXPECT_EQ(h[1].order, 3);
   EXPECT_DOUBLE_EQ(h[1].amplitude, 5e-6);
   EXPECT_EQ(h[1].phase, 0.0);
-  EXPECT_TRUE(parse_harmonics("").empty());
-  EXPECT_THROW(parse_harmonics("two: 1 um"), std::invalid_argument);
-  EXPECT_THROW(parse_harmonics("2: 1 kg"), std::invalid_argument);
-  EXPECT_THROW(parse_harmonics("2 1 um"), std::invalid_argument);
-  EXPECT_THROW(parse_harmonics("0: 1 um"), std::invalid_argument);
+  EXPECT_TRUE(input::parse_harmonics("").empty());
+  EXPECT_THROW(input::parse_harmonics("two: 1 um"), std::invalid_argument);
+  EXPECT_THROW(input::parse_harmonics("2: 1 kg"), std::invalid_argument);
+  EXPECT_THROW(input::parse_harmonics("2 1 um"), std::invalid_argument);
+  EXPECT_THROW(input::parse_harmonics("0: 1 um"), std::invalid_argument);
 }
 
 TEST(WearProfile, ScenarioHarmonicsGiveTheSameHarmonics) {
-  const Scenario s = parse_scenario(
+  const Scenario s = input::parse_scenario(
       "[parameters]\nr0 = \"460 mm\"\n[wear]\nharmonics_L = \"1: 10 um, 20 deg; 2: 30 um, -40 deg\"\n"
       "harmonics_R = \"5: 3 um, 90 deg\"\nradius_offset_R = \"-0.2 mm\"\n",
       "inline.toml");
@@ -117,7 +117,7 @@ TEST(WearProfile, MeasuredCsvIsReadBackWithItsHarmonics) {
       f << a * 180 / pi + (i % 3 == 0 ? 360.0 : 0.0) << "," << dev(a) << "\n";  // some beyond 360 deg
     }
   }
-  const MeasuredProfile p = read_measured_profile(path);
+  const MeasuredProfile p = input::read_measured_profile(path);
   ASSERT_EQ(p.angle.size(), static_cast<std::size_t>(m));
   const std::vector<double> d = resample_onto_segments(p, 60);
   std::vector<double> r(60);
@@ -132,7 +132,7 @@ TEST(WearProfile, MeasuredCsvIsReadBackWithItsHarmonics) {
   for (int o : {4, 6, 7, 8}) EXPECT_LT(s.amplitude[o], 1e-8) << "order " << o;
 
   // and through the scenario, relative to the scenario file's directory
-  const Scenario sc = parse_scenario("[wear]\nprofile_R = \"measured.csv\"\n", (dir / "scen.toml").string());
+  const Scenario sc = input::parse_scenario("[wear]\nprofile_R = \"measured.csv\"\n", (dir / "scen.toml").string());
   const auto radii = initial_radii(sc.parameters, sc.wear);
   EXPECT_NEAR(analyse_profile(radii[1]).amplitude[2], 30e-6, 1e-8);
   EXPECT_EQ(analyse_profile(radii[0]).oor_pp, 0.0);
@@ -144,20 +144,20 @@ TEST(WearProfile, BadMeasuredCsvIsRefusedWithFileAndLine) {
   const auto path = (dir / "bad.csv").string();
   std::ofstream(path) << "angle_deg,deviation_mm\n0,0.1\n90,abc\n";
   try {
-    read_measured_profile(path);
+    input::read_measured_profile(path);
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.csv:3"), std::string::npos) << e.what();
   }
   std::ofstream(path) << "angle_deg,deviation_mm\n0,0.1\n360,0.2\n10,0\n";
-  EXPECT_THROW(read_measured_profile(path), std::runtime_error);  // 0 and 360 deg coincide
+  EXPECT_THROW(input::read_measured_profile(path), std::runtime_error);  // 0 and 360 deg coincide
   std::ofstream(path) << "deg,mm\n0,0.1\n";
-  EXPECT_THROW(read_measured_profile(path), std::runtime_error);
+  EXPECT_THROW(input::read_measured_profile(path), std::runtime_error);
   std::filesystem::remove_all(dir);
 }
 
 TEST(WearScenario, WearSectionKeysAndChecks) {
-  const Scenario s = parse_scenario(
+  const Scenario s = input::parse_scenario(
       "[wear]\ndistance = \"2500 km\"\nmax_depth_per_step = \"0.5 um\"\nn_rev = 3\nsettle_revolutions = 7\n"
       "resettle_revolutions = 1\noutput_interval = \"500 km\"\ngpe_angle = \"30 deg\"\n",
       "w.toml");
@@ -169,25 +169,25 @@ TEST(WearScenario, WearSectionKeysAndChecks) {
   EXPECT_DOUBLE_EQ(s.wear.output_interval, 5e5);
   EXPECT_EQ(gpe_shift_segments(s.parameters.n_seg, s.wear.gpe_angle), 5);
   EXPECT_NO_THROW(validate_for_wear(s));
-  EXPECT_THROW(parse_scenario("[wear]\nn_rev = 0\n", "w.toml"), ScenarioError);
-  EXPECT_THROW(parse_scenario("[wear]\ndistanse = \"1 km\"\n", "w.toml"), ScenarioError);
-  EXPECT_THROW(parse_scenario("[wear]\ndistance = \"1 kg\"\n", "w.toml"), ScenarioError);
-  EXPECT_THROW(parse_scenario("[wear]\ndistance = \"1 km\"\noutput_interval = \"2 km\"\n", "w.toml"), ScenarioError);
-  EXPECT_THROW(parse_scenario("[wear]\nharmonics_L = \"30: 1 um\"\n", "w.toml"), ScenarioError);  // 2*30 >= n_seg
-  EXPECT_THROW(validate_for_wear(parse_scenario("[wear]\ngpe_angle = \"7 deg\"\n", "w.toml")), ScenarioError);
-  EXPECT_THROW(validate_for_wear(parse_scenario("[parameters]\nn_seg = 12\n", "w.toml")), ScenarioError);
+  EXPECT_THROW(input::parse_scenario("[wear]\nn_rev = 0\n", "w.toml"), ScenarioError);
+  EXPECT_THROW(input::parse_scenario("[wear]\ndistanse = \"1 km\"\n", "w.toml"), ScenarioError);
+  EXPECT_THROW(input::parse_scenario("[wear]\ndistance = \"1 kg\"\n", "w.toml"), ScenarioError);
+  EXPECT_THROW(input::parse_scenario("[wear]\ndistance = \"1 km\"\noutput_interval = \"2 km\"\n", "w.toml"), ScenarioError);
+  EXPECT_THROW(input::parse_scenario("[wear]\nharmonics_L = \"30: 1 um\"\n", "w.toml"), ScenarioError);  // 2*30 >= n_seg
+  EXPECT_THROW(validate_for_wear(input::parse_scenario("[wear]\ngpe_angle = \"7 deg\"\n", "w.toml")), ScenarioError);
+  EXPECT_THROW(validate_for_wear(input::parse_scenario("[parameters]\nn_seg = 12\n", "w.toml")), ScenarioError);
   // the wear constants live in [parameters] only; [wear] points there
   for (const char* text : {"[wear]\nk_w = 6e-9\n", "[wear]\nrho = \"7800 kg/m^3\"\n", "[wear]\nn_seg = 40\n"}) {
     try {
-      parse_scenario(text, "w.toml");
+      input::parse_scenario(text, "w.toml");
       FAIL() << text;
     } catch (const ScenarioError& e) {
       EXPECT_NE(std::string(e.what()).find("in [parameters]"), std::string::npos) << e.what();
     }
   }
-  EXPECT_DOUBLE_EQ(parse_scenario("[parameters]\nk_w = \"6e-9 kg/J\"\n", "w.toml").parameters.k_w, 6e-9);
+  EXPECT_DOUBLE_EQ(input::parse_scenario("[parameters]\nk_w = \"6e-9 kg/J\"\n", "w.toml").parameters.k_w, 6e-9);
   try {
-    parse_scenario("[wear]\nmax_depth_per_step = \"-1 um\"\n", "w.toml");
+    input::parse_scenario("[wear]\nmax_depth_per_step = \"-1 um\"\n", "w.toml");
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("w.toml:2: wear.max_depth_per_step"), std::string::npos) << e.what();

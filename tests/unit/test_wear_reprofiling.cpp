@@ -20,7 +20,7 @@ namespace {
 
 // the paper's egg case (docs/wear.md §7) with limits small enough for a few cycles
 Scenario egg_cycles(bool reprofile) {
-  return parse_scenario(std::string("[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
+  return input::parse_scenario(std::string("[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n"
                                     "[integrator]\nrtol = 1e-9\natol = 1e-13\n"
                                     "[wear]\ndistance = \"1000000 km\"\nmax_depth_per_step = \"1 um\"\n"
                                     "limit_oor = \"8 um\"\nlimit_radius_loss = \"40 um\"\nmachining_allowance = \"3 um\"\n"

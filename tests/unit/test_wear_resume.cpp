@@ -219,26 +219,26 @@ TEST(WearRun, ScenarioObjectStoppedAndResumedGivesIdenticalFiles) {
   s.integrator.rtol = 1e-9, s.integrator.atol = 1e-13;
   s.wear.distance = 40e3, s.wear.max_depth = 0.003e-6, s.wear.n_rev = 20, s.wear.output_interval = 10e3;
   s.wear.harmonics[0] = {{2, 5e-6, 0.0}};
-  wheelset::wear::WearRunOptions o;
+  wheelset::study::WearRunOptions o;
   o.out_dir = (dir / "ref").string();
-  const auto ref = wheelset::wear::run_wear(s, o);
+  const auto ref = wheelset::study::run_wear(s, o);
   ASSERT_TRUE(ref.complete);
   ASSERT_GT(ref.steps, 4);
   o.out_dir = (dir / "stopped").string();
   int calls = 0;
   o.progress = [&](double, double) { return ++calls < 3; };
-  const auto first = wheelset::wear::run_wear(s, o);
+  const auto first = wheelset::study::run_wear(s, o);
   EXPECT_TRUE(first.interrupted);
   EXPECT_EQ(first.steps, 3);
-  wheelset::wear::WearRunOptions r;
+  wheelset::study::WearRunOptions r;
   r.out_dir = o.out_dir;
   r.resume = true;
-  const auto resumed = wheelset::wear::run_wear(r);
+  const auto resumed = wheelset::study::run_wear(r);
   EXPECT_TRUE(resumed.complete);
   EXPECT_EQ(resumed.resumed_from_step, 3);
   for (const char* f : result_files) EXPECT_EQ(slurp(dir / "stopped" / f), slurp(dir / "ref" / f)) << f;
   // the object entry is for fresh runs only
-  EXPECT_THROW(wheelset::wear::run_wear(s, r), std::invalid_argument);
+  EXPECT_THROW(wheelset::study::run_wear(s, r), std::invalid_argument);
   fs::remove_all(dir);
 }
 

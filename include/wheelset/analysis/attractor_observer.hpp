@@ -4,7 +4,7 @@
 // envelope (docs/model.md §7), the flange-contact fraction and the Poincare section points
 // (docs/model.md §10) over the observation window, decides when the run stops (derailment,
 // the stop flag, an early decision of docs/model.md §20), and classifies the motion at the end. The scalar integrator and the SIMD
-// lanes (analysis/attractor_lanes.hpp) hand their steps to the same observer, so a
+// lanes (lanes/attractor_lanes.hpp) hand their steps to the same observer, so a
 // trajectory's result does not depend on which of them advanced it.
 
 #include <algorithm>
@@ -182,7 +182,7 @@ class BasicAttractorObserver {
   AttractorResult r_;
 };
 
-// The rigid model's observer: the one the SIMD lanes use (analysis/attractor_lanes.hpp).
+// The rigid model's observer: the one the SIMD lanes use (lanes/attractor_lanes.hpp).
 using AttractorObserver = BasicAttractorObserver<State>;
 extern template class BasicAttractorObserver<State>;
 extern template class BasicAttractorObserver<TrackState>;

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace wheelset::io {
+namespace wheelset::figures {
 
 // Rendering failed: gnuplot missing, timed out, or exited with an error (message: one
 // line naming the figure and the reason; gnuplot's own first error line is included).
@@ -105,4 +105,4 @@ RenderedFigure run_gnuplot_script(const std::string& dir, const std::string& nam
 // Quotes a text for a gnuplot double-quoted string.
 std::string gnuplot_quote(const std::string& text);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::figures

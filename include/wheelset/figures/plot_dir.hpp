@@ -24,7 +24,7 @@
 
 #include "wheelset/figures/figure.hpp"
 
-namespace wheelset::io {
+namespace wheelset::figures {
 
 struct PlottedFigure {
   std::string kind, name, title, caption;
@@ -81,4 +81,4 @@ void add_keyed_vertical_marker(FigurePanel& panel, double x, const std::string& 
 // "v = 25 m/s, e_L = e_R = 0.2 mm, beta = 45 deg" (speed [m/s], e [m], beta [rad]).
 std::string scenario_label(double speed, double e_L, double e_R, double beta);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::figures

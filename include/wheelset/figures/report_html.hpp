@@ -7,10 +7,10 @@
 
 #include <string>
 
-namespace wheelset::io {
+namespace wheelset::figures {
 
 // Writes dir/report.html atomically; throws std::runtime_error if dir/study.json is
 // missing or malformed.
 void write_report_html(const std::string& dir);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::figures

@@ -7,9 +7,9 @@
 
 #include "wheelset/analysis/creep_curve.hpp"
 
-namespace wheelset {
+namespace wheelset::input {
 
 // Throws std::invalid_argument("<option>: ...") naming what is wrong.
 CreepSweep parse_creep_sweep(const std::string& text, const std::string& option);
 
-}  // namespace wheelset
+}  // namespace wheelset::input

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace wheelset {
+namespace wheelset::input {
 
 // A finite quantity of `kind`: "<option>: '<text>': <why>" if it is not one.
 double parse_option_quantity(const std::string& text, const char* kind, const std::string& option);
@@ -21,4 +21,4 @@ std::vector<double> parse_step_range(const std::string& text, const char* kind, 
 // Every value > 0 (speeds), else "<option>: every value must be > 0".
 void require_positive(const std::vector<double>& v, const std::string& option);
 
-}  // namespace wheelset
+}  // namespace wheelset::input

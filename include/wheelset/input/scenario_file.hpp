@@ -15,7 +15,7 @@
 #include "wheelset/config/scenario.hpp"
 #include "wheelset/input/scenario_schema.hpp"
 
-namespace wheelset {
+namespace wheelset::input {
 
 // Reads and validates a scenario file; throws ScenarioError. Prints the warnings() of the
 // scenario on stderr ("wheelset: warning: ..."), one line each.
@@ -25,4 +25,4 @@ Scenario load_scenario(const std::string& path);
 Scenario parse_scenario(std::string_view toml_text, const std::string& source,
                         const std::vector<ScenarioKey>& keys = scenario_keys());
 
-}  // namespace wheelset
+}  // namespace wheelset::input

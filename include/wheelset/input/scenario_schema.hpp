@@ -23,7 +23,7 @@
 
 #include "wheelset/config/scenario.hpp"
 
-namespace wheelset {
+namespace wheelset::input {
 
 // How a key's value is written: a quantity (a bare SI number or a string with a unit), a
 // whole number, true/false, or text (a name, a choice, a file, harmonics).
@@ -108,4 +108,4 @@ struct WrittenValue {
 };
 std::vector<WrittenValue> scenario_values(const Scenario& s, const std::vector<ScenarioKey>& keys = scenario_keys());
 
-}  // namespace wheelset
+}  // namespace wheelset::input

@@ -45,10 +45,10 @@ namespace detail {
 // (the rigid model's State) the sum of squares is written out in a fixed order, the one
 // Eigen's reduction takes on the x86-64 baseline (packets of 2: (q0 + (q2 + q4)) + (q1 +
 // (q3 + q5))), so the bits do not depend on Eigen's vectorisation and the SIMD lanes
-// (analysis/lane_step.cpp) compute the same value in their vectors; the max is std::max's
+// (lanes/lane_step.cpp) compute the same value in their vectors; the max is std::max's
 // a < b ? b : a, as Eigen's.
 // The 6-vector's mean square, generic over the number type Real (double, or the SIMD lanes'
-// type with Vec their vector of six lanes: analysis/lane_step.cpp).
+// type with Vec their vector of six lanes: lanes/lane_step.cpp).
 template <class Real, class Vec>
 [[gnu::always_inline]] inline Real error_mean_square_6(const Vec& err, const Vec& x0, const Vec& x1, Real rtol,
                                                        Real atol) {

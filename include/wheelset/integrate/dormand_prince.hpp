@@ -20,7 +20,7 @@ struct DormandPrinceTrial {
 // The trial step from (x0, t0) with step h and first stage k1 = sys(x0, t0), generic over the
 // state Vec and its time Real: with Vec an Eigen vector and Real double it is
 // DormandPrince54::try_step, with both the SIMD lanes' types several runs' steps at once
-// (analysis/lane_step.cpp), with the same operations in the same order.
+// (lanes/lane_step.cpp), with the same operations in the same order.
 //
 // The stages are locals, returned together at the end: with sys inlined they stay in
 // registers, whereas a member written by one stage and read by the next goes through memory,
@@ -89,7 +89,7 @@ class DormandPrince54 {
   }
 
   // A trial step computed outside with try_step's arithmetic (several runs in SIMD lanes,
-  // analysis/attractor_lanes.hpp): its stages k2..k7 are written to stage(2)..stage(7),
+  // lanes/attractor_lanes.hpp): its stages k2..k7 are written to stage(2)..stage(7),
   // then loaded_trial(x0, t0, h, x1) records the step as try_step does.
   Vec& stage(int i) noexcept {
     Vec* const k[] = {&k1_, &k1_, &k2_, &k3_, &k4_, &k5_, &k6_, &k7_};

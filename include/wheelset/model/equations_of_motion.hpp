@@ -7,7 +7,7 @@
 // The paper's right-hand side (evaluate_forces_on, accelerations_on, rhs_from_forces_on) is
 // generic over the number type Real (model/number.hpp) and the model's constants M: with
 // double and Model it is the scalar path, with the SIMD lanes' types (one run per lane) the
-// lanes' (analysis/lane_step.cpp), so both are one text (docs/architecture.md, "Physics for
+// lanes' (lanes/lane_step.cpp), so both are one text (docs/architecture.md, "Physics for
 // the scalar path and the lanes").
 
 #include <array>

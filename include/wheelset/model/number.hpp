@@ -1,7 +1,7 @@
 #pragma once
 // The operations the physics is written with, beyond + - * / and the comparisons, for
 // double. The SIMD lanes define the same free functions for their vector type
-// (analysis/lane_vector-inl.hpp), so a function template written with them is the scalar
+// (lanes/lane_vector-inl.hpp), so a function template written with them is the scalar
 // path when instantiated with double and several runs at once when instantiated with the
 // lanes (docs/architecture.md, "Physics for the scalar path and the lanes"). For double,
 // each of these is the plain C++ it replaces, so the scalar path's operations, and its bits,

@@ -23,7 +23,7 @@ class WheelAngle {
   explicit WheelAngle(double Omega = 0.0, double phase = 0.0) noexcept : Omega_(Omega), phase_(phase) {}
 
   // The grid point a = k cell of index k and its sin/cos from the library (also the SIMD
-  // lanes' cache, analysis/lane_step.cpp, so both take them from one place). The grid
+  // lanes' cache, lanes/lane_step.cpp, so both take them from one place). The grid
   // points first_tabulated <= k < first_tabulated + tabulated_points come from a table of
   // the same library values, computed once per process: a fast run crosses several cells
   // per step (at 240 m/s about 3), and the library's sin/cos per cell cost more than the
@@ -53,7 +53,7 @@ class WheelAngle {
   }
 
   // The steps of sincos, generic over the number type (model/number.hpp) for the SIMD lanes,
-  // which keep a grid cell per lane (analysis/lane_step.cpp).
+  // which keep a grid cell per lane (lanes/lane_step.cpp).
   //
   // The nearest grid index of theta [rad]; an integer cast instead of nearbyint() keeps it
   // inline (|theta| < 2^62).

@@ -10,7 +10,7 @@
 
 #include "wheelset/model/state.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 struct PsdTable {
   std::vector<double> frequency_hz;
@@ -29,4 +29,4 @@ PhasePortrait read_phase_portrait_csv(const std::string& path);
 void write_lyapunov_csv(const std::string& path, const std::vector<std::pair<double, double>>& history);
 std::vector<std::pair<double, double>> read_lyapunov_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

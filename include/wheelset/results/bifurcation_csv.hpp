@@ -9,7 +9,7 @@
 
 #include "wheelset/analysis/bifurcation.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 // What a row holds (the attractor statistics of one swept speed).
 struct SweepRow {
@@ -26,4 +26,4 @@ struct SweepRow {
 void write_bifurcation_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced);
 std::vector<SweepRow> read_bifurcation_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

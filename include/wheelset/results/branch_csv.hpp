@@ -11,11 +11,11 @@
 
 #include "wheelset/analysis/continuation.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 void write_branch_csv(const std::string& path, const std::vector<BranchPoint>& branch);
 
 // Fills what the file holds: of the Floquet data only mu and max_modulus.
 std::vector<BranchPoint> read_branch_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -9,11 +9,11 @@
 
 #include "wheelset/analysis/creep_curve.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 void write_creep_curve_csv(const std::string& path, Creepage swept, const std::vector<CreepPoint>& rows);
 // The rows and the swept creepage (`swept` is set when non-null; throws if the file does
 // not name it).
 std::vector<CreepPoint> read_creep_curve_csv(const std::string& path, Creepage* swept = nullptr);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

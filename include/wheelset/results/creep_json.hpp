@@ -11,7 +11,7 @@
 
 #include "wheelset/analysis/creep_curve.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 void write_creep_json(const std::string& path, const CreepPatch& patch, const CreepPoint& point,
                       const std::optional<CreepSweep>& sweep);
@@ -30,4 +30,4 @@ struct CreepJson {
 // Throws std::runtime_error naming the file and key if it is not a creep.json.
 CreepJson read_creep_json(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

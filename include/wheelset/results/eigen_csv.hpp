@@ -8,11 +8,11 @@
 
 #include "wheelset/analysis/linear_stability.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 void write_eigen_csv(const std::string& path, const std::vector<RootLocusPoint>& locus);
 
 // Fills lambda, frequency and damping of each mode (the file holds no mode shapes).
 std::vector<RootLocusPoint> read_eigen_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -8,11 +8,11 @@
 
 #include "wheelset/analysis/shooting.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 void write_floquet_csv(const std::string& path, const std::vector<ForcedScanPoint>& scan);
 
 // Fills speed, converged, max_modulus, orbit.flange_events and orbit.floquet.mu.
 std::vector<ForcedScanPoint> read_floquet_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -11,7 +11,7 @@
 
 #include "wheelset/wear/growth_analysis.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 struct GrowthRow {
   int wheel = 0;  // 0 = L, 1 = R
@@ -22,4 +22,4 @@ struct GrowthRow {
 void write_growth_csv(const std::string& path, const std::vector<GrowthRow>& rows);
 std::vector<GrowthRow> read_growth_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -10,9 +10,9 @@
 
 #include "wheelset/wear/life_map.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 void write_life_csv(const std::string& path, const std::vector<wear::LifePoint>& points);
 std::vector<wear::LifePoint> read_life_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -10,21 +10,21 @@
 #include <string_view>
 #include <vector>
 
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
-void write_map_csv(const std::string& path, const std::vector<MapPoint>& map);
-std::vector<MapPoint> read_map_csv(const std::string& path);
+void write_map_csv(const std::string& path, const std::vector<sweeps::MapPoint>& map);
+std::vector<sweeps::MapPoint> read_map_csv(const std::string& path);
 
 // A point as its map.csv row (without the line break and the column `inferred`): the record a sweep sends from a
 // worker rank to the writer and keeps in its checkpoint (study/sweep_run.hpp); exact, as
 // every number is in the shortest round-trip form. The records back from rows joined by
 // line breaks; throws std::runtime_error naming `where` on a malformed one.
-std::string map_point_record(const MapPoint& q);
-std::vector<MapPoint> parse_map_point_records(std::string_view lines, const std::string& where);
+std::string map_point_record(const sweeps::MapPoint& q);
+std::vector<sweeps::MapPoint> parse_map_point_records(std::string_view lines, const std::string& where);
 
-void write_gpe_limit_csv(const std::string& path, const std::vector<GpeLimit>& limits);
-std::vector<GpeLimit> read_gpe_limit_csv(const std::string& path);
+void write_gpe_limit_csv(const std::string& path, const std::vector<sweeps::GpeLimit>& limits);
+std::vector<sweeps::GpeLimit> read_gpe_limit_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

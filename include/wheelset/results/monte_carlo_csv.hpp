@@ -8,18 +8,18 @@
 #include <string_view>
 #include <vector>
 
-#include "wheelset/analysis/monte_carlo.hpp"
+#include "wheelset/sweeps/monte_carlo.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
-void write_mc_samples_csv(const std::string& path, const std::vector<MonteCarloSample>& samples);
-std::vector<MonteCarloSample> read_mc_samples_csv(const std::string& path);
+void write_mc_samples_csv(const std::string& path, const std::vector<sweeps::MonteCarloSample>& samples);
+std::vector<sweeps::MonteCarloSample> read_mc_samples_csv(const std::string& path);
 // A sample as its mc_samples.csv row, the record of a sweep (as map_point_record).
-std::string mc_sample_record(const MonteCarloSample& s);
-std::vector<MonteCarloSample> parse_mc_sample_records(std::string_view lines, const std::string& where);
+std::string mc_sample_record(const sweeps::MonteCarloSample& s);
+std::vector<sweeps::MonteCarloSample> parse_mc_sample_records(std::string_view lines, const std::string& where);
 
 // mc_probability.csv and mc_convergence.csv have the same columns.
-void write_mc_probability_csv(const std::string& path, const std::vector<ViolationProbability>& rows);
-std::vector<ViolationProbability> read_mc_probability_csv(const std::string& path);
+void write_mc_probability_csv(const std::string& path, const std::vector<sweeps::ViolationProbability>& rows);
+std::vector<sweeps::ViolationProbability> read_mc_probability_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

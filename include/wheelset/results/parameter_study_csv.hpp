@@ -8,11 +8,11 @@
 #include <string_view>
 #include <vector>
 
-#include "wheelset/analysis/parameter_study.hpp"
+#include "wheelset/sweeps/parameter_study.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
-using ParameterStudyRow = ParameterStudyPoint;
+using ParameterStudyRow = sweeps::ParameterStudyPoint;
 
 // nonlinear: also the three v_lim columns.
 void write_parameter_study_csv(const std::string& path, const std::string& parameter, bool nonlinear,
@@ -31,4 +31,4 @@ ParameterStudy read_parameter_study_csv(const std::string& path);
 std::string parameter_study_record(const ParameterStudyRow& q);
 std::vector<ParameterStudyRow> parse_parameter_study_records(std::string_view lines, const std::string& where);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

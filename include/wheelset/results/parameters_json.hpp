@@ -15,7 +15,7 @@
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/model/state.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 // The sections a Parameters object holds: [parameters], [contact], [model], [vertical].
 const std::vector<std::string>& model_sections();
@@ -39,4 +39,4 @@ Parameters parameters_from_json(const nlohmann::json& input);
 nlohmann::ordered_json state_json(const State& x);
 State state_from_json(const nlohmann::json& j);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -11,7 +11,7 @@
 #include "wheelset/analysis/poincare.hpp"
 #include "wheelset/model/enum_names.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 enum class SectionKind { Stroboscopic, YdotZero };
 inline constexpr EnumName<SectionKind> section_kind_names[] = {{SectionKind::Stroboscopic, "stroboscopic"},
@@ -40,4 +40,4 @@ RunSections read_run_sections_csv(const std::string& path);
 // Whether a poincare.csv is of a sweep (has the direction column) rather than of one run.
 bool is_sweep_sections_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -11,9 +11,9 @@
 
 #include "wheelset/wear/reprofiling.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 void write_reprofiling_csv(const std::string& path, const std::vector<wear::Reprofiling>& rows);
 std::vector<wear::Reprofiling> read_reprofiling_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -13,14 +13,14 @@
 
 #include "wheelset/input/scenario_schema.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 // Every key a writer writes for s (scenario_values()), as a toml++ table printed by
 // toml++: sections and keys in toml++'s (alphabetical) order; a quantity as the string
 // quantity_text() gives, so that it reads back exactly and keeps its unit in view. A
 // measured profile is written as the CSV file it came from (read again relative to
 // s.source); harmonics as text.
-std::string scenario_toml(const Scenario& s, const std::vector<ScenarioKey>& keys = scenario_keys());
+std::string scenario_toml(const Scenario& s, const std::vector<input::ScenarioKey>& keys = input::scenario_keys());
 
 // A quantity as text that reads back to the same double: "<shortest> <SI unit>" ("0.0002 m";
 // a dimensionless one without a unit). An SI unit has the factor 1, so the value reads back
@@ -31,6 +31,6 @@ std::string quantity_text(double value, std::string_view quantity);
 // default (that of a default Scenario, SI), rule, meaning. test_scenario_schema checks that
 // the document holds exactly this text between its markers; `wheelset keys --markdown`
 // prints it.
-std::string scenario_keys_markdown(const std::vector<ScenarioKey>& keys = scenario_keys());
+std::string scenario_keys_markdown(const std::vector<input::ScenarioKey>& keys = input::scenario_keys());
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -15,7 +15,7 @@
 #include "wheelset/analysis/vertical_modes.hpp"
 #include "wheelset/model/parameters.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 struct ForcedStability {
   ForcedCriticalSpeed result;
@@ -40,4 +40,4 @@ struct StabilitySummary {
 
 void write_stability_summary_json(const std::string& path, const StabilitySummary& s);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

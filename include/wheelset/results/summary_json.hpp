@@ -8,7 +8,7 @@
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/config/scenario.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 std::string summary_json(const Scenario& s, const RunSummary& r);
 
@@ -21,4 +21,4 @@ struct RunSummaryFile {
 };
 RunSummaryFile read_summary_json(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

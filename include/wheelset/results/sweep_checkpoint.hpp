@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 struct SweepIdentity {
   std::string kind;          // "map", "tolerance", "monte_carlo"
@@ -73,4 +73,4 @@ class SweepCheckpoint {
 // The hash of a sweep: FNV-1a of the kind, the scenario text and the settings text.
 std::uint64_t sweep_hash(std::string_view kind, std::string_view scenario_text, std::string_view settings_text);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -10,13 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "wheelset/analysis/continuation.hpp"
-#include "wheelset/analysis/gpe_tolerance.hpp"
-#include "wheelset/analysis/monte_carlo.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/gpe_tolerance.hpp"
+#include "wheelset/sweeps/monte_carlo.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/model/parameters.hpp"
 #include "wheelset/wear/life_map.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 // A dashed vertical line a figure draws at a speed (v_cr, v_lim).
 struct SpeedMark {
@@ -35,10 +35,10 @@ struct SweepProgress {
 struct MapSummary {
   std::string source, name;          // of the scenario
   SweepProgress progress;
-  MapOptions options;                // grid, beta, settle and window
+  sweeps::MapOptions options;                // grid, beta, settle and window
   double sumy_limit = 0.0;           // [N] (docs/model.md §10)
   std::optional<int> threads;        // worker threads used
-  std::optional<std::vector<GpeLimit>> gpe_limits;
+  std::optional<std::vector<sweeps::GpeLimit>> gpe_limits;
   std::optional<std::vector<SpeedMark>> marks;
   std::size_t points_inferred = 0;   // of a refined map (options.refine_levels >= 0, docs/model.md §24)
 };
@@ -59,10 +59,10 @@ void write_sweep_summary_json(const std::string& path, const SweepSummary& s);
 struct ToleranceSummary {
   std::string source, name;          // of the scenario
   SweepProgress progress;
-  ToleranceOptions options;          // search settings (speeds, gpe_max, resolution, phases)
+  sweeps::ToleranceOptions options;          // search settings (speeds, gpe_max, resolution, phases)
   double sumy_limit = 0.0;           // [N]
   int threads = 1;
-  std::vector<ToleranceResult> results;
+  std::vector<sweeps::ToleranceResult> results;
 };
 void write_tolerance_summary_json(const std::string& path, const ToleranceSummary& s);
 
@@ -70,10 +70,10 @@ void write_tolerance_summary_json(const std::string& path, const ToleranceSummar
 struct MonteCarloSummary {
   std::string source, name;          // of the scenario
   SweepProgress progress;
-  MonteCarloOptions options;
+  sweeps::MonteCarloOptions options;
   double sumy_limit = 0.0;           // [N]
   int threads = 1;
-  std::vector<ViolationProbability> probability;
+  std::vector<sweeps::ViolationProbability> probability;
 };
 void write_monte_carlo_summary_json(const std::string& path, const MonteCarloSummary& s);
 
@@ -94,4 +94,4 @@ void write_life_summary_json(const std::string& path, const LifeSummary& s);
 // The speed marks of any summary.json (none if it has no "marks").
 std::vector<SpeedMark> read_speed_marks(const nlohmann::json& summary);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

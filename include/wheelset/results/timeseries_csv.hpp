@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "wheelset/model/equations_of_motion.hpp"
-#include "wheelset/results/background_csv_writer.hpp"
+#include "wheelset/io/background_csv_writer.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 // Column names in file order.
 const std::vector<std::string>& timeseries_columns();
@@ -74,7 +74,7 @@ class TimeseriesWriter {
  private:
   static void fill_row(std::span<double> row, double t, const State& x, const Outputs& o, bool vertical);
   bool vertical_;
-  BackgroundCsvWriter file_;
+  io::BackgroundCsvWriter file_;
 };
 
 // The file read back by column (column-major: a PSD or section takes whole columns).
@@ -90,4 +90,4 @@ struct TimeseriesTable {
 // Throws std::runtime_error("<path>[:<line>]: ...").
 TimeseriesTable read_timeseries_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -7,25 +7,25 @@
 #include <string_view>
 #include <vector>
 
-#include "wheelset/analysis/gpe_tolerance.hpp"
+#include "wheelset/sweeps/gpe_tolerance.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
-void write_tolerance_csv(const std::string& path, const std::vector<ToleranceResult>& results);
+void write_tolerance_csv(const std::string& path, const std::vector<sweeps::ToleranceResult>& results);
 // The phases are read by read_tolerance_phases_csv; this leaves ToleranceResult::phases empty.
-std::vector<ToleranceResult> read_tolerance_csv(const std::string& path);
+std::vector<sweeps::ToleranceResult> read_tolerance_csv(const std::string& path);
 
 // One row per phase limit: speed, then PhaseLimit.
 struct SpeedPhaseLimit {
   double speed = 0.0;  // [m/s]
-  PhaseLimit limit;
+  sweeps::PhaseLimit limit;
 };
-void write_tolerance_phases_csv(const std::string& path, const std::vector<ToleranceResult>& results);
+void write_tolerance_phases_csv(const std::string& path, const std::vector<sweeps::ToleranceResult>& results);
 std::vector<SpeedPhaseLimit> read_tolerance_phases_csv(const std::string& path);
 
 // A phase limit as its tolerance_phases.csv row without the speed: the record of a
 // tolerance search's batch (as map_point_record).
-std::string phase_limit_record(const PhaseLimit& l);
-std::vector<PhaseLimit> parse_phase_limit_records(std::string_view lines, const std::string& where);
+std::string phase_limit_record(const sweeps::PhaseLimit& l);
+std::vector<sweeps::PhaseLimit> parse_phase_limit_records(std::string_view lines, const std::string& where);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -9,9 +9,9 @@
 
 #include "wheelset/analysis/vertical_response.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 void write_vertical_response_csv(const std::string& path, const std::vector<LoadAmplitudePoint>& points);
 std::vector<LoadAmplitudePoint> read_vertical_response_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

@@ -10,7 +10,7 @@
 
 #include "wheelset/wear/wear_loop.hpp"
 
-namespace wheelset::wear {
+namespace wheelset::results {
 
 struct CheckpointMeta {
   std::string source;              // the scenario file as the user named it
@@ -22,9 +22,9 @@ struct CheckpointMeta {
 
 std::uint64_t fnv1a(std::string_view text) noexcept;
 
-std::string checkpoint_text(const WearState& st, const CheckpointMeta& meta);
+std::string checkpoint_text(const wear::WearState& st, const CheckpointMeta& meta);
 
 // Reads a checkpoint; throws std::runtime_error("<where>: corrupt checkpoint: ...").
-void parse_checkpoint(std::string_view text, const std::string& where, WearState& st, CheckpointMeta& meta);
+void parse_checkpoint(std::string_view text, const std::string& where, wear::WearState& st, CheckpointMeta& meta);
 
-}  // namespace wheelset::wear
+}  // namespace wheelset::results

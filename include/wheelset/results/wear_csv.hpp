@@ -19,7 +19,7 @@
 #include "wheelset/wear/profile_analysis.hpp"
 #include "wheelset/wear/wear_loop.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 const std::string& wear_history_header();
 std::string wear_history_row(const wear::WearState& st);  // one line with its line break
@@ -59,4 +59,4 @@ struct FrictionalWorkRow {
 };
 std::vector<FrictionalWorkRow> read_frictional_work_csv(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

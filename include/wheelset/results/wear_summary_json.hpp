@@ -12,7 +12,7 @@
 #include "wheelset/results/growth_csv.hpp"
 #include "wheelset/wear/wear_loop.hpp"
 
-namespace wheelset::io {
+namespace wheelset::results {
 
 // resume_dir: the run was stopped before its end; the summary says "interrupted" and how
 // to go on (`wheelset wear --resume DIR`).
@@ -48,4 +48,4 @@ struct WearSummaryFile {
 };
 WearSummaryFile read_wear_summary_json(const std::string& path);
 
-}  // namespace wheelset::io
+}  // namespace wheelset::results

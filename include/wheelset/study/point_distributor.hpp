@@ -43,7 +43,7 @@ class PointDistributor {
 };
 
 // Every point on `batch.threads` threads of this process, handed out one at a time
-// (analysis/point_pool.hpp).
+// (sweeps/point_pool.hpp).
 class ThreadDistributor final : public PointDistributor {
  public:
   bool writes() const override { return true; }

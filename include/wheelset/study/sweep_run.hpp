@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "wheelset/analysis/gpe_tolerance.hpp"
-#include "wheelset/analysis/monte_carlo.hpp"
-#include "wheelset/analysis/point_pool.hpp"
-#include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/sweeps/gpe_tolerance.hpp"
+#include "wheelset/sweeps/monte_carlo.hpp"
+#include "wheelset/sweeps/point_pool.hpp"
+#include "wheelset/sweeps/stability_map.hpp"
 #include "wheelset/results/map_csv.hpp"
 #include "wheelset/results/monte_carlo_csv.hpp"
 #include "wheelset/results/parameter_study_csv.hpp"
@@ -30,49 +30,49 @@ namespace wheelset::study {
 template <class Record>
 struct RecordCodec;
 template <>
-struct RecordCodec<MapPoint> {
-  static std::string encode(const MapPoint& q) { return io::map_point_record(q); }
-  static std::vector<MapPoint> decode(std::string_view lines, const std::string& where) {
-    return io::parse_map_point_records(lines, where);
+struct RecordCodec<sweeps::MapPoint> {
+  static std::string encode(const sweeps::MapPoint& q) { return results::map_point_record(q); }
+  static std::vector<sweeps::MapPoint> decode(std::string_view lines, const std::string& where) {
+    return results::parse_map_point_records(lines, where);
   }
 };
 template <>
-struct RecordCodec<PhaseLimit> {
-  static std::string encode(const PhaseLimit& l) { return io::phase_limit_record(l); }
-  static std::vector<PhaseLimit> decode(std::string_view lines, const std::string& where) {
-    return io::parse_phase_limit_records(lines, where);
+struct RecordCodec<sweeps::PhaseLimit> {
+  static std::string encode(const sweeps::PhaseLimit& l) { return results::phase_limit_record(l); }
+  static std::vector<sweeps::PhaseLimit> decode(std::string_view lines, const std::string& where) {
+    return results::parse_phase_limit_records(lines, where);
   }
 };
 template <>
-struct RecordCodec<MonteCarloSample> {
-  static std::string encode(const MonteCarloSample& s) { return io::mc_sample_record(s); }
-  static std::vector<MonteCarloSample> decode(std::string_view lines, const std::string& where) {
-    return io::parse_mc_sample_records(lines, where);
+struct RecordCodec<sweeps::MonteCarloSample> {
+  static std::string encode(const sweeps::MonteCarloSample& s) { return results::mc_sample_record(s); }
+  static std::vector<sweeps::MonteCarloSample> decode(std::string_view lines, const std::string& where) {
+    return results::parse_mc_sample_records(lines, where);
   }
 };
 
 template <>
-struct RecordCodec<ParameterStudyPoint> {
-  static std::string encode(const ParameterStudyPoint& q) { return io::parameter_study_record(q); }
-  static std::vector<ParameterStudyPoint> decode(std::string_view lines, const std::string& where) {
-    return io::parse_parameter_study_records(lines, where);
+struct RecordCodec<sweeps::ParameterStudyPoint> {
+  static std::string encode(const sweeps::ParameterStudyPoint& q) { return results::parameter_study_record(q); }
+  static std::vector<sweeps::ParameterStudyPoint> decode(std::string_view lines, const std::string& where) {
+    return results::parse_parameter_study_records(lines, where);
   }
 };
 
 template <class Record>
-class SweepRunner final : public PointRunner<Record> {
+class SweepRunner final : public sweeps::PointRunner<Record> {
  public:
   // checkpoint may be null (then nothing is kept); share: every process gets every batch's
   // records (the tolerance search plans its next batch from them).
   SweepRunner(PointDistributor& distributor, int threads, const std::atomic<bool>* stop,
-              io::SweepCheckpoint* checkpoint, bool share)
+              results::SweepCheckpoint* checkpoint, bool share)
       : distributor_(distributor), threads_(threads), stop_(stop), checkpoint_(checkpoint), share_(share) {}
 
   // Under MPI, the compute threads of rank 0 besides its hand-out (default: as every rank).
   void set_writer_threads(int threads) { writer_threads_ = threads; }
 
-  std::size_t run(std::size_t count, const typename PointRunner<Record>::Compute& compute,
-                  std::vector<std::optional<Record>>& records, const PointProgress& progress) override {
+  std::size_t run(std::size_t count, const typename sweeps::PointRunner<Record>::Compute& compute,
+                  std::vector<std::optional<Record>>& records, const sweeps::PointProgress& progress) override {
     using Codec = RecordCodec<Record>;
     const int batch = batch_++;
     records.assign(count, std::nullopt);
@@ -135,7 +135,7 @@ class SweepRunner final : public PointRunner<Record> {
   PointDistributor& distributor_;
   int threads_;
   const std::atomic<bool>* stop_;
-  io::SweepCheckpoint* checkpoint_;
+  results::SweepCheckpoint* checkpoint_;
   bool share_;
   int writer_threads_ = -1;
   int batch_ = 0;

@@ -10,10 +10,10 @@
 #include "wheelset/analysis/run_spec.hpp"
 #include "wheelset/analysis/simulation.hpp"
 
-namespace wheelset {
+namespace wheelset::study {
 
 // Runs spec and writes csv_path (atomically: no file if the run throws); throws
 // std::runtime_error on a write error. With the track model the file has its columns too.
 RunSummary run_to_timeseries(const RunSpec& spec, const std::string& csv_path, const ProgressFn& progress = {});
 
-}  // namespace wheelset
+}  // namespace wheelset::study

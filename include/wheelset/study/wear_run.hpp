@@ -20,7 +20,7 @@
 #include "wheelset/config/scenario.hpp"
 #include "wheelset/wear/wear_loop.hpp"
 
-namespace wheelset::wear {
+namespace wheelset::study {
 
 struct WearRunOptions {
   std::string scenario;  // scenario file (fresh run from a file; empty for a Scenario object)
@@ -31,19 +31,19 @@ struct WearRunOptions {
   std::function<bool(double, double)> progress;
   // Called after every wear step (before `progress`) with the state reached,
   // for a progress line that shows more than the distance (for example the OOR).
-  std::function<void(const WearState&)> on_step;
+  std::function<void(const wear::WearState&)> on_step;
 };
 
 struct WearRunReport {
   std::string scenario_name;
-  SimulationStatus status = SimulationStatus::Ok;
+  wear::SimulationStatus status = wear::SimulationStatus::Ok;
   bool complete = false;        // reached the requested distance and wrote the results
   bool interrupted = false;     // stopped by the progress callback
   long resumed_from_step = -1;  // -1: fresh run
   long steps = 0;
   long steps_this_session = 0;
   double distance = 0.0;        // [m]
-  WearState state;              // final state
+  wear::WearState state;              // final state
 };
 
 // Throws ScenarioError (bad scenario, an output directory that cannot be created, resume of
@@ -56,4 +56,4 @@ WearRunReport run_wear(const WearRunOptions& options);
 // and std::invalid_argument for a scenario file or resume in options.
 WearRunReport run_wear(const Scenario& scenario, const WearRunOptions& options);
 
-}  // namespace wheelset::wear
+}  // namespace wheelset::study

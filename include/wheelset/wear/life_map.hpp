@@ -3,13 +3,13 @@
 // runs until its first reprofiling limit (docs/model.md §15), over the GPE (e_L = e_R = e)
 // and the phase beta between the eccentric masses, at one speed. Each point is one wear
 // run of the scenario (without reprofiling cycles, without files) to its end; the points
-// are independent and go through the sweeps' point pool (analysis/point_pool.hpp), each
+// are independent and go through the sweeps' point pool (sweeps/point_pool.hpp), each
 // writing only its own slot, so the map does not depend on the thread count.
 
 #include <atomic>
 #include <vector>
 
-#include "wheelset/analysis/point_pool.hpp"
+#include "wheelset/sweeps/point_pool.hpp"
 #include "wheelset/wear/wear_loop.hpp"
 
 namespace wheelset::wear {
@@ -36,7 +36,7 @@ struct LifeMapOptions {
 };
 
 // Points in the order gpe-major (all betas of the first GPE, then the next).
-std::vector<LifePoint> life_map(const WearSpec& base, const LifeMapOptions& o, const PointProgress& progress = {});
+std::vector<LifePoint> life_map(const WearSpec& base, const LifeMapOptions& o, const sweeps::PointProgress& progress = {});
 
 // One point of the map: the wear run of base with e_L = e_R = gpe and the phase beta.
 LifePoint life_point(const WearSpec& base, double gpe, double beta);

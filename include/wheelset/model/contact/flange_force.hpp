@@ -19,7 +19,7 @@ inline FlangeBranch flange_branch(double y, double delta) noexcept {
 
 // The spring of the flange in contact at the lateral position `contact` [m] (delta for the
 // left flange, -delta for the right): -k0 (y - contact) [N]. Generic over the number type
-// (model/number.hpp); the SIMD lanes hold each lane's contact position (analysis/lane_step.cpp).
+// (model/number.hpp); the SIMD lanes hold each lane's contact position (lanes/lane_step.cpp).
 template <class Real>
 inline Real flange_spring_force(Real y, Real k0, Real contact) noexcept {
   return -k0 * (y - contact);

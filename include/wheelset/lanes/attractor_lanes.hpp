@@ -1,0 +1,48 @@
+#pragma once
+// Many run_attractor runs at once: the trial steps of up to lanes::max_lanes runs advance
+// together in SIMD lanes (lanes/lane_step.hpp), while each run keeps its own time, step
+// size, accept/reject, flange events (located on its own dense output, scalar) and stop,
+// and hands every accepted step to its own AttractorObserver. A run that ends frees its
+// lane for the next job of the queue. Each result equals run_attractor's bit for bit
+// (docs/performance.md, "SIMD lanes").
+
+#include <optional>
+#include <vector>
+
+#include "wheelset/analysis/attractor.hpp"
+
+namespace wheelset::lanes {
+
+struct AttractorJob {
+  const Model* model = nullptr;  // must outlive the run
+  State x0 = State::Zero();
+};
+
+// True if run_attractor(m, x0, o) can run in lanes: the paper's model (Vermeulen-Johnson
+// on the fixed patch, no spin, round wheels, rigid vertical) with adaptive Dormand-Prince
+// and flange events located. Every other configuration takes the scalar path.
+bool lanes_apply(const Model& m, const AttractorOptions& o);
+
+// results[i] = run_attractor(*jobs[i].model, jobs[i].x0, o) for jobs that lanes_apply to,
+// in `slots` lanes (1 .. lanes::max_lanes) in flight.
+std::vector<AttractorResult> run_attractors_in_lanes(const std::vector<AttractorJob>& jobs, const AttractorOptions& o,
+                                                     int slots);
+
+// A queue of runs that grows while the lanes run: a sweep whose next point depends on the
+// last one (the tolerance's bisections) adds that point's runs once the last one's have
+// ended. The lanes number the runs in the order next() hands them out, from 0.
+class AttractorRunQueue {
+ public:
+  virtual ~AttractorRunQueue() = default;
+  // The next run to start; std::nullopt if none is ready now (a finished run may add more).
+  // The job's model must outlive its run.
+  virtual std::optional<AttractorJob> next() = 0;
+  // Run `run` ended with `result` (run_attractor's result for its job, bit for bit).
+  virtual void finished(std::size_t run, AttractorResult result) = 0;
+};
+
+// Every run of the queue in `slots` lanes (1 .. lanes::max_lanes); returns once no lane
+// runs and the queue has nothing ready.
+void run_attractor_queue_in_lanes(AttractorRunQueue& queue, const AttractorOptions& o, int slots);
+
+}  // namespace wheelset::lanes

@@ -1,0 +1,74 @@
+// What the stages of the paper's study share (stages.hpp).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <system_error>
+
+#include "paper/stages.hpp"
+#include "wheelset/io/atomic_file.hpp"
+
+namespace wheelset::paper {
+
+std::string g(double v, int digits) {
+  if (!std::isfinite(v)) return "none";
+  char b[48];
+  std::snprintf(b, sizeof b, "%.*g", digits, v);
+  return b;
+}
+
+json jnum(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+std::vector<double> linspace(double a, double b, int n) {
+  std::vector<double> v(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) v[static_cast<std::size_t>(i)] = n == 1 ? a : a + (b - a) * i / (n - 1);
+  return v;
+}
+
+Parameters with_gpe(Parameters p, double e, double beta) {
+  p.e_L = p.e_R = e;
+  p.beta = beta;
+  return p;
+}
+
+sweeps::MapOptions paper_point_runs(const Context& c) {
+  sweeps::MapOptions mo;
+  mo.threads = c.threads;
+  if (c.quick) mo.attractor.settle = 1.0, mo.attractor.window = 0.5;
+  else mo.attractor.settle = 3.0, mo.attractor.window = 1.5;
+  mo.attractor.stop = c.options.stop;
+  return mo;
+}
+
+void fresh_dir(const fs::path& d) {
+  std::error_code ec;
+  fs::remove_all(d, ec);
+  io::prepare_output_directory(d.string());
+}
+
+std::vector<results::SpeedMark> speed_marks(double v_cr, double v_lim, const std::string& v_cr_label,
+                                       const std::string& v_lim_label) {
+  std::vector<results::SpeedMark> m = {{v_cr, v_cr_label + " = " + g(v_cr, 5) + " m/s"}};
+  if (std::isfinite(v_lim) && std::abs(v_lim - v_cr) > 0.5) m.push_back({v_lim, v_lim_label + " = " + g(v_lim, 5) + " m/s"});
+  return m;
+}
+
+Periodicity periodicity(const std::vector<double>& w) {
+  Periodicity r;
+  const int n = static_cast<int>(w.size());
+  if (n < 3) return r;
+  double mean = 0.0, mx = w[0], mn = w[0];
+  for (double x : w) mean += x / n, mx = std::max(mx, x), mn = std::min(mn, x);
+  for (int k = 1; k <= n / 2; ++k) {
+    double re = 0.0, im = 0.0;
+    for (int i = 0; i < n; ++i) {
+      re += w[static_cast<std::size_t>(i)] * std::cos(2 * std::numbers::pi * k * i / n);
+      im -= w[static_cast<std::size_t>(i)] * std::sin(2 * std::numbers::pi * k * i / n);
+    }
+    const double a = 2.0 * std::hypot(re, im) / n;
+    if (a > r.amplitude) r.amplitude = a, r.order = k;
+  }
+  r.modulation = mean != 0.0 ? (mx - mn) / mean : 0.0;
+  return r;
+}
+
+}  // namespace wheelset::paper

@@ -1,0 +1,290 @@
+// SIMD lanes of the Dormand-Prince trial step (lanes/lane_step.hpp). The stepper and the
+// paper's right-hand side are integrate/'s and model/'s templates instantiated with the lanes'
+// number type (lanes/lane_vector-inl.hpp); this file loads each lane's constants, gives the
+// templates the lanes' hooks (round wheels, a flange branch per lane, the wheel angle's grid
+// cell per lane) and chooses the Highway target at run time. Compiled once per target
+// (hwy/foreach_target.h) and with -ffp-contract=off (CMakeLists.txt): every multiply and add
+// rounds on its own, as the scalar path (x86-64 baseline, no FMA) does, so each lane
+// reproduces DormandPrince54::try_step and WheelsetSystem bit for bit.
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "src/lanes/lane_step.cpp"
+#include <hwy/foreach_target.h>  // re-includes this file once per target
+
+#include <hwy/highway.h>
+
+#include <cpuid.h>
+
+#include <array>
+#include <cmath>
+#include <iterator>
+#include <limits>
+
+#include "wheelset/lanes/lane_step.hpp"
+#include "wheelset/integrate/adaptive.hpp"
+#include "wheelset/integrate/dormand_prince.hpp"
+#include "wheelset/model/equations_of_motion.hpp"
+#include "wheelset/model/wheel_angle.hpp"
+
+#include "wheelset/lanes/lane_vector-inl.hpp"  // once per target
+
+HWY_BEFORE_NAMESPACE();
+namespace wheelset::lanes {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// The constants of Model that the paper's right-hand side reads, one lane per run, under
+// Model's names (model/wheelset_model.hpp), so that the templates of
+// model/equations_of_motion.hpp read them from either.
+struct LaneModel {
+  struct {
+    Lanes b0, lambda, N0, k0, delta;
+  } p;
+  Lanes inv_v, rbar, inv_rbar, F_c[2], cos_beta, sin_beta;
+  Lanes two_s_x, two_k_x, two_s_y, two_k_y, yaw_stiffness, yaw_damping, inv_m, inv_I;
+  CreepConstantsOf<Lanes> creep;
+};
+
+HWY_INLINE LaneModel load_model(const LaneConstants& c, std::size_t base) {
+  auto l = [base](const double* row) HWY_ATTR { return load(row, base); };
+  LaneModel m;
+  m.p = {l(c.b0), l(c.lambda), l(c.N0), l(c.k0), l(c.delta)};
+  m.inv_v = l(c.inv_v);
+  m.rbar = l(c.rbar);
+  m.inv_rbar = l(c.inv_rbar);
+  m.F_c[LEFT] = l(c.F_c[LEFT]);
+  m.F_c[RIGHT] = l(c.F_c[RIGHT]);
+  m.cos_beta = l(c.cos_beta);
+  m.sin_beta = l(c.sin_beta);
+  m.two_s_x = l(c.two_s_x);
+  m.two_k_x = l(c.two_k_x);
+  m.two_s_y = l(c.two_s_y);
+  m.two_k_y = l(c.two_k_y);
+  m.yaw_stiffness = l(c.yaw_stiffness);
+  m.yaw_damping = l(c.yaw_damping);
+  m.inv_m = l(c.inv_m);
+  m.inv_I = l(c.inv_I);
+  m.creep = {l(c.Gpiab), l(c.inv_h1), l(c.inv_h2), l(c.mu), l(c.Gpiab_over_mu), l(c.Gpiab_third), l(c.Gpiab_27th)};
+  return m;
+}
+
+// The lanes hold round wheels only (lanes_apply, lanes/attractor_lanes.hpp).
+inline std::array<Lanes, 2> centred_radii(const LaneModel& m, Lanes) { return {m.rbar, m.rbar}; }
+
+// The flange branch of each lane: whether a flange is in contact, and where (delta on the
+// left branch, -delta on the right, model/contact/flange_force.hpp).
+struct LaneFlange {
+  LaneMask on;
+  Lanes contact;
+};
+inline Lanes flange_force(Lanes y, Lanes k0, Lanes, const LaneFlange& branch) {
+  return select(branch.on, flange_spring_force(y, k0, branch.contact), 0.0);
+}
+
+// sin and cos of each lane's wheel angle at times t: WheelAngle::sincos's steps
+// (model/wheel_angle.hpp), with the grid point's sin/cos from the lane's cached cell.
+HWY_INLINE void wheel_angle(const LaneConstants& c, LaneAngleCells& cells, std::size_t base, Lanes t, Lanes& s,
+                            Lanes& co) {
+  const Lanes theta = load(c.Omega, base) * t + load(c.phase, base);
+  const Lanes k = WheelAngle::nearest_grid_index(theta);
+  if (!all_lanes(k == load(cells.k, base))) {
+    alignas(64) double k_lane[max_lanes];
+    store(k, k_lane, 0);
+    for (std::size_t i = 0; i < hn::Lanes(LaneTag()); ++i)
+      if (k_lane[i] != cells.k[base + i]) cells.refresh(base + i, k_lane[i]);
+  }
+  WheelAngle::sincos_near(theta - load(cells.a, base), load(cells.sin_a, base), load(cells.cos_a, base), s, co);
+}
+
+using LaneState = LaneVector<n_state>;
+
+// DormandPrince54::try_step with WheelsetSystem's right-hand side on the paper's path for the
+// lanes [base, base + Lanes): the templates of integrate/ and model/ instantiated with the
+// lanes' types.
+HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t base) {
+  const LaneModel m = load_model(c, base);
+  const LaneFlange branch{load(b.flange_on, base) != 0.0, load(b.flange_offset, base)};
+  // WheelsetSystem::rhs_on; the last two stages are at one time (t0 + h), whose wheel angle
+  // is reused, as WheelAngle::sincos reuses it
+  Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th, c_th;
+  auto sys = [&](const LaneState& x, LaneState& dxdt, Lanes t) HWY_ATTR {
+    if (!all_lanes(t == t_last)) {
+      wheel_angle(c, b.cells, base, t, s_th, c_th);
+      t_last = t;
+    }
+    ForcesOf<Lanes, LaneFlange> f;
+    evaluate_forces_on<ContactPath::paper>(m, x, t, s_th, c_th, branch, f);
+    rhs_from_forces_on<ContactPath::paper>(m, x, f, dxdt);
+  };
+  LaneState x0, k1;
+  for (int i = 0; i < n_state; ++i) {
+    x0[i] = load(b.x0[i], base);
+    k1[i] = load(b.k[1][i], base);
+  }
+  const integrate::DormandPrinceTrial<LaneState> r =
+      integrate::dormand_prince_trial(sys, x0, load(b.t0, base), load(b.h, base), k1);
+  const LaneState* const k[] = {&r.k2, &r.k3, &r.k4, &r.k5, &r.k6, &r.k7};
+  for (int i = 0; i < n_state; ++i) {
+    store(r.err[i], b.err[i], base);
+    store(r.x1[i], b.x1[i], base);
+    for (int s = 2; s <= 7; ++s) store((*k[s - 2])[i], b.k[s][i], base);
+  }
+  store(integrate::detail::error_mean_square_6(r.err, x0, r.x1, Lanes(b.rtol), Lanes(b.atol)), b.err_mean_square, base);
+}
+
+// Flattened: the right-hand side, a lambda of the target's code, is called by the stepper's
+// template (integrate/dormand_prince.hpp) at seven stages; left to the inliner it stays a
+// call, and the stages then pass through memory.
+HWY_FLATTEN void TrySteps(const LaneConstants& c, LaneBatch& b) {
+  const std::size_t n = hn::Lanes(LaneTag());
+  for (std::size_t base = 0; base < static_cast<std::size_t>(b.lanes); base += n) try_step_chunk(c, b, base);
+}
+
+int VectorLanes() { return static_cast<int>(hn::Lanes(LaneTag())); }
+
+}  // namespace HWY_NAMESPACE
+}  // namespace wheelset::lanes
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace wheelset::lanes {
+
+namespace {
+
+// The code of each target Highway compiled this file for, best first. The choice among them
+// is made here rather than by HWY_DYNAMIC_DISPATCH, so the library needs no libhwy.so:
+// its load-time initialiser runs an instruction (rdtscp) that valgrind cannot execute, and
+// callgrind must keep working on the binaries (scripts/callgrind-counts.sh).
+struct TargetCode {
+  std::int64_t target;
+  bool (*supported)();
+  void (*try_steps)(const LaneConstants&, LaneBatch&);
+  int (*vector_lanes)();
+};
+
+// The CPU features of Highway's target strings (hwy/ops/set_macros-inl.h); GCC's
+// __builtin_cpu_supports also checks that the OS saves the AVX and AVX-512 registers.
+// clang 14's __builtin_cpu_supports does not know "f16c": CPUID leaf 1, ECX bit 29.
+[[maybe_unused]] bool has_f16c() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  return __get_cpuid(1, &a, &b, &c, &d) != 0 && (c & bit_F16C) != 0;
+}
+[[maybe_unused]] bool has_ssse3() { return __builtin_cpu_supports("ssse3"); }
+[[maybe_unused]] bool has_sse4() {
+  return has_ssse3() && __builtin_cpu_supports("sse4.1") && __builtin_cpu_supports("sse4.2") &&
+         __builtin_cpu_supports("pclmul") && __builtin_cpu_supports("aes");
+}
+[[maybe_unused]] bool has_avx2() {
+  return has_sse4() && __builtin_cpu_supports("avx") && __builtin_cpu_supports("avx2") &&
+         __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("fma") &&
+         has_f16c();
+}
+[[maybe_unused]] bool has_avx3() {
+  return has_avx2() && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+}
+[[maybe_unused]] bool always() { return true; }
+
+constexpr TargetCode target_code[] = {
+#if HWY_TARGETS & HWY_AVX3
+    {HWY_AVX3, has_avx3, N_AVX3::TrySteps, N_AVX3::VectorLanes},
+#endif
+#if HWY_TARGETS & HWY_AVX2
+    {HWY_AVX2, has_avx2, N_AVX2::TrySteps, N_AVX2::VectorLanes},
+#endif
+#if HWY_TARGETS & HWY_SSE4
+    {HWY_SSE4, has_sse4, N_SSE4::TrySteps, N_SSE4::VectorLanes},
+#endif
+#if HWY_TARGETS & HWY_SSSE3
+    {HWY_SSSE3, has_ssse3, N_SSSE3::TrySteps, N_SSSE3::VectorLanes},
+#endif
+#if HWY_TARGETS & HWY_EMU128
+    {HWY_EMU128, always, N_EMU128::TrySteps, N_EMU128::VectorLanes},
+#endif
+#if HWY_TARGETS & HWY_SCALAR
+    {HWY_SCALAR, always, N_SCALAR::TrySteps, N_SCALAR::VectorLanes},
+#endif
+};
+
+std::int64_t forced = 0;  // force_target's choice (0: none)
+
+// The best supported target (or the forced one).
+const TargetCode& chosen() {
+  static const TargetCode* best = [] {
+    for (const TargetCode& c : target_code)
+      if (c.supported()) return &c;
+    return &target_code[std::size(target_code) - 1];
+  }();
+  if (forced != 0)
+    for (const TargetCode& c : target_code)
+      if (c.target == forced) return c;
+  return *best;
+}
+
+}  // namespace
+
+void try_steps(const LaneConstants& c, LaneBatch& b) { chosen().try_steps(c, b); }
+int vector_lanes() { return chosen().vector_lanes(); }
+
+std::int64_t supported_targets() {
+  std::int64_t mask = 0;
+  for (const TargetCode& c : target_code)
+    if (c.supported()) mask |= c.target;
+  return mask;
+}
+
+void force_target(std::int64_t target) { forced = (supported_targets() & target) == target ? target : 0; }
+
+const char* target_name(std::int64_t target) { return hwy::TargetName(target); }
+
+void LaneAngleCells::refresh(std::size_t lane, double cell_k) noexcept {
+  k[lane] = cell_k;
+  WheelAngle::grid_point(cell_k, a[lane], sin_a[lane], cos_a[lane]);
+}
+
+void set_lane_step(LaneBatch& b, int lane, const State& x0, const State& k1, double t0, double h,
+                   FlangeBranch branch, double delta) {
+  b.t0[lane] = t0;
+  b.h[lane] = h;
+  for (int r = 0; r < n_state; ++r) {
+    b.x0[r][lane] = x0[r];
+    b.k[1][r][lane] = k1[r];
+  }
+  b.flange_on[lane] = branch == FlangeBranch::Free ? 0.0 : 1.0;
+  b.flange_offset[lane] = branch == FlangeBranch::Left ? delta : (branch == FlangeBranch::Right ? -delta : 0.0);
+}
+
+void set_lane_model(LaneConstants& c, int lane, const Model& m) {
+  const Parameters& p = m.p;
+  c.b0[lane] = p.b0;
+  c.lambda[lane] = p.lambda;
+  c.N0[lane] = p.N0;
+  c.k0[lane] = p.k0;
+  c.delta[lane] = p.delta;
+  c.inv_v[lane] = m.inv_v;
+  c.rbar[lane] = m.rbar;
+  c.inv_rbar[lane] = m.inv_rbar;
+  for (int j = 0; j < 2; ++j) c.F_c[j][lane] = m.F_c[j];
+  c.cos_beta[lane] = m.cos_beta;
+  c.sin_beta[lane] = m.sin_beta;
+  c.two_s_x[lane] = m.two_s_x;
+  c.two_k_x[lane] = m.two_k_x;
+  c.two_s_y[lane] = m.two_s_y;
+  c.two_k_y[lane] = m.two_k_y;
+  c.yaw_stiffness[lane] = m.yaw_stiffness;
+  c.yaw_damping[lane] = m.yaw_damping;
+  c.inv_m[lane] = m.inv_m;
+  c.inv_I[lane] = m.inv_I;
+  c.Gpiab[lane] = m.creep.Gpiab;
+  c.inv_h1[lane] = m.creep.inv_h1;
+  c.inv_h2[lane] = m.creep.inv_h2;
+  c.mu[lane] = m.creep.mu;
+  c.Gpiab_over_mu[lane] = m.creep.Gpiab_over_mu;
+  c.Gpiab_third[lane] = m.creep.Gpiab_third;
+  c.Gpiab_27th[lane] = m.creep.Gpiab_27th;
+  c.Omega[lane] = m.Omega;
+  c.phase[lane] = p.sigma_L;
+}
+
+}  // namespace wheelset::lanes
+#endif  // HWY_ONCE
