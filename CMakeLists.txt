@@ -74,7 +74,7 @@ wheelset_layer(io
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 wheelset_layer(model
   SOURCES src/model/parameters.cpp src/model/wheel_profile.cpp src/model/wheelset_model.cpp
-          src/model/kalker_table.cpp src/model/contact_settings.cpp src/model/vertical.cpp
+          src/model/kalker_table.cpp src/model/contact_settings.cpp src/model/track/parameters.cpp
           src/model/lift_times.cpp src/model/wheel_angle.cpp
   PUBLIC wheelset_units wheelset_io Eigen3::Eigen)
 # steppers, error control, dense output, event location; know nothing of the model

@@ -6,7 +6,7 @@
 
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/config/scenario.hpp"
-#include "wheelset/model/track_system.hpp"
+#include "wheelset/model/track/system.hpp"
 
 using namespace wheelset;
 

@@ -5,7 +5,7 @@
 
 #include "wheelset/analysis/attractor_observer.hpp"
 #include "wheelset/integrate/dispatch.hpp"
-#include "wheelset/model/track_system.hpp"
+#include "wheelset/model/track/system.hpp"
 
 namespace wheelset {
 

@@ -8,7 +8,7 @@
 
 #include "wheelset/analysis/safety_envelope.hpp"
 #include "wheelset/integrate/dispatch.hpp"
-#include "wheelset/model/track_system.hpp"
+#include "wheelset/model/track/system.hpp"
 
 namespace wheelset {
 
@@ -35,11 +35,10 @@ class Monitor {
   // without them (simulate_states).
   Monitor(const Model& m, const RunSpec& s, const SampleSink& sink, const StateSink& state_sink,
           const ProgressFn& progress, RunSummary& r)
-      : m_(m), s_(s), sink_(sink), state_sink_(state_sink), progress_(progress), r_(r), envelope_(m.p.delta),
-        track_(make_track_constants(m.p)) {}
+      : m_(m), s_(s), sink_(sink), state_sink_(state_sink), progress_(progress), r_(r), envelope_(m.p.delta) {}
 
   Outputs outputs(const Vec& x, double t) const {
-    if constexpr (track) return evaluate_track_outputs(m_, track_, x, t);
+    if constexpr (track) return evaluate_track_outputs(m_, x, t);
     else return evaluate_outputs(m_, x, t);
   }
   static State lateral(const Vec& x) {
@@ -127,7 +126,6 @@ class Monitor {
   double last_written_t_ = -1.0;
   Vec last_good_ = Vec::Zero();
   double last_good_t_ = 0.0;
-  TrackConstants track_;
 };
 
 // Integrates with the scenario's method; the monitor sees every step end and samples the
@@ -222,7 +220,7 @@ RunSummary simulate_states(const RunSpec& s, const StateSink& sink, const Progre
 }
 
 SampleOutputs::SampleOutputs(const RunSpec& run)
-    : model_(make_model(run.parameters, run.speed)), track_(make_track_constants(model_.p)) {}
+    : model_(make_model(run.parameters, run.speed)) {}
 
 std::size_t SampleOutputs::state_size() const noexcept {
   const bool track_model = model_.p.vertical.model == VerticalModel::Track;
@@ -233,7 +231,7 @@ bool SampleOutputs::evaluate(double t, std::span<const double> state, State& lat
   // the monitor's evaluation (Monitor::outputs), so the bits of simulate's rows
   if (model_.p.vertical.model == VerticalModel::Track) {
     const TrackState x = Eigen::Map<const TrackState>(state.data());
-    o = evaluate_track_outputs(model_, track_, x, t);
+    o = evaluate_track_outputs(model_, x, t);
     lateral = lateral_state(x);
   } else {
     lateral = Eigen::Map<const State>(state.data());

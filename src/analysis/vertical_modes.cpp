@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "wheelset/model/vertical_linear.hpp"
+#include "wheelset/model/track/linear.hpp"
 
 namespace wheelset {
 

@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-#include "wheelset/model/vertical_linear.hpp"
+#include "wheelset/model/track/linear.hpp"
 
 namespace wheelset {
 

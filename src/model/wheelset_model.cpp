@@ -41,6 +41,7 @@ Model make_model(const Parameters& p, double speed, WheelProfile left, WheelProf
   m.yaw_damping = 2.0 * p.k_x * p.d * p.d;
   m.creep = make_creep_constants(p.G, p.a, p.b, p.h1, p.h2, p.mu);
   m.contact = make_contact_constants(p, speed);
+  m.track = make_track_constants(p);
   m.round_wheels = m.profile[LEFT].is_round() && m.profile[RIGHT].is_round() &&
                    m.profile[LEFT].mean_radius() == m.profile[RIGHT].mean_radius();
   return m;

@@ -17,7 +17,7 @@
 #include "wheelset/sweeps/monte_carlo.hpp"
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/integrate/settings.hpp"
-#include "wheelset/model/vertical.hpp"
+#include "wheelset/model/track/parameters.hpp"
 #include "wheelset/results/poincare_csv.hpp"
 #include "wheelset/wear/growth_analysis.hpp"
 #include "wheelset/wear/segment_work.hpp"

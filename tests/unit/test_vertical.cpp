@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "wheelset/integrate/dispatch.hpp"
-#include "wheelset/model/track_system.hpp"
-#include "wheelset/model/vertical_linear.hpp"
+#include "wheelset/model/track/system.hpp"
+#include "wheelset/model/track/linear.hpp"
 #include "command_output.hpp"
 
 using namespace wheelset;
@@ -121,7 +121,7 @@ TEST(Vertical, StaticBalanceWithoutEccentricity) {
 TEST(Vertical, JacobianMatchesFiniteDifferences) {
   Parameters p = track_parameters();
   const Model m = make_model(p, 50.0);
-  const TrackConstants c = make_track_constants(m.p);
+  const TrackConstants& c = m.track;
   double q[vertical_dofs] = {2e-5, 1e-5, -1e-5, 3e-6, -2e-6, 1.5e-5, 1e-6, 4e-6};
   double qd[vertical_dofs] = {1e-3, -2e-3, 5e-4, 1e-4, -3e-4, 2e-4, 1e-4, 5e-5};
   const bool contact[2] = {true, true};
@@ -148,7 +148,7 @@ TEST(Vertical, JacobianMatchesFiniteDifferences) {
 TEST(Vertical, UndampedFrequenciesMatchNumpyEigenSolution) {
   const Parameters p = undamped(track_parameters());
   const Model m = make_model(p, 50.0);
-  const TrackConstants c = make_track_constants(m.p);
+  const TrackConstants& c = m.track;
   const double q[vertical_dofs] = {};
   const bool contact[2] = {true, true};
   const Eigen::EigenSolver<VerticalJacobian> es(vertical_jacobian(vertical_matrices(c, q, contact)));

@@ -16,7 +16,7 @@
 #include "wheelset/analysis/safety_envelope.hpp"
 #include "wheelset/integrate/event_location.hpp"
 #include "wheelset/integrate/system.hpp"
-#include "wheelset/model/track_system.hpp"
+#include "wheelset/model/track/system.hpp"
 
 namespace wheelset {
 
@@ -36,7 +36,6 @@ class BasicAttractorObserver {
       : m_(&m), o_(&o), T_(rotation_period(m)), tw0_(o.settle), t_stop_(o.settle + o.window),
         early_(T_, o.early_rules, hunting_decision_bounds(o), decaying_decision_bounds(o)), envelope_(m.p.delta),
         angle_(m.Omega, m.p.sigma_L) {
-    if constexpr (track) track_constants_ = make_track_constants(m.p);
     k_strobe_ = std::ceil(tw0_ / T_ - 1e-12);
     next_strobe_ = k_strobe_ * T_;
   }
@@ -77,7 +76,7 @@ class BasicAttractorObserver {
     envelope_.add_displacement(x1[Y]);
     double& half_end = t1 < t_half ? r_.max_abs_y_early : r_.max_abs_y_late;
     half_end = std::max(half_end, std::abs(x1[Y]));
-    if constexpr (track) envelope_.add_outputs(t1, evaluate_track_outputs(*m_, track_constants_, x1, t1));
+    if constexpr (track) envelope_.add_outputs(t1, evaluate_track_outputs(*m_, x1, t1));
     else {
       // the wheel angle as the right-hand side takes it, at a fraction of the library's cost
       double s, c;
@@ -177,7 +176,6 @@ class BasicAttractorObserver {
   bool decision_seen_ = false;  // the window was fitted to the early decision
   double next_strobe_ = 0.0, k_strobe_ = 0.0;
   SafetyEnvelopeAccumulator envelope_;
-  TrackConstants track_constants_{};  // the track model's (unused for the rigid one)
   WheelAngle angle_;  // sin/cos of the left mass angle at the step ends (its own cache)
   AttractorResult r_;
 };

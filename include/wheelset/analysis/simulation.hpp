@@ -13,7 +13,7 @@
 #include "wheelset/analysis/safety_envelope.hpp"
 #include "wheelset/model/enum_names.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
-#include "wheelset/model/track_system.hpp"
+#include "wheelset/model/track/system.hpp"
 
 namespace wheelset {
 
@@ -73,7 +73,6 @@ class SampleOutputs {
 
  private:
   Model model_;
-  TrackConstants track_;
 };
 
 }  // namespace wheelset

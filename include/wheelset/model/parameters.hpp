@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "wheelset/model/contact/contact_settings.hpp"
-#include "wheelset/model/vertical.hpp"
+#include "wheelset/model/track/parameters.hpp"
 
 namespace wheelset {
 

@@ -7,6 +7,7 @@
 #include "wheelset/model/contact/creep_force.hpp"
 #include "wheelset/model/contact/wheel_creep.hpp"
 #include "wheelset/model/parameters.hpp"
+#include "wheelset/model/track/constants.hpp"
 #include "wheelset/model/wheel_profile.hpp"
 
 namespace wheelset {
@@ -34,6 +35,7 @@ struct Model {
   double yaw_damping = 0.0;    // 2 k_x d^2 [N m s/rad]
   CreepConstants creep{};     // the paper's law at the static load (docs/model.md §4)
   ContactConstants contact{};  // the chosen contact model (docs/model.md §14)
+  TrackConstants track{};      // the track model's (used with [model] vertical = "track", docs/model.md §17)
   bool round_wheels = true;
 };
 

@@ -1,4 +1,4 @@
-#include "wheelset/model/vertical.hpp"
+#include "wheelset/model/track/parameters.hpp"
 
 #include <cmath>
 #include <stdexcept>

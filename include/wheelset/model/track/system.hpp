@@ -13,7 +13,8 @@
 #include <Eigen/Core>
 
 #include "wheelset/model/equations_of_motion.hpp"
-#include "wheelset/model/vertical.hpp"
+#include "wheelset/model/track/constants.hpp"
+#include "wheelset/model/track/parameters.hpp"
 
 namespace wheelset {
 
@@ -34,31 +35,6 @@ inline constexpr int track_state_size = state_size + 2 * vertical_dofs;
 using TrackState = Eigen::Matrix<double, track_state_size, 1>;
 inline constexpr int vertical_position_offset = state_size;                   // index of z
 inline constexpr int vertical_velocity_offset = state_size + vertical_dofs;  // index of zdot
-
-// Constants of the vertical model, folded once.
-struct TrackConstants {
-  VerticalParameters v;
-  double N0 = 0, b0 = 0, d = 0;  // [N], [m], [m]
-  double delta0 = 0;             // static Hertz compression (N0 / C_H)^(2/3) [m]
-  double inv_mass = 0;           // 1 / (2 m_w) [1/kg]
-  double inv_I_x = 0;            // [1/(kg m^2)]
-  double inv_m_r = 0, inv_m_s = 0, inv_m_b = 0;  // [1/kg]
-};
-
-inline TrackConstants make_track_constants(const Parameters& p) {
-  TrackConstants c;
-  c.v = p.vertical;
-  c.N0 = p.N0;
-  c.b0 = p.b0;
-  c.d = p.d;
-  c.delta0 = std::cbrt((p.N0 / p.vertical.C_H) * (p.N0 / p.vertical.C_H));
-  c.inv_mass = 1.0 / (2.0 * p.m_w);
-  c.inv_I_x = 1.0 / p.vertical.I_x;
-  c.inv_m_r = 1.0 / p.vertical.m_r;
-  c.inv_m_s = 1.0 / p.vertical.m_s;
-  c.inv_m_b = 1.0 / p.vertical.m_b;
-  return c;
-}
 
 // Hertz compression of contact j, delta0 + z + s_j b0 phi - z_r,j [m] (> 0: in contact).
 inline double hertz_compression(const TrackConstants& c, const double* q, int j) noexcept {
@@ -121,7 +97,7 @@ class TrackWheelsetSystem {
   static constexpr int n_switching = 4;
 
   explicit TrackWheelsetSystem(const Model& model)
-      : m_(&model), c_(make_track_constants(model.p)), angle_(model.Omega, model.p.sigma_L) {}
+      : m_(&model), angle_(model.Omega, model.p.sigma_L) {}
 
   void operator()(const TrackState& x, TrackState& dxdt, double t) const noexcept {
     Forces f;
@@ -137,11 +113,11 @@ class TrackWheelsetSystem {
     const double* qd = x.data() + vertical_velocity_offset;
     const FlangeBranch br = locked_ ? branch_ : flange_branch(xl[Y], m_->p.delta);
     bool contact[2];
-    for (int j = 0; j < 2; ++j) contact[j] = locked_ ? in_contact_[j] : hertz_compression(c_, q, j) > 0.0;
+    for (int j = 0; j < 2; ++j) contact[j] = locked_ ? in_contact_[j] : hertz_compression(m_->track, q, j) > 0.0;
     double s, c;
     angle_.sincos(t, s, c);
     const std::array<double, 2> Fu = vertical_unbalance(*m_, s, c);
-    vertical_accelerations(c_, q, qd, Fu.data(), contact, N, dxdt.data() + vertical_velocity_offset);
+    vertical_accelerations(m_->track, q, qd, Fu.data(), contact, N, dxdt.data() + vertical_velocity_offset);
     for (int i = 0; i < vertical_dofs; ++i) dxdt[vertical_position_offset + i] = qd[i];
     evaluate_forces_with(*m_, xl, t, s, c, br, f, [N](int j, const UnbalanceForce&) noexcept { return N[j]; });
     State dl;
@@ -151,8 +127,8 @@ class TrackWheelsetSystem {
 
   std::array<double, n_switching> switching_functions(const TrackState& x, double /*t*/) const noexcept {
     const double* q = x.data() + vertical_position_offset;
-    return {x[Y] - m_->p.delta, x[Y] + m_->p.delta, hertz_compression(c_, q, LEFT),
-            hertz_compression(c_, q, RIGHT)};
+    return {x[Y] - m_->p.delta, x[Y] + m_->p.delta, hertz_compression(m_->track, q, LEFT),
+            hertz_compression(m_->track, q, RIGHT)};
   }
   void set_region(const std::array<int, n_switching>& signs) noexcept {
     locked_ = true;
@@ -164,11 +140,10 @@ class TrackWheelsetSystem {
   void unlock() noexcept { locked_ = false; }
   bool locked() const noexcept { return locked_; }
   const Model& model() const noexcept { return *m_; }
-  const TrackConstants& constants() const noexcept { return c_; }
+  const TrackConstants& constants() const noexcept { return m_->track; }
 
  private:
   const Model* m_;
-  TrackConstants c_;
   mutable WheelAngle angle_;  // workspace: cached sin/cos of the wheel angle grid
   bool locked_ = false;
   FlangeBranch branch_ = FlangeBranch::Free;
@@ -178,8 +153,8 @@ class TrackWheelsetSystem {
 // Derived outputs of the track model at one instant (docs/model.md §7.2, §17): the
 // lateral outputs on the dynamic loads, and the vertical coordinates. The contact branch
 // follows the sign of the compression (at a located event, both give N = 0).
-inline Outputs evaluate_track_outputs(const Model& m, const TrackConstants& c, const TrackState& x,
-                                      double t) noexcept {
+inline Outputs evaluate_track_outputs(const Model& m, const TrackState& x, double t) noexcept {
+  const TrackConstants& c = m.track;
   const State xl = lateral_state(x);
   const double* q = x.data() + vertical_position_offset;
   double N[2];
@@ -204,24 +179,23 @@ class VerticalSystem {
  public:
   using state_type = VerticalState;
   explicit VerticalSystem(const Model& model)
-      : m_(&model), c_(make_track_constants(model.p)), angle_(model.Omega, model.p.sigma_L) {}
+      : m_(&model), angle_(model.Omega, model.p.sigma_L) {}
 
   void operator()(const VerticalState& x, VerticalState& dxdt, double t) const noexcept {
     const double* q = x.data();
     const double* qd = x.data() + vertical_dofs;
     bool contact[2];
-    for (int j = 0; j < 2; ++j) contact[j] = hertz_compression(c_, q, j) > 0.0;
+    for (int j = 0; j < 2; ++j) contact[j] = hertz_compression(m_->track, q, j) > 0.0;
     double s, c, N[2];
     angle_.sincos(t, s, c);
     const std::array<double, 2> Fu = vertical_unbalance(*m_, s, c);
-    vertical_accelerations(c_, q, qd, Fu.data(), contact, N, dxdt.data() + vertical_dofs);
+    vertical_accelerations(m_->track, q, qd, Fu.data(), contact, N, dxdt.data() + vertical_dofs);
     for (int i = 0; i < vertical_dofs; ++i) dxdt[i] = qd[i];
   }
-  const TrackConstants& constants() const noexcept { return c_; }
+  const TrackConstants& constants() const noexcept { return m_->track; }
 
  private:
   const Model* m_;
-  TrackConstants c_;
   mutable WheelAngle angle_;
 };
 

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "wheelset/model/track_system.hpp"
+#include "wheelset/model/track/system.hpp"
 
 namespace wheelset {
 
