@@ -205,15 +205,17 @@ using Accelerations = AccelerationsOf<double>;
 // sin(psi) for the yaw angle: yaw stays far below 0.01 rad in practice, where the
 // 5th-order Taylor polynomial is exact to round-off (next term psi^7/5040 < 2e-18).
 template <class Real>
-inline Real sin_yaw(Real psi) noexcept {
+[[gnu::always_inline]] inline Real sin_yaw(Real psi) noexcept {
   using std::abs, std::sin;
   const Real p2 = psi * psi;
   return select_else_rare(abs(psi) < 0.01, psi * (1.0 + p2 * (-1.0 / 6.0 + p2 * (1.0 / 120.0))),
                           [&] { return sin(psi); });
 }
 
+// Always inlined, as evaluate_forces_on: called out of line, the forces and the slopes
+// would go through memory on every stage.
 template <ContactPath path, class M, class StateT, class Real, class Branch>
-inline AccelerationsOf<Real> accelerations_on(const M& m, const StateT& x, const ForcesOf<Real, Branch>& f) noexcept {
+[[gnu::always_inline]] inline AccelerationsOf<Real> accelerations_on(const M& m, const StateT& x, const ForcesOf<Real, Branch>& f) noexcept {
   const WheelContactOf<Real>& L = f.wheel[LEFT];
   const WheelContactOf<Real>& R = f.wheel[RIGHT];
   // left/right pairs are summed first so that mirroring the state mirrors the result
@@ -240,7 +242,7 @@ inline Accelerations accelerations(const Model& m, const State& x, const Forces&
 
 // Right-hand side dx/dt = f(x, t) from evaluated forces.
 template <ContactPath path, class M, class StateT, class Real, class Branch>
-inline void rhs_from_forces_on(const M& m, const StateT& x, const ForcesOf<Real, Branch>& f, StateT& dxdt) noexcept {
+[[gnu::always_inline]] inline void rhs_from_forces_on(const M& m, const StateT& x, const ForcesOf<Real, Branch>& f, StateT& dxdt) noexcept {
   const AccelerationsOf<Real> a = accelerations_on<path>(m, x, f);
   dxdt[X] = x[XDOT];
   dxdt[Y] = x[YDOT];

@@ -32,7 +32,11 @@ class WheelAngle {
   static constexpr long first_tabulated = -64;
   static constexpr long tabulated_points = 16448;  // up to theta = 16383 cell = 6433 rad
 
-  void sincos(double t, double& s, double& c) noexcept {
+  // Always inlined: the right-hand side calls it once per stage, and out of line (where the
+  // compiler left it once the polynomials below became templates) s and c go through memory
+  // on the way from the stage's time to the normal loads, and its two branches share one
+  // predictor entry for all seven stages instead of one each.
+  [[gnu::always_inline]] void sincos(double t, double& s, double& c) noexcept {
     // the last two stages of a Dormand-Prince step (and the next step's first, FSAL) are
     // at one time: the same t gives the same values, so they are reused
     if (t == t_) {
