@@ -17,6 +17,7 @@
 #include "wheelset/analysis/monte_carlo.hpp"
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/integrate/settings.hpp"
+#include "wheelset/model/contact/contact_settings.hpp"
 #include "wheelset/model/vertical.hpp"
 #include "wheelset/results/poincare_csv.hpp"
 #include "wheelset/wear/growth_analysis.hpp"
@@ -40,6 +41,9 @@ void expect_round_trip() {
 }  // namespace
 
 TEST(EnumNames, EveryNameReadsBackAsItsValue) {
+  expect_round_trip<CreepLaw>();
+  expect_round_trip<PolachSet>();
+  expect_round_trip<PatchModel>();
   expect_round_trip<Method>();
   expect_round_trip<VerticalModel>();
   expect_round_trip<RunStatus>();
@@ -73,9 +77,9 @@ TEST(EnumNames, TheNamesInFilesStayAsTheyWere) {
 }
 
 TEST(EnumNames, UnknownNamesAreRefusedWithTheKnownOnes) {
-  Method method = Method::RK4;
-  EXPECT_FALSE(parse_method("rk45", method));
-  EXPECT_EQ(method, Method::RK4);  // unchanged
+  CreepLaw law = CreepLaw::polach;
+  EXPECT_FALSE(parse_creep_law("coulomb", law));
+  EXPECT_EQ(law, CreepLaw::polach);  // unchanged
   try {
     parse_worst_case("two_wheels");
     FAIL() << "no exception";

@@ -6,7 +6,7 @@
 //   inline constexpr EnumName<Method> method_names[] = {{Method::Euler, "euler"}, ...};
 //   constexpr std::span<const EnumName<Method>> enum_names(Method) noexcept { return method_names; }
 // It then has to_string(E) and parse<E>(text) here. In the lowest layer (model), so that the
-// enums of every layer, the model's own included, can use it.
+// enums of every layer, the model's own contact settings included, can use it.
 
 #include <optional>
 #include <span>

@@ -9,36 +9,25 @@
 #include <string_view>
 
 #include "wheelset/model/contact/polach.hpp"
+#include "wheelset/model/enum_names.hpp"
 
 namespace wheelset {
 
 enum class CreepLaw { vermeulen_johnson, kalker_linear, shen_hedrick_elkins, polach, fastsim };
 
-// "vermeulen_johnson", "kalker_linear", "shen_hedrick_elkins", "polach", "fastsim"
-constexpr const char* to_string(CreepLaw law) noexcept {
-  switch (law) {
-    case CreepLaw::vermeulen_johnson: return "vermeulen_johnson";
-    case CreepLaw::kalker_linear: return "kalker_linear";
-    case CreepLaw::shen_hedrick_elkins: return "shen_hedrick_elkins";
-    case CreepLaw::polach: return "polach";
-    case CreepLaw::fastsim: return "fastsim";
-  }
-  return "?";
-}
+inline constexpr EnumName<CreepLaw> creep_law_names[] = {{CreepLaw::vermeulen_johnson, "vermeulen_johnson"},
+                                                       {CreepLaw::kalker_linear, "kalker_linear"},
+                                                       {CreepLaw::shen_hedrick_elkins, "shen_hedrick_elkins"},
+                                                       {CreepLaw::polach, "polach"},
+                                                       {CreepLaw::fastsim, "fastsim"}};
+constexpr std::span<const EnumName<CreepLaw>> enum_names(CreepLaw) noexcept { return creep_law_names; }
 
 inline constexpr CreepLaw creep_laws[] = {CreepLaw::vermeulen_johnson, CreepLaw::kalker_linear,
                                          CreepLaw::shen_hedrick_elkins, CreepLaw::polach,
                                          CreepLaw::fastsim};
 
-// The inverse of to_string; false for an unknown name.
-constexpr bool parse_creep_law(std::string_view name, CreepLaw& out) noexcept {
-  for (CreepLaw law : creep_laws)
-    if (name == to_string(law)) {
-      out = law;
-      return true;
-    }
-  return false;
-}
+// The inverse of to_string; false (and `out` unchanged) for an unknown name.
+constexpr bool parse_creep_law(std::string_view name, CreepLaw& out) noexcept { return parse(name, out); }
 
 // Whether the law uses the spin creepage (docs/model.md §14). Vermeulen-Johnson is a law of
 // the two tangential creepages only; Shen-Hedrick-Elkins saturates Kalker's linear force,
@@ -49,15 +38,9 @@ constexpr bool law_has_spin(CreepLaw law) noexcept { return law != CreepLaw::ver
 constexpr bool law_uses_kalker(CreepLaw law) noexcept { return law != CreepLaw::vermeulen_johnson; }
 
 enum class PolachSet { dry, wet };
-constexpr const char* to_string(PolachSet p) noexcept { return p == PolachSet::dry ? "dry" : "wet"; }
-constexpr bool parse_polach_set(std::string_view name, PolachSet& out) noexcept {
-  for (PolachSet p : {PolachSet::dry, PolachSet::wet})
-    if (name == to_string(p)) {
-      out = p;
-      return true;
-    }
-  return false;
-}
+inline constexpr EnumName<PolachSet> polach_set_names[] = {{PolachSet::dry, "dry"}, {PolachSet::wet, "wet"}};
+constexpr std::span<const EnumName<PolachSet>> enum_names(PolachSet) noexcept { return polach_set_names; }
+constexpr bool parse_polach_set(std::string_view name, PolachSet& out) noexcept { return parse(name, out); }
 constexpr PolachParameters polach_parameters(PolachSet p) noexcept {
   return p == PolachSet::dry ? polach_dry() : polach_wet();
 }
@@ -66,18 +49,11 @@ constexpr PolachParameters polach_parameters(PolachSet p) noexcept {
 // hertz: a, b = a0, b0 (N/N0)^(1/3) with a0, b0 those of Parameters (docs/model.md §14).
 enum class PatchModel { fixed, hertz };
 
-constexpr const char* to_string(PatchModel p) noexcept {
-  return p == PatchModel::fixed ? "fixed" : "hertz";
-}
+inline constexpr EnumName<PatchModel> patch_model_names[] = {{PatchModel::fixed, "fixed"},
+                                                             {PatchModel::hertz, "hertz"}};
+constexpr std::span<const EnumName<PatchModel>> enum_names(PatchModel) noexcept { return patch_model_names; }
 
-constexpr bool parse_patch_model(std::string_view name, PatchModel& out) noexcept {
-  for (PatchModel p : {PatchModel::fixed, PatchModel::hertz})
-    if (name == to_string(p)) {
-      out = p;
-      return true;
-    }
-  return false;
-}
+constexpr bool parse_patch_model(std::string_view name, PatchModel& out) noexcept { return parse(name, out); }
 
 struct ContactSettings {
   CreepLaw law = CreepLaw::vermeulen_johnson;
