@@ -98,7 +98,8 @@ wheelset_layer(analysis
 # a function's calling convention changed in GCC 4.6, which does not matter for functions
 # that are always inlined. -fno-ipa-sra: a lambda of those templates that IPA-SRA clones
 # (the normal load's) is inlined into the target's code without its operators, which then
-# stay calls; objdump -dr of the object shows only calls to sin and refresh when all is inlined.
+# stay calls; objdump -dr of the object shows only calls to sin and refresh when all is inlined
+# (the test architecture.lane_calls checks it).
 # Both are GCC's: clang (the fuzz build) has no IPA-SRA and refuses the option.
 set_source_files_properties(src/analysis/lane_step.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>;$<$<CXX_COMPILER_ID:GNU>:-fno-ipa-sra>"
