@@ -37,7 +37,7 @@ endif()
 # links only the layers below it, and cmake/LayerCheck.cmake refuses, at configure time,
 # any #include that runs from a layer to one above it.
 include(cmake/LayerCheck.cmake)
-set(WHEELSET_LAYERS units model integrate analysis wear config input results figures study)
+set(WHEELSET_LAYERS units geometry model integrate analysis wear config input results figures study)
 wheelset_check_layers("${WHEELSET_LAYERS}" "${PROJECT_SOURCE_DIR}")
 
 function(wheelset_layer name)
@@ -67,11 +67,16 @@ endfunction()
 # parameters, profiles, contact mechanics, equations of motion, Jacobian
 # physical quantities as users write them ("0.2 mm", "45 deg"): a base utility of every layer
 wheelset_layer(units SOURCES src/units/units.cpp)
+# wheel and rail profiles, rigid contact tables, equivalent conicity (docs/model.md §21)
+wheelset_layer(geometry
+  SOURCES src/geometry/profile.cpp src/geometry/builtin_profiles.cpp src/geometry/profile_file.cpp
+          src/geometry/contact_search.cpp src/geometry/conicity.cpp
+  PUBLIC wheelset_units Eigen3::Eigen)
 wheelset_layer(model
   SOURCES src/model/parameters.cpp src/model/wheel_profile.cpp src/model/wheelset_model.cpp
           src/model/kalker_table.cpp src/model/contact_settings.cpp src/model/vertical.cpp
           src/model/lift_times.cpp src/model/wheel_angle.cpp
-  PUBLIC wheelset_units Eigen3::Eigen)
+  PUBLIC wheelset_units wheelset_geometry Eigen3::Eigen)
 # steppers, error control, dense output, event location; know nothing of the model
 wheelset_layer(integrate PUBLIC Eigen3::Eigen)
 # time-domain runs, linear and nonlinear stability, signal analysis
@@ -206,7 +211,7 @@ target_compile_definitions(wheelset PRIVATE WHEELSET_GIT_REVISION="${WHEELSET_GI
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS wheelset_core wheelset_units wheelset_model wheelset_integrate wheelset_analysis wheelset_wear
+install(TARGETS wheelset_core wheelset_units wheelset_geometry wheelset_model wheelset_integrate wheelset_analysis wheelset_wear
                 wheelset_config wheelset_input wheelset_results wheelset_figures wheelset_study
         EXPORT wheelsetTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

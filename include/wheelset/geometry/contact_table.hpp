@@ -1,0 +1,106 @@
+#pragma once
+// Rigid wheel-rail contact of a wheelset on straight track over its lateral displacement
+// (docs/model.md §21.2-§21.3). Yaw is neglected: each wheel's contact is searched in the
+// plane of the axle, as contact tables usually are.
+//
+// Track frame: Y lateral, positive toward the left rail, Z up; the wheelset displaced by
+// y (positive to the left), its axle centre at height z, rolled by phi (positive raises
+// the left wheel). Both rails have one profile, mirrored for the left.
+
+#include <optional>
+#include <vector>
+
+#include "wheelset/geometry/profile.hpp"
+
+namespace wheelset::geometry {
+
+struct TrackLayout {
+  double inclination = 0.024994793;     // rail inclination angle [rad] (1:40)
+  double gauge = 1.435;                 // between the gauge points [m]
+  double gauge_depth = 0.014;           // of the gauge points below the crown [m]
+  double flange_back_distance = 1.360;  // between the wheels' flange backs [m]
+  double nominal_radius = 0.46;         // r0 at the tape circle [m]
+};
+
+struct WheelsetProfiles {
+  Profile wheel_L, wheel_R, rail;
+};
+
+// One contact point of one wheel.
+struct ContactPoint {
+  double y_rail = 0;   // on the inclined rail from its crown, positive toward the track centre [m]
+  double y_wheel = 0;  // on the wheel from the tape circle, negative toward the flange [m]
+  double r = 0;        // rolling radius [m]
+  double gamma = 0;    // contact angle to the track plane, positive when the surface rises
+                       // toward the track centre (tread, flange) [rad]
+  double gap = 0;      // vertical gap (0 at the contact; a second point's may be > 0) [m]
+};
+
+struct WheelContact {
+  ContactPoint first;                 // the point that carries the wheel (the smallest gap)
+  std::optional<ContactPoint> second; // the other point of a two-point contact
+  int n_contacts() const { return second ? 2 : 1; }
+};
+
+struct ContactRow {
+  double y = 0;        // lateral displacement [m]
+  double delta_r = 0;  // r_L - r_R [m]
+  double roll = 0;     // [rad]
+  double z = 0;        // axle centre height relative to the centred wheelset [m]
+  WheelContact L, R;
+};
+
+struct ContactTable {
+  std::vector<ContactRow> rows;   // increasing y; the two-point rows between the grid's
+  std::vector<double> jumps;      // y where a contact point jumps (two-point contact) [m]
+  double rail_crown_Y = 0;        // |Y| of the rails' crowns [m]
+  double tape_circle_Y = 0;       // |Y| of the wheels' tape circles in the wheelset [m]
+};
+
+struct TableSettings {
+  double step = 5e-5;         // [m]
+  double half_range = 0.012;  // [m]
+};
+
+// A prepared wheelset on its track: the inclined rail, the gauge points and the wheels'
+// lateral positions. Throws ProfileError when the rail does not reach the gauge depth, or
+// a wheel does not touch its rail in the centred position.
+class ContactGeometry {
+ public:
+  ContactGeometry(const WheelsetProfiles& profiles, const TrackLayout& layout);
+  // The rigid contact at lateral displacement y [m]; z relative to the centred wheelset.
+  ContactRow solve(double y) const;
+  // solve() over -half_range ... half_range and the jumps located between the grid points.
+  ContactTable table(const TableSettings& settings) const;
+
+  const Profile& inclined_rail() const { return rail_; }
+  double rail_crown_Y() const { return rail_Y_; }
+  double tape_circle_Y() const { return tape_Y_; }
+  const TrackLayout& layout() const { return layout_; }
+
+  // A local minimum of one wheel's gap over the wheel's y; sigma = +1 left, -1 right.
+  struct Minimum {
+    double s, gap;
+  };
+  std::vector<Minimum> gap_minima(int sigma, double y, double zc, double phi) const;
+
+ private:
+  struct Solved {
+    double zc, phi;
+  };
+  Solved solve_pose(double y) const;
+  ContactPoint point(int sigma, double y, double zc, double phi, double s, double gap) const;
+  double gap(int sigma, double y, double zc, double phi, double s) const;
+  ContactRow row(double y, const Solved& pose, double z0, double two_point_gap) const;
+  const Profile& wheel(int sigma) const { return sigma > 0 ? wheel_L_ : wheel_R_; }
+
+  Profile wheel_L_, wheel_R_, rail_;
+  TrackLayout layout_;
+  double rail_Y_ = 0, tape_Y_L_ = 0, tape_Y_R_ = 0, tape_Y_ = 0, z0_ = 0;
+};
+
+// The Delta r(y) of a table's grid rows (the jump rows left out), for conicity.hpp.
+struct DeltaR;  // conicity.hpp
+DeltaR delta_r_of(const ContactTable& table);
+
+}  // namespace wheelset::geometry
