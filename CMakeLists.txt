@@ -119,7 +119,7 @@ wheelset_layer(wear
 wheelset_layer(config SOURCES src/config/scenario.cpp PUBLIC wheelset_wear)
 # scenario files (TOML), unit strings, measured profiles into config
 wheelset_layer(input
-  SOURCES src/input/scenario_schema.cpp src/input/scenario_keys.cpp src/input/scenario_keys_model.cpp src/input/scenario_keys_wear.cpp src/input/scenario_file.cpp src/input/profile_text.cpp src/input/creep_sweep_text.cpp src/input/range_text.cpp
+  SOURCES src/input/scenario_schema.cpp src/input/scenario_keys.cpp src/input/scenario_keys_model.cpp src/input/scenario_keys_wear.cpp src/input/scenario_keys_geometry.cpp src/input/scenario_file.cpp src/input/profile_text.cpp src/input/creep_sweep_text.cpp src/input/range_text.cpp
   PUBLIC wheelset_config PRIVATE tomlplusplus::tomlplusplus)
 # every result file: writers, readers, checkpoints
 wheelset_layer(results
@@ -131,6 +131,7 @@ wheelset_layer(results
           src/results/creep_curve_csv.cpp src/results/creep_json.cpp src/results/eigen_csv.cpp src/results/floquet_csv.cpp src/results/parameter_study_csv.cpp src/results/sweep_summary_json.cpp src/results/analysis_csv.cpp
           src/results/scenario_toml.cpp src/results/scenario_keys_markdown.cpp src/results/wear_summary_json.cpp src/results/tolerance_csv.cpp
           src/results/monte_carlo_csv.cpp src/results/sweep_checkpoint.cpp
+          src/results/contact_table_csv.cpp src/results/geometry_summary_json.cpp
   PUBLIC wheelset_input nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus)
 # gnuplot figures and the HTML report, from result files
 wheelset_layer(figures
@@ -161,7 +162,8 @@ add_executable(wheelset
   apps/main.cpp apps/progress_bar.cpp apps/interrupt.cpp apps/ignored_keys.cpp
   apps/command_run.cpp apps/command_wear.cpp
   apps/command_stability.cpp apps/command_bifurcation.cpp apps/command_map.cpp apps/command_tolerance.cpp apps/sweep_runs.cpp
-  apps/command_analyze.cpp apps/command_plot.cpp apps/command_paper.cpp apps/command_creep.cpp apps/command_life.cpp apps/command_keys.cpp)
+  apps/command_analyze.cpp apps/command_plot.cpp apps/command_paper.cpp apps/command_creep.cpp apps/command_life.cpp apps/command_keys.cpp
+  apps/command_geometry.cpp)
 target_link_libraries(wheelset PRIVATE wheelset_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The MPI front end (mpi/, docs/scaling.md): linked into `wheelset`, which starts MPI only

@@ -18,6 +18,7 @@ void register_paper(CLI::App& app);
 void register_creep(CLI::App& app);
 void register_life(CLI::App& app);
 void register_keys(CLI::App& app);
+void register_geometry(CLI::App& app);
 
 // Exit codes shared by the commands (README, docs/wheelset.1).
 inline constexpr int exit_ok = 0;

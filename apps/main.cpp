@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   wheelset::app::register_paper(app);
   wheelset::app::register_creep(app);
   wheelset::app::register_life(app);
+  wheelset::app::register_geometry(app);
   wheelset::app::register_keys(app);
   try {
     app.parse(argc, argv);

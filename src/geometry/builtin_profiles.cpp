@@ -1,4 +1,4 @@
-// S1002 and UIC60 (docs/model.md §21.1).
+// S1002 and UIC60 (docs/model.md §26.1).
 #include "wheelset/geometry/builtin_profiles.hpp"
 
 #include <algorithm>
@@ -8,7 +8,7 @@ namespace wheelset::geometry {
 
 double s1002_height(double y_m) {
   // H. Netter's sections A-H of S1002, y and the result in mm; bounds from the field side
-  // (A) to the flange back (H). Coefficients as published with the DLR form (docs/model.md §21.1).
+  // (A) to the flange back (H). Coefficients as published with the DLR form (docs/model.md §26.1).
   const double s = y_m * 1e3;
   auto circle = [](double a, double b, double c, double sgn, double x) {
     const double q = b * b - (x + c) * (x + c);

@@ -1,4 +1,4 @@
-// EN 15302 Annex B equivalent conicity (docs/model.md §21.4).
+// EN 15302 Annex B equivalent conicity (docs/model.md §26.4).
 #include "wheelset/geometry/conicity.hpp"
 
 #include <algorithm>
@@ -48,7 +48,7 @@ double equivalent_conicity(const DeltaR& t, double amplitude) {
   if (!(hi0 > lo0)) return nan;
   const IntegratedDeltaR F(t);
   // turning points y1 < y2 = y1 + 2 amplitude with S(y1) = S(y2): the motion's energy
-  // (psi^2 ~ C - S) vanishes at both (docs/model.md §21.4)
+  // (psi^2 ~ C - S) vanishes at both (docs/model.md §26.4)
   auto H = [&](double y1) { return F(y1 + 2 * amplitude) - F(y1); };
   double lo = lo0, hi = hi0, Hlo = H(lo), Hhi = H(hi);
   if (!(Hlo < 0 && Hhi > 0)) return nan;

@@ -1,5 +1,5 @@
 // Rigid contact search of a wheelset on its rails over the lateral displacement
-// (docs/model.md §21.2, §21.3).
+// (docs/model.md §26.2, §26.3).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -161,6 +161,25 @@ ContactRow ContactGeometry::row(double y, const Solved& pose, double z0, double 
   return r;
 }
 
+ContactRow ContactGeometry::two_point_row(double y, int sigma, double s_a, double s_b) const {
+  // the two points either side of a jump, each refined near where it was last seen: the
+  // scan of gap_minima may merge minima closer than its grid
+  const Solved pose = solve_pose(y);
+  ContactRow r = row(y, pose, z0_, two_point_gap);
+  auto refine = [&](double s0) {
+    const double a = std::max(s0 - jump_threshold, wheel(sigma).y_min()), b = std::min(s0 + jump_threshold, wheel(sigma).y_max());
+    const double s = golden_minimum([&](double x) { return gap(sigma, y, pose.zc, pose.phi, x); }, a, b);
+    return point(sigma, y, pose.zc, pose.phi, s, gap(sigma, y, pose.zc, pose.phi, s));
+  };
+  ContactPoint p = refine(s_a), q = refine(s_b);
+  if (q.gap < p.gap) std::swap(p, q);
+  WheelContact& wc = sigma > 0 ? r.L : r.R;
+  wc.first = p;
+  wc.second = q;
+  r.delta_r = r.L.first.r - r.R.first.r;
+  return r;
+}
+
 ContactRow ContactGeometry::solve(double y) const { return row(y, solve_pose(y), z0_, two_point_gap); }
 
 ContactTable ContactGeometry::table(const TableSettings& settings) const {
@@ -187,7 +206,7 @@ ContactTable ContactGeometry::table(const TableSettings& settings) const {
       if (std::abs(s_hi - s_lo) <= 0.5 * jump_threshold) continue;  // fast, not a jump
       const double yj = 0.5 * (lo + hi);
       t.jumps.push_back(yj);
-      extra.push_back(solve(yj));
+      extra.push_back(two_point_row(yj, sigma, s_lo, s_hi));
     }
   }
   t.rows = grid;

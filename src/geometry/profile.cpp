@@ -1,4 +1,4 @@
-// Profiles and their natural cubic spline (docs/model.md §21.1).
+// Profiles and their natural cubic spline (docs/model.md §26.1).
 #include "wheelset/geometry/profile.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Profile files (docs/model.md §21.1).
+// Profile files (docs/model.md §26.1).
 #include "wheelset/geometry/profile_file.hpp"
 
 #include <algorithm>

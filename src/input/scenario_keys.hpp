@@ -14,10 +14,12 @@ std::vector<ScenarioKey> run_keys();
 std::vector<ScenarioKey> model_keys();
 // [wear]
 std::vector<ScenarioKey> wear_keys();
+// [geometry]
+std::vector<ScenarioKey> geometry_keys();
 
 inline std::vector<ScenarioKey> all_scenario_keys() {
   std::vector<ScenarioKey> keys = run_keys();
-  for (auto* group : {&model_keys, &wear_keys})
+  for (auto* group : {&model_keys, &wear_keys, &geometry_keys})
     for (ScenarioKey& k : (*group)()) keys.push_back(std::move(k));
   return keys;
 }

@@ -1,4 +1,4 @@
-// The geometry layer (docs/model.md §21) against independent data: S1002's published check
+// The geometry layer (docs/model.md §26) against independent data: S1002's published check
 // values, the Manchester benchmark's profile files and CONTACT's contact locations, EN 15302
 // Annex E's reference conicities, and the cone's analytic limit.
 #include <gtest/gtest.h>
@@ -137,7 +137,7 @@ TEST(GeometryConicity, EN15302AnnexECases) {
 // A cone of slope lambda on a rail head that is a 10 mm circle. Without roll the contact
 // would stay where the rail's slope is the cone's and Delta r = 2 lambda y; the rigid roll
 // phi = Delta r / (2 e) (e: half the distance of the contact points) also moves both wheels'
-// lowest points by r phi toward the rising side, so that (docs/model.md §21.3)
+// lowest points by r phi toward the rising side, so that (docs/model.md §26.3)
 //   Delta r = 2 lambda y / (1 - lambda r0 / e),
 // 3 % more for lambda = 0.05. Tolerance 2e-3 relative: the roll's shift of the point on the
 // 10 mm rail circle (R phi). EN 15302's method returns lambda for a linear Delta r (relative

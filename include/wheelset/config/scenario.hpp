@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelset/config/geometry_settings.hpp"
 #include "wheelset/wear/wear_settings.hpp"
 
 namespace wheelset {
@@ -22,6 +23,7 @@ struct Scenario : WearSpec {
   std::string source = "<built-in default>";  // where the scenario came from (file path)
   std::string name = "default";
   std::string description;
+  GeometrySettings geometry;  // [geometry]: `wheelset geometry` only
   // The keys the source set, as "section.key" (e.g. "run.speed"): a command that does not
   // use one of them can say so instead of ignoring it silently.
   std::set<std::string> keys_set;

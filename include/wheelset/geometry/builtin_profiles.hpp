@@ -1,5 +1,5 @@
 #pragma once
-// The built-in profiles (docs/model.md §21.1): the wheel S1002 and the rail UIC60 (60E1).
+// The built-in profiles (docs/model.md §26.1): the wheel S1002 and the rail UIC60 (60E1).
 
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Equivalent conicity from the rolling radius difference Delta r(y) (docs/model.md §21.4):
+// Equivalent conicity from the rolling radius difference Delta r(y) (docs/model.md §26.4):
 // the integral method of EN 15302 Annex B (Klingel's kinematic motion on the nonlinear
 // Delta r, its wavelength turned into a conicity), and the linearised conicity.
 

@@ -1,6 +1,6 @@
 #pragma once
 // Rigid wheel-rail contact of a wheelset on straight track over its lateral displacement
-// (docs/model.md §21.2-§21.3). Yaw is neglected: each wheel's contact is searched in the
+// (docs/model.md §26.2-§26.3). Yaw is neglected: each wheel's contact is searched in the
 // plane of the axle, as contact tables usually are.
 //
 // Track frame: Y lateral, positive toward the left rail, Z up; the wheelset displaced by
@@ -92,6 +92,8 @@ class ContactGeometry {
   ContactPoint point(int sigma, double y, double zc, double phi, double s, double gap) const;
   double gap(int sigma, double y, double zc, double phi, double s) const;
   ContactRow row(double y, const Solved& pose, double z0, double two_point_gap) const;
+  // the row at a located jump of side sigma's point from s_a to s_b, with both points
+  ContactRow two_point_row(double y, int sigma, double s_a, double s_b) const;
   const Profile& wheel(int sigma) const { return sigma > 0 ? wheel_L_ : wheel_R_; }
 
   Profile wheel_L_, wheel_R_, rail_;

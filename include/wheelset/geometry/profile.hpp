@@ -1,5 +1,5 @@
 #pragma once
-// A wheel or rail profile: points (y, z) in SI with an interpolant (docs/model.md §21).
+// A wheel or rail profile: points (y, z) in SI with an interpolant (docs/model.md §26).
 //
 // Conventions (one per kind, both with y positive toward the field side, away from the
 // track centre):
@@ -64,7 +64,7 @@ class Profile {
 };
 
 // The profile rotated by `angle` [rad] in the (y, z) plane toward the track centre (the
-// rail inclination, docs/model.md §21.2) and moved so that its highest point is y = 0, z = 0.
+// rail inclination, docs/model.md §26.2) and moved so that its highest point is y = 0, z = 0.
 Profile inclined_rail(const Profile& rail, double angle);
 
 // Parses an inclination text: "1:40", "1/40", "0"; returns the angle [rad]. Throws

@@ -1,5 +1,5 @@
 #pragma once
-// Profiles from files (docs/model.md §21.1): CSV with columns y, z (SI, or units in the
+// Profiles from files (docs/model.md §26.1): CSV with columns y, z (SI, or units in the
 // header: "y [mm], z [mm]") in this layer's conventions (profile.hpp), and SIMPACK
 // .prw (wheel) / .prr (rail) files, whose y and z point down and which carry mirror and
 // unit flags.

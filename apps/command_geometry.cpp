@@ -1,0 +1,175 @@
+// `wheelset geometry`: the rigid contact table of a wheel and rail profile pair, and the
+// equivalent conicity (docs/model.md §26). Reads [geometry] of a scenario (or its defaults:
+// S1002 on UIC60 1:40); with --delta-r the conicity alone, from a Delta r(y) table.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "wheelset/config/scenario.hpp"
+#include "wheelset/geometry/conicity.hpp"
+#include "wheelset/geometry/contact_table.hpp"
+#include "wheelset/geometry/profile_file.hpp"
+#include "wheelset/input/scenario_file.hpp"
+#include "wheelset/results/atomic_file.hpp"
+#include "wheelset/results/contact_table_csv.hpp"
+#include "wheelset/results/geometry_summary_json.hpp"
+
+namespace wheelset::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GeometryOptions {
+  std::string scenario;
+  std::string delta_r;
+  std::string out = "out/geometry";
+  bool quiet = false;
+};
+
+// A profile named by a key: "<scenario>: geometry.wheel: <file>: reason" on failure.
+geometry::Profile profile_of(const Scenario& s, const std::string& key, const std::string& value,
+                             geometry::ProfileKind kind) {
+  const std::string base = s.source.empty() || s.source[0] == '<' ? "" : fs::path(s.source).parent_path().string();
+  try {
+    return geometry::load_profile(value, kind, base);
+  } catch (const geometry::ProfileError& e) {
+    throw ScenarioError(s.source + ": geometry." + key + ": " + e.what());
+  }
+}
+
+struct Prepared {
+  geometry::WheelsetProfiles profiles;
+  geometry::TrackLayout layout;
+  geometry::TableSettings table;
+  io::GeometrySummary summary;
+};
+
+Prepared prepare(const Scenario& s) {
+  const GeometrySettings& g = s.geometry;
+  Prepared p;
+  const std::string wl = g.wheel_L.empty() ? g.wheel : g.wheel_L, wr = g.wheel_R.empty() ? g.wheel : g.wheel_R;
+  p.profiles.wheel_L = profile_of(s, g.wheel_L.empty() ? "wheel" : "wheel_L", wl, geometry::ProfileKind::Wheel);
+  p.profiles.wheel_R = profile_of(s, g.wheel_R.empty() ? "wheel" : "wheel_R", wr, geometry::ProfileKind::Wheel);
+  p.profiles.rail = profile_of(s, "rail", g.rail, geometry::ProfileKind::Rail);
+  try {
+    p.layout.inclination = geometry::parse_inclination(g.inclination);
+  } catch (const geometry::ProfileError& e) {
+    throw ScenarioError(s.source + ": geometry.inclination: " + e.what());
+  }
+  p.layout.gauge = g.gauge;
+  p.layout.flange_back_distance = g.flange_back_distance;
+  // the wheels' nominal rolling radius at the tape circle is the model's r0 (docs/model.md §2)
+  p.layout.nominal_radius = s.parameters.r0;
+  if (!(g.table_step <= g.table_half_range))
+    throw ScenarioError(s.source + ": geometry.table_step: must be <= geometry.table_half_range");
+  if (g.table_half_range / g.table_step > 100000)
+    throw ScenarioError(s.source + ": geometry.table_step: gives more than 200001 rows; take a larger step");
+  p.table = {g.table_step, g.table_half_range};
+  p.summary.source = s.source;
+  p.summary.wheel_L = wl, p.summary.wheel_R = wr, p.summary.rail = g.rail;
+  p.summary.inclination = g.inclination;
+  p.summary.layout = p.layout;
+  p.summary.table_step = g.table_step, p.summary.table_half_range = g.table_half_range;
+  return p;
+}
+
+int delta_r_command(const GeometryOptions& o) {
+  io::GeometrySummary summary;
+  try {
+    summary.delta_r = geometry::read_delta_r_csv(o.delta_r);
+    io::prepare_output_directory(o.out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return exit_input_error;
+  }
+  summary.source = o.delta_r;
+  summary.from_delta_r_file = true;
+  const auto curve = geometry::conicity_curve(summary.delta_r, geometry::standard_amplitudes());
+  try {
+    io::write_conicity_csv((fs::path(o.out) / "conicity.csv").string(), curve);
+    io::write_geometry_summary_json((fs::path(o.out) / "summary.json").string(), summary);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return exit_computation_failed;
+  }
+  if (!o.quiet)
+    std::printf("wheelset geometry: %s: tan(gamma_e) at 3 mm = %.4f; wrote %s\n", o.delta_r.c_str(),
+                geometry::equivalent_conicity(summary.delta_r, 3e-3), o.out.c_str());
+  return exit_ok;
+}
+
+int geometry_command(const GeometryOptions& o) {
+  if (!o.delta_r.empty()) {
+    if (!o.scenario.empty()) {
+      std::fprintf(stderr, "wheelset: error: --delta-r takes no scenario (the conicity needs only the table)\n");
+      return exit_input_error;
+    }
+    return delta_r_command(o);
+  }
+  Prepared p;
+  std::unique_ptr<geometry::ContactGeometry> g;
+  try {
+    const Scenario s = o.scenario.empty() ? default_scenario() : load_scenario(o.scenario);
+    p = prepare(s);
+    try {
+      g = std::make_unique<geometry::ContactGeometry>(p.profiles, p.layout);
+    } catch (const geometry::ProfileError& e) {
+      throw ScenarioError(s.source + ": [geometry]: " + e.what());
+    }
+    io::prepare_output_directory(o.out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return exit_input_error;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const geometry::ContactTable table = g->table(p.table);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  p.summary.delta_r = geometry::delta_r_of(table);
+  p.summary.two_point_y = table.jumps;
+  p.summary.flange_contact_y_L = io::flange_contact_begins(table, 1);
+  p.summary.flange_contact_y_R = io::flange_contact_begins(table, -1);
+  const auto curve = geometry::conicity_curve(p.summary.delta_r, geometry::standard_amplitudes());
+  try {
+    io::write_contact_table_csv((fs::path(o.out) / "contact_table.csv").string(), table);
+    io::write_conicity_csv((fs::path(o.out) / "conicity.csv").string(), curve);
+    io::write_geometry_summary_json((fs::path(o.out) / "summary.json").string(), p.summary);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+    return exit_computation_failed;
+  }
+  if (!o.quiet) {
+    std::printf("wheelset geometry: %s / %s on %s %s: %zu rows in %.2f s\n", p.summary.wheel_L.c_str(),
+                p.summary.wheel_R.c_str(), p.summary.rail.c_str(), p.summary.inclination.c_str(), table.rows.size(),
+                seconds);
+    std::printf("  tan(gamma_e) at 3 mm = %.4f, linearised = %.4f, two-point contact at %zu displacements\n",
+                geometry::equivalent_conicity(p.summary.delta_r, 3e-3),
+                geometry::linearised_conicity(p.summary.delta_r), table.jumps.size());
+    std::printf("  wrote %s/{contact_table.csv, conicity.csv, summary.json}\n", o.out.c_str());
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+void register_geometry(CLI::App& app) {
+  auto o = std::make_shared<GeometryOptions>();
+  CLI::App* c = app.add_subcommand(
+      "geometry",
+      "Rigid wheel-rail contact table and equivalent conicity of [geometry]'s profiles (default S1002\n"
+      "on UIC60 1:40; docs/model.md §26): DIR/contact_table.csv, conicity.csv (EN 15302 Annex B),\n"
+      "summary.json. With --delta-r FILE (CSV y,delta_r, SI): the conicity of that table alone.");
+  c->add_option("scenario", o->scenario, "Scenario file whose [geometry] section is used (default: built-in)");
+  c->add_option("--delta-r", o->delta_r, "Delta r(y) table (CSV columns y,delta_r in m): its conicity only");
+  c->add_option("--out,-o", o->out, "Output directory (created if missing)")->capture_default_str();
+  c->add_flag("--quiet,-q", o->quiet, "Do not print the result");
+  c->callback([o] {
+    const int rc = geometry_command(*o);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace wheelset::app

@@ -1,0 +1,21 @@
+#pragma once
+// The [geometry] section of a scenario (docs/scenario.md, docs/model.md §26): the wheel and
+// rail profiles and the track layout of a contact table. Read by `wheelset geometry` only:
+// the equations of motion do not run on profiles yet.
+
+#include <string>
+
+namespace wheelset {
+
+struct GeometrySettings {
+  std::string wheel = "S1002";  // a built-in name or a profile file, for both wheels
+  std::string wheel_L, wheel_R; // when not empty: that wheel's profile instead
+  std::string rail = "UIC60";   // a built-in name or a profile file, for both rails
+  std::string inclination = "1:40";
+  double gauge = 1.435;                 // between the gauge points, 14 mm below the crowns [m]
+  double flange_back_distance = 1.360;  // [m]
+  double table_step = 5e-5;             // of the contact table's lateral displacement [m]
+  double table_half_range = 0.012;      // the table covers -half_range ... half_range [m]
+};
+
+}  // namespace wheelset

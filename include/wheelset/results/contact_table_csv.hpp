@@ -1,0 +1,25 @@
+#pragma once
+// The files of `wheelset geometry` (docs/model.md §26, docs/files.md):
+//   contact_table.csv  one row per lateral displacement (SI: m, rad):
+//     y, delta_r, roll, z, then per wheel (suffix _L, _R): r, gamma, ycp_rail, ycp_wheel,
+//     n_contacts, and the second point of a two-point contact (suffix _2 after the wheel's:
+//     r_L_2, ...; nan where there is none)
+//   conicity.csv       amplitude [m], tan_gamma_e [-]
+//   summary.json       (geometry_summary_json.hpp)
+
+#include <string>
+#include <vector>
+
+#include "wheelset/geometry/conicity.hpp"
+#include "wheelset/geometry/contact_table.hpp"
+
+namespace wheelset::io {
+
+void write_contact_table_csv(const std::string& path, const geometry::ContactTable& table);
+// The rows (the table's jumps are the rows with a second point); throws naming the file.
+geometry::ContactTable read_contact_table_csv(const std::string& path);
+
+void write_conicity_csv(const std::string& path, const std::vector<geometry::ConicityPoint>& rows);
+std::vector<geometry::ConicityPoint> read_conicity_csv(const std::string& path);
+
+}  // namespace wheelset::io

@@ -1,0 +1,56 @@
+#include "wheelset/results/geometry_summary_json.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "wheelset/results/json_file.hpp"
+
+namespace wheelset::io {
+
+double flange_contact_begins(const geometry::ContactTable& table, int sigma) {
+  const double flange_angle = M_PI / 4;
+  double best = std::numeric_limits<double>::quiet_NaN();
+  for (const geometry::ContactRow& r : table.rows) {
+    if (sigma * r.y <= 0) continue;
+    const geometry::WheelContact& wc = sigma > 0 ? r.L : r.R;
+    const bool flange = wc.first.gamma > flange_angle || (wc.second && wc.second->gamma > flange_angle);
+    if (flange && !(std::abs(r.y) >= std::abs(best))) best = r.y;
+  }
+  return best;
+}
+
+void write_geometry_summary_json(const std::string& path, const GeometrySummary& s) {
+  nlohmann::ordered_json j;
+  j["command"] = "geometry";
+  j["source"] = s.source;
+  j["units"] = {{"y", "m"}, {"amplitude", "m"}, {"tan_gamma_e", "1"}, {"gauge", "m"}, {"inclination", "rad"}};
+  if (!s.from_delta_r_file) {
+    j["profiles"] = {{"wheel_L", s.wheel_L}, {"wheel_R", s.wheel_R}, {"rail", s.rail}};
+    j["track"] = {{"inclination_text", s.inclination},
+                  {"inclination", json_number(s.layout.inclination)},
+                  {"gauge", json_number(s.layout.gauge)},
+                  {"gauge_depth", json_number(s.layout.gauge_depth)},
+                  {"flange_back_distance", json_number(s.layout.flange_back_distance)},
+                  {"nominal_radius", json_number(s.layout.nominal_radius)}};
+    j["table"] = {{"step", json_number(s.table_step)}, {"half_range", json_number(s.table_half_range)},
+                  {"yaw", "neglected"}};
+  }
+  nlohmann::ordered_json at = nlohmann::ordered_json::object();
+  for (int mm = 1; mm <= 6; ++mm)
+    at[std::to_string(mm) + " mm"] = json_number(geometry::equivalent_conicity(s.delta_r, mm * 1e-3));
+  j["tan_gamma_e"] = at;
+  j["tan_gamma_e_3mm"] = json_number(geometry::equivalent_conicity(s.delta_r, 3e-3));
+  j["linearised_conicity"] = json_number(geometry::linearised_conicity(s.delta_r));
+  j["linearised_conicity_half_width"] = json_number(1e-3);
+  if (!s.from_delta_r_file) {
+    nlohmann::ordered_json y2 = nlohmann::ordered_json::array();
+    for (double y : s.two_point_y) y2.push_back(json_number(y));
+    j["two_point_contact_y"] = y2;
+    j["flange_contact_y_L"] = json_number(s.flange_contact_y_L);
+    j["flange_contact_y_R"] = json_number(s.flange_contact_y_R);
+    j["flange_contact_angle"] = json_number(M_PI / 4);
+  }
+  write_json_file(path, j);
+}
+
+}  // namespace wheelset::io
