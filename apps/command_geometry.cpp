@@ -28,6 +28,7 @@ struct GeometryOptions {
   std::string delta_r;
   std::string out = "out/geometry";
   bool quiet = false;
+  bool no_progress = false;  // accepted like every command's; the table takes well under a second
 };
 
 // A profile named by a key: "<scenario>: geometry.wheel: <file>: reason" on failure.
@@ -166,6 +167,7 @@ void register_geometry(CLI::App& app) {
   c->add_option("--delta-r", o->delta_r, "Delta r(y) table (CSV columns y,delta_r in m): its conicity only");
   c->add_option("--out,-o", o->out, "Output directory (created if missing)")->capture_default_str();
   c->add_flag("--quiet,-q", o->quiet, "Do not print the result");
+  c->add_flag("--no-progress", o->no_progress, "Accepted for symmetry with the other commands (no progress bar)");
   c->callback([o] {
     const int rc = geometry_command(*o);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -160,6 +160,8 @@ set(bad_cli_cases
   "creep_sweep_count|creep --sweep xi_y=0:0.01:2.5 --out {out}|--sweep: n must be a whole number"
   "creep_negative_semi_axis|creep --semi-a -2mm --out {out}|--semi-a: must be > 0"
   "creep_poisson_out_of_table|creep --law kalker_linear --nu 0.6 --out {out}|contact.poisson must be in [0, 0.5]"
+  "geometry_delta_r_missing|geometry --delta-r {dir}/nope.csv --out {out}|nope.csv: cannot open the Delta r file"
+  "geometry_delta_r_with_scenario|geometry ${PROJECT_SOURCE_DIR}/examples/geometry_s1002_uic60_1in20.toml --delta-r ${CMAKE_CURRENT_SOURCE_DIR}/data/en15302/E1_delta_r.csv --out {out}|--delta-r takes no scenario"
   "bare_angle_in_param_study|stability ${PROJECT_SOURCE_DIR}/examples/stability_paper_defaults.toml --param beta=0:3:4 --out {out}|--param: '3': a bare number is ambiguous")
 foreach(entry ${bad_cli_cases})
   string(REPLACE "|" ";" parts "${entry}")

@@ -79,6 +79,17 @@ Profile inclined_rail(const Profile& rail, double angle) {
     y[i] = c * rail.y()[i] - s * rail.z()[i];
     z[i] = s * rail.y()[i] + c * rail.z()[i];
   }
+  // a flank that the rotation turns vertical or beyond (the 1:20 flank of UIC60 at 1:20) is
+  // no longer a graph over y: keep the points from the highest one outward while y keeps
+  // rising by at least 0.1 um (docs/model.md §26.2)
+  {
+    const std::size_t top = static_cast<std::size_t>(std::max_element(z.begin(), z.end()) - z.begin());
+    std::size_t first = top, last = top;
+    while (first > 0 && y[first - 1] < y[first] - 1e-7) --first;
+    while (last + 1 < y.size() && y[last + 1] > y[last] + 1e-7) ++last;
+    y = std::vector<double>(y.begin() + first, y.begin() + last + 1);
+    z = std::vector<double>(z.begin() + first, z.begin() + last + 1);
+  }
   Profile rotated(ProfileKind::Rail, rail.name(), y, z);
   // the highest point: the largest point value, refined by Newton on the slope
   std::size_t k = static_cast<std::size_t>(std::max_element(z.begin(), z.end()) - z.begin());
