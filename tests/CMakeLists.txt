@@ -15,7 +15,7 @@ endfunction()
 
 # --- unit tests, by layer (docs/architecture.md) ---
 # geometry: profiles, contact tables, equivalent conicity
-wheelset_add_gtest(test_geometry unit/test_geometry.cpp unit/test_geometry_benchmark.cpp)
+wheelset_add_gtest(test_geometry unit/test_geometry.cpp unit/test_geometry_benchmark.cpp unit/test_geometry_cli.cpp)
 # model
 wheelset_add_gtest(test_contact unit/test_creep_force.cpp unit/test_flange_force.cpp unit/test_unbalance.cpp
   unit/test_kalker_table.cpp unit/test_kalker_linear.cpp unit/test_shen_hedrick_elkins.cpp

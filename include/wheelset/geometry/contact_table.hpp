@@ -15,7 +15,7 @@
 namespace wheelset::geometry {
 
 struct TrackLayout {
-  double inclination = 0.024994793;     // rail inclination angle [rad] (1:40)
+  double inclination = 0.02499479361892016;      // rail inclination angle [rad] (1:40)
   double gauge = 1.435;                 // between the gauge points [m]
   double gauge_depth = 0.014;           // of the gauge points below the crown [m]
   double flange_back_distance = 1.360;  // between the wheels' flange backs [m]

@@ -1,0 +1,81 @@
+// `wheelset geometry` writes what the library computes: its files read back (results'
+// readers) equal the library's table and conicity, and summary.json names them.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <unistd.h>
+#include <filesystem>
+#include <string>
+
+#include "wheelset/config/scenario.hpp"
+#include "wheelset/geometry/builtin_profiles.hpp"
+#include "wheelset/geometry/conicity.hpp"
+#include "wheelset/geometry/contact_table.hpp"
+#include "wheelset/results/contact_table_csv.hpp"
+#include "wheelset/results/json_file.hpp"
+
+namespace wg = wheelset::geometry;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("wheelset_geometry_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+int run(const std::string& args) { return std::system((std::string(WHEELSET_BINARY) + " " + args + " -q").c_str()); }
+
+}  // namespace
+
+// The default scenario: S1002 on UIC60 1:40 with the model's r0; the file's numbers are the library's bit for
+// bit (the number format round-trips), the jump rows hold two points.
+TEST(GeometryCommand, DefaultTableEqualsTheLibrary) {
+  const fs::path out = fresh_dir("default");
+  ASSERT_EQ(run("geometry --out " + out.string()), 0);
+  wg::TrackLayout layout;  // the command's r0 is the scenario's (docs/model.md §2)
+  layout.nominal_radius = wheelset::default_scenario().parameters.r0;
+  layout.inclination = wg::parse_inclination("1:40");
+  const wg::ContactGeometry g({wg::s1002(), wg::s1002(), wg::uic60()}, layout);
+  const wg::ContactTable lib = g.table(wg::TableSettings{});
+  const wg::ContactTable file = wheelset::io::read_contact_table_csv((out / "contact_table.csv").string());
+  ASSERT_EQ(file.rows.size(), lib.rows.size());
+  for (std::size_t i = 0; i < lib.rows.size(); ++i) {
+    EXPECT_EQ(file.rows[i].y, lib.rows[i].y);
+    EXPECT_EQ(file.rows[i].delta_r, lib.rows[i].delta_r);
+    EXPECT_EQ(file.rows[i].roll, lib.rows[i].roll);
+    EXPECT_EQ(file.rows[i].L.first.y_wheel, lib.rows[i].L.first.y_wheel);
+    EXPECT_EQ(file.rows[i].R.first.y_rail, lib.rows[i].R.first.y_rail);
+    EXPECT_EQ(file.rows[i].L.n_contacts(), lib.rows[i].L.n_contacts());
+    EXPECT_EQ(file.rows[i].R.n_contacts(), lib.rows[i].R.n_contacts());
+  }
+  EXPECT_EQ(file.jumps, lib.jumps);
+  const auto curve = wheelset::io::read_conicity_csv((out / "conicity.csv").string());
+  const auto lib_curve = wg::conicity_curve(wg::delta_r_of(lib), wg::standard_amplitudes());
+  ASSERT_EQ(curve.size(), lib_curve.size());
+  for (std::size_t i = 0; i < curve.size(); ++i) EXPECT_EQ(curve[i].tan_gamma_e, lib_curve[i].tan_gamma_e);
+  const auto summary = wheelset::io::read_json_file((out / "summary.json").string());
+  EXPECT_EQ(summary["tan_gamma_e_3mm"].get<double>(), wg::equivalent_conicity(wg::delta_r_of(lib), 3e-3));
+  EXPECT_EQ(summary["tan_gamma_e"]["3 mm"].get<double>(), summary["tan_gamma_e_3mm"].get<double>());
+  EXPECT_EQ(summary["units"]["y"], "m");
+  EXPECT_EQ(summary["two_point_contact_y"].size(), lib.jumps.size());
+  fs::remove_all(out);
+}
+
+// --delta-r: the conicity of an EN 15302 reference table, as the library computes it.
+TEST(GeometryCommand, DeltaRFileGivesTheLibrarysConicity) {
+  const fs::path out = fresh_dir("delta_r");
+  const std::string table = std::string(WHEELSET_SOURCE_DIR) + "/tests/data/en15302/E3_delta_r.csv";
+  ASSERT_EQ(run("geometry --delta-r " + table + " --out " + out.string()), 0);
+  const auto curve = wheelset::io::read_conicity_csv((out / "conicity.csv").string());
+  const auto lib = wg::conicity_curve(wg::read_delta_r_csv(table), wg::standard_amplitudes());
+  ASSERT_EQ(curve.size(), lib.size());
+  ASSERT_GT(curve.size(), 50u);
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    EXPECT_EQ(curve[i].amplitude, lib[i].amplitude);
+    EXPECT_EQ(curve[i].tan_gamma_e, lib[i].tan_gamma_e);
+  }
+  EXPECT_FALSE(fs::exists(out / "contact_table.csv"));
+  fs::remove_all(out);
+}
