@@ -124,6 +124,12 @@ foreach(case frictional_work wear_loop)
   set_tests_properties(reference.wear_${case} PROPERTIES TIMEOUT 600)
 endforeach()
 
+# Independent reference of the rigid contact table (docs/model.md §26), SciPy splines and
+# root finding on the Manchester benchmark's profile files: every grid row away from a jump to 1e-9.
+add_test(NAME reference.geometry_contact_table
+         COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/geometry_ref.py
+                 --wheelset $<TARGET_FILE:wheelset> --workdir ${CMAKE_CURRENT_BINARY_DIR}/reference/geometry --tol 1e-9)
+
 # --- packaging: install into a temporary prefix, build a find_package consumer ---
 add_test(NAME install.find_package
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-install.sh ${PROJECT_BINARY_DIR})

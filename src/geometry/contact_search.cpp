@@ -70,6 +70,32 @@ double ContactGeometry::gap(int sigma, double y, double zc, double phi, double s
   return Z - rail_.value(u);
 }
 
+double ContactGeometry::gap_slope(int sigma, double y, double phi, double s) const {
+  const auto w = wheel(sigma).evaluate(s);
+  const double Yb = sigma * ((sigma > 0 ? tape_Y_L_ : tape_Y_R_) + s), Zb = -(layout_.nominal_radius + w.z);
+  const double c = std::cos(phi), sn = std::sin(phi);
+  const double Y = y + c * Yb - sn * Zb;
+  const double dY = sigma * c + w.dz * sn, dZ = sigma * sn - w.dz * c;
+  return dZ - rail_.slope(sigma * Y - rail_Y_) * sigma * dY;
+}
+
+double ContactGeometry::locate(int sigma, double y, double phi, double s) const {
+  // the minimum's location from the root of the gap's slope: the gap itself is flat there
+  // (quadratic), so its values fix the location only to ~sqrt(eps) (docs/model.md §26.3)
+  const Profile& w = wheel(sigma);
+  double a = std::max(s - 1e-6, w.y_min()), b = std::min(s + 1e-6, w.y_max());
+  double ga = gap_slope(sigma, y, phi, a), gb = gap_slope(sigma, y, phi, b);
+  if (!(ga < 0 && gb > 0)) return s;  // a kink (the rail's end) or an end of the wheel
+  for (int it = 0; it < 100 && b - a > 1e-15; ++it) {
+    const double m = 0.5 * (a + b), gm = gap_slope(sigma, y, phi, m);
+    if (gm < 0)
+      a = m;
+    else
+      b = m;
+  }
+  return 0.5 * (a + b);
+}
+
 std::vector<ContactGeometry::Minimum> ContactGeometry::gap_minima(int sigma, double y, double zc, double phi) const {
   const Profile& w = wheel(sigma);
   const int n = static_cast<int>(std::ceil((w.y_max() - w.y_min()) / scan_step));
@@ -149,10 +175,14 @@ ContactRow ContactGeometry::row(double y, const Solved& pose, double z0, double 
   for (int sigma : {1, -1}) {
     const auto m = gap_minima(sigma, y, pose.zc, pose.phi);
     WheelContact wc;
-    if (!m.empty()) wc.first = point(sigma, y, pose.zc, pose.phi, m[0].s, m[0].gap);
+    auto at = [&](const Minimum& q) {
+      const double s = locate(sigma, y, pose.phi, q.s);
+      return point(sigma, y, pose.zc, pose.phi, s, gap(sigma, y, pose.zc, pose.phi, s));
+    };
+    if (!m.empty()) wc.first = at(m[0]);
     for (std::size_t k = 1; k < m.size(); ++k)
       if (m[k].gap <= second_gap && std::abs(m[k].s - m[0].s) > jump_threshold) {
-        wc.second = point(sigma, y, pose.zc, pose.phi, m[k].s, m[k].gap);
+        wc.second = at(m[k]);
         break;
       }
     (sigma > 0 ? r.L : r.R) = wc;
@@ -168,7 +198,8 @@ ContactRow ContactGeometry::two_point_row(double y, int sigma, double s_a, doubl
   ContactRow r = row(y, pose, z0_, two_point_gap);
   auto refine = [&](double s0) {
     const double a = std::max(s0 - jump_threshold, wheel(sigma).y_min()), b = std::min(s0 + jump_threshold, wheel(sigma).y_max());
-    const double s = golden_minimum([&](double x) { return gap(sigma, y, pose.zc, pose.phi, x); }, a, b);
+    const double s = locate(sigma, y, pose.phi,
+                            golden_minimum([&](double x) { return gap(sigma, y, pose.zc, pose.phi, x); }, a, b));
     return point(sigma, y, pose.zc, pose.phi, s, gap(sigma, y, pose.zc, pose.phi, s));
   };
   ContactPoint p = refine(s_a), q = refine(s_b);

@@ -91,6 +91,8 @@ class ContactGeometry {
   Solved solve_pose(double y) const;
   ContactPoint point(int sigma, double y, double zc, double phi, double s, double gap) const;
   double gap(int sigma, double y, double zc, double phi, double s) const;
+  double gap_slope(int sigma, double y, double phi, double s) const;  // d gap / ds
+  double locate(int sigma, double y, double phi, double s) const;     // a minimum, to 1e-15 m
   ContactRow row(double y, const Solved& pose, double z0, double two_point_gap) const;
   // the row at a located jump of side sigma's point from s_a to s_b, with both points
   ContactRow two_point_row(double y, int sigma, double s_a, double s_b) const;
