@@ -169,6 +169,41 @@ Profile read_simpack_profile(const std::string& path, ProfileKind kind) {
   return make(kind, path, std::move(y), std::move(z));
 }
 
+Profile read_miniprof_profile(const std::string& path, ProfileKind kind) {
+  if (kind == ProfileKind::Wheel)
+    throw ProfileError(path + ": MiniProf .ban wheel profiles are not read (their axes are not checked against a reference); "
+                              "convert it to CSV y, z");
+  std::ifstream in = open(path);
+  std::vector<double> y, z;
+  bool columns = false, points = false;
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    std::string t = trim(line);
+    if (!points) {
+      if (t.rfind("ColumnDef=", 0) == 0) {
+        if (trim(t.substr(10)) != "X,Y") throw ProfileError(path + ": line " + std::to_string(n) + ": ColumnDef must be X,Y");
+        columns = true;
+      } else if (columns && t.empty()) {
+        points = true;
+      }
+      continue;
+    }
+    if (!t.empty() && t[0] == '"') t = trim(t.substr(1));  // a flagged point
+    if (t.empty()) continue;
+    const auto f = split_fields(t);
+    double a, b;
+    if (f.size() < 2 || !to_double(f[0], a) || !to_double(f[1], b))
+      throw ProfileError(path + ": line " + std::to_string(n) + ": not two numbers X, Y: '" + t + "'");
+    // MiniProf's X [mm] points toward the track centre and Y [mm] down (checked on the
+    // benchmark's rail, whose .ban and .prr hold the same points mirrored)
+    y.push_back(-a * 1e-3);
+    z.push_back(-b * 1e-3);
+  }
+  if (!points) throw ProfileError(path + ": no \"ColumnDef=X,Y\" line followed by a blank line and the points");
+  return make(kind, path, std::move(y), std::move(z));
+}
+
 Profile load_profile(const std::string& name_or_path, ProfileKind kind, const std::string& base_dir) {
   for (const auto& n : builtin_profile_names(kind))
     if (name_or_path == n) return builtin_profile(n, kind);
@@ -178,6 +213,7 @@ Profile load_profile(const std::string& name_or_path, ProfileKind kind, const st
   std::string ext = p.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   if (ext == ".prw" || ext == ".prr") return read_simpack_profile(p.string(), kind);
+  if (ext == ".ban") return read_miniprof_profile(p.string(), kind);
   return read_profile_csv(p.string(), kind);
 }
 

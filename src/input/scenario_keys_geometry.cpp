@@ -47,7 +47,7 @@ std::vector<ScenarioKey> geometry_keys() {
                              &GeometrySettings::wheel));
   keys.push_back(profile_key("wheel_L", "`\"S1002\"` or a file", "the left wheel's profile, instead of `wheel`", &GeometrySettings::wheel_L));
   keys.push_back(profile_key("wheel_R", "`\"S1002\"` or a file", "the right wheel's profile, instead of `wheel`", &GeometrySettings::wheel_R));
-  keys.push_back(profile_key("rail", "`\"UIC60\"`, `\"60E1\"` or a file", "both rails' profile, not inclined: built-in UIC60, or a CSV (y, z) or SIMPACK .prr file",
+  keys.push_back(profile_key("rail", "`\"UIC60\"`, `\"60E1\"` or a file", "both rails' profile, not inclined: built-in UIC60, or a CSV (y, z), SIMPACK .prr or MiniProf .ban file",
                              &GeometrySettings::rail));
   ScenarioKey inclination{"geometry", "inclination", KeyType::Text, "", "`\"1:N\"`, `\"1/N\"` or `\"0\"`",
                           std::string("rail inclination toward the track centre") + only_geometry, {}, {}, {}, {}, true};

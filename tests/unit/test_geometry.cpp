@@ -109,6 +109,19 @@ TEST(GeometryProfiles, BuiltinsMatchTheManchesterBenchmarkFiles) {
   EXPECT_NEAR(built.rail_crown_Y(), file.rail_crown_Y(), 5e-5);
 }
 
+// The benchmark's rail as a MiniProf file holds the .prr's points: the two readers' axis
+// conventions agree to the files' 8 digits (1e-9 m).
+TEST(GeometryProfiles, MiniProfRailEqualsSimpackRail) {
+  const wg::Profile ban = wg::load_profile(data_dir + "manchester/MBench_UIC60_v3.ban", wg::ProfileKind::Rail);
+  const wg::Profile prr = wg::load_profile(data_dir + "manchester/MBench_UIC60_v3.prr", wg::ProfileKind::Rail);
+  ASSERT_EQ(ban.y().size(), prr.y().size());
+  for (std::size_t i = 0; i < ban.y().size(); ++i) {
+    EXPECT_NEAR(ban.y()[i], prr.y()[i], 1e-9);
+    EXPECT_NEAR(ban.z()[i], prr.z()[i], 1e-9);
+  }
+  EXPECT_THROW(wg::load_profile(data_dir + "manchester/MBench_UIC60_v3.ban", wg::ProfileKind::Wheel), wg::ProfileError);
+}
+
 // EN 15302 Annex E: every reference case within the standard's +-min(0.05, 0.5 tan gamma_e)
 // at every amplitude from 1 mm that the transcribed Delta r table spans (to 6.7 mm; the
 // reference values at 7-7.5 mm lie beyond the table), plus 0.0005 for the reference's

@@ -14,8 +14,11 @@ namespace wheelset::geometry {
 Profile read_profile_csv(const std::string& path, ProfileKind kind);
 // Reads a SIMPACK profile (.prw, .prr); throws ProfileError naming the path.
 Profile read_simpack_profile(const std::string& path, ProfileKind kind);
+// Reads a MiniProf rail profile (.ban: X toward the track centre, Y down, mm); a wheel
+// .ban is refused (its axes are unchecked). Throws ProfileError naming the path.
+Profile read_miniprof_profile(const std::string& path, ProfileKind kind);
 // A built-in name (builtin_profiles.hpp) or a file (by its extension: .prw, .prr as
-// SIMPACK, anything else as CSV); a relative path is taken from `base_dir` when that is
+// SIMPACK, .ban as MiniProf, anything else as CSV); a relative path is taken from `base_dir` when that is
 // not empty. Throws ProfileError.
 Profile load_profile(const std::string& name_or_path, ProfileKind kind, const std::string& base_dir = "");
 
