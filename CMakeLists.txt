@@ -37,7 +37,7 @@ endif()
 # links only the layers below it, and cmake/LayerCheck.cmake refuses, at configure time,
 # any #include that runs from a layer to one above it.
 include(cmake/LayerCheck.cmake)
-set(WHEELSET_LAYERS units io model integrate analysis lanes sweeps wear config input results figures study)
+set(WHEELSET_LAYERS units io geometry model integrate analysis lanes sweeps wear config input results figures study)
 wheelset_check_layers("${WHEELSET_LAYERS}" "${PROJECT_SOURCE_DIR}")
 
 function(wheelset_layer name)
@@ -72,11 +72,16 @@ wheelset_layer(io
   SOURCES src/io/atomic_file.cpp src/io/number_format.cpp src/io/csv.cpp src/io/background_csv_writer.cpp
           src/io/json_file.cpp
   PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+# wheel and rail profiles, rigid contact tables, equivalent conicity (docs/model.md §21)
+wheelset_layer(geometry
+  SOURCES src/geometry/profile.cpp src/geometry/builtin_profiles.cpp src/geometry/profile_file.cpp
+          src/geometry/contact_search.cpp src/geometry/conicity.cpp
+  PUBLIC wheelset_units wheelset_io Eigen3::Eigen)
 wheelset_layer(model
   SOURCES src/model/parameters.cpp src/model/wheel_profile.cpp src/model/wheelset_model.cpp
           src/model/kalker_table.cpp src/model/contact_settings.cpp src/model/track/parameters.cpp
           src/model/lift_times.cpp src/model/wheel_angle.cpp
-  PUBLIC wheelset_units wheelset_io Eigen3::Eigen)
+  PUBLIC wheelset_units wheelset_io wheelset_geometry Eigen3::Eigen)
 # steppers, error control, dense output, event location; know nothing of the model
 wheelset_layer(integrate PUBLIC Eigen3::Eigen)
 # one run and its analyses: time-domain runs, linear and nonlinear stability, signal analysis
@@ -125,7 +130,7 @@ wheelset_layer(wear
 wheelset_layer(config SOURCES src/config/scenario.cpp PUBLIC wheelset_wear)
 # scenario files (TOML), unit strings, measured profiles into config
 wheelset_layer(input
-  SOURCES src/input/scenario_schema.cpp src/input/scenario_keys.cpp src/input/scenario_keys_model.cpp src/input/scenario_keys_wear.cpp src/input/scenario_file.cpp src/input/profile_text.cpp src/input/creep_sweep_text.cpp src/input/range_text.cpp
+  SOURCES src/input/scenario_schema.cpp src/input/scenario_keys.cpp src/input/scenario_keys_model.cpp src/input/scenario_keys_wear.cpp src/input/scenario_keys_geometry.cpp src/input/scenario_file.cpp src/input/profile_text.cpp src/input/creep_sweep_text.cpp src/input/range_text.cpp
   PUBLIC wheelset_config PRIVATE tomlplusplus::tomlplusplus)
 # every result file: writers, readers, checkpoints
 wheelset_layer(results
@@ -136,6 +141,7 @@ wheelset_layer(results
           src/results/creep_curve_csv.cpp src/results/creep_json.cpp src/results/eigen_csv.cpp src/results/floquet_csv.cpp src/results/parameter_study_csv.cpp src/results/sweep_summary_json.cpp src/results/analysis_csv.cpp
           src/results/scenario_toml.cpp src/results/scenario_keys_markdown.cpp src/results/wear_summary_json.cpp src/results/tolerance_csv.cpp
           src/results/monte_carlo_csv.cpp src/results/sweep_checkpoint.cpp
+          src/results/contact_table_csv.cpp src/results/geometry_summary_json.cpp
   PUBLIC wheelset_input nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus)
 # gnuplot figures and the HTML report, from result files
 wheelset_layer(figures
@@ -172,7 +178,8 @@ add_executable(wheelset
   apps/main.cpp apps/progress_bar.cpp apps/interrupt.cpp apps/ignored_keys.cpp
   apps/command_run.cpp apps/command_wear.cpp
   apps/command_stability.cpp apps/command_bifurcation.cpp apps/command_map.cpp apps/command_tolerance.cpp apps/sweep_runs.cpp
-  apps/command_analyze.cpp apps/command_plot.cpp apps/command_paper.cpp apps/command_creep.cpp apps/command_life.cpp apps/command_keys.cpp)
+  apps/command_analyze.cpp apps/command_plot.cpp apps/command_paper.cpp apps/command_creep.cpp apps/command_life.cpp apps/command_keys.cpp
+  apps/command_geometry.cpp)
 target_link_libraries(wheelset PRIVATE wheelset_core wheelset_paper CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 # The MPI front end (mpi/, docs/scaling.md): linked into `wheelset`, which starts MPI only
@@ -222,8 +229,8 @@ target_compile_definitions(wheelset PRIVATE WHEELSET_GIT_REVISION="${WHEELSET_GI
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS wheelset_core wheelset_units wheelset_io wheelset_model wheelset_integrate wheelset_analysis
-                wheelset_lanes wheelset_sweeps wheelset_wear
+install(TARGETS wheelset_core wheelset_units wheelset_io wheelset_geometry wheelset_model wheelset_integrate
+                wheelset_analysis wheelset_lanes wheelset_sweeps wheelset_wear
                 wheelset_config wheelset_input wheelset_results wheelset_figures wheelset_study
         EXPORT wheelsetTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -14,6 +14,8 @@ function(wheelset_add_gtest name)
 endfunction()
 
 # --- unit tests, by layer (docs/architecture.md) ---
+# geometry: profiles, contact tables, equivalent conicity
+wheelset_add_gtest(test_geometry unit/test_geometry.cpp unit/test_geometry_benchmark.cpp unit/test_geometry_cli.cpp)
 # model
 wheelset_add_gtest(test_contact unit/test_creep_force.cpp unit/test_flange_force.cpp unit/test_unbalance.cpp
   unit/test_kalker_table.cpp unit/test_kalker_linear.cpp unit/test_shen_hedrick_elkins.cpp
@@ -122,6 +124,12 @@ foreach(case frictional_work wear_loop)
   set_tests_properties(reference.wear_${case} PROPERTIES TIMEOUT 600)
 endforeach()
 
+# Independent reference of the rigid contact table (docs/model.md §26), SciPy splines and
+# root finding on the Manchester benchmark's profile files: every grid row away from a jump to 1e-9.
+add_test(NAME reference.geometry_contact_table
+         COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/geometry_ref.py
+                 --wheelset $<TARGET_FILE:wheelset> --workdir ${CMAKE_CURRENT_BINARY_DIR}/reference/geometry --tol 1e-9)
+
 # --- packaging: install into a temporary prefix, build a find_package consumer ---
 add_test(NAME install.find_package
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-install.sh ${PROJECT_BINARY_DIR})
@@ -158,6 +166,8 @@ set(bad_cli_cases
   "creep_sweep_count|creep --sweep xi_y=0:0.01:2.5 --out {out}|--sweep: n must be a whole number"
   "creep_negative_semi_axis|creep --semi-a -2mm --out {out}|--semi-a: must be > 0"
   "creep_poisson_out_of_table|creep --law kalker_linear --nu 0.6 --out {out}|contact.poisson must be in [0, 0.5]"
+  "geometry_delta_r_missing|geometry --delta-r {dir}/nope.csv --out {out}|nope.csv: cannot open the Delta r file"
+  "geometry_delta_r_with_scenario|geometry ${PROJECT_SOURCE_DIR}/examples/geometry_s1002_uic60_1in20.toml --delta-r ${CMAKE_CURRENT_SOURCE_DIR}/data/en15302/E1_delta_r.csv --out {out}|--delta-r takes no scenario"
   "bare_angle_in_param_study|stability ${PROJECT_SOURCE_DIR}/examples/stability_paper_defaults.toml --param beta=0:3:4 --out {out}|--param: '3': a bare number is ambiguous")
 foreach(entry ${bad_cli_cases})
   string(REPLACE "|" ";" parts "${entry}")
