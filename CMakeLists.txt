@@ -125,7 +125,7 @@ wheelset_layer(results
           src/results/map_csv.cpp src/results/vertical_response_csv.cpp src/results/branch_csv.cpp src/results/bifurcation_csv.cpp src/results/poincare_csv.cpp
           src/results/creep_curve_csv.cpp src/results/creep_json.cpp src/results/eigen_csv.cpp src/results/floquet_csv.cpp src/results/parameter_study_csv.cpp src/results/sweep_summary_json.cpp src/results/analysis_csv.cpp
           src/results/scenario_toml.cpp src/results/scenario_keys_markdown.cpp src/results/wear_summary_json.cpp src/results/tolerance_csv.cpp
-          src/results/monte_carlo_csv.cpp src/results/sweep_checkpoint.cpp
+          src/results/monte_carlo_csv.cpp src/results/sweep_checkpoint.cpp src/results/table.cpp
   PUBLIC wheelset_input nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus)
 # gnuplot figures and the HTML report, from result files
 wheelset_layer(figures

@@ -52,15 +52,22 @@ std::shared_ptr<FileResult> bifurcation(py::object scenario, py::object speeds_a
     c = continue_hunting_cycle(p, lin, co);
     continued = true;
   });
-  return std::make_shared<FileResult>("bifurcation", [&](const std::filesystem::path& dir) {
-    io::write_bifurcation_csv((dir / "bifurcation.csv").string(), all, forced);
-    io::write_sweep_sections_csv((dir / "poincare.csv").string(), all, forced);
-    if (continued) io::write_branch_csv((dir / "branch.csv").string(), c.branch);
-    io::SweepSummary summary{s.source, s.name, {false, "speeds", all.size(), all.size(), ""}, forced,
-                             ao.settle, ao.window, std::nullopt, std::nullopt, std::nullopt};
-    if (continued) summary.branch = c;
-    io::write_sweep_summary_json((dir / "summary.json").string(), summary);
-  });
+  io::SweepSummary summary{s.source, s.name, {false, "speeds", all.size(), all.size(), ""}, forced,
+                           ao.settle, ao.window, std::nullopt, std::nullopt, std::nullopt};
+  if (continued) summary.branch = c;
+  auto result = std::make_shared<FileResult>("bifurcation");
+  result->add_summary("summary.json", io::sweep_summary_document(summary));
+  auto sweep = std::make_shared<const std::vector<SweepPoint>>(std::move(all));
+  result->add_table("bifurcation.csv", io::bifurcation_table(*sweep, forced),
+                    [sweep, forced](const std::string& path) { io::write_bifurcation_csv(path, *sweep, forced); });
+  result->add_table("poincare.csv", io::sweep_sections_table(*sweep, forced),
+                    [sweep, forced](const std::string& path) { io::write_sweep_sections_csv(path, *sweep, forced); });
+  if (continued) {
+    auto branch = std::make_shared<const std::vector<BranchPoint>>(std::move(c.branch));
+    result->add_table("branch.csv", io::branch_table(*branch),
+                      [branch](const std::string& path) { io::write_branch_csv(path, *branch); });
+  }
+  return result;
 }
 
 const char* bifurcation_doc =

@@ -5,9 +5,7 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <exception>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -16,8 +14,6 @@
 #include "wheelset/config/attractor_runs.hpp"
 #include "wheelset/input/range_text.hpp"
 #include "wheelset/units/units.hpp"
-#include "wheelset/results/atomic_file.hpp"
-#include "wheelset/results/csv.hpp"
 #include "wheelset/results/number_format.hpp"
 
 namespace wheelset::python {
@@ -114,100 +110,6 @@ std::filesystem::path private_directory(const std::string& command) {
   if (::mkdtemp(pattern.data()) == nullptr)
     throw std::runtime_error("cannot create a temporary directory for the " + command + " result");
   return pattern;
-}
-
-FileResult::FileResult(std::string command, const std::function<void(const std::filesystem::path&)>& write,
-                       std::string summary_file)
-    : command_(std::move(command)), dir_(private_directory(command_)), summary_file_(std::move(summary_file)) {
-  try {
-    write(dir_);
-  } catch (...) {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-    throw;
-  }
-}
-
-FileResult::FileResult(std::string command, std::filesystem::path dir, bool owns_dir)
-    : command_(std::move(command)), dir_(std::move(dir)), owns_dir_(owns_dir) {}
-
-FileResult::~FileResult() {
-  if (!owns_dir_) return;
-  std::error_code ec;
-  std::filesystem::remove_all(dir_, ec);
-}
-
-std::vector<std::string> FileResult::files() const {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(dir_))
-    if (entry.is_regular_file()) names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-void FileResult::save(const std::string& dir) const {
-  io::prepare_output_directory(dir);
-  for (const std::string& name : files())
-    std::filesystem::copy_file(dir_ / name, std::filesystem::path(dir) / name,
-                               std::filesystem::copy_options::overwrite_existing);
-}
-
-py::dict FileResult::tables() {
-  if (!tables_) {
-    py::dict all;
-    py::object numpy_array = py::module_::import("numpy").attr("array");
-    for (const std::string& name : files()) {
-      const std::filesystem::path path = dir_ / name;
-      if (path.extension() != ".csv") continue;
-      const io::CsvTable csv = io::read_csv(path.string());
-      py::dict table;
-      for (const std::string& column : csv.columns()) {
-        try {
-          const std::vector<double> values = csv.numbers(column);
-          table[py::str(column)] = py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
-        } catch (const std::runtime_error&) {  // a column of words (a class, a status)
-          table[py::str(column)] = numpy_array(py::cast(csv.texts(column)));
-        }
-      }
-      all[py::str(path.stem().string())] = table;
-    }
-    tables_ = all;
-  }
-  return tables_;
-}
-
-py::dict FileResult::summary() {
-  if (!summary_) {
-    const std::filesystem::path path = dir_ / summary_file_;
-    if (!std::filesystem::exists(path)) return py::dict();
-    std::ifstream in(path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    summary_ = py::module_::import("json").attr("loads")(text.str());
-  }
-  return summary_;
-}
-
-void bind_file_result(py::module_& m) {
-  py::class_<FileResult, std::shared_ptr<FileResult>>(m, "FileResult",
-                         "The result of a command as the files the CLI writes for it (docs/python.md).\n"
-                         "tables: one dict of NumPy arrays per CSV file, keyed by the file's column names\n"
-                         "(SI units, as in the file); summary: summary.json (creep: creep.json) as a dict; save(dir)\n"
-                         "writes the same files as the CLI, bit for bit.")
-      .def_property_readonly("command", &FileResult::command, "The CLI command this result is of")
-      .def_property_readonly("files", &FileResult::files, "Names of the result files")
-      .def_property_readonly("tables", &FileResult::tables,
-                             "{file stem: {column: array}} of every CSV result file (SI units)")
-      .def_property_readonly("summary", &FileResult::summary, "summary.json as a dict")
-      .def("save", &FileResult::save, py::arg("dir"),
-           "Creates dir (and parents) and writes the result files into it, the same as the CLI's")
-      .def("__getitem__", [](FileResult& r, const std::string& table) { return r.tables()[py::str(table)]; },
-           py::arg("table"), "The table of one CSV file by its stem, e.g. result['map']")
-      .def("__repr__", [](const FileResult& r) {
-        std::string files;
-        for (const std::string& f : r.files()) files += (files.empty() ? "" : ", ") + f;
-        return "<wheelset." + r.command() + " result: " + files + ">";
-      });
 }
 
 }  // namespace wheelset::python

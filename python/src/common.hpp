@@ -4,7 +4,7 @@
 //     carries its unit, an angle needs one), the same parser as the CLI's options;
 //   - NumPy arrays over C++ vectors without a copy;
 //   - computations run with the GIL released, and Ctrl-C stops them (KeyboardInterrupt);
-//   - FileResult: a result kept as the files its CLI command writes, with arrays per column.
+//   - FileResult (file_result.hpp): a result as the files its CLI command writes, in memory.
 // One bind_* function per file; a new command is one more file and one line in module.cpp.
 
 #include <atomic>
@@ -19,6 +19,7 @@
 
 #include "wheelset/analysis/attractor.hpp"
 #include "wheelset/config/scenario.hpp"
+#include "file_result.hpp"
 
 namespace wheelset::python {
 
@@ -55,36 +56,6 @@ py::array_t<double> array_view(const std::vector<double>& data, py::handle owner
 // KeyboardInterrupt. Exceptions of work reach Python (ScenarioError as ValueError).
 void run_interruptible(const std::function<void(const std::atomic<bool>& stop)>& work);
 
-// A command's result as the files the CLI writes for it: they are written once, by the
-// results layer's writers, into a private directory; save() copies them, and the tables
-// (one dict of NumPy arrays per CSV file, named by its columns) and the summary (summary.json
-// as a dict) are read from them when first asked for.
-class FileResult {
- public:
-  // write(dir) writes the files; throws as the writers do. summary_file: the JSON file that
-  // `summary` reads (creep: creep.json).
-  FileResult(std::string command, const std::function<void(const std::filesystem::path& dir)>& write,
-             std::string summary_file = "summary.json");
-  // Adopts a directory a job wrote (a wear run): the result files in it, not the checkpoint.
-  FileResult(std::string command, std::filesystem::path dir, bool owns_dir);
-  ~FileResult();
-  FileResult(const FileResult&) = delete;
-  FileResult& operator=(const FileResult&) = delete;
-
-  const std::string& command() const noexcept { return command_; }
-  std::vector<std::string> files() const;     // result file names, sorted
-  void save(const std::string& dir) const;    // creates dir; copies every result file
-  py::dict tables();                          // {"map": {"speed": array, ...}, ...}
-  py::dict summary();                         // summary_file, {} if there is none
-
- private:
-  std::string command_;
-  std::filesystem::path dir_;
-  bool owns_dir_ = true;
-  std::string summary_file_ = "summary.json";
-  py::object tables_, summary_;  // read on first use
-};
-
 // The attractor runs of map and bifurcation from the scenario and settle, window [s] (as
 // the CLI's --settle and --window).
 AttractorOptions attractor_runs(const Scenario& s, py::handle settle, py::handle window);
@@ -93,7 +64,7 @@ AttractorOptions attractor_runs(const Scenario& s, py::handle settle, py::handle
 // --threads); a negative count raises ValueError.
 int worker_threads(int threads);
 
-// A fresh private directory for a result (under the system's temporary directory).
+// A fresh private directory for a wear run (under the system's temporary directory).
 std::filesystem::path private_directory(const std::string& command);
 
 }  // namespace wheelset::python

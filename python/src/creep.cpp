@@ -35,13 +35,16 @@ std::shared_ptr<FileResult> creep(const std::string& law, py::object a, py::obje
                                        quantity(xi_y, "dimensionless", "xi_y"), quantity(phi, "dimensionless", "phi"));
   std::optional<CreepSweep> swept;
   if (!sweep.is_none()) swept = parse_creep_sweep(py::cast<std::string>(sweep), "sweep");
-  return std::make_shared<FileResult>(
-      "creep",
-      [&](const std::filesystem::path& dir) {
-        if (swept) io::write_creep_curve_csv((dir / "creep_curve.csv").string(), swept->swept, creep_curve(patch, point, *swept));
-        io::write_creep_json((dir / "creep.json").string(), patch, point, swept);
-      },
-      "creep.json");
+  auto result = std::make_shared<FileResult>("creep");
+  if (swept) {
+    auto curve = std::make_shared<const std::vector<CreepPoint>>(creep_curve(patch, point, *swept));
+    result->add_table("creep_curve.csv", io::creep_curve_table(swept->swept, *curve),
+                      [curve, creepage = swept->swept](const std::string& path) {
+                        io::write_creep_curve_csv(path, creepage, *curve);
+                      });
+  }
+  result->add_summary("creep.json", io::creep_document(patch, point, swept));
+  return result;
 }
 
 const char* creep_doc =

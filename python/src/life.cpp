@@ -28,16 +28,17 @@ std::shared_ptr<FileResult> life(py::object scenario, py::object gpe, py::object
     o.stop = &stop;
     points = wear::life_map(s, o);
   });
-  return std::make_shared<FileResult>("life", [&](const std::filesystem::path& dir) {
-    io::write_life_csv((dir / "life.csv").string(), points);
-    // by field: an aggregate initializer here trips GCC 12's -Wmaybe-uninitialized
-    io::LifeSummary summary;
-    summary.source = s.source, summary.name = s.name;
-    summary.progress = {false, "points", points.size(), points.size(), ""};
-    summary.speed = s.speed, summary.gpes = lo.gpes, summary.betas = lo.betas;
-    summary.limits = s.wear.limits, summary.distance = s.wear.distance, summary.points = points;
-    io::write_life_summary_json((dir / "summary.json").string(), summary);
-  });
+  // by field: an aggregate initializer here trips GCC 12's -Wmaybe-uninitialized
+  io::LifeSummary summary;
+  summary.source = s.source, summary.name = s.name;
+  summary.progress = {false, "points", points.size(), points.size(), ""};
+  summary.speed = s.speed, summary.gpes = lo.gpes, summary.betas = lo.betas;
+  summary.limits = s.wear.limits, summary.distance = s.wear.distance, summary.points = points;
+  auto result = std::make_shared<FileResult>("life");
+  result->add_summary("summary.json", io::life_summary_document(summary));
+  auto held = std::make_shared<const std::vector<wear::LifePoint>>(std::move(points));
+  result->add_table("life.csv", io::life_table(*held), [held](const std::string& path) { io::write_life_csv(path, *held); });
+  return result;
 }
 
 const char* life_doc =

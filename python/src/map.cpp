@@ -42,20 +42,22 @@ std::shared_ptr<FileResult> stability_map_result(py::object scenario, py::object
     o.attractor.stop = &stop;
     grid = stability_map(s.parameters, o);
   });
-  const std::vector<GpeLimit> limits = gpe_limits(grid, mo);
-  return std::make_shared<FileResult>("map", [&](const std::filesystem::path& dir) {
-    io::write_map_csv((dir / "map.csv").string(), grid);
-    io::write_gpe_limit_csv((dir / "gpe_limit.csv").string(), limits);
-    // by field: an aggregate initializer here trips GCC 12's -Wmaybe-uninitialized
-    io::MapSummary summary;
-    summary.source = s.source, summary.name = s.name;
-    summary.progress.done = summary.progress.total = grid.size();
-    summary.options = mo, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = mo.threads;
-    summary.gpe_limits = limits;
-    summary.points_inferred = static_cast<std::size_t>(
-        std::count_if(grid.begin(), grid.end(), [](const MapPoint& q) { return q.inferred; }));
-    io::write_map_summary_json((dir / "summary.json").string(), summary);
-  });
+  auto limits = std::make_shared<const std::vector<GpeLimit>>(gpe_limits(grid, mo));
+  // by field: an aggregate initializer here trips GCC 12's -Wmaybe-uninitialized
+  io::MapSummary summary;
+  summary.source = s.source, summary.name = s.name;
+  summary.progress.done = summary.progress.total = grid.size();
+  summary.options = mo, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = mo.threads;
+  summary.gpe_limits = *limits;
+  summary.points_inferred = static_cast<std::size_t>(
+      std::count_if(grid.begin(), grid.end(), [](const MapPoint& q) { return q.inferred; }));
+  auto points = std::make_shared<const std::vector<MapPoint>>(std::move(grid));
+  auto r = std::make_shared<FileResult>("map");
+  r->add_table("map.csv", io::map_table(*points), [points](const std::string& path) { io::write_map_csv(path, *points); });
+  r->add_table("gpe_limit.csv", io::gpe_limit_table(*limits),
+               [limits](const std::string& path) { io::write_gpe_limit_csv(path, *limits); });
+  r->add_summary("summary.json", io::map_summary_document(summary));
+  return r;
 }
 
 const char* map_doc =

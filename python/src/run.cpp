@@ -170,7 +170,7 @@ void bind_run(py::module_& m) {
                              "completed, derailed, blow_up, ...")
       .def_property_readonly("summary",
                              [](const RunResult& r) {
-                               return py::module_::import("json").attr("loads")(io::summary_json(r.scenario, r.summary));
+                               return python_of(io::run_summary_document(r.scenario, r.summary));
                              },
                              "summary.json as a dict (results, statistics, the resolved input in SI units)")
       .def_property_readonly("scenario", [](const RunResult& r) { return r.scenario; })

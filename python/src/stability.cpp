@@ -48,12 +48,18 @@ std::shared_ptr<FileResult> stability(py::object scenario, py::object speeds_arg
     if (nonlinear && r.linear.found && !stop)
       r.nonlinear = nonlinear_critical_speed(p, r.linear, std::max(speeds.back(), r.linear.v_cr + 50.0), &stop);
   });
-  return std::make_shared<FileResult>("stability", [&](const std::filesystem::path& dir) {
-    io::write_eigen_csv((dir / "eigen.csv").string(), locus);
-    if (r.forced) io::write_floquet_csv((dir / "floquet.csv").string(), r.forced->result.scan);
-    if (r.nonlinear) io::write_branch_csv((dir / "branch.csv").string(), r.nonlinear->continuation.branch);
-    io::write_stability_summary_json((dir / "summary.json").string(), r);
-  });
+  auto result = std::make_shared<FileResult>("stability");
+  auto held = std::make_shared<const io::StabilitySummary>(std::move(r));  // the scan and the branch
+  auto points = std::make_shared<const std::vector<RootLocusPoint>>(std::move(locus));
+  result->add_table("eigen.csv", io::eigen_table(*points), [points](const std::string& path) { io::write_eigen_csv(path, *points); });
+  if (held->forced)
+    result->add_table("floquet.csv", io::floquet_table(held->forced->result.scan),
+                      [held](const std::string& path) { io::write_floquet_csv(path, held->forced->result.scan); });
+  if (held->nonlinear)
+    result->add_table("branch.csv", io::branch_table(held->nonlinear->continuation.branch),
+                      [held](const std::string& path) { io::write_branch_csv(path, held->nonlinear->continuation.branch); });
+  result->add_summary("summary.json", io::stability_summary_document(*held));
+  return result;
 }
 
 const char* stability_doc =

@@ -43,16 +43,19 @@ std::shared_ptr<FileResult> tolerance_result(py::object scenario, py::object spe
     o.point.attractor.stop = &stop;
     results = gpe_tolerance(s.parameters, o);
   });
-  return std::make_shared<FileResult>("tolerance", [&](const std::filesystem::path& dir) {
-    io::write_tolerance_csv((dir / "tolerance.csv").string(), results);
-    io::write_tolerance_phases_csv((dir / "tolerance_phases.csv").string(), results);
-    io::ToleranceSummary summary;
-    summary.source = s.source, summary.name = s.name;
-    summary.progress = {false, "speeds", results.size(), results.size(), ""};
-    summary.options = t, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = t.point.threads;
-    summary.results = results;
-    io::write_tolerance_summary_json((dir / "summary.json").string(), summary);
-  });
+  io::ToleranceSummary summary;
+  summary.source = s.source, summary.name = s.name;
+  summary.progress = {false, "speeds", results.size(), results.size(), ""};
+  summary.options = t, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = t.point.threads;
+  summary.results = results;
+  auto result = std::make_shared<FileResult>("tolerance");
+  result->add_summary("summary.json", io::tolerance_summary_document(summary));
+  auto held = std::make_shared<const std::vector<ToleranceResult>>(std::move(results));
+  result->add_table("tolerance.csv", io::tolerance_table(*held),
+                    [held](const std::string& path) { io::write_tolerance_csv(path, *held); });
+  result->add_table("tolerance_phases.csv", io::tolerance_phases_table(*held),
+                    [held](const std::string& path) { io::write_tolerance_phases_csv(path, *held); });
+  return result;
 }
 
 std::shared_ptr<FileResult> monte_carlo_result(py::object scenario, py::object speeds, long long samples,
@@ -76,18 +79,23 @@ std::shared_ptr<FileResult> monte_carlo_result(py::object scenario, py::object s
     o.point.attractor.stop = &stop;
     drawn = monte_carlo(s.parameters, o);
   });
-  const std::vector<ViolationProbability> probability = violation_probability(drawn);
-  return std::make_shared<FileResult>("monte_carlo", [&](const std::filesystem::path& dir) {
-    io::write_mc_samples_csv((dir / "mc_samples.csv").string(), drawn);
-    io::write_mc_probability_csv((dir / "mc_probability.csv").string(), probability);
-    io::write_mc_probability_csv((dir / "mc_convergence.csv").string(), violation_convergence(drawn));
-    io::MonteCarloSummary summary;
-    summary.source = s.source, summary.name = s.name;
-    summary.progress = {false, "samples", drawn.size(), drawn.size(), ""};
-    summary.options = m, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = m.point.threads;
-    summary.probability = probability;
-    io::write_monte_carlo_summary_json((dir / "summary.json").string(), summary);
-  });
+  auto probability = std::make_shared<const std::vector<ViolationProbability>>(violation_probability(drawn));
+  auto convergence = std::make_shared<const std::vector<ViolationProbability>>(violation_convergence(drawn));
+  io::MonteCarloSummary summary;
+  summary.source = s.source, summary.name = s.name;
+  summary.progress = {false, "samples", drawn.size(), drawn.size(), ""};
+  summary.options = m, summary.sumy_limit = sumy_limit(s.parameters), summary.threads = m.point.threads;
+  summary.probability = *probability;
+  auto result = std::make_shared<FileResult>("monte_carlo");
+  auto samples_held = std::make_shared<const std::vector<MonteCarloSample>>(std::move(drawn));
+  result->add_table("mc_samples.csv", io::mc_samples_table(*samples_held),
+                    [samples_held](const std::string& path) { io::write_mc_samples_csv(path, *samples_held); });
+  result->add_table("mc_probability.csv", io::mc_probability_table(*probability),
+                    [probability](const std::string& path) { io::write_mc_probability_csv(path, *probability); });
+  result->add_table("mc_convergence.csv", io::mc_probability_table(*convergence),
+                    [convergence](const std::string& path) { io::write_mc_probability_csv(path, *convergence); });
+  result->add_summary("summary.json", io::monte_carlo_summary_document(summary));
+  return result;
 }
 
 const char* tolerance_doc =

@@ -3,23 +3,33 @@
 #include <stdexcept>
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 namespace {
 const std::vector<std::string> columns = {"direction", "speed",          "max_abs_y", "flange_fraction", "hunting",
                                           "section_points", "max_YQ",    "max_SumY",  "lift",            "derailed"};
-}  // namespace
 
-void write_bifurcation_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced) {
-  write_csv(path, columns, sweep, [forced](CsvRow& r, const SweepPoint& sp) {
+// A swept speed's row of the file and of its table.
+auto bifurcation_row(bool forced) {
+  return [forced](auto& r, const SweepPoint& sp) {
     const AttractorResult& a = sp.attractor;
     const SafetyEnvelope& e = a.envelope;
     r.text(sp.down ? "down" : "up").number(sp.speed).number(e.max_abs_y).number(e.flange_contact_fraction);
     r.flag(a.hunting);
     r.integer(static_cast<long long>(sp.section(forced).size())).number(e.max_YQ).number(e.max_SumY);
     r.flag(e.wheel_lift).flag(a.derailed);
-  });
+  };
+}
+}  // namespace
+
+void write_bifurcation_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced) {
+  write_csv(path, columns, sweep, bifurcation_row(forced));
+}
+
+Table bifurcation_table(const std::vector<SweepPoint>& sweep, bool forced) {
+  return make_table(columns, sweep, bifurcation_row(forced));
 }
 
 std::vector<SweepRow> read_bifurcation_csv(const std::string& path) {

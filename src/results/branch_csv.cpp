@@ -2,6 +2,7 @@
 
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -18,17 +19,26 @@ std::vector<std::string> branch_columns() {
   return c;
 }
 
-}  // namespace
-
-void write_branch_csv(const std::string& path, const std::vector<BranchPoint>& branch) {
-  write_csv_rows(path, branch_columns(), branch.size(), [&](CsvRow& r, std::size_t i) {
+// Row i of the file and of its table.
+auto branch_row(const std::vector<BranchPoint>& branch) {
+  return [&branch](auto& r, std::size_t i) {
     const BranchPoint& b = branch[i];
     r.integer(static_cast<long long>(i)).number(b.speed).number(b.period).number(b.amplitude).number(b.arclength);
     r.flag(b.stable).number(b.floquet.max_modulus).text(to_string(b.bifurcation));
     r.integer(b.newton_iterations);
     for (const auto& z : b.floquet.mu) r.number(z.real()).number(z.imag());
     for (int k = 0; k < state_size; ++k) r.number(b.x0[k]);
-  });
+  };
+}
+
+}  // namespace
+
+void write_branch_csv(const std::string& path, const std::vector<BranchPoint>& branch) {
+  write_csv_rows(path, branch_columns(), branch.size(), branch_row(branch));
+}
+
+Table branch_table(const std::vector<BranchPoint>& branch) {
+  return make_table_rows(branch_columns(), branch.size(), branch_row(branch));
 }
 
 std::vector<BranchPoint> read_branch_csv(const std::string& path) {

@@ -3,22 +3,37 @@
 #include <stdexcept>
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 namespace {
 const std::vector<std::string> columns = {"xi_x", "xi_y", "phi", "Fx", "Fy", "Mz", "Fx_over_muN", "Fy_over_muN"};
-}
 
-void write_creep_curve_csv(const std::string& path, Creepage swept, const std::vector<CreepPoint>& rows) {
-  CsvWriter w(path, columns, {std::string("swept = ") + to_string(swept)});
-  CsvRow row;
+std::vector<std::string> comments(Creepage swept) { return {std::string("swept = ") + to_string(swept)}; }
+
+// The rows of the file and of its table, one per swept value.
+template <class Writer>  // CsvWriter or TableWriter
+void write_creep_rows(Writer& w, const std::vector<CreepPoint>& rows) {
+  typename Writer::Row row;
   for (const CreepPoint& r : rows) {
     row.clear();
     for (double v : {r.xi_x, r.xi_y, r.phi, r.Fx, r.Fy, r.Mz, r.Fx_over_muN, r.Fy_over_muN}) row.number(v);
     w.write(row);
   }
+}
+}  // namespace
+
+void write_creep_curve_csv(const std::string& path, Creepage swept, const std::vector<CreepPoint>& rows) {
+  CsvWriter w(path, columns, comments(swept));
+  write_creep_rows(w, rows);
   w.commit();
+}
+
+Table creep_curve_table(Creepage swept, const std::vector<CreepPoint>& rows) {
+  TableWriter w(columns, comments(swept));
+  write_creep_rows(w, rows);
+  return std::move(w).take();
 }
 
 std::vector<CreepPoint> read_creep_curve_csv(const std::string& path, Creepage* swept) {

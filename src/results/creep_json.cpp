@@ -29,7 +29,7 @@ double number_at(const nlohmann::json& j, const char* key, const std::string& wh
 
 }  // namespace
 
-void write_creep_json(const std::string& path, const CreepPatch& patch, const CreepPoint& r,
+nlohmann::ordered_json creep_document(const CreepPatch& patch, const CreepPoint& r,
                       const std::optional<CreepSweep>& sweep) {
   nlohmann::ordered_json j{{"Fx", json_number(r.Fx)},
                            {"Fy", json_number(r.Fy)},
@@ -41,8 +41,11 @@ void write_creep_json(const std::string& path, const CreepPatch& patch, const Cr
                            {"phi", r.phi},
                            {"settings", settings_json(patch)}};
   if (sweep) j["sweep"] = {{"creepage", to_string(sweep->swept)}, {"from", sweep->from}, {"to", sweep->to}, {"n", sweep->n}};
-  write_json_file(path, j);
+  return j;
 }
+
+void write_creep_json(const std::string& path, const CreepPatch& patch, const CreepPoint& r,
+                      const std::optional<CreepSweep>& sweep) { write_json_file(path, creep_document(patch, r, sweep)); }
 
 CreepJson read_creep_json(const std::string& path) {
   const nlohmann::json j = read_json_file(path);

@@ -3,16 +3,17 @@
 #include <stdexcept>
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 namespace {
 const std::vector<std::string> columns = {"speed", "mode", "re", "im", "frequency_hz", "damping_ratio"};
-}  // namespace
 
-void write_eigen_csv(const std::string& path, const std::vector<RootLocusPoint>& locus) {
-  CsvWriter w(path, columns);
-  CsvRow r;
+// The rows of the file and of its table: one per speed and mode.
+template <class Writer>  // CsvWriter or TableWriter
+void write_eigen_rows(Writer& w, const std::vector<RootLocusPoint>& locus) {
+  typename Writer::Row r;
   for (const RootLocusPoint& pt : locus)
     for (int k = 0; k < state_size; ++k) {
       const Eigenmode& m = pt.modes[static_cast<std::size_t>(k)];
@@ -21,7 +22,20 @@ void write_eigen_csv(const std::string& path, const std::vector<RootLocusPoint>&
       r.number(m.frequency_hz).number(m.damping_ratio);
       w.write(r);
     }
+}
+
+}  // namespace
+
+void write_eigen_csv(const std::string& path, const std::vector<RootLocusPoint>& locus) {
+  CsvWriter w(path, columns);
+  write_eigen_rows(w, locus);
   w.commit();
+}
+
+Table eigen_table(const std::vector<RootLocusPoint>& locus) {
+  TableWriter w(columns);
+  write_eigen_rows(w, locus);
+  return std::move(w).take();
 }
 
 std::vector<RootLocusPoint> read_eigen_csv(const std::string& path) {

@@ -1,6 +1,7 @@
 #include "wheelset/results/floquet_csv.hpp"
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -13,14 +14,18 @@ std::vector<std::string> columns() {
   }
   return c;
 }
+
+constexpr auto floquet_row = [](auto& r, const ForcedScanPoint& sp) {
+  r.number(sp.speed).flag(sp.converged).number(sp.max_modulus).integer(sp.orbit.flange_events);
+  for (const auto& z : sp.orbit.floquet.mu) r.number(z.real()).number(z.imag());
+};
 }  // namespace
 
 void write_floquet_csv(const std::string& path, const std::vector<ForcedScanPoint>& scan) {
-  write_csv(path, columns(), scan, [](CsvRow& r, const ForcedScanPoint& sp) {
-    r.number(sp.speed).flag(sp.converged).number(sp.max_modulus).integer(sp.orbit.flange_events);
-    for (const auto& z : sp.orbit.floquet.mu) r.number(z.real()).number(z.imag());
-  });
+  write_csv(path, columns(), scan, floquet_row);
 }
+
+Table floquet_table(const std::vector<ForcedScanPoint>& scan) { return make_table(columns(), scan, floquet_row); }
 
 std::vector<ForcedScanPoint> read_floquet_csv(const std::string& path) {
   const CsvTable c = read_csv(path);

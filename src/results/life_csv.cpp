@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -12,14 +13,19 @@ namespace {
 const std::vector<std::string> life_columns = {"speed", "gpe",      "beta",        "end",        "status",
                                                "reached",  "distance_km", "wear_steps", "oor_pp"};
 
+// A point's row of the file and of its table.
+constexpr auto life_row = [](auto& r, const wear::LifePoint& q) {
+  r.number(q.speed).number(q.gpe).number(q.beta).text(wear::to_string(q.end)).text(wear::to_string(q.status));
+  r.flag(wear::is_reprofiling_limit(q.end)).number(q.distance / 1000.0).integer(q.wear_steps).number(q.oor_pp);
+};
+
 }  // namespace
 
 void write_life_csv(const std::string& path, const std::vector<wear::LifePoint>& points) {
-  write_csv(path, life_columns, points, [](CsvRow& r, const wear::LifePoint& q) {
-    r.number(q.speed).number(q.gpe).number(q.beta).text(wear::to_string(q.end)).text(wear::to_string(q.status));
-    r.flag(wear::is_reprofiling_limit(q.end)).number(q.distance / 1000.0).integer(q.wear_steps).number(q.oor_pp);
-  });
+  write_csv(path, life_columns, points, life_row);
 }
+
+Table life_table(const std::vector<wear::LifePoint>& points) { return make_table(life_columns, points, life_row); }
 
 std::vector<wear::LifePoint> read_life_csv(const std::string& path) {
   const CsvTable c = read_csv(path);

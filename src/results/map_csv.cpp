@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -31,7 +32,8 @@ std::vector<std::string> map_columns_of(bool unloading, bool refined = false) {
 
 const std::vector<std::string> gpe_limit_columns = {"speed", "gpe_limit", "any_admissible", "next_gpe", "limited_by"};
 
-void fill_map_row(CsvRow& r, const MapPoint& q) {
+template <class Row>  // CsvRow or TableRow
+void fill_map_row(Row& r, const MapPoint& q) {
   r.number(q.speed).number(q.gpe).number(q.beta).text(to_string(q.map_class));
   const SafetyEnvelope &a = q.from_rest, &h = q.from_hunting_state;
   r.number(a.max_abs_y).number(a.flange_contact_fraction).number(a.max_YQ).number(a.max_SumY).flag(a.wheel_lift);
@@ -75,20 +77,34 @@ std::vector<MapPoint> map_points_from(const CsvTable& c) {
   return map;
 }
 
+// map.csv's columns and its row of a point, for the file and for its table
+std::vector<std::string> map_file_columns(const std::vector<MapPoint>& map) {
+  return map_columns_of(!map.empty() && map.front().has_unloading, !map.empty() && map.front().in_refined_map);
+}
+
+auto map_file_row(const std::vector<MapPoint>& map) {
+  return [refined = !map.empty() && map.front().in_refined_map](auto& r, const MapPoint& q) {
+    fill_map_row(r, q);
+    if (refined) r.flag(q.inferred);
+  };
+}
+
+// gpe_limit.csv's row of a speed
+constexpr auto gpe_limit_row = [](auto& r, const GpeLimit& g) {
+  r.number(g.speed).number(g.gpe_limit).flag(g.any).number(g.next_gpe).text(to_string(g.limited_by));
+};
+
 }  // namespace
 
 void write_map_csv(const std::string& path, const std::vector<MapPoint>& map) {
-  const bool refined = !map.empty() && map.front().in_refined_map;
-  write_csv(path, map_columns_of(!map.empty() && map.front().has_unloading, refined), map,
-            [refined](CsvRow& r, const MapPoint& q) {
-              fill_map_row(r, q);
-              if (refined) r.flag(q.inferred);
-            });
+  write_csv(path, map_file_columns(map), map, map_file_row(map));
 }
+
+Table map_table(const std::vector<MapPoint>& map) { return make_table(map_file_columns(map), map, map_file_row(map)); }
 
 std::vector<MapPoint> read_map_csv(const std::string& path) { return map_points_from(read_csv(path)); }
 
-std::string map_point_record(const MapPoint& q) { return csv_row_text(q, fill_map_row); }
+std::string map_point_record(const MapPoint& q) { return csv_row_text(q, fill_map_row<CsvRow>); }
 
 std::vector<MapPoint> parse_map_point_records(std::string_view lines, const std::string& where) {
   // a record has the unloading fields if its point ran the track model (all of a sweep's do)
@@ -98,10 +114,10 @@ std::vector<MapPoint> parse_map_point_records(std::string_view lines, const std:
 }
 
 void write_gpe_limit_csv(const std::string& path, const std::vector<GpeLimit>& limits) {
-  write_csv(path, gpe_limit_columns, limits, [](CsvRow& r, const GpeLimit& g) {
-    r.number(g.speed).number(g.gpe_limit).flag(g.any).number(g.next_gpe).text(to_string(g.limited_by));
-  });
+  write_csv(path, gpe_limit_columns, limits, gpe_limit_row);
 }
+
+Table gpe_limit_table(const std::vector<GpeLimit>& limits) { return make_table(gpe_limit_columns, limits, gpe_limit_row); }
 
 std::vector<GpeLimit> read_gpe_limit_csv(const std::string& path) {
   const CsvTable c = read_csv(path);

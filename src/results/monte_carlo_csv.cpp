@@ -1,6 +1,7 @@
 #include "wheelset/results/monte_carlo_csv.hpp"
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -10,7 +11,8 @@ const std::vector<std::string> sample_columns = {"speed", "sample", "e_L", "e_R"
 const std::vector<std::string> probability_columns = {"speed", "samples", "violations", "probability", "wilson_lo",
                                                       "wilson_hi"};
 
-void fill_sample_row(CsvRow& r, const MonteCarloSample& s) {
+template <class Row>  // CsvRow or TableRow
+void fill_sample_row(Row& r, const MonteCarloSample& s) {
   r.number(s.speed).integer(static_cast<long long>(s.sample)).number(s.gpe.e_L).number(s.gpe.e_R);
   r.number(s.gpe.beta).flag(s.admissible).text(to_string(s.limited_by));
 }
@@ -29,25 +31,36 @@ std::vector<MonteCarloSample> samples_from(const CsvTable& c) {
   return v;
 }
 
+// A speed's row of mc_probability.csv (and mc_convergence.csv) and of its table.
+constexpr auto probability_row = [](auto& r, const ViolationProbability& q) {
+  r.number(q.speed).integer(static_cast<long long>(q.samples)).integer(static_cast<long long>(q.violations));
+  r.number(q.probability.p).number(q.probability.lo).number(q.probability.hi);
+};
+
 }  // namespace
 
 void write_mc_samples_csv(const std::string& path, const std::vector<MonteCarloSample>& samples) {
-  write_csv(path, sample_columns, samples, fill_sample_row);
+  write_csv(path, sample_columns, samples, fill_sample_row<CsvRow>);
+}
+
+Table mc_samples_table(const std::vector<MonteCarloSample>& samples) {
+  return make_table(sample_columns, samples, fill_sample_row<TableRow>);
 }
 
 std::vector<MonteCarloSample> read_mc_samples_csv(const std::string& path) { return samples_from(read_csv(path)); }
 
-std::string mc_sample_record(const MonteCarloSample& s) { return csv_row_text(s, fill_sample_row); }
+std::string mc_sample_record(const MonteCarloSample& s) { return csv_row_text(s, fill_sample_row<CsvRow>); }
 
 std::vector<MonteCarloSample> parse_mc_sample_records(std::string_view lines, const std::string& where) {
   return samples_from(parse_csv_rows(sample_columns, lines, where));
 }
 
 void write_mc_probability_csv(const std::string& path, const std::vector<ViolationProbability>& rows) {
-  write_csv(path, probability_columns, rows, [](CsvRow& r, const ViolationProbability& q) {
-    r.number(q.speed).integer(static_cast<long long>(q.samples)).integer(static_cast<long long>(q.violations));
-    r.number(q.probability.p).number(q.probability.lo).number(q.probability.hi);
-  });
+  write_csv(path, probability_columns, rows, probability_row);
+}
+
+Table mc_probability_table(const std::vector<ViolationProbability>& rows) {
+  return make_table(probability_columns, rows, probability_row);
 }
 
 std::vector<ViolationProbability> read_mc_probability_csv(const std::string& path) {

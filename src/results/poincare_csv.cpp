@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -17,7 +18,8 @@ std::vector<std::string> columns(bool sweep) {
   return c;
 }
 
-void put(CsvRow& r, SectionKind kind, const SectionPoint& q) {
+template <class Row>  // CsvRow or TableRow
+void put(Row& r, SectionKind kind, const SectionPoint& q) {
   r.text(to_string(kind)).number(q.t);
   for (int k = 0; k < state_size; ++k) r.number(q.x[k]);
 }
@@ -37,11 +39,10 @@ SectionPoint point_at(const CsvTable& c, std::size_t row, const std::vector<std:
 
 std::vector<std::size_t> indices(const CsvTable& c, bool sweep) { return c.column_indices(columns(sweep)); }
 
-}  // namespace
-
-void write_sweep_sections_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced) {
-  CsvWriter w(path, columns(true));
-  CsvRow r;
+// The rows of a sweep's file and of its table: every section point of every speed.
+template <class Writer>  // CsvWriter or TableWriter
+void write_sweep_section_rows(Writer& w, const std::vector<SweepPoint>& sweep, bool forced) {
+  typename Writer::Row r;
   for (const SweepPoint& sp : sweep)
     for (const SectionPoint& q : sp.section(forced)) {
       r.clear();
@@ -49,7 +50,20 @@ void write_sweep_sections_csv(const std::string& path, const std::vector<SweepPo
       put(r, section_kind(forced), q);
       w.write(r);
     }
+}
+
+}  // namespace
+
+void write_sweep_sections_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced) {
+  CsvWriter w(path, columns(true));
+  write_sweep_section_rows(w, sweep, forced);
   w.commit();
+}
+
+Table sweep_sections_table(const std::vector<SweepPoint>& sweep, bool forced) {
+  TableWriter w(columns(true));
+  write_sweep_section_rows(w, sweep, forced);
+  return std::move(w).take();
 }
 
 std::vector<SweepSectionRow> read_sweep_sections_csv(const std::string& path) {
@@ -66,7 +80,7 @@ std::vector<SweepSectionRow> read_sweep_sections_csv(const std::string& path) {
 }
 
 void write_run_sections_csv(const std::string& path, const RunSections& s) {
-  write_csv(path, columns(false), s.points, [&](CsvRow& r, const SectionPoint& q) { put(r, s.kind, q); });
+  write_csv(path, columns(false), s.points, [&](auto& r, const SectionPoint& q) { put(r, s.kind, q); });
 }
 
 RunSections read_run_sections_csv(const std::string& path) {

@@ -102,7 +102,7 @@ json vertical_modes_json(const VerticalModes& v) {
 
 }  // namespace
 
-void write_stability_summary_json(const std::string& path, const StabilitySummary& s) {
+nlohmann::ordered_json stability_summary_document(const StabilitySummary& s) {
   const LinearCriticalSpeed& lin = s.linear;
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
@@ -133,7 +133,9 @@ void write_stability_summary_json(const std::string& path, const StabilitySummar
       j["interrupted"]["param_values_total"] = s.study_values;
     }
   }
-  write_json_file(path, j);
+  return j;
 }
+
+void write_stability_summary_json(const std::string& path, const StabilitySummary& s) { write_json_file(path, stability_summary_document(s)); }
 
 }  // namespace wheelset::io

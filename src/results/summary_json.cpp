@@ -15,7 +15,9 @@ namespace {
 nlohmann::ordered_json num(double v) { return json_number(v); }
 }  // namespace
 
-std::string summary_json(const Scenario& s, const RunSummary& r) {
+std::string summary_json(const Scenario& s, const RunSummary& r) { return run_summary_document(s, r).dump(2) + "\n"; }
+
+nlohmann::ordered_json run_summary_document(const Scenario& s, const RunSummary& r) {
   nlohmann::ordered_json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}, {"description", s.description}};
@@ -44,7 +46,7 @@ std::string summary_json(const Scenario& s, const RunSummary& r) {
   j["final_state"] = state_json(r.final_state);
   j["input"] = scenario_json(s, run_sections());
   j["units"] = "SI (m, s, kg, N, rad)";
-  return j.dump(2) + "\n";
+  return j;
 }
 
 }  // namespace wheelset::io

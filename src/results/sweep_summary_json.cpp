@@ -26,7 +26,7 @@ void put_progress(json& j, const SweepProgress& p) {
 
 }  // namespace
 
-void write_map_summary_json(const std::string& path, const MapSummary& s) {
+nlohmann::ordered_json map_summary_document(const MapSummary& s) {
   const MapOptions& mo = s.options;
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
@@ -59,10 +59,12 @@ void write_map_summary_json(const std::string& path, const MapSummary& s) {
     j["gpe_limit"] = jl;
   }
   if (s.marks) j["marks"] = marks_json(*s.marks);
-  write_json_file(path, j);
+  return j;
 }
 
-void write_sweep_summary_json(const std::string& path, const SweepSummary& s) {
+void write_map_summary_json(const std::string& path, const MapSummary& s) { write_json_file(path, map_summary_document(s)); }
+
+nlohmann::ordered_json sweep_summary_document(const SweepSummary& s) {
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}};
@@ -77,8 +79,10 @@ void write_sweep_summary_json(const std::string& path, const SweepSummary& s) {
   }
   if (s.parameters) j["input"] = parameters_json(*s.parameters);
   if (s.marks) j["marks"] = marks_json(*s.marks);
-  write_json_file(path, j);
+  return j;
 }
+
+void write_sweep_summary_json(const std::string& path, const SweepSummary& s) { write_json_file(path, sweep_summary_document(s)); }
 
 std::vector<SpeedMark> read_speed_marks(const nlohmann::json& summary) {
   std::vector<SpeedMark> v;
@@ -97,7 +101,7 @@ json attractor_json(const MapOptions& o, double sumy_limit) {
 
 }  // namespace
 
-void write_tolerance_summary_json(const std::string& path, const ToleranceSummary& s) {
+nlohmann::ordered_json tolerance_summary_document(const ToleranceSummary& s) {
   const ToleranceOptions& o = s.options;
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
@@ -114,10 +118,12 @@ void write_tolerance_summary_json(const std::string& path, const ToleranceSummar
                  {"worst_case", to_string(r.worst_case)}, {"limited_by", to_string(r.limited_by)},
                  {"e_limit_reference_beta", r.any ? json(r.e_limit_reference_beta) : json(nullptr)}});
   j["tolerance"] = a;
-  write_json_file(path, j);
+  return j;
 }
 
-void write_life_summary_json(const std::string& path, const LifeSummary& s) {
+void write_tolerance_summary_json(const std::string& path, const ToleranceSummary& s) { write_json_file(path, tolerance_summary_document(s)); }
+
+nlohmann::ordered_json life_summary_document(const LifeSummary& s) {
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}};
@@ -139,10 +145,12 @@ void write_life_summary_json(const std::string& path, const LifeSummary& s) {
                      {"distance_km", shortest->distance / 1000.0}};
   else
     j["shortest"] = nullptr;
-  write_json_file(path, j);
+  return j;
 }
 
-void write_monte_carlo_summary_json(const std::string& path, const MonteCarloSummary& s) {
+void write_life_summary_json(const std::string& path, const LifeSummary& s) { write_json_file(path, life_summary_document(s)); }
+
+nlohmann::ordered_json monte_carlo_summary_document(const MonteCarloSummary& s) {
   const MonteCarloOptions& o = s.options;
   json j;
   j["wheelset_version"] = WHEELSET_VERSION;
@@ -158,7 +166,9 @@ void write_monte_carlo_summary_json(const std::string& path, const MonteCarloSum
     a.push_back({{"speed", q.speed}, {"samples", q.samples}, {"violations", q.violations},
                  {"probability", q.probability.p}, {"wilson_lo", q.probability.lo}, {"wilson_hi", q.probability.hi}});
   j["violation_probability"] = a;
-  write_json_file(path, j);
+  return j;
 }
+
+void write_monte_carlo_summary_json(const std::string& path, const MonteCarloSummary& s) { write_json_file(path, monte_carlo_summary_document(s)); }
 
 }  // namespace wheelset::io

@@ -1,6 +1,7 @@
 #include "wheelset/results/tolerance_csv.hpp"
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -14,7 +15,8 @@ const std::vector<std::string> phase_columns = {"speed", "beta", "worst_case", "
 // a phase limit alone: the phase columns after the speed
 const std::vector<std::string> limit_columns(phase_columns.begin() + 1, phase_columns.end());
 
-void fill_limit(CsvRow& r, const PhaseLimit& l) {
+template <class Row>  // CsvRow or TableRow
+void fill_limit(Row& r, const PhaseLimit& l) {
   r.number(l.beta).text(to_string(l.worst_case)).number(l.e_lim);
   r.number(l.next_gpe).text(to_string(l.limited_by)).integer(l.points);
 }
@@ -31,14 +33,34 @@ PhaseLimit limit_from(const CsvTable& c, std::size_t i, const std::vector<std::s
   return l;
 }
 
+// A speed's row of tolerance.csv and of its table.
+constexpr auto tolerance_row = [](auto& r, const ToleranceResult& t) {
+  r.number(t.speed).flag(t.any).number(t.e_tol).number(t.worst_beta).text(to_string(t.worst_case));
+  r.number(t.next_gpe).text(to_string(t.limited_by)).number(t.reference_beta).number(t.e_limit_reference_beta);
+  r.integer(t.points);
+};
+
+// tolerance_phases.csv's rows: every phase searched at every speed.
+std::vector<SpeedPhaseLimit> phase_rows(const std::vector<ToleranceResult>& results) {
+  std::vector<SpeedPhaseLimit> rows;
+  for (const ToleranceResult& t : results)
+    for (const PhaseLimit& l : t.phases) rows.push_back({t.speed, l});
+  return rows;
+}
+
+constexpr auto phase_row = [](auto& r, const SpeedPhaseLimit& s) {
+  r.number(s.speed);
+  fill_limit(r, s.limit);
+};
+
 }  // namespace
 
 void write_tolerance_csv(const std::string& path, const std::vector<ToleranceResult>& results) {
-  write_csv(path, tolerance_columns, results, [](CsvRow& r, const ToleranceResult& t) {
-    r.number(t.speed).flag(t.any).number(t.e_tol).number(t.worst_beta).text(to_string(t.worst_case));
-    r.number(t.next_gpe).text(to_string(t.limited_by)).number(t.reference_beta).number(t.e_limit_reference_beta);
-    r.integer(t.points);
-  });
+  write_csv(path, tolerance_columns, results, tolerance_row);
+}
+
+Table tolerance_table(const std::vector<ToleranceResult>& results) {
+  return make_table(tolerance_columns, results, tolerance_row);
 }
 
 std::vector<ToleranceResult> read_tolerance_csv(const std::string& path) {
@@ -62,13 +84,11 @@ std::vector<ToleranceResult> read_tolerance_csv(const std::string& path) {
 }
 
 void write_tolerance_phases_csv(const std::string& path, const std::vector<ToleranceResult>& results) {
-  std::vector<SpeedPhaseLimit> rows;
-  for (const ToleranceResult& t : results)
-    for (const PhaseLimit& l : t.phases) rows.push_back({t.speed, l});
-  write_csv(path, phase_columns, rows, [](CsvRow& r, const SpeedPhaseLimit& s) {
-    r.number(s.speed);
-    fill_limit(r, s.limit);
-  });
+  write_csv(path, phase_columns, phase_rows(results), phase_row);
+}
+
+Table tolerance_phases_table(const std::vector<ToleranceResult>& results) {
+  return make_table(phase_columns, phase_rows(results), phase_row);
 }
 
 std::vector<SpeedPhaseLimit> read_tolerance_phases_csv(const std::string& path) {
@@ -82,7 +102,7 @@ std::vector<SpeedPhaseLimit> read_tolerance_phases_csv(const std::string& path) 
   return v;
 }
 
-std::string phase_limit_record(const PhaseLimit& l) { return csv_row_text(l, fill_limit); }
+std::string phase_limit_record(const PhaseLimit& l) { return csv_row_text(l, fill_limit<CsvRow>); }
 
 std::vector<PhaseLimit> parse_phase_limit_records(std::string_view lines, const std::string& where) {
   const CsvTable c = parse_csv_rows(limit_columns, lines, where);

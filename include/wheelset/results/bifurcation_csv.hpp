@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wheelset/analysis/bifurcation.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -24,6 +25,7 @@ struct SweepRow {
 
 // forced: the sweep's system has a GPE (its section is stroboscopic, docs/model.md §10).
 void write_bifurcation_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced);
+Table bifurcation_table(const std::vector<SweepPoint>& sweep, bool forced);  // the file's rows in memory (table.hpp)
 std::vector<SweepRow> read_bifurcation_csv(const std::string& path);
 
 }  // namespace wheelset::io

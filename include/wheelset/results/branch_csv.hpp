@@ -10,10 +10,12 @@
 #include <vector>
 
 #include "wheelset/analysis/continuation.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 void write_branch_csv(const std::string& path, const std::vector<BranchPoint>& branch);
+Table branch_table(const std::vector<BranchPoint>& branch);  // the file's rows in memory (table.hpp)
 
 // Fills what the file holds: of the Floquet data only mu and max_modulus.
 std::vector<BranchPoint> read_branch_csv(const std::string& path);

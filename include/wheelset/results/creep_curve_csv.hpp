@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "wheelset/analysis/creep_curve.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 void write_creep_curve_csv(const std::string& path, Creepage swept, const std::vector<CreepPoint>& rows);
+Table creep_curve_table(Creepage swept, const std::vector<CreepPoint>& rows);  // the file's rows in memory (table.hpp)
 // The rows and the swept creepage (`swept` is set when non-null; throws if the file does
 // not name it).
 std::vector<CreepPoint> read_creep_curve_csv(const std::string& path, Creepage* swept = nullptr);

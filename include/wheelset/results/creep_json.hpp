@@ -9,12 +9,17 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "wheelset/analysis/creep_curve.hpp"
 
 namespace wheelset::io {
 
 void write_creep_json(const std::string& path, const CreepPatch& patch, const CreepPoint& point,
                       const std::optional<CreepSweep>& sweep);
+// The file's JSON in memory.
+nlohmann::ordered_json creep_document(const CreepPatch& patch, const CreepPoint& point,
+                                      const std::optional<CreepSweep>& sweep);
 
 // What a creep.json holds, as read back.
 struct CreepJson {

@@ -44,6 +44,7 @@ std::string csv_header(const std::vector<std::string>& columns);
 
 class CsvWriter {
  public:
+  using Row = CsvRow;
   // Writes the comment lines ("# " is prepended) and the header at once.
   CsvWriter(const std::string& path, std::vector<std::string> columns, const std::vector<std::string>& comments = {});
   // Appends a row; throws std::invalid_argument if it has not one field per column.

@@ -7,10 +7,12 @@
 #include <vector>
 
 #include "wheelset/analysis/linear_stability.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 void write_eigen_csv(const std::string& path, const std::vector<RootLocusPoint>& locus);
+Table eigen_table(const std::vector<RootLocusPoint>& locus);  // the file's rows in memory (table.hpp)
 
 // Fills lambda, frequency and damping of each mode (the file holds no mode shapes).
 std::vector<RootLocusPoint> read_eigen_csv(const std::string& path);

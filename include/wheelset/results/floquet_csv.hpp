@@ -7,10 +7,12 @@
 #include <vector>
 
 #include "wheelset/analysis/shooting.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 void write_floquet_csv(const std::string& path, const std::vector<ForcedScanPoint>& scan);
+Table floquet_table(const std::vector<ForcedScanPoint>& scan);  // the file's rows in memory (table.hpp)
 
 // Fills speed, converged, max_modulus, orbit.flange_events and orbit.floquet.mu.
 std::vector<ForcedScanPoint> read_floquet_csv(const std::string& path);

@@ -9,10 +9,12 @@
 #include <vector>
 
 #include "wheelset/wear/life_map.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 void write_life_csv(const std::string& path, const std::vector<wear::LifePoint>& points);
+Table life_table(const std::vector<wear::LifePoint>& points);  // the file's rows in memory (table.hpp)
 std::vector<wear::LifePoint> read_life_csv(const std::string& path);
 
 }  // namespace wheelset::io

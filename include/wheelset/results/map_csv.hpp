@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "wheelset/analysis/stability_map.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 void write_map_csv(const std::string& path, const std::vector<MapPoint>& map);
+Table map_table(const std::vector<MapPoint>& map);  // the file's rows in memory (table.hpp)
 std::vector<MapPoint> read_map_csv(const std::string& path);
 
 // A point as its map.csv row (without the line break and the column `inferred`): the record a sweep sends from a
@@ -25,6 +27,7 @@ std::string map_point_record(const MapPoint& q);
 std::vector<MapPoint> parse_map_point_records(std::string_view lines, const std::string& where);
 
 void write_gpe_limit_csv(const std::string& path, const std::vector<GpeLimit>& limits);
+Table gpe_limit_table(const std::vector<GpeLimit>& limits);
 std::vector<GpeLimit> read_gpe_limit_csv(const std::string& path);
 
 }  // namespace wheelset::io

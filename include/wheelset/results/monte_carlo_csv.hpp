@@ -9,10 +9,12 @@
 #include <vector>
 
 #include "wheelset/analysis/monte_carlo.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 void write_mc_samples_csv(const std::string& path, const std::vector<MonteCarloSample>& samples);
+Table mc_samples_table(const std::vector<MonteCarloSample>& samples);  // the file's rows in memory (table.hpp)
 std::vector<MonteCarloSample> read_mc_samples_csv(const std::string& path);
 // A sample as its mc_samples.csv row, the record of a sweep (as map_point_record).
 std::string mc_sample_record(const MonteCarloSample& s);
@@ -20,6 +22,7 @@ std::vector<MonteCarloSample> parse_mc_sample_records(std::string_view lines, co
 
 // mc_probability.csv and mc_convergence.csv have the same columns.
 void write_mc_probability_csv(const std::string& path, const std::vector<ViolationProbability>& rows);
+Table mc_probability_table(const std::vector<ViolationProbability>& rows);
 std::vector<ViolationProbability> read_mc_probability_csv(const std::string& path);
 
 }  // namespace wheelset::io

@@ -10,6 +10,7 @@
 #include "wheelset/analysis/bifurcation.hpp"
 #include "wheelset/analysis/poincare.hpp"
 #include "wheelset/model/enum_names.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -28,6 +29,7 @@ struct SweepSectionRow {
 
 // Every point of sp.section(forced) of each swept speed, in sweep order.
 void write_sweep_sections_csv(const std::string& path, const std::vector<SweepPoint>& sweep, bool forced);
+Table sweep_sections_table(const std::vector<SweepPoint>& sweep, bool forced);  // the file's rows in memory (table.hpp)
 std::vector<SweepSectionRow> read_sweep_sections_csv(const std::string& path);
 
 struct RunSections {

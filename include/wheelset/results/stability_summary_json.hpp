@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "wheelset/analysis/nonlinear_critical_speed.hpp"
 #include "wheelset/analysis/linear_stability.hpp"
 #include "wheelset/analysis/shooting.hpp"
@@ -39,5 +41,6 @@ struct StabilitySummary {
 };
 
 void write_stability_summary_json(const std::string& path, const StabilitySummary& s);
+nlohmann::ordered_json stability_summary_document(const StabilitySummary& s);  // the file's JSON in memory
 
 }  // namespace wheelset::io

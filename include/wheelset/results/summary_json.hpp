@@ -5,12 +5,15 @@
 
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/config/scenario.hpp"
 
 namespace wheelset::io {
 
 std::string summary_json(const Scenario& s, const RunSummary& r);
+nlohmann::ordered_json run_summary_document(const Scenario& s, const RunSummary& r);  // the same JSON in memory
 
 // A run's summary.json read back: the run part of the scenario (parameters, speed,
 // duration, derail limit, initial state, integrator, output interval, source, name,

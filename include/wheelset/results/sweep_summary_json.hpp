@@ -43,6 +43,7 @@ struct MapSummary {
   std::size_t points_inferred = 0;   // of a refined map (options.refine_levels >= 0, docs/model.md §24)
 };
 void write_map_summary_json(const std::string& path, const MapSummary& s);
+nlohmann::ordered_json map_summary_document(const MapSummary& s);  // the file's JSON in memory
 
 struct SweepSummary {
   std::string source, name;  // of the scenario
@@ -54,6 +55,7 @@ struct SweepSummary {
   std::optional<std::vector<SpeedMark>> marks;
 };
 void write_sweep_summary_json(const std::string& path, const SweepSummary& s);
+nlohmann::ordered_json sweep_summary_document(const SweepSummary& s);  // the file's JSON in memory
 
 // summary.json of `wheelset tolerance` (the search over every phase).
 struct ToleranceSummary {
@@ -65,6 +67,7 @@ struct ToleranceSummary {
   std::vector<ToleranceResult> results;
 };
 void write_tolerance_summary_json(const std::string& path, const ToleranceSummary& s);
+nlohmann::ordered_json tolerance_summary_document(const ToleranceSummary& s);  // the file's JSON in memory
 
 // summary.json of `wheelset tolerance --monte-carlo`.
 struct MonteCarloSummary {
@@ -76,6 +79,7 @@ struct MonteCarloSummary {
   std::vector<ViolationProbability> probability;
 };
 void write_monte_carlo_summary_json(const std::string& path, const MonteCarloSummary& s);
+nlohmann::ordered_json monte_carlo_summary_document(const MonteCarloSummary& s);  // the file's JSON in memory
 
 // summary.json of `wheelset life` (docs/model.md §19): the grid, the scenario's speed and
 // wear limits, and the point with the shortest distance to a reprofiling limit. It holds no
@@ -90,6 +94,7 @@ struct LifeSummary {
   std::vector<wear::LifePoint> points;  // the finished points
 };
 void write_life_summary_json(const std::string& path, const LifeSummary& s);
+nlohmann::ordered_json life_summary_document(const LifeSummary& s);  // the file's JSON in memory
 
 // The speed marks of any summary.json (none if it has no "marks").
 std::vector<SpeedMark> read_speed_marks(const nlohmann::json& summary);

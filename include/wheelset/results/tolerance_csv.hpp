@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "wheelset/analysis/gpe_tolerance.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
 void write_tolerance_csv(const std::string& path, const std::vector<ToleranceResult>& results);
+Table tolerance_table(const std::vector<ToleranceResult>& results);  // the file's rows in memory (table.hpp)
 // The phases are read by read_tolerance_phases_csv; this leaves ToleranceResult::phases empty.
 std::vector<ToleranceResult> read_tolerance_csv(const std::string& path);
 
@@ -21,6 +23,7 @@ struct SpeedPhaseLimit {
   PhaseLimit limit;
 };
 void write_tolerance_phases_csv(const std::string& path, const std::vector<ToleranceResult>& results);
+Table tolerance_phases_table(const std::vector<ToleranceResult>& results);
 std::vector<SpeedPhaseLimit> read_tolerance_phases_csv(const std::string& path);
 
 // A phase limit as its tolerance_phases.csv row without the speed: the record of a
