@@ -25,3 +25,20 @@ def test_thousand_runs_do_not_grow_rss():
     gc.collect()
     after = rss_bytes()
     assert after < 1.05 * before, (before, after)
+
+
+def test_thousand_file_results_do_not_grow_rss():
+    # a creep curve of 501 rows x 8 columns: its tables (the arrays own the C++ vectors they
+    # took over) and summary dict; a leaked result would be >= 32 kB a call, 32 MB over the loop
+    for _ in range(50):
+        c = wheelset.creep(sweep="xi_y=0:0.01:501")
+        _ = c["creep_curve"]["Fy"], c.summary
+    gc.collect()
+    before = rss_bytes()
+    for _ in range(1000):
+        c = wheelset.creep(sweep="xi_y=0:0.01:501")
+        _ = c["creep_curve"]["Fy"], c.summary, c.tables
+    del c
+    gc.collect()
+    after = rss_bytes()
+    assert after < 1.05 * before, (before, after)
