@@ -137,7 +137,7 @@ wheelset_layer(figures
   PUBLIC wheelset_results PRIVATE nlohmann_json::nlohmann_json)
 # jobs that write result directories: the wear run with checkpoints, the paper's study
 wheelset_layer(study
-  SOURCES src/study/wear_run.cpp src/study/point_distributor.cpp src/study/paper_study.cpp src/study/timeseries_run.cpp
+  SOURCES src/study/wear_run.cpp src/study/wear_run_memory.cpp src/study/point_distributor.cpp src/study/paper_study.cpp src/study/timeseries_run.cpp
           src/study/paper/common.cpp src/study/paper/linear_stability.cpp src/study/paper/contact_laws.cpp src/study/paper/fig5_map.cpp
           src/study/paper/fig6_bifurcation.cpp src/study/paper/fig7_psd.cpp src/study/paper/wear_scenario.cpp
           src/study/paper/fig8_work.cpp src/study/paper/fig9_wear.cpp src/study/paper/tolerance.cpp src/study/paper/contact_table.cpp

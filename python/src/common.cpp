@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
-#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
@@ -105,11 +104,5 @@ int worker_threads(int threads) {
   return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-std::filesystem::path private_directory(const std::string& command) {
-  std::string pattern = (std::filesystem::temp_directory_path() / ("wheelset-" + command + "-XXXXXX")).string();
-  if (::mkdtemp(pattern.data()) == nullptr)
-    throw std::runtime_error("cannot create a temporary directory for the " + command + " result");
-  return pattern;
-}
 
 }  // namespace wheelset::python

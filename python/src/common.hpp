@@ -64,7 +64,4 @@ AttractorOptions attractor_runs(const Scenario& s, py::handle settle, py::handle
 // --threads); a negative count raises ValueError.
 int worker_threads(int threads);
 
-// A fresh private directory for a wear run (under the system's temporary directory).
-std::filesystem::path private_directory(const std::string& command);
-
 }  // namespace wheelset::python

@@ -75,14 +75,8 @@ py::dict python_of(io::Table&& table) {
 
 FileResult::FileResult(std::string command) : command_(std::move(command)) {}
 
-FileResult::FileResult(std::string command, std::filesystem::path dir, bool owns_dir)
-    : command_(std::move(command)), dir_(std::move(dir)), owns_dir_(owns_dir) {}
-
-FileResult::~FileResult() {
-  if (!owns_dir_) return;
-  std::error_code ec;
-  std::filesystem::remove_all(dir_, ec);
-}
+FileResult::FileResult(std::string command, std::filesystem::path dir)
+    : command_(std::move(command)), dir_(std::move(dir)) {}
 
 void FileResult::add_table(std::string file, io::Table table, std::function<void(const std::string& path)> write) {
   csv_.push_back({std::move(file), std::move(table), std::move(write)});

@@ -4,7 +4,7 @@
 // objects (a CSV file's io::Table, a JSON file's document); `tables` and `summary` hand those
 // to NumPy and Python without text in between, and save(dir) writes the files through the
 // same layer's writer of each file kind, so the saved files are the CLI's bit for bit.
-// A wear run, which checkpoints in a directory by design, is adopted as that directory.
+// A wear run given a directory, where it checkpoints by design, is adopted as that directory.
 
 #include <filesystem>
 #include <functional>
@@ -33,10 +33,9 @@ py::dict python_of(io::Table&& table);
 class FileResult {
  public:
   explicit FileResult(std::string command);
-  // Adopts a directory a job wrote (a wear run): the result files in it, not the checkpoint;
-  // the directory is removed with the result when owns_dir.
-  FileResult(std::string command, std::filesystem::path dir, bool owns_dir);
-  ~FileResult();
+  // Adopts the directory a job wrote and keeps (a wear run with its checkpoint): the result
+  // files in it, read back when asked for.
+  FileResult(std::string command, std::filesystem::path dir);
   FileResult(const FileResult&) = delete;
   FileResult& operator=(const FileResult&) = delete;
 
@@ -63,7 +62,6 @@ class FileResult {
   std::string summary_file_;
   nlohmann::ordered_json summary_document_;
   std::filesystem::path dir_;  // an adopted directory, or empty
-  bool owns_dir_ = false;
   py::object tables_, summary_;  // made on first use
 };
 

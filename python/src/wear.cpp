@@ -1,37 +1,64 @@
-// wheelset.wear: the wear-dynamics loop (`wheelset wear`, docs/model.md §8, docs/wear.md)
-// through the study layer's wear run, which checkpoints every wear step in its directory.
+// wheelset.wear: the wear-dynamics loop (`wheelset wear`, docs/model.md §8, docs/wear.md):
+// without a directory kept in memory (study/wear_run_memory.hpp), with one through the study
+// layer's wear run, which checkpoints every wear step there.
 #include "common.hpp"
+#include "wheelset/results/growth_csv.hpp"
+#include "wheelset/results/reprofiling_csv.hpp"
+#include "wheelset/results/wear_csv.hpp"
+#include "wheelset/results/wear_summary_json.hpp"
 #include "wheelset/study/wear_run.hpp"
+#include "wheelset/study/wear_run_memory.hpp"
 
 namespace wheelset::python {
 
 namespace {
+
+// A run without a directory: its files' rows straight from the run, written only by save().
+std::shared_ptr<FileResult> wear_in_memory(const Scenario& s) {
+  auto run = std::make_shared<wear::WearMemoryRun>();
+  run_interruptible([&](const std::atomic<bool>& stop) {
+    *run = wear::run_wear_in_memory(s, [&stop](double, double) { return !stop; });
+  });
+  auto scenario = std::make_shared<const Scenario>(s);
+  auto result = std::make_shared<FileResult>("wear");
+  result->add_table("wear_history.csv", io::wear_history_table(run->history), [run](const std::string& path) {
+    io::write_wear_history_csv(path, io::wear_history_text(run->history));
+  });
+  result->add_table("profile_snapshots.csv", io::profile_snapshots_table(run->snapshots), [run](const std::string& path) {
+    io::write_profile_snapshots_csv(path, io::profile_snapshot_text(run->snapshots));
+  });
+  result->add_table("profiles.csv", io::profiles_table(run->state),
+                    [run](const std::string& path) { io::write_profiles_csv(path, run->state); });
+  result->add_table("frictional_work.csv", io::frictional_work_table(run->state),
+                    [run](const std::string& path) { io::write_frictional_work_csv(path, run->state); });
+  result->add_table("growth.csv", io::growth_table(run->growth),
+                    [run](const std::string& path) { io::write_growth_csv(path, run->growth); });
+  if (s.wear.reprofile)
+    result->add_table("reprofiling.csv", io::reprofiling_table(run->state.reprofilings),
+                      [run](const std::string& path) { io::write_reprofiling_csv(path, run->state.reprofilings); });
+  result->add_summary("summary.json", io::wear_summary_document(s, run->state, std::nullopt, run->growth));
+  return result;
+}
 
 std::shared_ptr<FileResult> wear(py::object scenario, py::object out, py::object resume) {
   if (scenario.is_none() == resume.is_none())
     throw std::invalid_argument("wear: give either a scenario (with out=DIR or none) or resume=DIR");
   if (!resume.is_none() && !out.is_none())
     throw std::invalid_argument("wear: resume continues in its own directory; drop out");
+  if (out.is_none() && resume.is_none()) return wear_in_memory(as_scenario(scenario));
   const py::object fspath = py::module_::import("os").attr("fspath");
   wear::WearRunOptions ro;
   ro.resume = !resume.is_none();
-  const bool own_dir = out.is_none() && !ro.resume;
-  ro.out_dir = ro.resume ? std::string(py::str(fspath(resume)))
-                         : own_dir ? private_directory("wear").string() : std::string(py::str(fspath(out)));
+  ro.out_dir = std::string(py::str(fspath(ro.resume ? resume : out)));
   const Scenario* fresh = ro.resume ? nullptr : &as_scenario(scenario);  // with the GIL
-  try {
-    run_interruptible([&](const std::atomic<bool>& stop) {
-      wear::WearRunOptions o = ro;
-      o.progress = [&stop](double, double) { return !stop; };
-      if (fresh == nullptr) wear::run_wear(o);
-      else wear::run_wear(*fresh, o);
-    });
-  } catch (...) {
-    std::error_code ec;
-    if (own_dir) std::filesystem::remove_all(ro.out_dir, ec);
-    throw;
-  }
-  return std::make_shared<FileResult>("wear", ro.out_dir, own_dir);
+  run_interruptible([&](const std::atomic<bool>& stop) {
+    wear::WearRunOptions o = ro;
+    o.progress = [&stop](double, double) { return !stop; };
+    if (fresh == nullptr) wear::run_wear(o);
+    else wear::run_wear(*fresh, o);
+  });
+  // the run's directory is its checkpoint and its result: the files it wrote
+  return std::make_shared<FileResult>("wear", ro.out_dir);
 }
 
 const char* wear_doc =
@@ -41,8 +68,8 @@ const char* wear_doc =
     "frictional work per segment over [wear] n_rev revolutions, wear the profiles by an adaptive\n"
     "step, repeat to [wear] distance [m].\n\n"
     "out     the run's directory: every wear step is checkpointed there, so an interrupted run\n"
-    "        continues with wear(resume=out) or `wheelset wear --resume out`; None: a private\n"
-    "        directory removed with the result\n\n"
+    "        continues with wear(resume=out) or `wheelset wear --resume out`; None: the run is\n"
+    "        kept in memory (no checkpoint; Ctrl-C loses it) and written only by save(dir)\n\n"
     "result['wear_history'], ['profiles'], ['profile_snapshots'], ['frictional_work'] have the\n"
     "columns of their files (SI units; radii [m] per segment angle [rad]); result.summary is\n"
     "summary.json; result.save(dir) writes the files of `wheelset wear --out dir`. The GIL is\n"

@@ -179,11 +179,18 @@ def test_life(tmp_path):
 
 
 def test_wear(tmp_path):
+    # in memory (no out) and in a directory that checkpoints (out): the same tables and files
     path = tmp_path / "wear.toml"
     path.write_text(WEAR_TOML)
     w = wheelset.wear(wheelset.Scenario(str(path)))
     assert len(w["wear_history"]["step"]) > 1
     assert_result_equals_saved(w, tmp_path / "wear")
+    d = wheelset.wear(wheelset.Scenario(str(path)), out=str(tmp_path / "job"))
+    assert "checkpoint" in os.listdir(tmp_path / "job")
+    d.save(str(tmp_path / "job_saved"))
+    assert d.files == w.files
+    for name in w.files:
+        assert (tmp_path / "job_saved" / name).read_bytes() == (tmp_path / "wear" / name).read_bytes(), name
 
 
 NO_TEMPORARY_FILES = """
@@ -198,6 +205,7 @@ results = [
     wheelset.monte_carlo(s, speeds="100:150:2", samples=4, e_tol="1.5 mm", **runs),
     wheelset.creep(sweep="xi_y=0:0.01:5"),
     wheelset.life(wheelset.Scenario(sys.argv[2]), gpe=["0.3 mm"], beta=["90 deg"], threads=1),
+    wheelset.wear(wheelset.Scenario(sys.argv[3])),
 ]
 for r in results:
     assert r.tables is not None and r.summary
@@ -212,8 +220,10 @@ def test_no_temporary_directory(scenario, tmp_path):
     empty = tmp_path / "tmp"
     empty.mkdir()
     path = tmp_path / "scenario.toml"
+    wear_path = tmp_path / "wear.toml"
+    wear_path.write_text(WEAR_TOML)
     env = dict(os.environ, TMPDIR=str(empty))
-    p = subprocess.run([sys.executable, "-c", NO_TEMPORARY_FILES, str(path), example("life_egg_small.toml")],
+    p = subprocess.run([sys.executable, "-c", NO_TEMPORARY_FILES, str(path), example("life_egg_small.toml"), str(wear_path)],
                        env=env, capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stderr
     assert p.stdout.strip() == "[]"

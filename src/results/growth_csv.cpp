@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -14,18 +15,23 @@ const std::vector<std::string> growth_columns = {"wheel",       "order",        
                                                  "doubling_distance_km", "runaway_onset_km", "points"};
 const char* side[2] = {"L", "R"};
 
+// A wheel's and order's row of the file and of its table.
+constexpr auto growth_row = [](auto& r, const GrowthRow& g) {
+  const wear::GrowthFit& f = g.fit;
+  r.text(side[g.wheel]).integer(g.order).text(wear::to_string(f.model));
+  for (double v : {f.coefficients[0], f.coefficients[1], f.coefficients[2], f.rms_residual, f.growth_rate,
+                   f.exponential_rate, f.doubling_distance_km, f.runaway_onset_km})
+    r.number(v);
+  r.integer(f.points);
+};
+
 }  // namespace
 
 void write_growth_csv(const std::string& path, const std::vector<GrowthRow>& rows) {
-  write_csv(path, growth_columns, rows, [](CsvRow& r, const GrowthRow& g) {
-    const wear::GrowthFit& f = g.fit;
-    r.text(side[g.wheel]).integer(g.order).text(wear::to_string(f.model));
-    for (double v : {f.coefficients[0], f.coefficients[1], f.coefficients[2], f.rms_residual, f.growth_rate,
-                     f.exponential_rate, f.doubling_distance_km, f.runaway_onset_km})
-      r.number(v);
-    r.integer(f.points);
-  });
+  write_csv(path, growth_columns, rows, growth_row);
 }
+
+Table growth_table(const std::vector<GrowthRow>& rows) { return make_table(growth_columns, rows, growth_row); }
 
 std::vector<GrowthRow> read_growth_csv(const std::string& path) {
   const CsvTable c = read_csv(path);

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -12,16 +13,25 @@ const std::vector<std::string> reprofiling_columns = {
     "reprofiling",  "step",           "trigger",         "distance_km",     "interval_km", "worn_mass_L",
     "worn_mass_R",  "machined_mass_L", "machined_mass_R", "radius_after"};
 
-}  // namespace
-
-void write_reprofiling_csv(const std::string& path, const std::vector<wear::Reprofiling>& rows) {
-  long index = 0;
-  write_csv(path, reprofiling_columns, rows, [&index](CsvRow& r, const wear::Reprofiling& e) {
-    r.integer(++index).integer(e.step).text(wear::to_string(e.trigger));
+// Row `i` (from 0) of the file and of its table.
+auto reprofiling_row(const std::vector<wear::Reprofiling>& rows) {
+  return [&rows](auto& r, std::size_t i) {
+    const wear::Reprofiling& e = rows[i];
+    r.integer(static_cast<long long>(i) + 1).integer(e.step).text(wear::to_string(e.trigger));
     for (double v : {e.distance / 1000.0, e.interval / 1000.0, e.worn_mass[0], e.worn_mass[1], e.machined_mass[0],
                      e.machined_mass[1], e.radius_after})
       r.number(v);
-  });
+  };
+}
+
+}  // namespace
+
+void write_reprofiling_csv(const std::string& path, const std::vector<wear::Reprofiling>& rows) {
+  write_csv_rows(path, reprofiling_columns, rows.size(), reprofiling_row(rows));
+}
+
+Table reprofiling_table(const std::vector<wear::Reprofiling>& rows) {
+  return make_table_rows(reprofiling_columns, rows.size(), reprofiling_row(rows));
 }
 
 std::vector<wear::Reprofiling> read_reprofiling_csv(const std::string& path) {

@@ -4,6 +4,7 @@
 
 #include "wheelset/results/atomic_file.hpp"
 #include "wheelset/results/csv.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::io {
 
@@ -31,12 +32,30 @@ const std::vector<std::string> work_columns = {"segment", "sigma_deg", "W_L", "W
 
 std::string with_line_break(const CsvRow& r) { return r.line() + "\n"; }
 
-void work_rows(CsvWriter& w, const wear::WearState& st, bool first) {
+// A history row of the file and of its table.
+template <class Row>  // CsvRow or TableRow
+void fill_history_row(Row& r, const WearHistoryRow& h) {
+  r.integer(h.step).number(h.distance_km);
+  for (double v : {h.revolutions, h.worn_mass[0], h.worn_mass[1], h.mean_radius[0], h.mean_radius[1], h.oor_pp[0],
+                   h.oor_pp[1]})
+    r.number(v);
+  for (const auto& side_harmonics : h.harmonic)
+    for (double a : side_harmonics) r.number(a);
+  for (double v : {h.step_revolutions, h.work_per_rev[0], h.work_per_rev[1], h.max_dr_per_rev}) r.number(v);
+}
+
+template <class Row>
+void fill_snapshot_row(Row& r, const ProfileRow& p) {
+  r.number(p.distance_km).integer(p.segment).number(p.sigma_deg).number(p.R_L).number(p.R_R);
+}
+
+template <class Writer>  // CsvWriter or TableWriter
+void work_rows(Writer& w, const wear::WearState& st, bool first) {
   const auto& W = first ? st.first_work : st.last_work;
   const double d = first ? st.first_work_distance : st.last_work_distance;
   const long step = first ? 1 : st.step;
   const int n = static_cast<int>(W[0].size());
-  CsvRow r;
+  typename Writer::Row r;
   for (int k = 0; k < n; ++k) {
     const std::size_t kk = static_cast<std::size_t>(k);
     r.clear();
@@ -63,23 +82,47 @@ const std::string& wear_history_header() {
   return h;
 }
 
-std::string wear_history_row(const wear::WearState& st) {
+WearHistoryRow wear_history_values(const wear::WearState& st) {
   const wear::ProfileStats a[2] = {wear::analyse_profile(st.radius[0]), wear::analyse_profile(st.radius[1])};
+  WearHistoryRow h;
+  h.step = st.step;
+  h.distance_km = st.distance / 1000.0;
+  h.revolutions = st.revolutions;
+  h.worn_mass = {st.worn_mass[0], st.worn_mass[1]};
+  h.mean_radius = {a[0].mean, a[1].mean};
+  h.oor_pp = {a[0].oor_pp, a[1].oor_pp};
+  for (std::size_t j = 0; j < 2; ++j)
+    for (std::size_t order = 1; order <= wear::harmonic_orders; ++order) h.harmonic[j][order - 1] = a[j].amplitude[order];
+  h.step_revolutions = st.last_step_revolutions;
+  for (std::size_t j = 0; j < 2; ++j)
+    for (double w : st.last_work[j]) h.work_per_rev[j] += w;
+  h.max_dr_per_rev = st.last_max_dr;
+  return h;
+}
+
+std::string wear_history_row(const wear::WearState& st) {
   CsvRow r;
-  r.integer(st.step).number(st.distance / 1000.0);
-  for (double v : {st.revolutions, st.worn_mass[0], st.worn_mass[1], a[0].mean, a[1].mean, a[0].oor_pp, a[1].oor_pp})
-    r.number(v);
-  for (int j = 0; j < 2; ++j)
-    for (int h = 1; h <= wear::harmonic_orders; ++h) r.number(a[j].amplitude[static_cast<std::size_t>(h)]);
-  double per_rev[2] = {0.0, 0.0};
-  for (int j = 0; j < 2; ++j)
-    for (double w : st.last_work[static_cast<std::size_t>(j)]) per_rev[j] += w;
-  for (double v : {st.last_step_revolutions, per_rev[0], per_rev[1], st.last_max_dr}) r.number(v);
+  fill_history_row(r, wear_history_values(st));
   return with_line_break(r);
 }
 
 void write_wear_history_csv(const std::string& path, std::string_view rows) {
   write_file_atomically(path, wear_history_header() + "\n" + std::string(rows));
+}
+
+std::string wear_history_text(const std::vector<WearHistoryRow>& history) {
+  std::string rows;
+  CsvRow r;
+  for (const WearHistoryRow& h : history) {
+    r.clear();
+    fill_history_row(r, h);
+    rows += with_line_break(r);
+  }
+  return rows;
+}
+
+Table wear_history_table(const std::vector<WearHistoryRow>& history) {
+  return make_table(history_columns(), history, fill_history_row<TableRow>);
 }
 
 std::vector<WearHistoryRow> read_wear_history_csv(const std::string& path) {
@@ -104,18 +147,33 @@ std::vector<WearHistoryRow> read_wear_history_csv(const std::string& path) {
   return v;
 }
 
-std::string profile_snapshot_rows(const wear::WearState& st, double distance) {
-  std::string o;
+std::vector<ProfileRow> profile_snapshot_values(const wear::WearState& st, double distance) {
   const int n = static_cast<int>(st.radius[0].size());
-  CsvRow r;
+  std::vector<ProfileRow> rows(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const std::size_t kk = static_cast<std::size_t>(k);
+    rows[kk] = {distance / 1000.0, k, wear::segment_centre(k, n) * rad2deg, st.radius[0][kk], st.radius[1][kk]};
+  }
+  return rows;
+}
+
+std::string profile_snapshot_text(const std::vector<ProfileRow>& rows) {
+  std::string o;
+  CsvRow r;
+  for (const ProfileRow& p : rows) {
     r.clear();
-    r.number(distance / 1000.0).integer(k).number(wear::segment_centre(k, n) * rad2deg);
-    r.number(st.radius[0][kk]).number(st.radius[1][kk]);
+    fill_snapshot_row(r, p);
     o += with_line_break(r);
   }
   return o;
+}
+
+std::string profile_snapshot_rows(const wear::WearState& st, double distance) {
+  return profile_snapshot_text(profile_snapshot_values(st, distance));
+}
+
+Table profile_snapshots_table(const std::vector<ProfileRow>& rows) {
+  return make_table(snapshot_columns, rows, fill_snapshot_row<TableRow>);
 }
 
 void write_profile_snapshots_csv(const std::string& path, std::string_view rows) {
@@ -124,13 +182,22 @@ void write_profile_snapshots_csv(const std::string& path, std::string_view rows)
 
 std::vector<ProfileRow> read_profile_snapshots_csv(const std::string& path) { return read_profile_rows(path, true); }
 
-void write_profiles_csv(const std::string& path, const wear::WearState& st) {
-  const int n = static_cast<int>(st.radius[0].size());
-  write_csv_rows(path, profile_columns, static_cast<std::size_t>(n), [&](CsvRow& r, std::size_t row) {
+namespace {
+// The final profile's row `row` of the file and of its table.
+auto profile_row(const wear::WearState& st) {
+  return [&st, n = static_cast<int>(st.radius[0].size())](auto& r, std::size_t row) {
     const int k = static_cast<int>(row);
-    const std::size_t kk = static_cast<std::size_t>(k);
-    r.integer(k).number(wear::segment_centre(k, n) * rad2deg).number(st.radius[0][kk]).number(st.radius[1][kk]);
-  });
+    r.integer(k).number(wear::segment_centre(k, n) * rad2deg).number(st.radius[0][row]).number(st.radius[1][row]);
+  };
+}
+}  // namespace
+
+void write_profiles_csv(const std::string& path, const wear::WearState& st) {
+  write_csv_rows(path, profile_columns, st.radius[0].size(), profile_row(st));
+}
+
+Table profiles_table(const wear::WearState& st) {
+  return make_table_rows(profile_columns, st.radius[0].size(), profile_row(st));
 }
 
 std::vector<ProfileRow> read_profiles_csv(const std::string& path) { return read_profile_rows(path, false); }
@@ -140,6 +207,13 @@ void write_frictional_work_csv(const std::string& path, const wear::WearState& s
   if (st.step > 0) work_rows(w, st, true);
   if (st.step > 1) work_rows(w, st, false);
   w.commit();
+}
+
+Table frictional_work_table(const wear::WearState& st) {
+  TableWriter w(work_columns);
+  if (st.step > 0) work_rows(w, st, true);
+  if (st.step > 1) work_rows(w, st, false);
+  return std::move(w).take();
 }
 
 std::vector<FrictionalWorkRow> read_frictional_work_csv(const std::string& path) {

@@ -77,8 +77,9 @@ ojson reprofiling_json(const Scenario& s, const wear::WearState& st) {
 
 }  // namespace
 
-void write_wear_summary_json(const std::string& path, const Scenario& s, const wear::WearState& st,
-                             const std::optional<std::string>& resume_dir, const std::vector<GrowthRow>& growth) {
+nlohmann::ordered_json wear_summary_document(const Scenario& s, const wear::WearState& st,
+                                             const std::optional<std::string>& resume_dir,
+                                             const std::vector<GrowthRow>& growth) {
   ojson j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}, {"description", s.description}};
@@ -111,7 +112,12 @@ void write_wear_summary_json(const std::string& path, const Scenario& s, const w
   j["input"] = scenario_json(s, wear_run_sections());
   j["units"] = "SI (m, kg, J, rad); distance_km in km";
   if (resume_dir) j["interrupted"] = {{"wear_steps_done", st.step}, {"resume", "wheelset wear --resume " + *resume_dir}};
-  write_json_file(path, j);
+  return j;
+}
+
+void write_wear_summary_json(const std::string& path, const Scenario& s, const wear::WearState& st,
+                             const std::optional<std::string>& resume_dir, const std::vector<GrowthRow>& growth) {
+  write_json_file(path, wear_summary_document(s, st, resume_dir, growth));
 }
 
 namespace {

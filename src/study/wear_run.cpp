@@ -22,6 +22,7 @@
 #include "wheelset/results/wear_csv.hpp"
 #include "wheelset/results/wear_checkpoint.hpp"
 #include "wheelset/results/wear_summary_json.hpp"
+#include "wheelset/study/wear_run_memory.hpp"
 
 namespace wheelset::wear {
 
@@ -249,6 +250,10 @@ WearRunReport run_from(const Paths& P, const WearRunOptions& o, const Scenario& 
 }
 
 }  // namespace
+
+std::vector<io::GrowthRow> wear_growth(const std::vector<io::WearHistoryRow>& history, double max_depth) {
+  return growth_of(history, max_depth);
+}
 
 WearRunReport run_wear(const WearRunOptions& o) {
   const Paths P{fs::path(o.out_dir), fs::path(o.out_dir) / "checkpoint"};

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelset/results/table.hpp"
 #include "wheelset/wear/growth_analysis.hpp"
 
 namespace wheelset::io {
@@ -20,6 +21,7 @@ struct GrowthRow {
 };
 
 void write_growth_csv(const std::string& path, const std::vector<GrowthRow>& rows);
+Table growth_table(const std::vector<GrowthRow>& rows);  // the file's rows in memory (table.hpp)
 std::vector<GrowthRow> read_growth_csv(const std::string& path);
 
 }  // namespace wheelset::io

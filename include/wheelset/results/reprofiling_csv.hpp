@@ -9,11 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "wheelset/results/table.hpp"
 #include "wheelset/wear/reprofiling.hpp"
 
 namespace wheelset::io {
 
 void write_reprofiling_csv(const std::string& path, const std::vector<wear::Reprofiling>& rows);
+Table reprofiling_table(const std::vector<wear::Reprofiling>& rows);  // the file's rows in memory (table.hpp)
 std::vector<wear::Reprofiling> read_reprofiling_csv(const std::string& path);
 
 }  // namespace wheelset::io

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "wheelset/results/table.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
 #include "wheelset/wear/wear_loop.hpp"
 
@@ -35,6 +36,11 @@ struct WearHistoryRow {
   double max_dr_per_rev = 0.0;
 };
 std::vector<WearHistoryRow> read_wear_history_csv(const std::string& path);
+// A run kept in memory instead of a log (docs/python.md): the row of a state as values, the
+// rows' text that write_wear_history_csv takes, and the rows as the file's table.
+WearHistoryRow wear_history_values(const wear::WearState& st);
+std::string wear_history_text(const std::vector<WearHistoryRow>& history);
+Table wear_history_table(const std::vector<WearHistoryRow>& history);
 
 // The snapshot of the profiles at distance [m], one line per segment.
 std::string profile_snapshot_rows(const wear::WearState& st, double distance);
@@ -46,11 +52,17 @@ struct ProfileRow {
   double sigma_deg = 0.0, R_L = 0.0, R_R = 0.0;
 };
 std::vector<ProfileRow> read_profile_snapshots_csv(const std::string& path);
+// The same for the snapshots: the rows of profile_snapshot_rows as values, their text, their table.
+std::vector<ProfileRow> profile_snapshot_values(const wear::WearState& st, double distance);
+std::string profile_snapshot_text(const std::vector<ProfileRow>& rows);
+Table profile_snapshots_table(const std::vector<ProfileRow>& rows);
 
 void write_profiles_csv(const std::string& path, const wear::WearState& st);
+Table profiles_table(const wear::WearState& st);  // the file's rows in memory (table.hpp)
 std::vector<ProfileRow> read_profiles_csv(const std::string& path);
 
 void write_frictional_work_csv(const std::string& path, const wear::WearState& st);
+Table frictional_work_table(const wear::WearState& st);
 struct FrictionalWorkRow {
   long long segment = 0;
   double sigma_deg = 0.0, W_L = 0.0, W_R = 0.0;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "wheelset/config/scenario.hpp"
 #include "wheelset/results/growth_csv.hpp"
 #include "wheelset/wear/wear_loop.hpp"
@@ -21,6 +23,10 @@ namespace wheelset::io {
 void write_wear_summary_json(const std::string& path, const Scenario& s, const wear::WearState& st,
                              const std::optional<std::string>& resume_dir = std::nullopt,
                              const std::vector<GrowthRow>& growth = {});
+// The file's JSON in memory.
+nlohmann::ordered_json wear_summary_document(const Scenario& s, const wear::WearState& st,
+                                             const std::optional<std::string>& resume_dir = std::nullopt,
+                                             const std::vector<GrowthRow>& growth = {});
 
 // One wheel's profile in the summary.
 struct WearProfileSummary {
