@@ -50,7 +50,7 @@ wheelset_add_gtest(test_wear_resume unit/test_wear_resume.cpp)
 # config and input: units, scenario files
 wheelset_add_gtest(test_io unit/test_units.cpp unit/test_scenario.cpp unit/test_scenario_schema.cpp)
 # results: number format, CSV reader, one round trip per file kind
-wheelset_add_gtest(test_results unit/test_results.cpp unit/test_csv_writer.cpp unit/test_number_format.cpp unit/test_results_scenario.cpp unit/test_results_tolerance.cpp)
+wheelset_add_gtest(test_results unit/test_results.cpp unit/test_result_tables.cpp unit/test_csv_writer.cpp unit/test_number_format.cpp unit/test_results_scenario.cpp unit/test_results_tolerance.cpp)
 # study: the sweeps' records, checkpoint and runner
 wheelset_add_gtest(test_sweep_run unit/test_sweep_run.cpp unit/test_parameter_study.cpp)
 # front end: the command line, its exit codes and signals
