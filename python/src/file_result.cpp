@@ -116,6 +116,8 @@ py::dict FileResult::tables() {
   if (tables_) return tables_;
   py::dict all;
   if (dir_.empty()) {
+    // in the order of the file names, as files() lists them (to_pandas() takes the first)
+    std::sort(csv_.begin(), csv_.end(), [](const CsvFile& x, const CsvFile& y) { return x.name < y.name; });
     for (CsvFile& f : csv_) all[py::str(std::filesystem::path(f.name).stem().string())] = python_of(std::move(f.table));
   } else {
     // an adopted directory: its CSV files read back

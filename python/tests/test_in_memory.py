@@ -102,8 +102,8 @@ def assert_same_json(a, b, where="summary"):
 def assert_result_equals_saved(result, directory):
     result.save(str(directory))
     assert sorted(os.listdir(directory)) == result.files
-    stems = {name[:-4] for name in result.files if name.endswith(".csv")}
-    assert set(result.tables) == stems
+    stems = [name[:-4] for name in result.files if name.endswith(".csv")]
+    assert list(result.tables) == stems  # in the files' order, as before (to_pandas() takes the first)
     for stem in stems:
         assert_table_equals_file(result[stem], directory / f"{stem}.csv")
     summary_file = "creep.json" if result.command == "creep" else "summary.json"
