@@ -140,7 +140,7 @@ wheelset_layer(results
           src/results/map_csv.cpp src/results/vertical_response_csv.cpp src/results/branch_csv.cpp src/results/bifurcation_csv.cpp src/results/poincare_csv.cpp
           src/results/creep_curve_csv.cpp src/results/creep_json.cpp src/results/eigen_csv.cpp src/results/floquet_csv.cpp src/results/parameter_study_csv.cpp src/results/sweep_summary_json.cpp src/results/analysis_csv.cpp
           src/results/scenario_toml.cpp src/results/scenario_keys_markdown.cpp src/results/wear_summary_json.cpp src/results/tolerance_csv.cpp
-          src/results/monte_carlo_csv.cpp src/results/sweep_checkpoint.cpp
+          src/results/monte_carlo_csv.cpp src/results/sweep_checkpoint.cpp src/results/table.cpp
           src/results/contact_table_csv.cpp src/results/geometry_summary_json.cpp
   PUBLIC wheelset_input nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus)
 # gnuplot figures and the HTML report, from result files
@@ -154,7 +154,7 @@ wheelset_layer(figures
 # jobs that write result directories: the run's timeseries, the wear run with checkpoints,
 # where a sweep's points run
 wheelset_layer(study
-  SOURCES src/study/wear_run.cpp src/study/point_distributor.cpp src/study/timeseries_run.cpp
+  SOURCES src/study/wear_run.cpp src/study/wear_run_memory.cpp src/study/point_distributor.cpp src/study/timeseries_run.cpp
   PUBLIC wheelset_figures PRIVATE nlohmann_json::nlohmann_json)
 
 # The whole library, for front ends, tests and find_package(wheelset) consumers.

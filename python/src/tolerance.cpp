@@ -43,16 +43,19 @@ std::shared_ptr<FileResult> tolerance_result(py::object scenario, py::object spe
     o.point.attractor.stop = &stop;
     results = sweeps::gpe_tolerance(s.parameters, o);
   });
-  return std::make_shared<FileResult>("tolerance", [&](const std::filesystem::path& dir) {
-    results::write_tolerance_csv((dir / "tolerance.csv").string(), results);
-    results::write_tolerance_phases_csv((dir / "tolerance_phases.csv").string(), results);
-    results::ToleranceSummary summary;
-    summary.source = s.source, summary.name = s.name;
-    summary.progress = {false, "speeds", results.size(), results.size(), ""};
-    summary.options = t, summary.sumy_limit = sweeps::sumy_limit(s.parameters), summary.threads = t.point.threads;
-    summary.results = results;
-    results::write_tolerance_summary_json((dir / "summary.json").string(), summary);
-  });
+  results::ToleranceSummary summary;
+  summary.source = s.source, summary.name = s.name;
+  summary.progress = {false, "speeds", results.size(), results.size(), ""};
+  summary.options = t, summary.sumy_limit = sweeps::sumy_limit(s.parameters), summary.threads = t.point.threads;
+  summary.results = results;
+  auto result = std::make_shared<FileResult>("tolerance");
+  result->add_summary("summary.json", results::tolerance_summary_document(summary));
+  auto held = std::make_shared<const std::vector<sweeps::ToleranceResult>>(std::move(results));
+  result->add_table("tolerance.csv", results::tolerance_table(*held),
+                    [held](const std::string& path) { results::write_tolerance_csv(path, *held); });
+  result->add_table("tolerance_phases.csv", results::tolerance_phases_table(*held),
+                    [held](const std::string& path) { results::write_tolerance_phases_csv(path, *held); });
+  return result;
 }
 
 std::shared_ptr<FileResult> monte_carlo_result(py::object scenario, py::object speeds, long long samples,
@@ -76,18 +79,23 @@ std::shared_ptr<FileResult> monte_carlo_result(py::object scenario, py::object s
     o.point.attractor.stop = &stop;
     drawn = sweeps::monte_carlo(s.parameters, o);
   });
-  const std::vector<sweeps::ViolationProbability> probability = sweeps::violation_probability(drawn);
-  return std::make_shared<FileResult>("monte_carlo", [&](const std::filesystem::path& dir) {
-    results::write_mc_samples_csv((dir / "mc_samples.csv").string(), drawn);
-    results::write_mc_probability_csv((dir / "mc_probability.csv").string(), probability);
-    results::write_mc_probability_csv((dir / "mc_convergence.csv").string(), sweeps::violation_convergence(drawn));
-    results::MonteCarloSummary summary;
-    summary.source = s.source, summary.name = s.name;
-    summary.progress = {false, "samples", drawn.size(), drawn.size(), ""};
-    summary.options = m, summary.sumy_limit = sweeps::sumy_limit(s.parameters), summary.threads = m.point.threads;
-    summary.probability = probability;
-    results::write_monte_carlo_summary_json((dir / "summary.json").string(), summary);
-  });
+  auto probability = std::make_shared<const std::vector<sweeps::ViolationProbability>>(sweeps::violation_probability(drawn));
+  auto convergence = std::make_shared<const std::vector<sweeps::ViolationProbability>>(sweeps::violation_convergence(drawn));
+  results::MonteCarloSummary summary;
+  summary.source = s.source, summary.name = s.name;
+  summary.progress = {false, "samples", drawn.size(), drawn.size(), ""};
+  summary.options = m, summary.sumy_limit = sweeps::sumy_limit(s.parameters), summary.threads = m.point.threads;
+  summary.probability = *probability;
+  auto result = std::make_shared<FileResult>("monte_carlo");
+  auto samples_held = std::make_shared<const std::vector<sweeps::MonteCarloSample>>(std::move(drawn));
+  result->add_table("mc_samples.csv", results::mc_samples_table(*samples_held),
+                    [samples_held](const std::string& path) { results::write_mc_samples_csv(path, *samples_held); });
+  result->add_table("mc_probability.csv", results::mc_probability_table(*probability),
+                    [probability](const std::string& path) { results::write_mc_probability_csv(path, *probability); });
+  result->add_table("mc_convergence.csv", results::mc_probability_table(*convergence),
+                    [convergence](const std::string& path) { results::write_mc_probability_csv(path, *convergence); });
+  result->add_summary("summary.json", results::monte_carlo_summary_document(summary));
+  return result;
 }
 
 const char* tolerance_doc =

@@ -2,6 +2,7 @@
 
 #include "wheelset/io/csv.hpp"
 #include "wheelset/results/named_cell.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::results {
 
@@ -11,7 +12,8 @@ const std::vector<std::string> sample_columns = {"speed", "sample", "e_L", "e_R"
 const std::vector<std::string> probability_columns = {"speed", "samples", "violations", "probability", "wilson_lo",
                                                       "wilson_hi"};
 
-void fill_sample_row(io::CsvRow& r, const sweeps::MonteCarloSample& s) {
+template <class Row>  // CsvRow or TableRow
+void fill_sample_row(Row& r, const sweeps::MonteCarloSample& s) {
   r.number(s.speed).integer(static_cast<long long>(s.sample)).number(s.gpe.e_L).number(s.gpe.e_R);
   r.number(s.gpe.beta).flag(s.admissible).text(to_string(s.limited_by));
 }
@@ -30,25 +32,36 @@ std::vector<sweeps::MonteCarloSample> samples_from(const io::CsvTable& c) {
   return v;
 }
 
+// A speed's row of mc_probability.csv (and mc_convergence.csv) and of its table.
+constexpr auto probability_row = [](auto& r, const sweeps::ViolationProbability& q) {
+  r.number(q.speed).integer(static_cast<long long>(q.samples)).integer(static_cast<long long>(q.violations));
+  r.number(q.probability.p).number(q.probability.lo).number(q.probability.hi);
+};
+
 }  // namespace
 
 void write_mc_samples_csv(const std::string& path, const std::vector<sweeps::MonteCarloSample>& samples) {
-  io::write_csv(path, sample_columns, samples, fill_sample_row);
+  io::write_csv(path, sample_columns, samples, fill_sample_row<io::CsvRow>);
+}
+
+Table mc_samples_table(const std::vector<sweeps::MonteCarloSample>& samples) {
+  return make_table(sample_columns, samples, fill_sample_row<TableRow>);
 }
 
 std::vector<sweeps::MonteCarloSample> read_mc_samples_csv(const std::string& path) { return samples_from(io::read_csv(path)); }
 
-std::string mc_sample_record(const sweeps::MonteCarloSample& s) { return io::csv_row_text(s, fill_sample_row); }
+std::string mc_sample_record(const sweeps::MonteCarloSample& s) { return io::csv_row_text(s, fill_sample_row<io::CsvRow>); }
 
 std::vector<sweeps::MonteCarloSample> parse_mc_sample_records(std::string_view lines, const std::string& where) {
   return samples_from(io::parse_csv_rows(sample_columns, lines, where));
 }
 
 void write_mc_probability_csv(const std::string& path, const std::vector<sweeps::ViolationProbability>& rows) {
-  io::write_csv(path, probability_columns, rows, [](io::CsvRow& r, const sweeps::ViolationProbability& q) {
-    r.number(q.speed).integer(static_cast<long long>(q.samples)).integer(static_cast<long long>(q.violations));
-    r.number(q.probability.p).number(q.probability.lo).number(q.probability.hi);
-  });
+  io::write_csv(path, probability_columns, rows, probability_row);
+}
+
+Table mc_probability_table(const std::vector<sweeps::ViolationProbability>& rows) {
+  return make_table(probability_columns, rows, probability_row);
 }
 
 std::vector<sweeps::ViolationProbability> read_mc_probability_csv(const std::string& path) {

@@ -2,6 +2,7 @@
 
 #include "wheelset/io/csv.hpp"
 #include "wheelset/results/named_cell.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::results {
 
@@ -15,7 +16,8 @@ const std::vector<std::string> phase_columns = {"speed", "beta", "worst_case", "
 // a phase limit alone: the phase columns after the speed
 const std::vector<std::string> limit_columns(phase_columns.begin() + 1, phase_columns.end());
 
-void fill_limit(io::CsvRow& r, const sweeps::PhaseLimit& l) {
+template <class Row>  // CsvRow or TableRow
+void fill_limit(Row& r, const sweeps::PhaseLimit& l) {
   r.number(l.beta).text(to_string(l.worst_case)).number(l.e_lim);
   r.number(l.next_gpe).text(to_string(l.limited_by)).integer(l.points);
 }
@@ -32,14 +34,34 @@ sweeps::PhaseLimit limit_from(const io::CsvTable& c, std::size_t i, const std::v
   return l;
 }
 
+// A speed's row of tolerance.csv and of its table.
+constexpr auto tolerance_row = [](auto& r, const sweeps::ToleranceResult& t) {
+  r.number(t.speed).flag(t.any).number(t.e_tol).number(t.worst_beta).text(to_string(t.worst_case));
+  r.number(t.next_gpe).text(to_string(t.limited_by)).number(t.reference_beta).number(t.e_limit_reference_beta);
+  r.integer(t.points);
+};
+
+// tolerance_phases.csv's rows: every phase searched at every speed.
+std::vector<SpeedPhaseLimit> phase_rows(const std::vector<sweeps::ToleranceResult>& results) {
+  std::vector<SpeedPhaseLimit> rows;
+  for (const sweeps::ToleranceResult& t : results)
+    for (const sweeps::PhaseLimit& l : t.phases) rows.push_back({t.speed, l});
+  return rows;
+}
+
+constexpr auto phase_row = [](auto& r, const SpeedPhaseLimit& s) {
+  r.number(s.speed);
+  fill_limit(r, s.limit);
+};
+
 }  // namespace
 
 void write_tolerance_csv(const std::string& path, const std::vector<sweeps::ToleranceResult>& results) {
-  io::write_csv(path, tolerance_columns, results, [](io::CsvRow& r, const sweeps::ToleranceResult& t) {
-    r.number(t.speed).flag(t.any).number(t.e_tol).number(t.worst_beta).text(to_string(t.worst_case));
-    r.number(t.next_gpe).text(to_string(t.limited_by)).number(t.reference_beta).number(t.e_limit_reference_beta);
-    r.integer(t.points);
-  });
+  io::write_csv(path, tolerance_columns, results, tolerance_row);
+}
+
+Table tolerance_table(const std::vector<sweeps::ToleranceResult>& results) {
+  return make_table(tolerance_columns, results, tolerance_row);
 }
 
 std::vector<sweeps::ToleranceResult> read_tolerance_csv(const std::string& path) {
@@ -63,13 +85,11 @@ std::vector<sweeps::ToleranceResult> read_tolerance_csv(const std::string& path)
 }
 
 void write_tolerance_phases_csv(const std::string& path, const std::vector<sweeps::ToleranceResult>& results) {
-  std::vector<SpeedPhaseLimit> rows;
-  for (const sweeps::ToleranceResult& t : results)
-    for (const sweeps::PhaseLimit& l : t.phases) rows.push_back({t.speed, l});
-  io::write_csv(path, phase_columns, rows, [](io::CsvRow& r, const SpeedPhaseLimit& s) {
-    r.number(s.speed);
-    fill_limit(r, s.limit);
-  });
+  io::write_csv(path, phase_columns, phase_rows(results), phase_row);
+}
+
+Table tolerance_phases_table(const std::vector<sweeps::ToleranceResult>& results) {
+  return make_table(phase_columns, phase_rows(results), phase_row);
 }
 
 std::vector<SpeedPhaseLimit> read_tolerance_phases_csv(const std::string& path) {
@@ -83,7 +103,7 @@ std::vector<SpeedPhaseLimit> read_tolerance_phases_csv(const std::string& path) 
   return v;
 }
 
-std::string phase_limit_record(const sweeps::PhaseLimit& l) { return io::csv_row_text(l, fill_limit); }
+std::string phase_limit_record(const sweeps::PhaseLimit& l) { return io::csv_row_text(l, fill_limit<io::CsvRow>); }
 
 std::vector<sweeps::PhaseLimit> parse_phase_limit_records(std::string_view lines, const std::string& where) {
   const io::CsvTable c = io::parse_csv_rows(limit_columns, lines, where);

@@ -11,10 +11,12 @@
 #include <vector>
 
 #include "wheelset/sweeps/stability_map.hpp"
+#include "wheelset/results/table.hpp"
 
 namespace wheelset::results {
 
 void write_map_csv(const std::string& path, const std::vector<sweeps::MapPoint>& map);
+Table map_table(const std::vector<sweeps::MapPoint>& map);  // the file's rows in memory (table.hpp)
 std::vector<sweeps::MapPoint> read_map_csv(const std::string& path);
 
 // A point as its map.csv row (without the line break and the column `inferred`): the record a sweep sends from a
@@ -25,6 +27,7 @@ std::string map_point_record(const sweeps::MapPoint& q);
 std::vector<sweeps::MapPoint> parse_map_point_records(std::string_view lines, const std::string& where);
 
 void write_gpe_limit_csv(const std::string& path, const std::vector<sweeps::GpeLimit>& limits);
+Table gpe_limit_table(const std::vector<sweeps::GpeLimit>& limits);
 std::vector<sweeps::GpeLimit> read_gpe_limit_csv(const std::string& path);
 
 }  // namespace wheelset::results
