@@ -1,5 +1,5 @@
 #pragma once
-// The stages of the paper's study (study/paper_study.hpp), one file each, and what they
+// The stages of the paper's study (paper/paper_study.hpp), one file each, and what they
 // share: the study's fixed choices (docs/figures.md), the context of one study and what
 // each stage found, for the claims, study.json and the composite figures.
 

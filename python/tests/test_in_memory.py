@@ -2,7 +2,7 @@
 summary equal, bit for bit, what its saved files give when read back (by Python's csv and json
 modules, not by the module's own reader), and no entry point creates a temporary directory.
 The numbers of the files are the shortest text that reads back as the same double
-(results/number_format.hpp), so exact equality is what the files promise."""
+(io/number_format.hpp), so exact equality is what the files promise."""
 import csv
 import json
 import math
