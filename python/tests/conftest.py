@@ -27,3 +27,21 @@ def short_run_scenario():
     enough to reach flange contact, short enough for a test."""
     import wheelset
     return wheelset.Scenario(example("paper_v25_e02_beta45.toml"), run={"duration": "0.3 s"})
+
+
+# ~7 wear steps of 20 revolutions from out-of-round wheels (as tests/unit/test_wear_resume.cpp),
+# shared by test_same_as_cli.py and test_in_memory.py
+WEAR_TOML = """[parameters]
+e_L = "0.4 mm"
+e_R = "0.4 mm"
+beta = "180 deg"
+[integrator]
+rtol = 1e-9
+atol = 1e-13
+[wear]
+distance = "40 km"
+max_depth_per_step = "0.003 um"
+n_rev = 20
+output_interval = "10 km"
+harmonics_L = "2: 5 um"
+"""

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import wheelset
-from conftest import example
+from conftest import WEAR_TOML, example
 
 RUN_TOML = """[scenario]
 name = "in-memory"
@@ -30,21 +30,6 @@ speed = "25 m/s"
 duration = "0.3 s"
 """
 
-# ~7 wear steps of 20 revolutions from out-of-round wheels (as test_same_as_cli.py)
-WEAR_TOML = """[parameters]
-e_L = "0.4 mm"
-e_R = "0.4 mm"
-beta = "180 deg"
-[integrator]
-rtol = 1e-9
-atol = 1e-13
-[wear]
-distance = "40 km"
-max_depth_per_step = "0.003 um"
-n_rev = 20
-output_interval = "10 km"
-harmonics_L = "2: 5 um"
-"""
 
 
 def bits(x):

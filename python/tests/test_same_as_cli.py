@@ -9,7 +9,7 @@ import os
 import pytest
 
 import wheelset
-from conftest import run_cli
+from conftest import WEAR_TOML, run_cli
 
 RUN_TOML = """[scenario]
 name = "python-vs-cli"
@@ -24,21 +24,6 @@ speed = "25 m/s"
 duration = "0.4 s"
 """
 
-# ~7 wear steps of 20 revolutions from out-of-round wheels (as tests/unit/test_wear_resume.cpp)
-WEAR_TOML = """[parameters]
-e_L = "0.4 mm"
-e_R = "0.4 mm"
-beta = "180 deg"
-[integrator]
-rtol = 1e-9
-atol = 1e-13
-[wear]
-distance = "40 km"
-max_depth_per_step = "0.003 um"
-n_rev = 20
-output_interval = "10 km"
-harmonics_L = "2: 5 um"
-"""
 
 
 @pytest.fixture

@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +11,7 @@
 #include "wheelset/geometry/conicity.hpp"
 #include "wheelset/geometry/contact_table.hpp"
 #include "wheelset/geometry/profile_file.hpp"
+#include "wheelset/io/csv.hpp"
 
 namespace wg = wheelset::geometry;
 
@@ -32,25 +31,6 @@ double root(F f, double a, double b) {
       b = m;
   }
   return 0.5 * (a + b);
-}
-
-std::vector<std::vector<double>> read_numbers(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::vector<std::vector<double>> rows;
-  bool header = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      continue;
-    }
-    std::vector<double> row;
-    std::stringstream ss(line);
-    for (std::string f; std::getline(ss, f, ',');) row.push_back(std::stod(f));
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 }  // namespace
@@ -131,9 +111,11 @@ TEST(GeometryConicity, EN15302AnnexECases) {
     const std::string n = std::to_string(c);
     const wg::DeltaR t = wg::read_delta_r_csv(data_dir + "en15302/E" + n + "_delta_r.csv");
     int checked = 0;
-    for (const auto& row : read_numbers(data_dir + "en15302/E" + n + "_reference.csv")) {
-      const double amplitude = row[0] * 1e-3, reference = row[1];
-      if (row[0] < 1.0 - 1e-9 || row[0] > 7.5 + 1e-9) continue;
+    const wheelset::io::CsvTable ref = wheelset::io::read_csv(data_dir + "en15302/E" + n + "_reference.csv");
+    const std::vector<double> amplitudes_mm = ref.numbers("amplitude_mm"), references = ref.numbers("tan_gamma_e");
+    for (std::size_t i = 0; i < amplitudes_mm.size(); ++i) {
+      const double amplitude_mm = amplitudes_mm[i], amplitude = amplitude_mm * 1e-3, reference = references[i];
+      if (amplitude_mm < 1.0 - 1e-9 || amplitude_mm > 7.5 + 1e-9) continue;
       const double got = wg::equivalent_conicity(t, amplitude);
       if (2 * amplitude > t.y.back() - t.y.front()) {
         EXPECT_TRUE(std::isnan(got));
@@ -141,7 +123,7 @@ TEST(GeometryConicity, EN15302AnnexECases) {
       }
       if (std::isnan(got)) continue;  // turning points beyond the table (asymmetric cases)
       ++checked;
-      EXPECT_NEAR(got, reference, std::min(0.05, 0.5 * reference) + 5e-4) << "E" << n << " at " << row[0] << " mm";
+      EXPECT_NEAR(got, reference, std::min(0.05, 0.5 * reference) + 5e-4) << "E" << n << " at " << amplitude_mm << " mm";
     }
     EXPECT_GE(checked, 40) << "E" << n;
   }

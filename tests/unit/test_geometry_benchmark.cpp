@@ -4,13 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "wheelset/geometry/builtin_profiles.hpp"
 #include "wheelset/geometry/contact_table.hpp"
+#include "wheelset/io/csv.hpp"
 
 namespace wg = wheelset::geometry;
 
@@ -21,21 +20,12 @@ struct Reference {
 };
 
 std::vector<Reference> read_reference() {
-  std::ifstream in(std::string(WHEELSET_SOURCE_DIR) + "/tests/data/manchester/mbench_a22_contact.csv");
-  EXPECT_TRUE(in.good());
+  const wheelset::io::CsvTable t = wheelset::io::read_csv(std::string(WHEELSET_SOURCE_DIR) + "/tests/data/manchester/mbench_a22_contact.csv");
+  std::vector<std::vector<double>> c;
+  for (const char* name : {"y_ws", "roll_ws", "yaw_ws", "ycp_r_right", "ycp_w_right", "ycp_r_left", "ycp_w_left"})
+    c.push_back(t.numbers(name));
   std::vector<Reference> out;
-  bool header = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      continue;
-    }
-    std::vector<double> v;
-    std::stringstream ss(line);
-    for (std::string f; std::getline(ss, f, ',');) v.push_back(std::stod(f));
-    out.push_back({v[0], v[1], v[2], v[3], v[4], v[5], v[6]});
-  }
+  for (std::size_t i = 0; i < c[0].size(); ++i) out.push_back({c[0][i], c[1][i], c[2][i], c[3][i], c[4][i], c[5][i], c[6][i]});
   return out;
 }
 
