@@ -20,8 +20,27 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # a consumer project), reference.selftest (the Python reference checked against itself), the
 # report checks (Python and chromium reading the sanitized `paper --quick` output, which
 # report.paper_quick has already produced under the sanitizers) and the architecture checks
-# (scripts reading the sources). Also sweeps.interrupt.map: a map killed and resumed through
-# the Python driver, 111 s under the sanitizers against 6 s without; the same interrupt and
-# resume code runs instrumented in CliInterrupt.MapKeepsTheFinishedPoints (1.2 s).
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" \
-      -E '^(install\.|reference\.selftest$|report\.(html|chromium|contact_table)$|architecture\.|sweeps\.interrupt\.map$)' "$@"
+# (scripts reading the sources).
+# Left out because a lighter test runs the same code instrumented (each is 5-20 times slower
+# under the sanitizers; CPU seconds measured in the sanitizer stage of `.ci/run` on 902d4c4):
+# - sweeps.interrupt.map (111 s; 6 s without): a map killed and resumed through the Python
+#   driver; the same interrupt and resume code runs in CliInterrupt.MapKeepsTheFinishedPoints.
+# - ProfileEquations.KlingelWavelengthOnS1002UIC60 (130 s): a long run of the table's
+#   right-hand side, which the other ProfileEquations tests and reference.profile_eom run.
+# - VehicleTolerance.RandomWheelsWithinTheToleranceAreAdmissible (81 s): the vehicle search
+#   runs in the other VehicleTolerance tests, the draws in MonteCarlo.*.
+# - WearResume.SigkillAtChosenWearStepsThenResumeGivesIdenticalFiles (63 s): the kill and
+#   resume code of SigkillAcrossReprofilingsThenResumeGivesIdenticalFiles (15 s).
+# - sweeps.scalar.fleet_surface (62 s): lanes against the scalar path on the tolerance
+#   machinery, which sweeps.scalar.tolerance and FleetCli.SurfaceFilesAreTheToleranceOfTheGrid run.
+# - sweeps.resume.fleet (55 s): the fleet's resume, which sweeps.resume.fleet_life runs (11 s).
+# - Fleet.KnownPhaseNeverLessAdmissible (57 s) and Fleet.LiftRegimeVerdictsEqualExactRuns
+#   (39 s): the decision code of Fleet.PhaseDependentRegimeVerdictsEqualExactRuns (26 s).
+# Every one of them runs in the test stage without the sanitizers.
+skip='install\.|reference\.selftest$|report\.(html|chromium|contact_table)$|architecture\.'
+skip+='|sweeps\.interrupt\.map$|ProfileEquations\.KlingelWavelengthOnS1002UIC60$'
+skip+='|VehicleTolerance\.RandomWheelsWithinTheToleranceAreAdmissible$'
+skip+='|WearResume\.SigkillAtChosenWearStepsThenResumeGivesIdenticalFiles$'
+skip+='|sweeps\.scalar\.fleet_surface$|sweeps\.resume\.fleet$'
+skip+='|Fleet\.KnownPhaseNeverLessAdmissible$|Fleet\.LiftRegimeVerdictsEqualExactRuns$'
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E "^($skip)" "$@"
