@@ -75,12 +75,12 @@ wheelset_layer(io
 # wheel and rail profiles, rigid contact tables, equivalent conicity (docs/model.md §21)
 wheelset_layer(geometry
   SOURCES src/geometry/profile.cpp src/geometry/builtin_profiles.cpp src/geometry/profile_file.cpp
-          src/geometry/contact_search.cpp src/geometry/contact_outline.cpp src/geometry/hertz.cpp src/geometry/conicity.cpp
+          src/geometry/contact_search.cpp src/geometry/contact_outline.cpp src/geometry/hertz.cpp src/geometry/kalker_table.cpp src/geometry/conicity.cpp
           src/geometry/contact_table_csv.cpp
   PUBLIC wheelset_units wheelset_io Eigen3::Eigen)
 wheelset_layer(model
   SOURCES src/model/parameters.cpp src/model/wheel_profile.cpp src/model/wheelset_model.cpp
-          src/model/kalker_table.cpp src/model/contact_settings.cpp src/model/track/parameters.cpp
+          src/model/contact_settings.cpp src/model/track/parameters.cpp
           src/model/lift_times.cpp src/model/wheel_angle.cpp src/model/contact_table_lookup.cpp
           src/model/profile_jacobian.cpp src/model/vehicle/vehicle_model.cpp
           src/model/irregularity/spectra.cpp src/model/irregularity/track_irregularity.cpp

@@ -130,7 +130,7 @@ namespace {
 struct PatchCase {
   Parameters p;
   Patch patch{p.a, p.b};
-  KalkerCoefficients C = kalker_coefficients(p.a / p.b, 0.28);
+  geometry::KalkerCoefficients C = geometry::kalker_coefficients(p.a / p.b, 0.28);
   CreepConstants vermeulen_johnson = make_creep_constants(p.G, p.a, p.b, p.h1, p.h2, p.mu);
   std::array<PatchCreepage, 16> xi;
   PatchCase() {

@@ -8,6 +8,7 @@
 #include "wheelset/geometry/conicity.hpp"
 #include "wheelset/geometry/contact_table.hpp"
 #include "wheelset/geometry/hertz.hpp"
+#include "wheelset/geometry/kalker_table.hpp"
 
 namespace wheelset::geometry {
 
@@ -263,6 +264,12 @@ ContactTable ContactGeometry::table(const TableSettings& settings) const {
         const HertzSemiAxes h =
             hertz_semi_axes(p->A, p->B, settings.wheel_load / std::cos(p->gamma), settings.contact_modulus);
         p->a = h.a, p->b = h.b;
+        // a along the rolling direction, b across it: Kalker's own axes (§26.5)
+        const double g = h.a / h.b;
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const KalkerCoefficients k = kalker_table_covers(g, settings.poisson) ? kalker_coefficients(g, settings.poisson)
+                                                                              : KalkerCoefficients{nan, nan, nan, nan};
+        p->C11 = k.C11, p->C22 = k.C22, p->C23 = k.C23, p->C33 = k.C33;
       }
   return t;
 }

@@ -14,8 +14,9 @@ namespace wheelset::geometry {
 
 namespace {
 
-constexpr std::size_t n_point_fields = 6;
-const char* const point_fields[n_point_fields] = {"r", "gamma", "ycp_rail", "ycp_wheel", "a", "b"};
+constexpr std::size_t n_point_fields = 10;
+const char* const point_fields[n_point_fields] = {"r", "gamma", "ycp_rail", "ycp_wheel", "a", "b",
+                                                  "C11", "C22", "C23", "C33"};
 const char* const sides[2] = {"_L", "_R"};
 
 std::vector<std::string> table_columns() {
@@ -32,6 +33,7 @@ void point_numbers(io::CsvRow& row, const ContactPoint* p) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   row.number(p ? p->r : nan).number(p ? p->gamma : nan).number(p ? p->y_rail : nan).number(p ? p->y_wheel : nan);
   row.number(p ? p->a : nan).number(p ? p->b : nan);
+  row.number(p ? p->C11 : nan).number(p ? p->C22 : nan).number(p ? p->C23 : nan).number(p ? p->C33 : nan);
 }
 
 // The columns a reader may find, each present or not.
@@ -90,6 +92,8 @@ ContactPoint point_at(const io::CsvTable& t, std::size_t row, const Columns::Poi
   p.r = value_or_nan(t, row, c.field[0]), p.gamma = value_or_nan(t, row, c.field[1]);
   p.y_rail = value_or_nan(t, row, c.field[2]), p.y_wheel = value_or_nan(t, row, c.field[3]);
   p.a = value_or_nan(t, row, c.field[4]), p.b = value_or_nan(t, row, c.field[5]);
+  p.C11 = value_or_nan(t, row, c.field[6]), p.C22 = value_or_nan(t, row, c.field[7]);
+  p.C23 = value_or_nan(t, row, c.field[8]), p.C33 = value_or_nan(t, row, c.field[9]);
   p.A = p.B = std::numeric_limits<double>::quiet_NaN();  // the file has no curvatures
   if (required) {
     if (!(std::isfinite(p.r) && p.r > 0.0)) bad_row(t, row, *c.field[0], "a rolling radius must be finite and > 0");

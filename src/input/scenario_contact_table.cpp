@@ -53,6 +53,7 @@ ScenarioGeometry scenario_geometry(const Scenario& s) {
   out.table.step = g.table_step, out.table.half_range = g.table_half_range;
   out.table.wheel_load = s.parameters.N0;
   out.table.contact_modulus = s.parameters.G / (1.0 - s.parameters.contact.poisson);
+  out.table.poisson = s.parameters.contact.poisson;
   return out;
 }
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "wheelset/model/contact/kalker_table.hpp"
+#include "wheelset/geometry/kalker_table.hpp"
 
 namespace wheelset {
 
@@ -31,7 +31,7 @@ ContactProblem check_polach(const PolachParameters& p) {
 
 ContactProblem check_contact_values(const ContactSettings& c) {
   // Kalker's table spans Poisson's ratios 0 ... 0.5 (docs/model.md §13.1)
-  if (!(std::isfinite(c.poisson) && c.poisson >= kalker_min_poisson && c.poisson <= kalker_max_poisson))
+  if (!(std::isfinite(c.poisson) && c.poisson >= geometry::kalker_min_poisson && c.poisson <= geometry::kalker_max_poisson))
     return {"poisson", "must be in [0, 0.5]"};
   // FASTSIM needs two cells per direction for a slope; 1000 x 1000 is far past convergence
   if (c.fastsim_nx < 2 || c.fastsim_nx > 1000) return {"fastsim_nx", "must be in 2 ... 1000"};
@@ -41,10 +41,10 @@ ContactProblem check_contact_values(const ContactSettings& c) {
 
 ContactProblem check_contact_relations(const ContactSettings& c, double a_over_b) {
   if (const ContactProblem p = check_polach(c.polach); !p.key.empty()) return p;
-  if (law_uses_kalker(c.law) && !kalker_table_covers(a_over_b, c.poisson))
+  if (law_uses_kalker(c.law) && !geometry::kalker_table_covers(a_over_b, c.poisson))
     return {"creep_law", std::string(to_string(c.law)) + " needs parameters.a / parameters.b = " + number(a_over_b) +
-                             " inside Kalker's table [" + number(kalker_min_a_over_b) + ", " +
-                             number(kalker_max_a_over_b) + "]"};
+                             " inside Kalker's table [" + number(geometry::kalker_min_a_over_b) + ", " +
+                             number(geometry::kalker_max_a_over_b) + "]"};
   return {};
 }
 

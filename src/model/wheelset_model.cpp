@@ -52,7 +52,7 @@ ContactConstants make_contact_constants(const Parameters& p, double speed) {
   c.general = !p.contact.is_default_path() || p.contact_table != nullptr;
   c.spin = p.contact.spin && law_has_spin(p.contact.law);
   c.vj = make_creep_constants(p.G, p.a, p.b, p.h1, p.h2, p.mu);
-  if (law_uses_kalker(p.contact.law)) c.kalker = kalker_coefficients(p.a / p.b, p.contact.poisson);
+  if (law_uses_kalker(p.contact.law)) c.kalker = geometry::kalker_coefficients(p.a / p.b, p.contact.poisson);
   c.a0 = p.a;
   c.b0 = p.b;
   c.G = p.G;

@@ -66,7 +66,7 @@ CreepJson read_creep_json(const std::string& path) {
   if (s.contains("kalker")) {
     const nlohmann::json& k = s["kalker"];
     const std::string kw = where + ": kalker";
-    c.kalker = KalkerCoefficients{number_at(k, "C11", kw), number_at(k, "C22", kw), number_at(k, "C23", kw),
+    c.kalker = geometry::KalkerCoefficients{number_at(k, "C11", kw), number_at(k, "C22", kw), number_at(k, "C23", kw),
                                   number_at(k, "C33", kw)};
   }
   if (j.contains("sweep")) {

@@ -88,7 +88,7 @@ TEST(WheelCreep, SmallCreepageSlopeIsKalkersForTheLawsBuiltOnHisCoefficients) {
     Parameters p = with_contact(law, PatchModel::fixed, false);
     p.contact.fastsim_nx = p.contact.fastsim_ny = 200;
     const Model m = make_model(p, 25.0);
-    const KalkerCoefficients C = kalker_coefficients(p.a / p.b, p.contact.poisson);
+    const geometry::KalkerCoefficients C = geometry::kalker_coefficients(p.a / p.b, p.contact.poisson);
     const double xi = 1e-9;
     const double Gab = p.G * p.a * p.b;
     const WheelCreepForce fx = wheel_creep_force(m.contact, xi, 0.0, 0.0, p.N0);

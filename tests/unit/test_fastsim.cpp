@@ -17,7 +17,7 @@ namespace {
 // Fn = 82 kN, mu = 0.3, G = 82 GPa, nu = 0.28
 const Patch patch{8e-3, 4e-3};
 constexpr double G = 82e9, mu = 0.3, N = 82e3;
-const KalkerCoefficients C = kalker_coefficients(patch.a / patch.b, 0.28);
+const geometry::KalkerCoefficients C = geometry::kalker_coefficients(patch.a / patch.b, 0.28);
 const double Gab = G * patch.a * patch.b;
 const double c = std::sqrt(patch.a * patch.b);
 // Kalker's flexibilities (docs/model.md §13.5)

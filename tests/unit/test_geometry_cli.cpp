@@ -48,6 +48,8 @@ TEST(GeometryCommand, DefaultTableEqualsTheLibrary) {
     EXPECT_EQ(file.rows[i].roll, lib.rows[i].roll);
     EXPECT_EQ(file.rows[i].L.first.y_wheel, lib.rows[i].L.first.y_wheel);
     EXPECT_EQ(file.rows[i].R.first.y_rail, lib.rows[i].R.first.y_rail);
+    EXPECT_EQ(file.rows[i].L.first.C11, lib.rows[i].L.first.C11);
+    EXPECT_EQ(file.rows[i].R.first.C23, lib.rows[i].R.first.C23);
     EXPECT_EQ(file.rows[i].L.n_contacts(), lib.rows[i].L.n_contacts());
     EXPECT_EQ(file.rows[i].R.n_contacts(), lib.rows[i].R.n_contacts());
   }

@@ -11,7 +11,7 @@ using namespace wheelset;
 namespace {
 const Patch patch{6.578e-3, 3.934e-3};  // the paper's patch (docs/model.md §2) [m]
 constexpr double G = 8.08e10;           // [Pa]
-const KalkerCoefficients C = kalker_coefficients(patch.a / patch.b, 0.28);
+const geometry::KalkerCoefficients C = geometry::kalker_coefficients(patch.a / patch.b, 0.28);
 const double Gab = G * patch.a * patch.b;
 const double c = std::sqrt(patch.a * patch.b);
 }  // namespace

@@ -7,9 +7,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "wheelset/model/contact/kalker_table.hpp"
+#include "wheelset/geometry/kalker_table.hpp"
 
 using namespace wheelset;
+using namespace wheelset::geometry;
 
 namespace {
 // The printed table has three significant digits: a node is reproduced to its rounding.

@@ -17,7 +17,7 @@ namespace {
 // b = 12.66 mm.
 const Patch patch{6.329e-3, 12.66e-3};
 constexpr double G = 8.1e10, Q = 106.7e3, V = 10.0;  // [Pa], [N], [m/s]
-const KalkerCoefficients C = kalker_coefficients(patch.a / patch.b, 0.28);
+const geometry::KalkerCoefficients C = geometry::kalker_coefficients(patch.a / patch.b, 0.28);
 const double Gab = G * patch.a * patch.b;
 const double c = std::sqrt(patch.a * patch.b);
 constexpr PolachParameters no_reduction{0.4, 1.0, 1.0, 1.0, 0.0};  // constant mu, kA = kS = 1

@@ -12,7 +12,7 @@ using namespace wheelset;
 namespace {
 const Patch patch{6.578e-3, 3.934e-3};  // the paper's patch (docs/model.md §2) [m]
 constexpr double G = 8.08e10, mu = 0.15, N = 66.67e3;  // [Pa], [-], [N]
-const KalkerCoefficients C = kalker_coefficients(patch.a / patch.b, 0.28);
+const geometry::KalkerCoefficients C = geometry::kalker_coefficients(patch.a / patch.b, 0.28);
 const double Gab = G * patch.a * patch.b;
 const double c = std::sqrt(patch.a * patch.b);
 

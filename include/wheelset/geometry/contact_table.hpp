@@ -39,6 +39,10 @@ struct ContactPoint {
   // table's wheel load; NaN where the contact is not Hertzian (B <= 0: conformal).
   double A = 0, B = 0;
   double a = 0, b = 0;
+  // Kalker's creepage coefficients of the linear theory at this patch's a/b and the
+  // table's Poisson's ratio (docs/model.md §26.5, §13.1) [-]; NaN where a, b are, or where
+  // a/b lies outside Kalker's table [0.1, 10].
+  double C11 = 0, C22 = 0, C23 = 0, C33 = 0;
 };
 
 struct WheelContact {
@@ -70,6 +74,7 @@ struct TableSettings {
   // (the defaults: the model's N0, G and Poisson's ratio 0.28)
   double wheel_load = 66.67e3;
   double contact_modulus = 8.08e10 / (1.0 - 0.28);
+  double poisson = 0.28;  // for Kalker's coefficients of each patch [-], in [0, 0.5]
 };
 
 // A prepared wheelset on its track: the inclined rail, the gauge points and the wheels'

@@ -28,7 +28,7 @@ struct CreepJson {
   double a = 0, b = 0;  // semi-axes [m]
   double N = 0;         // normal load [N]
   double mu = 0, G = 0, nu = 0, speed = 0;  // [-], [Pa], [-], [m/s]
-  std::optional<KalkerCoefficients> kalker;  // for the laws built on Kalker's table
+  std::optional<geometry::KalkerCoefficients> kalker;  // for the laws built on Kalker's table
   std::optional<CreepSweep> sweep;
 };
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "wheelset/model/contact/kalker_table.hpp"
+#include "wheelset/geometry/kalker_table.hpp"
 #include "wheelset/model/contact/patch.hpp"
 
 namespace wheelset {
@@ -28,7 +28,7 @@ struct FastsimGrid {
 // Strips are independent and only scalars are kept: nothing is allocated. This is the
 // definition; fastsim below computes it with the strips in SIMD vectors, bit for bit.
 // mu: friction coefficient [-], > 0; N: normal load [N].
-inline PatchForce fastsim_reference(const Patch& patch, double G, const KalkerCoefficients& C,
+inline PatchForce fastsim_reference(const Patch& patch, double G, const geometry::KalkerCoefficients& C,
                           const PatchCreepage& xi, double mu, double N,
                           FastsimGrid grid) noexcept {
   PatchForce f;
@@ -96,7 +96,7 @@ void fastsim_strip_sums(const FastsimStripInput& in, int j_begin, int j_end, Fas
 
 // fastsim_reference, its strips computed several at once in SIMD vectors and added in the
 // same order: the same bits (tests/unit/test_fastsim.cpp); its cost is in docs/performance.md.
-inline PatchForce fastsim(const Patch& patch, double G, const KalkerCoefficients& C,
+inline PatchForce fastsim(const Patch& patch, double G, const geometry::KalkerCoefficients& C,
                           const PatchCreepage& xi, double mu, double N,
                           FastsimGrid grid) noexcept {
   PatchForce f;

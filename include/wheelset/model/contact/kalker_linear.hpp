@@ -5,14 +5,14 @@
 
 #include <cmath>
 
-#include "wheelset/model/contact/kalker_table.hpp"
+#include "wheelset/geometry/kalker_table.hpp"
 #include "wheelset/model/contact/patch.hpp"
 
 namespace wheelset {
 
 // G: shear modulus [Pa]. The linear theory knows no normal load; the laws built on it
 // return zero force for a lifted wheel (N <= 0).
-inline PatchForce kalker_linear(const Patch& patch, double G, const KalkerCoefficients& C,
+inline PatchForce kalker_linear(const Patch& patch, double G, const geometry::KalkerCoefficients& C,
                                 const PatchCreepage& xi) noexcept {
   const double c2 = patch.a * patch.b;  // c^2 = a b [m^2]
   const double c = std::sqrt(c2);       // [m]

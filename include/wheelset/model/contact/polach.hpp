@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "wheelset/model/contact/kalker_table.hpp"
+#include "wheelset/geometry/kalker_table.hpp"
 #include "wheelset/model/contact/patch.hpp"
 
 namespace wheelset {
@@ -39,7 +39,7 @@ inline double atan_over_x(double x) noexcept {
 //   F   = 2 N mu / pi (kA eps / (1 + (kA eps)^2) + atan(kS eps)),   along -(xi_x, xi_y)
 // plus the lateral force of the spin (Polach's extension, docs/model.md §13.4).
 // N: normal load [N]; speed: rolling speed [m/s], >= 0.
-inline PatchForce polach(const Patch& patch, double G, const KalkerCoefficients& C,
+inline PatchForce polach(const Patch& patch, double G, const geometry::KalkerCoefficients& C,
                          const PatchCreepage& xi, double N, double speed,
                          const PolachParameters& p) noexcept {
   PatchForce f;

@@ -13,7 +13,7 @@ namespace wheelset {
 // and Fx, Fy are scaled by F_R / F_lin (the direction of the linear force is kept). The
 // spin moment of the linear law is scaled by the same factor.
 // mu: friction coefficient [-], > 0; N: normal load [N].
-inline PatchForce shen_hedrick_elkins(const Patch& patch, double G, const KalkerCoefficients& C,
+inline PatchForce shen_hedrick_elkins(const Patch& patch, double G, const geometry::KalkerCoefficients& C,
                                       const PatchCreepage& xi, double mu, double N) noexcept {
   if (!(N > 0.0)) return {};
   PatchForce f = kalker_linear(patch, G, C, xi);

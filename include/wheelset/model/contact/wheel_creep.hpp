@@ -11,7 +11,7 @@
 #include "wheelset/model/contact/creep_force.hpp"
 #include "wheelset/model/contact/fastsim.hpp"
 #include "wheelset/model/contact/kalker_linear.hpp"
-#include "wheelset/model/contact/kalker_table.hpp"
+#include "wheelset/geometry/kalker_table.hpp"
 #include "wheelset/model/contact/polach.hpp"
 #include "wheelset/model/contact/shen_hedrick_elkins.hpp"
 
@@ -23,7 +23,7 @@ struct ContactConstants {
   bool general = false;      // not the paper's contact: forces come from wheel_creep_force()
   bool spin = false;         // the spin creepage enters the law (settings.spin and the law has spin)
   CreepConstants vj{};       // Vermeulen-Johnson constants at the static load
-  KalkerCoefficients kalker{};  // Kalker's C_ij at a/b and poisson (zero for vermeulen_johnson)
+  geometry::KalkerCoefficients kalker{};  // Kalker's C_ij at a/b and poisson (zero for vermeulen_johnson)
   double a0 = 0, b0 = 0;     // semi-axes at the static load [m]
   double G = 0;              // shear modulus [N/m^2]
   double mu = 0;             // friction coefficient [-]

@@ -1,5 +1,5 @@
 // Kalker's creepage coefficients (docs/model.md §13.1).
-#include "wheelset/model/contact/kalker_table.hpp"
+#include "wheelset/geometry/kalker_table.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace wheelset {
+namespace wheelset::geometry {
 namespace {
 
 // Kalker, J.J. (1990), Three-dimensional elastic bodies in rolling contact, Kluwer,
@@ -98,4 +98,4 @@ KalkerCoefficients kalker_coefficients(double a_over_b, double poisson) {
   return {at(&Row::C11), at(&Row::C22), at(&Row::C23), at(&Row::C33)};
 }
 
-}  // namespace wheelset
+}  // namespace wheelset::geometry

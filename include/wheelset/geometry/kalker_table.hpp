@@ -3,7 +3,7 @@
 // contact for elliptical patches (Kalker 1990, Table E.3), interpolated in the semi-axis
 // ratio a/b and Poisson's ratio (docs/model.md §13.1).
 
-namespace wheelset {
+namespace wheelset::geometry {
 
 struct KalkerCoefficients {
   double C11;  // longitudinal creepage coefficient [-]
@@ -28,4 +28,4 @@ bool kalker_table_covers(double a_over_b, double poisson) noexcept;
 // table.
 KalkerCoefficients kalker_coefficients(double a_over_b, double poisson);
 
-}  // namespace wheelset
+}  // namespace wheelset::geometry
