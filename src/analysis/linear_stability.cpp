@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <Eigen/Eigenvalues>
 
@@ -16,8 +17,14 @@ Parameters without_eccentricity(Parameters p) {
   return p;
 }
 
+Parameters equilibrium_parameters(Parameters p) {
+  p = without_eccentricity(std::move(p));
+  p.irregularity = IrregularitySettings{};
+  return p;
+}
+
 StateMatrix equilibrium_jacobian(const Parameters& p, double v) {
-  const Model m = make_model(without_eccentricity(p), v);
+  const Model m = make_model(equilibrium_parameters(p), v);
   StateMatrix J;
   rhs_jacobian(m, State::Zero(), 0.0, FlangeBranch::Free, J);
   return J;

@@ -62,9 +62,7 @@ std::vector<std::complex<double>> sorted_eigenvalues(const Eigen::MatrixXd& J) {
 Eigen::MatrixXd vehicle_equilibrium_jacobian(const Parameters& p, const VehicleParameters& vp, double v) {
   // x = 0 is an equilibrium of the ideal track only: the linear analysis leaves out [track]
   // (docs/model.md §29.12)
-  Parameters ideal = without_eccentricity(p);
-  ideal.irregularity = IrregularitySettings{};
-  const VehicleModel vm = make_vehicle_model(ideal, balanced(vp), v);
+  const VehicleModel vm = make_vehicle_model(equilibrium_parameters(p), balanced(vp), v);
   return vp.vehicle == Vehicle::car ? jacobian_at_zero<4>(vm) : jacobian_at_zero<2>(vm);
 }
 

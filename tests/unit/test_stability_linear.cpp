@@ -13,6 +13,8 @@
 #include "wheelset/analysis/linear_stability.hpp"
 #include "wheelset/analysis/variational.hpp"
 #include "wheelset/integrate/adaptive.hpp"
+#include "wheelset/model/irregularity/track_irregularity.hpp"
+#include "wheelset/model/jacobian.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 #include "command_output.hpp"
 
@@ -123,4 +125,26 @@ TEST(StabilityLinear, SimulatedGrowthMatchesCriticalEigenvalue) {
   EXPECT_NEAR(omega, mode.lambda.imag(), 0.01 * mode.lambda.imag());
   std::printf("  v = %.3f m/s: growth %.6g 1/s (eigenvalue %.6g), omega %.6g rad/s (eigenvalue %.6g), %zu peaks\n",
               v, growth, mode.lambda.real(), omega, mode.lambda.imag(), n);
+}
+
+TEST(StabilityLinear, EquilibriumIsThatOfTheIdealTrack) {
+  // x = 0 is an equilibrium of the ideal track only (docs/model.md §10.1): on an ERRI high
+  // track the Jacobian is the ideal track's, bit for bit. The paper's creep law is
+  // nonlinear, so linearising at the rails' offset at s = 0 gives another matrix: the
+  // negative control shows that the test can tell them apart.
+  Parameters irregular;
+  irregular.irregularity.spectrum = IrregularitySpectrum::erri_high;
+  irregular.irregularity.length = 500.0;
+  irregular.irregularity.realisation = 3;
+  const double v = 60.0;
+  const StateMatrix on_track = equilibrium_jacobian(irregular, v);
+  const StateMatrix ideal = equilibrium_jacobian(Parameters{}, v);
+  for (int i = 0; i < on_track.rows(); ++i)
+    for (int j = 0; j < on_track.cols(); ++j) EXPECT_EQ(on_track(i, j), ideal(i, j)) << i << "," << j;
+
+  const Model m = make_model(without_eccentricity(irregular), v);
+  ASSERT_GT(std::abs(m.irregularity->rails(0.0).lateral[0]), 1e-4);  // the rail is off centre at s = 0 [m]
+  StateMatrix at_rails;
+  rhs_jacobian(m, State::Zero(), 0.0, FlangeBranch::Free, at_rails);
+  EXPECT_GT((at_rails - ideal).cwiseAbs().maxCoeff(), 1e-6 * ideal.cwiseAbs().maxCoeff());
 }

@@ -28,7 +28,13 @@ struct Eigenmode {
 // The parameters with the eccentricities removed (the equilibrium exists only for e = 0).
 Parameters without_eccentricity(Parameters p);
 
-// Jacobian of the right-hand side at the centred equilibrium x = 0 for e = 0 at speed v [m/s].
+// The parameters of the centred equilibrium x = 0: no eccentricity and the ideal track. On
+// an irregular track x = 0 is no equilibrium, and the rails' offset at the start would move
+// the point where a nonlinear creep law or a contact table is linearised (docs/model.md §28.8).
+Parameters equilibrium_parameters(Parameters p);
+
+// Jacobian of the right-hand side at the centred equilibrium x = 0 of equilibrium_parameters(p)
+// at speed v [m/s].
 StateMatrix equilibrium_jacobian(const Parameters& p, double v);
 
 // The six eigenmodes of J, sorted by decreasing real part (conjugate pairs: positive

@@ -20,6 +20,34 @@ struct FastsimGrid {
   int ny = 40;
 };
 
+namespace detail {
+
+// What every strip of one patch reads (fastsim_reference's names).
+struct FastsimStripInput {
+  double a, b, gx, gy, gphi, bound0, dy;
+  int nx, ny;
+};
+
+// The patch's strip input, the one home of FASTSIM's traction gradients [Pa/m]: the
+// rigid slip (xi_x - phi y, xi_y + phi x) divided by the flexibility of each term, and
+// the traction bound at the centre bound0 [Pa]. Requires N > 0.
+inline FastsimStripInput fastsim_strip_input(const Patch& patch, double G, const geometry::KalkerCoefficients& C,
+                                             const PatchCreepage& xi, double mu, double N,
+                                             FastsimGrid grid) noexcept {
+  FastsimStripInput in;
+  in.nx = std::clamp(grid.nx, 1, 10000), in.ny = std::clamp(grid.ny, 1, 10000);
+  const double a = patch.a, b = patch.b;
+  in.a = a, in.b = b;
+  in.gx = xi.xi_x * 3.0 * G * C.C11 / (8.0 * a);
+  in.gy = xi.xi_y * 3.0 * G * C.C22 / (8.0 * a);
+  in.gphi = xi.phi * 4.0 * G * C.C23 / (std::numbers::pi * a * std::sqrt(a / b));
+  in.bound0 = 2.0 * mu * N / (std::numbers::pi * a * b);
+  in.dy = 2.0 * b / in.ny;
+  return in;
+}
+
+}  // namespace detail
+
 // Traction of the simplified theory, u = L p, with Kalker's three flexibilities
 //   L1 = 8 a / (3 G C11),  L2 = 8 a / (3 G C22),  L3 = pi a sqrt(a/b) / (4 G C23)
 // (so that the small-creepage forces are Kalker's, docs/model.md §13.2), integrated along
@@ -33,15 +61,9 @@ inline PatchForce fastsim_reference(const Patch& patch, double G, const geometry
                           FastsimGrid grid) noexcept {
   PatchForce f;
   if (!(N > 0.0)) return f;
-  const int nx = std::clamp(grid.nx, 1, 10000), ny = std::clamp(grid.ny, 1, 10000);
-  const double a = patch.a, b = patch.b;
-  // traction gradients of the rigid slip [Pa/m]: the slip (xi_x - phi y, xi_y + phi x)
-  // divided by the flexibility of each term
-  const double gx = xi.xi_x * 3.0 * G * C.C11 / (8.0 * a);
-  const double gy = xi.xi_y * 3.0 * G * C.C22 / (8.0 * a);
-  const double gphi = xi.phi * 4.0 * G * C.C23 / (std::numbers::pi * a * std::sqrt(a / b));
-  const double bound0 = 2.0 * mu * N / (std::numbers::pi * a * b);  // bound at the centre [Pa]
-  const double dy = 2.0 * b / ny;
+  const detail::FastsimStripInput in = detail::fastsim_strip_input(patch, G, C, xi, mu, N, grid);
+  const int nx = in.nx, ny = in.ny;
+  const double a = in.a, b = in.b, gx = in.gx, gy = in.gy, gphi = in.gphi, bound0 = in.bound0, dy = in.dy;
   for (int j = 0; j < ny; ++j) {
     const double y = -b + (j + 0.5) * dy;
     const double eta2 = (y / b) * (y / b);
@@ -77,11 +99,6 @@ inline PatchForce fastsim_reference(const Patch& patch, double G, const geometry
 
 namespace detail {
 
-// What every strip of one patch reads (fastsim_reference's names).
-struct FastsimStripInput {
-  double a, b, gx, gy, gphi, bound0, dy;
-  int nx, ny;
-};
 // The strips' sums before the cell area: Fx, Fy, Mz and the strips' cell lengths dx.
 inline constexpr int fastsim_strip_block = 64;  // strips per call
 struct FastsimStripSums {
@@ -101,19 +118,10 @@ inline PatchForce fastsim(const Patch& patch, double G, const geometry::KalkerCo
                           FastsimGrid grid) noexcept {
   PatchForce f;
   if (!(N > 0.0)) return f;
-  const int nx = std::clamp(grid.nx, 1, 10000), ny = std::clamp(grid.ny, 1, 10000);
-  const double a = patch.a, b = patch.b;
-  detail::FastsimStripInput in;
-  in.a = a, in.b = b;
-  in.gx = xi.xi_x * 3.0 * G * C.C11 / (8.0 * a);
-  in.gy = xi.xi_y * 3.0 * G * C.C22 / (8.0 * a);
-  in.gphi = xi.phi * 4.0 * G * C.C23 / (std::numbers::pi * a * std::sqrt(a / b));
-  in.bound0 = 2.0 * mu * N / (std::numbers::pi * a * b);
-  in.dy = 2.0 * b / ny;
-  in.nx = nx, in.ny = ny;
+  const detail::FastsimStripInput in = detail::fastsim_strip_input(patch, G, C, xi, mu, N, grid);
   detail::FastsimStripSums s;
-  for (int j0 = 0; j0 < ny; j0 += detail::fastsim_strip_block) {
-    const int j1 = std::min(ny, j0 + detail::fastsim_strip_block);
+  for (int j0 = 0; j0 < in.ny; j0 += detail::fastsim_strip_block) {
+    const int j1 = std::min(in.ny, j0 + detail::fastsim_strip_block);
     detail::fastsim_strip_sums(in, j0, j1, s);
     for (int j = 0; j < j1 - j0; ++j) {
       f.Fx += s.Fx[j] * s.dx[j] * in.dy;

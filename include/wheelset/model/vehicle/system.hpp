@@ -178,8 +178,7 @@ class VehicleSystem {
     std::array<double, n_switching> g;
     for (int i = 0; i < N; ++i) {
       const Model& m = vm_->wheelset[std::size_t(i)];
-      std::array<double, 2> gi = {-1.0, 1.0};  // the profiles' table: no dead band, no switch
-      if (!m.p.contact_table) gi = flange_switching_functions(m, x[layout::wheelset_offset(i) + Y], t);
+      const std::array<double, 2> gi = flange_switching_functions(m, x[layout::wheelset_offset(i) + Y], t);
       g[2 * i] = gi[0];
       g[2 * i + 1] = gi[1];
     }
