@@ -220,17 +220,17 @@ TEST(GeometryHertz, CircleAndHertzCoefficients) {
 
 // Each patch of the table carries Kalker's coefficients at its own a/b (docs/model.md §26.5):
 // a along the rolling direction, as in Kalker's table, so that swapping the axes would be
-// seen wherever a != b. On S1002 / UIC60 the tread's lateral curvature is the larger
-// (rail head R300 against the wheel's rolling radius), so a > b there; on the flange the
-// patch turns (the wheel's flange root is sharply curved across), and the coefficients
-// follow: the test needs both kinds of point. The two wheels mirror each other.
+// seen wherever a != b. On S1002 / UIC60 the centred patch is wider than long (a/b about
+// 0.49) and lengthens as the contact moves toward the flange, beyond Kalker's table on the
+// flange (a/b up to about 24), where the coefficients are NaN: the test needs points on
+// both branches of the table (a < b and a > b) and beyond it. The two wheels mirror each
+// other.
 TEST(GeometryHertz, EachPatchCarriesKalkersCoefficients) {
   const wg::ContactGeometry g({wg::s1002(), wg::s1002(), wg::uic60()}, wg::TrackLayout{});
   wg::TableSettings settings;
   settings.poisson = 0.3;
   const wg::ContactTable t = g.table(settings);
-  int tread = 0, flange = 0;
-  double tread_ratio = 0, flange_ratio = 0;
+  int wide = 0, long_ = 0, beyond_on_flange = 0;
   for (const wg::ContactRow& r : t.rows)
     for (const wg::WheelContact* wc : {&r.L, &r.R})
       for (const wg::ContactPoint* p : {&wc->first, wc->second ? &*wc->second : nullptr}) {
@@ -238,6 +238,7 @@ TEST(GeometryHertz, EachPatchCarriesKalkersCoefficients) {
         const double ratio = p->a / p->b;
         if (!wg::kalker_table_covers(ratio, settings.poisson)) {
           EXPECT_TRUE(std::isnan(p->C11) && std::isnan(p->C22) && std::isnan(p->C23) && std::isnan(p->C33)) << r.y;
+          if (p->gamma > 1.0 && ratio > wg::kalker_max_a_over_b) ++beyond_on_flange;
           continue;
         }
         const wg::KalkerCoefficients k = wg::kalker_coefficients(ratio, settings.poisson);
@@ -245,20 +246,18 @@ TEST(GeometryHertz, EachPatchCarriesKalkersCoefficients) {
         EXPECT_EQ(p->C22, k.C22) << r.y;
         EXPECT_EQ(p->C23, k.C23) << r.y;
         EXPECT_EQ(p->C33, k.C33) << r.y;
-        if (std::abs(p->gamma) < 0.05) ++tread, tread_ratio = ratio;
-        if (p->gamma > 1.0) ++flange, flange_ratio = ratio;
+        ++(ratio < 1.0 ? wide : long_);
       }
-  EXPECT_GT(tread, 100);
-  EXPECT_GT(flange, 2);
-  EXPECT_GT(tread_ratio, 1.0);
-  EXPECT_GT(std::abs(flange_ratio - tread_ratio), 0.2 * tread_ratio);
+  EXPECT_GT(wide, 50);
+  EXPECT_GT(long_, 50);
+  EXPECT_GT(beyond_on_flange, 0);
   const auto row_at = [&](double y) -> const wg::ContactRow& {
     for (const wg::ContactRow& r : t.rows)
       if (std::abs(r.y - y) < 1e-9) return r;
     ADD_FAILURE() << "no row at " << y;
     return t.rows.front();
   };
-  for (double y : {0.5e-3, 3e-3, 7e-3}) {
+  for (double y : {0.5e-3, 3e-3, 5.5e-3}) {
     const wg::ContactPoint &left = row_at(y).L.first, &right = row_at(-y).R.first;
     EXPECT_NEAR(left.C11, right.C11, 1e-9 * left.C11) << y;
     EXPECT_NEAR(left.C23, right.C23, 1e-9 * left.C23) << y;

@@ -2,6 +2,7 @@
 // readers) equal the library's table and conicity, and summary.json names them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <unistd.h>
 #include <filesystem>
@@ -48,8 +49,10 @@ TEST(GeometryCommand, DefaultTableEqualsTheLibrary) {
     EXPECT_EQ(file.rows[i].roll, lib.rows[i].roll);
     EXPECT_EQ(file.rows[i].L.first.y_wheel, lib.rows[i].L.first.y_wheel);
     EXPECT_EQ(file.rows[i].R.first.y_rail, lib.rows[i].R.first.y_rail);
-    EXPECT_EQ(file.rows[i].L.first.C11, lib.rows[i].L.first.C11);
-    EXPECT_EQ(file.rows[i].R.first.C23, lib.rows[i].R.first.C23);
+    // Kalker's coefficients, NaN beyond his table (the flange)
+    const auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; };
+    EXPECT_TRUE(same(file.rows[i].L.first.C11, lib.rows[i].L.first.C11)) << i;
+    EXPECT_TRUE(same(file.rows[i].R.first.C23, lib.rows[i].R.first.C23)) << i;
     EXPECT_EQ(file.rows[i].L.n_contacts(), lib.rows[i].L.n_contacts());
     EXPECT_EQ(file.rows[i].R.n_contacts(), lib.rows[i].R.n_contacts());
   }
