@@ -127,7 +127,7 @@ set_source_files_properties(src/lanes/lane_step.cpp PROPERTIES
 # parameter study, the point pool they share
 wheelset_layer(sweeps
   SOURCES src/sweeps/stability_map.cpp src/sweeps/map_refinement.cpp src/sweeps/gpe_tolerance.cpp
-          src/sweeps/predicted_phase_limit.cpp src/sweeps/fleet.cpp
+          src/sweeps/predicted_phase_limit.cpp src/sweeps/guided_phase_limit.cpp src/sweeps/fleet.cpp
           src/sweeps/monte_carlo.cpp src/sweeps/parameter_study.cpp src/sweeps/point_searches_in_lanes.cpp
           src/sweeps/vehicle_points.cpp src/sweeps/vehicle_tolerance.cpp
           src/sweeps/track_realisations.cpp

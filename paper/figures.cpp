@@ -2,7 +2,11 @@
 // and the two composites of the paper, Fig. 6 (both bifurcation diagrams) and Fig. 7
 // (both spectra), in figures/.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
 
 #include "paper/stages.hpp"
 #include "wheelset/figures/plot_dir.hpp"
@@ -129,23 +133,10 @@ void render_creep_laws(const fs::path& d_fig, const LinearStage& L, const Parame
   figures::render_and_record(f, {d.file}, d_fig.string(), true);
 }
 
-}  // namespace
-
-FigureTally render_figures(const Context& c, const StudyStages& s) {
+// The study's own figures, in figures/ (one manifest, so drawn one after another).
+FigureTally render_study_figures(const Context& c, const StudyStages& s) {
   FigureTally t;
-  figures::PlotOptions po;
-  po.recursive = false;
-  const fs::path d_bif = c.out / dir_bifurcation, d_psd = c.out / dir_psd;
-  const std::vector<fs::path> dirs = {c.out / dir_linear, c.out / dir_map, d_bif / "e0", d_bif / "gpe",
-                                      d_psd / "e0",       d_psd / "gpe",   c.out / dir_work, c.out / dir_wear,
-                                      c.out / dir_track};
-  for (std::size_t i = 0; i < dirs.size(); ++i) {
-    c.progress(stage_count, "figures: " + fs::relative(dirs[i], c.out).string(), double(i) / double(dirs.size() + 1));
-    const figures::PlotResult r = figures::plot_directory(dirs[i].string(), po);
-    t.figures += static_cast<int>(r.figures.size());
-    t.errors.insert(t.errors.end(), r.errors.begin(), r.errors.end());
-    t.notes.insert(t.notes.end(), r.notes.begin(), r.notes.end());
-  }
+  const fs::path d_bif = c.out / dir_bifurcation;
   const fs::path d_fig = c.out / "figures";
   fresh_dir(d_fig);
   try {
@@ -167,6 +158,65 @@ FigureTally render_figures(const Context& c, const StudyStages& s) {
     t.errors.push_back(std::string("creep_laws: ") + e.what());
   }
   render_track_figures(d_fig, c, s.track, t);
+  return t;
+}
+
+}  // namespace
+
+// Each result directory's figures (its own figures/ and manifest) and the study's figures
+// are independent jobs: they run on the study's threads, each job's gnuplot processes one
+// after another, and their tallies are joined in the jobs' order, so that study.json and
+// every file are those of one thread. The spectra's directories (the largest data, some
+// 40 % of the time) are taken first.
+FigureTally render_figures(const Context& c, const StudyStages& s) {
+  figures::PlotOptions po;
+  po.recursive = false;
+  const fs::path d_bif = c.out / dir_bifurcation, d_psd = c.out / dir_psd;
+  const std::vector<fs::path> dirs = {c.out / dir_linear, c.out / dir_map, d_bif / "e0", d_bif / "gpe",
+                                      d_psd / "e0",       d_psd / "gpe",   c.out / dir_work, c.out / dir_wear,
+                                      c.out / dir_track};
+  const std::size_t jobs = dirs.size() + 1;  // the last: the study's own figures
+  std::vector<std::size_t> order = {4, 5};
+  for (std::size_t i = 0; i < jobs; ++i)
+    if (i != 4 && i != 5) order.push_back(i);
+  std::vector<FigureTally> tallies(jobs);
+  std::vector<std::exception_ptr> failures(jobs);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex progress_mutex;
+  auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < jobs;) {
+      const std::size_t i = order[k];
+      try {
+        if (i == dirs.size()) {
+          tallies[i] = render_study_figures(c, s);
+        } else {
+          const figures::PlotResult r = figures::plot_directory(dirs[i].string(), po);
+          tallies[i].figures = static_cast<int>(r.figures.size());
+          tallies[i].errors = r.errors;
+          tallies[i].notes = r.notes;
+        }
+      } catch (...) {
+        failures[i] = std::current_exception();  // gnuplot missing: rethrown below, as on one thread
+      }
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      const std::size_t d = ++done;
+      c.progress(stage_count,
+                 "figures: " + (i == dirs.size() ? std::string("figures") : fs::relative(dirs[i], c.out).string()),
+                 double(d) / double(jobs + 1));
+    }
+  };
+  const int helpers = std::clamp(c.threads, 1, static_cast<int>(jobs)) - 1;
+  std::vector<std::thread> threads;
+  for (int h = 0; h < helpers; ++h) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  FigureTally t;
+  for (std::size_t i = 0; i < jobs; ++i) {
+    if (failures[i]) std::rethrow_exception(failures[i]);
+    t.figures += tallies[i].figures;
+    t.errors.insert(t.errors.end(), tallies[i].errors.begin(), tallies[i].errors.end());
+    t.notes.insert(t.notes.end(), tallies[i].notes.begin(), tallies[i].notes.end());
+  }
   return t;
 }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "wheelset/sweeps/guided_phase_limit.hpp"
 #include "wheelset/sweeps/lane_blocks.hpp"
 #include "wheelset/sweeps/point_searches_in_lanes.hpp"
 
@@ -151,11 +152,14 @@ bool run_phase_tasks(const Parameters& p, const ToleranceOptions& o, bool lanes,
                    [&](const std::vector<std::size_t>& index, std::vector<std::optional<PhaseLimit>>& limits) {
                      phase_limits_in_lanes(p, o, tasks, results, index, limits);
                    });
+  const bool guided = o.guided_by_unloading && p.vertical.model == VerticalModel::Track;
   std::vector<std::optional<PhaseLimit>> limits;
   runner.run(tasks.size(), [&](std::size_t i) -> std::optional<PhaseLimit> {
     if (blocks) return blocks->point(i);
     bool stopped = false;
-    PhaseLimit l = phase_limit(p, results[tasks[i].speed_index].speed, tasks[i].beta, tasks[i].worst_case, o, stopped);
+    const double v = results[tasks[i].speed_index].speed;
+    PhaseLimit l = guided ? guided_phase_limit(p, v, tasks[i].beta, tasks[i].worst_case, o, stopped)
+                          : phase_limit(p, v, tasks[i].beta, tasks[i].worst_case, o, stopped);
     if (stopped) return std::nullopt;
     return l;
   }, limits, [&](std::size_t, std::size_t) { progress.advance(); });

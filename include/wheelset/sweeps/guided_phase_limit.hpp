@@ -1,0 +1,52 @@
+#pragma once
+// The phase limit of sweeps::phase_limit (docs/model.md §16.1) on the track model, found by
+// assessing only points of the bisection's own path, chosen by a predicted limit
+// (docs/model.md §21.4). The bisection's path is a chain of midpoints in its arithmetic;
+// under §16.1's assumption (admissibility, once lost, is not regained at a larger e) the
+// points assessed so far decide every midpoint at or below the largest admissible one and
+// at or above the smallest inadmissible one, so the path is replayed without assessing
+// those. Where the replay meets an undecided midpoint, the search does not assess it but
+// the two ends of the final bracket that the prediction implies below it (points of the
+// path, in the bisection's arithmetic); each assessed point's peak unloading then corrects
+// the prediction (a secant through the last two: §21.2, the unloading grows about linearly
+// in e). The replay ends in the
+// bisection's final bracket, so e_lim, next_gpe and the criterion (of next_gpe, assessed)
+// are the bisection's bit for bit; only `points` is smaller. Four wrong predictions, a point
+// without an unloading (another criterion binds, or the rigid model) or an inadmissible
+// point whose unloading is within the limit turn the rest into the plain bisection, and a
+// point contradicting the assumption runs the whole bisection (phase_limit) instead.
+
+#include <functional>
+
+#include "wheelset/sweeps/gpe_tolerance.hpp"
+
+namespace wheelset::sweeps {
+
+// What the search needs of one assessed point.
+struct GuidedTrial {
+  bool stopped = false;     // a stop request ended the point
+  bool admissible = false;
+  LimitingCriterion criterion = LimitingCriterion::none;  // limiting_criterion of the point
+  bool has_unloading = false;   // the point ran the track model
+  double max_unloading = 0.0;   // its peak unloading dQ/Q [-]
+};
+
+// The search over any assessment of e [m] (the tests give it a synthetic one). e = 0 is
+// admissible (the caller's check). e_predicted [m]: the expected smallest inadmissible e.
+// Returns nothing if the points contradict §16.1's assumption (the caller then bisects);
+// `stopped` is set if a point was stopped (the result is then partial).
+// assessed, if given, counts the points assessed, also when nothing is returned.
+std::optional<PhaseLimit> guided_limit_search(const ToleranceOptions& o, double e_predicted,
+                                              const std::function<GuidedTrial(double)>& assess, bool& stopped,
+                                              int* assessed = nullptr);
+
+// The linear prediction of §21.2 for one phase: the e [m] at which the steady peak
+// unloading max_j |dN_j| / N0 reaches the limit 0.6; +inf if the response is zero.
+double linear_unloading_gpe(const Parameters& p, double speed, double beta, WorstCase worst_case);
+
+// phase_limit's result through guided_limit_search, with the linear prediction; the
+// bisection itself where the points contradict the assumption (points then counts both).
+PhaseLimit guided_phase_limit(const Parameters& p, double speed, double beta, WorstCase worst_case,
+                              const ToleranceOptions& o, bool& stopped);
+
+}  // namespace wheelset::sweeps
