@@ -10,6 +10,7 @@
 #include "paper/stages.hpp"
 #include "wheelset/analysis/vertical_modes.hpp"
 #include "wheelset/results/tolerance_csv.hpp"
+#include "wheelset/sweeps/guided_phase_limit.hpp"
 #include "wheelset/results/unbalance.hpp"
 
 namespace wheelset::paper {
@@ -40,13 +41,12 @@ bool run_track_tolerance(Context& c, double v_max, TrackStage& r) {
   // wheel unloading limit of §21.1, far below the rigid ones, so a lower end of the search
   // (3 mm as the rigid one) only adds bisection steps that every phase takes alike
   t = paper_tolerance_search(c);
-  // each phase's bisection steered by the linear unloading of §21.2: the same limits from
-  // some 3 points instead of 10 (docs/model.md §21.4)
-  t.guided_by_unloading = true;
   if (std::isfinite(v_res)) t.speeds.push_back(v_res);
   for (double v : tolerance_named_speeds) t.speeds.push_back(v);
   std::sort(t.speeds.begin(), t.speeds.end());
-  r.tolerance = sweeps::gpe_tolerance(p, t, [&](std::size_t done, std::size_t total) {
+  // each phase's bisection steered by the linear unloading of §21.2: the same limits from
+  // 2 or 3 points instead of 10 (docs/model.md §21.4)
+  r.tolerance = sweeps::guided_gpe_tolerance(p, t, [&](std::size_t done, std::size_t total) {
     c.progress(track_stage, "track model tolerance (" + std::to_string(done) + "/" + std::to_string(total) + " searches)",
                0.5 + 0.5 * double(done) / double(total));
   });

@@ -141,9 +141,10 @@ void phase_limits_in_lanes(const Parameters& p, const ToleranceOptions& o, const
 
 // Runs the tasks as one batch of the runner, in SIMD lanes if `lanes`; appends each finished
 // limit to its speed. Returns false if stopped.
-bool run_phase_tasks(const Parameters& p, const ToleranceOptions& o, bool lanes, const std::vector<PhaseTask>& tasks,
-                     std::vector<ToleranceResult>& results, PointRunner<PhaseLimit>& runner,
-                     ToleranceProgress& progress) {
+// guided: each bisection on the scalar path steered by the unloading (guided_phase_limit).
+bool run_phase_tasks(const Parameters& p, const ToleranceOptions& o, bool lanes, bool guided,
+                     const std::vector<PhaseTask>& tasks, std::vector<ToleranceResult>& results,
+                     PointRunner<PhaseLimit>& runner, ToleranceProgress& progress) {
   // at least 8 bisections a block (16 runs queued for 8 lanes, so that few lanes idle while
   // a bisection waits for its last point's runs; docs/performance.md), at most 16 (32 runs)
   std::optional<LaneBlocks<PhaseLimit>> blocks;
@@ -152,7 +153,6 @@ bool run_phase_tasks(const Parameters& p, const ToleranceOptions& o, bool lanes,
                    [&](const std::vector<std::size_t>& index, std::vector<std::optional<PhaseLimit>>& limits) {
                      phase_limits_in_lanes(p, o, tasks, results, index, limits);
                    });
-  const bool guided = o.guided_by_unloading && p.vertical.model == VerticalModel::Track;
   std::vector<std::optional<PhaseLimit>> limits;
   runner.run(tasks.size(), [&](std::size_t i) -> std::optional<PhaseLimit> {
     if (blocks) return blocks->point(i);
@@ -238,8 +238,11 @@ PhaseLimit phase_limit(const Parameters& p, double speed, double beta, WorstCase
   return search.limit();
 }
 
-std::vector<ToleranceResult> gpe_tolerance(const Parameters& p, const ToleranceOptions& o,
-                                           const PointProgress& progress, PointRunner<PhaseLimit>* runner) {
+namespace {
+
+std::vector<ToleranceResult> tolerance_search(const Parameters& p, const ToleranceOptions& o,
+                                              const PointProgress& progress, PointRunner<PhaseLimit>* runner,
+                                              bool guided) {
   if (!(o.gpe_max > 0.0)) throw std::invalid_argument("gpe_max must be > 0");
   if (!(o.gpe_resolution > 0.0) || !(o.gpe_resolution < o.gpe_max))
     throw std::invalid_argument("gpe_resolution must be > 0 and below gpe_max");
@@ -274,18 +277,30 @@ std::vector<ToleranceResult> gpe_tolerance(const Parameters& p, const ToleranceO
     if (!reference_on_grid(o, spacing)) tasks.push_back({i, reference, WorstCase::both_wheels});
     tasks.push_back({i, 0.0, WorstCase::one_wheel});
   }
-  bool complete = zero_done == ns && run_phase_tasks(p, o, lanes, tasks, results, points, tracker);
+  bool complete = zero_done == ns && run_phase_tasks(p, o, lanes, guided, tasks, results, points, tracker);
   double h = spacing;
   for (int level = 0; complete && level < o.refine_levels; ++level) {
     tasks.clear();
     for (std::size_t i = 0; i < ns; ++i)
       if (results[i].any) add_refinement(results[i].phases, h, i, tasks);
-    complete = run_phase_tasks(p, o, lanes, tasks, results, points, tracker);
+    complete = run_phase_tasks(p, o, lanes, guided, tasks, results, points, tracker);
     h *= 0.5;
   }
   if (!complete) return {};
   for (ToleranceResult& r : results) summarise(r, o);
   return results;
+}
+
+}  // namespace
+
+std::vector<ToleranceResult> gpe_tolerance(const Parameters& p, const ToleranceOptions& o,
+                                           const PointProgress& progress, PointRunner<PhaseLimit>* runner) {
+  return tolerance_search(p, o, progress, runner, false);
+}
+
+std::vector<ToleranceResult> guided_gpe_tolerance(const Parameters& p, const ToleranceOptions& o,
+                                                  const PointProgress& progress, PointRunner<PhaseLimit>* runner) {
+  return tolerance_search(p, o, progress, runner, p.vertical.model == VerticalModel::Track);
 }
 
 std::size_t first_grid_searches(const ToleranceOptions& o) {

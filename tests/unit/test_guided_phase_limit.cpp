@@ -161,3 +161,38 @@ TEST(GuidedPhaseLimit, EqualsPhaseLimitOnTheTrackModel) {
       EXPECT_LE(g.points, ref.points) << what;
   }
 }
+
+TEST(GuidedPhaseLimit, GuidedToleranceEqualsTheToleranceOnTheTrackModel) {
+  // the whole search (phase grid, one wheel, a refinement) at the resonance and below it:
+  // every result but the count of points bit for bit
+  Parameters p;
+  p.vertical.model = VerticalModel::Track;
+  sweeps::ToleranceOptions o = range();
+  o.gpe_resolution = 2e-5;
+  o.beta_points = 3;
+  o.refine_levels = 1;
+  o.speeds = {60.0, 86.0};
+  o.point.attractor.settle = 1.0;
+  o.point.attractor.window = 0.6;
+  o.point.threads = 2;
+  const std::vector<sweeps::ToleranceResult> ref = sweeps::gpe_tolerance(p, o);
+  const std::vector<sweeps::ToleranceResult> g = sweeps::guided_gpe_tolerance(p, o);
+  ASSERT_EQ(g.size(), ref.size());
+  int points_ref = 0, points_g = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    EXPECT_TRUE(same_bits(g[i].e_tol, ref[i].e_tol)) << ref[i].speed;
+    EXPECT_TRUE(same_bits(g[i].next_gpe, ref[i].next_gpe));
+    EXPECT_TRUE(same_bits(g[i].worst_beta, ref[i].worst_beta));
+    EXPECT_EQ(g[i].worst_case, ref[i].worst_case);
+    EXPECT_EQ(g[i].limited_by, ref[i].limited_by);
+    EXPECT_TRUE(same_bits(g[i].e_limit_reference_beta, ref[i].e_limit_reference_beta));
+    ASSERT_EQ(g[i].phases.size(), ref[i].phases.size());
+    for (std::size_t k = 0; k < ref[i].phases.size(); ++k) {
+      EXPECT_TRUE(same_bits(g[i].phases[k].beta, ref[i].phases[k].beta));
+      expect_same(g[i].phases[k], ref[i].phases[k], std::to_string(ref[i].speed) + " m/s, phase " + std::to_string(k));
+    }
+    points_ref += ref[i].points, points_g += g[i].points;
+  }
+  std::printf("points: guided %d, bisection %d\n", points_g, points_ref);
+  EXPECT_LT(points_g, points_ref);
+}

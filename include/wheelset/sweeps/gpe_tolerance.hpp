@@ -34,10 +34,6 @@ struct ToleranceOptions {
   int beta_points = 13;           // phases of the first grid over [0, pi] (>= 2)
   int refine_levels = 3;          // halvings of the grid spacing around its minimum
   double reference_beta = 0.0;    // the single phase of `wheelset map` to compare with [rad]
-  // on the track model, assess only the bisection's points that the linear unloading
-  // prediction and the points' unloadings single out (docs/model.md §21.4,
-  // sweeps/guided_phase_limit.hpp): the bisection's limits, fewer points
-  bool guided_by_unloading = false;
   MapOptions point;               // attractor settings, hunting start, threads, stop flag
 };
 

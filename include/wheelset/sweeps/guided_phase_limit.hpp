@@ -49,4 +49,10 @@ double linear_unloading_gpe(const Parameters& p, double speed, double beta, Wors
 PhaseLimit guided_phase_limit(const Parameters& p, double speed, double beta, WorstCase worst_case,
                               const ToleranceOptions& o, bool& stopped);
 
+// gpe_tolerance with each phase's bisection through guided_phase_limit on the track model
+// (on the rigid model, or in the lanes, gpe_tolerance itself): the same limits, fewer points.
+std::vector<ToleranceResult> guided_gpe_tolerance(const Parameters& p, const ToleranceOptions& o,
+                                                  const PointProgress& progress = {},
+                                                  PointRunner<PhaseLimit>* runner = nullptr);
+
 }  // namespace wheelset::sweeps
