@@ -2,14 +2,13 @@
 // and the two composites of the paper, Fig. 6 (both bifurcation diagrams) and Fig. 7
 // (both spectra), in figures/.
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <exception>
 #include <mutex>
-#include <thread>
 
 #include "paper/stages.hpp"
 #include "wheelset/figures/plot_dir.hpp"
+#include "wheelset/sweeps/point_pool.hpp"
 
 namespace wheelset::paper {
 
@@ -176,40 +175,34 @@ FigureTally render_figures(const Context& c, const StudyStages& s) {
                                       d_psd / "e0",       d_psd / "gpe",   c.out / dir_work, c.out / dir_wear,
                                       c.out / dir_track};
   const std::size_t jobs = dirs.size() + 1;  // the last: the study's own figures
-  std::vector<std::size_t> order = {4, 5};
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < dirs.size(); ++i)
+    if (dirs[i].parent_path() == d_psd) order.push_back(i);
   for (std::size_t i = 0; i < jobs; ++i)
-    if (i != 4 && i != 5) order.push_back(i);
+    if (i == dirs.size() || dirs[i].parent_path() != d_psd) order.push_back(i);
   std::vector<FigureTally> tallies(jobs);
   std::vector<std::exception_ptr> failures(jobs);
-  std::atomic<std::size_t> next{0}, done{0};
   std::mutex progress_mutex;
-  auto work = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < jobs;) {
-      const std::size_t i = order[k];
-      try {
-        if (i == dirs.size()) {
-          tallies[i] = render_study_figures(c, s);
-        } else {
-          const figures::PlotResult r = figures::plot_directory(dirs[i].string(), po);
-          tallies[i].figures = static_cast<int>(r.figures.size());
-          tallies[i].errors = r.errors;
-          tallies[i].notes = r.notes;
-        }
-      } catch (...) {
-        failures[i] = std::current_exception();  // gnuplot missing: rethrown below, as on one thread
+  std::size_t done = 0;  // under progress_mutex
+  sweeps::run_point_pool(jobs, c.threads, nullptr, [&](std::size_t k) {
+    const std::size_t i = order[k];
+    try {
+      if (i == dirs.size()) {
+        tallies[i] = render_study_figures(c, s);
+      } else {
+        const figures::PlotResult r = figures::plot_directory(dirs[i].string(), po);
+        tallies[i].figures = static_cast<int>(r.figures.size());
+        tallies[i].errors = r.errors;
+        tallies[i].notes = r.notes;
       }
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      const std::size_t d = ++done;
-      c.progress(stage_count,
-                 "figures: " + (i == dirs.size() ? std::string("figures") : fs::relative(dirs[i], c.out).string()),
-                 double(d) / double(jobs + 1));
+    } catch (...) {
+      failures[i] = std::current_exception();  // gnuplot missing: rethrown below, as on one thread
     }
-  };
-  const int helpers = std::clamp(c.threads, 1, static_cast<int>(jobs)) - 1;
-  std::vector<std::thread> threads;
-  for (int h = 0; h < helpers; ++h) threads.emplace_back(work);
-  work();
-  for (std::thread& t : threads) t.join();
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    c.progress(stage_count, "figures: " + (i == dirs.size() ? std::string("figures") : fs::relative(dirs[i], c.out).string()),
+               double(++done) / double(jobs + 1));
+    return true;
+  });
   FigureTally t;
   for (std::size_t i = 0; i < jobs; ++i) {
     if (failures[i]) std::rethrow_exception(failures[i]);
