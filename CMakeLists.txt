@@ -98,6 +98,7 @@ wheelset_layer(analysis
   SOURCES
     src/analysis/simulation.cpp src/analysis/linear_stability.cpp src/analysis/variational.cpp
     src/analysis/vehicle_stability.cpp src/analysis/vehicle_simulation.cpp src/analysis/vehicle_attractor.cpp
+    src/analysis/vehicle_bifurcation.cpp
     src/analysis/floquet.cpp src/analysis/shooting.cpp src/analysis/psd.cpp src/analysis/track_statistics.cpp
     src/analysis/poincare.cpp src/analysis/attractor.cpp src/analysis/continuation.cpp
     src/analysis/speed_ramp.cpp src/analysis/bifurcation.cpp src/analysis/vertical_modes.cpp src/analysis/vertical_response.cpp
@@ -191,7 +192,7 @@ target_include_directories(wheelset_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_executable(wheelset
   apps/main.cpp apps/progress_bar.cpp apps/interrupt.cpp apps/ignored_keys.cpp
   apps/command_run.cpp apps/command_wear.cpp
-  apps/command_stability.cpp apps/command_bifurcation.cpp apps/command_map.cpp apps/command_tolerance.cpp apps/vehicle_tolerance_run.cpp apps/command_fleet.cpp apps/sweep_runs.cpp
+  apps/command_stability.cpp apps/command_bifurcation.cpp apps/command_map.cpp apps/command_tolerance.cpp apps/vehicle_tolerance_run.cpp apps/vehicle_bifurcation_run.cpp apps/command_fleet.cpp apps/sweep_runs.cpp
   apps/command_analyze.cpp apps/command_plot.cpp apps/command_paper.cpp apps/command_creep.cpp apps/command_life.cpp apps/command_keys.cpp
   apps/command_geometry.cpp)
 target_link_libraries(wheelset PRIVATE wheelset_core wheelset_paper CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -14,6 +14,7 @@
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
+#include "vehicle_bifurcation_run.hpp"
 #include "wheelset/analysis/bifurcation.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/analysis/continuation.hpp"
@@ -45,7 +46,6 @@ int bifurcation_command(const BifurcationOptions& o) {
   double settle = 0.0, window = 0.0, y0 = -1.0;
   try {
     s = input::load_scenario(o.scenario);
-    require_single_wheelset(s, "bifurcation");
     speeds = input::parse_step_range(o.speeds, "speed", "--speeds");
     input::require_positive(speeds, "--speeds");
     if (o.direction != "up" && o.direction != "down" && o.direction != "both")
@@ -56,6 +56,21 @@ int bifurcation_command(const BifurcationOptions& o) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;
+  }
+  if (s.parameters.vehicle.vehicle != Vehicle::wheelset) {  // a bogie or a car: docs/model.md §29.13
+    VehicleBifurcationRequest r;
+    r.speeds = speeds;
+    r.direction = o.direction;
+    r.attractor = attractor_options(s, settle, window);
+    r.y0 = y0;
+    r.ramp = !o.no_branch;
+    install_interrupt_handler();
+    try {
+      return run_vehicle_bifurcation(s, r, o.out, o.quiet);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "wheelset: error: bifurcation: %s\n", e.what());
+      return exit_computation_failed;
+    }
   }
   const Parameters& p = s.parameters;
   const bool forced = p.e_L != 0.0 || p.e_R != 0.0;

@@ -20,6 +20,8 @@ namespace {
 std::shared_ptr<FileResult> bifurcation(py::object scenario, py::object speeds_arg, const std::string& direction,
                                         py::object settle, py::object window, py::object hunting_y0, bool branch) {
   const Scenario& s = as_scenario(scenario);
+  if (s.parameters.vehicle.vehicle != Vehicle::wheelset)  // docs/model.md §29.13: the CLI's only
+    throw std::invalid_argument("model.vehicle: the bifurcation of a bogie or a car runs on the command line only");
   const std::vector<double> speeds = quantity_list(speeds_arg, "speed", "speeds", true);
   input::require_positive(speeds, "speeds");
   if (direction != "up" && direction != "down" && direction != "both")

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 #include "wheelset/analysis/attractor_observer.hpp"
@@ -60,7 +62,9 @@ class WheelsetStepView {
 };
 
 template <int N>
-VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm, const State& x0, const AttractorOptions& o) {
+VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm,
+                                                const typename VehicleSystem<N>::state_type& x_start,
+                                                const AttractorOptions& o) {
   using Sys = VehicleSystem<N>;
   using Layout = VehicleLayout<N>;
   using Vec = typename Sys::state_type;
@@ -68,8 +72,9 @@ VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm, const St
   std::vector<AttractorObserver> observers;
   observers.reserve(N);
   for (int i = 0; i < N; ++i) observers.emplace_back(vm.wheelset[std::size_t(i)], o);
-  Vec x = Vec::Zero();
-  for (int i = 0; i < N; ++i) x.template segment<state_size>(Layout::wheelset_offset(i)) = x0;
+  Vec x = x_start;
+  constexpr int n_bodies = Layout::n_frames + (Layout::has_body ? 1 : 0);
+  std::array<std::array<double, 3>, n_bodies> peak{};  // |y|, |psi|, |phi| per frame, then the body
   std::array<bool, N> running;
   running.fill(true);
   std::array<integrate::Statistics, N> ended{};
@@ -83,6 +88,13 @@ VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm, const St
   };
   const integrate::Statistics st =
       integrate::integrate_with(o.flow, sys, x, 0.0, observers[0].t_end(), [&](const auto& step) {
+        if (step.t_end() >= o.settle)
+          for (int k = 0; k < n_bodies; ++k) {
+            const int off = k < Layout::n_frames ? Layout::frame_offset(k) : Layout::body_offset;
+            for (int c = 0; c < 3; ++c)
+              peak[std::size_t(k)][std::size_t(c)] =
+                  std::max(peak[std::size_t(k)][std::size_t(c)], std::abs(step.state_end()[off + c]));
+          }
         bool stop_all = false, all_done = true;
         for (int i = 0; i < N; ++i) {
           if (!running[std::size_t(i)]) continue;
@@ -110,6 +122,7 @@ VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm, const St
   VehicleAttractorResult r;
   std::vector<SafetyEnvelope> envelopes;
   for (int i = 0; i < N; ++i) {
+    const State x0 = x_start.template segment<state_size>(Layout::wheelset_offset(i));
     r.wheelset.push_back(observers[std::size_t(i)].finish(x0, x_end[std::size_t(i)], ended[std::size_t(i)]));
     envelopes.push_back(r.wheelset.back().envelope);
   }
@@ -129,13 +142,34 @@ VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm, const St
   }
   w.early = EarlyClass::undecided;
   w.envelope = worst_wheel_envelope(envelopes);
+  r.end_state = x;
+  for (int k = 0; k < n_bodies; ++k) {
+    const std::string name = k < Layout::n_frames ? "frame" + std::to_string(k + 1) : std::string("body");
+    r.bodies.push_back({name, peak[std::size_t(k)][0], peak[std::size_t(k)][1], peak[std::size_t(k)][2]});
+  }
   return r;
+}
+
+template <int N>
+typename VehicleSystem<N>::state_type every_wheelset_at(const State& x0) {
+  typename VehicleSystem<N>::state_type x = VehicleSystem<N>::state_type::Zero();
+  for (int i = 0; i < N; ++i) x.template segment<state_size>(VehicleLayout<N>::wheelset_offset(i)) = x0;
+  return x;
 }
 
 }  // namespace
 
 VehicleAttractorResult run_vehicle_attractor(const VehicleModel& vm, const State& x0, const AttractorOptions& o) {
-  return vm.vehicle == Vehicle::car ? run_vehicle_attractor_of<4>(vm, x0, o) : run_vehicle_attractor_of<2>(vm, x0, o);
+  return vm.vehicle == Vehicle::car ? run_vehicle_attractor_of<4>(vm, every_wheelset_at<4>(x0), o)
+                                     : run_vehicle_attractor_of<2>(vm, every_wheelset_at<2>(x0), o);
+}
+
+VehicleAttractorResult run_vehicle_attractor_from(const VehicleModel& vm, const Eigen::VectorXd& x_start,
+                                                  const AttractorOptions& o) {
+  const int n = vm.vehicle == Vehicle::car ? VehicleLayout<4>::size : VehicleLayout<2>::size;
+  if (x_start.size() != n) throw std::invalid_argument("run_vehicle_attractor_from: the state has the wrong size");
+  if (vm.vehicle == Vehicle::car) return run_vehicle_attractor_of<4>(vm, VehicleSystem<4>::state_type(x_start), o);
+  return run_vehicle_attractor_of<2>(vm, VehicleSystem<2>::state_type(x_start), o);
 }
 
 }  // namespace wheelset
