@@ -148,7 +148,10 @@ void register_bifurcation(CLI::App& app) {
       "and the Poincare section points of the attractor reached from the previous speed's end state\n"
       "(up: from rest, re-seeded with the 1 um rest offset once the motion has decayed below it;\n"
       "down: from a hunting state). Writes DIR/bifurcation.csv, DIR/poincare.csv and,\n"
-      "for e = 0, DIR/branch.csv (continuation of the hunting cycle, stable and unstable parts).");
+      "for e = 0, DIR/branch.csv (continuation of the hunting cycle, stable and unstable parts).\n"
+      "On a bogie or a car ([model] vehicle): DIR/vehicle_bifurcation.csv (each body's amplitudes, the\n"
+      "worst wheel) and DIR/summary.json with the linear v_cr and, without GPE, the nonlinear v_lim by\n"
+      "the speed ramp (docs/model.md §29.13).");
   c->add_option("scenario", o->scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
   c->add_option("--speeds", o->speeds, "Speeds A:B:step (m/s, or with a unit)")->required();
   c->add_option("--direction", o->direction, "up, down or both")->capture_default_str();

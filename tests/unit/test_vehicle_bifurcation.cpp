@@ -88,7 +88,8 @@ TEST(VehicleBifurcation, FixedFrameLimitGivesTheSingleWheelsetsNonlinearCritical
 TEST(VehicleBifurcation, FixedFrameSweepFollowsTheSingleWheelsetsAttractors) {
   // The up- and down-sweeps continue from the previous speed's whole state; in the fixed-frame
   // limit every wheelset's max |y| at every speed is the single wheelset's (the error of §29.7
-  // falls as 1/F: 4e-6 of the amplitude at F = 1e6; tolerance 1e-4 of the amplitude). The
+  // falls as 1/F: 4e-6 of a trajectory's amplitude at F = 1e6, measured here 2.8e-5 of the max
+  // |y| after the sweep's continuations near the bistable band; tolerance 1e-4). The
   // speeds hold stable, hunting (the soft wheelset hunts from the flange above ~54 m/s) and
   // the bistable band of the subcritical Hopf point in the down-sweep.
   const Parameters single = soft_wheelset();
