@@ -39,3 +39,11 @@ def test_stability_on_a_car_is_the_clis(tmp_path):
         assert same(tmp_path / "py", tmp_path / "cli", name), name
     # 42 states: 42 eigenvalues per speed
     assert len(r.tables["eigen"]["speed"]) == 6 * 42
+
+
+def test_bifurcation_refuses_a_vehicle():
+    # docs/model.md §29.13: the vehicle's bifurcation runs on the command line only; the
+    # single wheelset's sweep on a car's scenario would answer another question.
+    import pytest
+    with pytest.raises(ValueError, match="model.vehicle"):
+        wheelset.bifurcation(wheelset.Scenario(example("cooperrider_car.toml")), speeds="20:30:10")
