@@ -12,10 +12,12 @@
 #include "progress_bar.hpp"
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/io/atomic_file.hpp"
+#include "wheelset/io/csv.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/results/irregularity_csv.hpp"
 #include "wheelset/results/summary_json.hpp"
 #include "wheelset/results/track_statistics_json.hpp"
+#include "wheelset/results/vehicle_track_statistics.hpp"
 #include "wheelset/study/timeseries_run.hpp"
 #include "wheelset/study/vehicle_run.hpp"
 #include "wheelset/results/vehicle_run.hpp"
@@ -46,11 +48,17 @@ int run_vehicle_command(const RunOptions& o, const Scenario& s) {
       return !interrupted();
     });
     bar.finish();
-    io::write_file_atomically(json_path, results::vehicle_summary_document(s, r).dump(2) + "\n");
-    // the realisation every wheelset ran on, each at its own distance (docs/model.md §29.12)
-    if (s.parameters.irregularity.active())
+    nlohmann::ordered_json doc = results::vehicle_summary_document(s, r);
+    if (s.parameters.irregularity.active()) {
+      // the realisation every wheelset ran on, each at its own distance, and each wheelset's
+      // track statistics from its columns of the file just written (docs/model.md §29.12)
       results::write_irregularity_csv((std::filesystem::path(o.out) / "irregularity.csv").string(),
                                       *make_track_irregularity(s.parameters.irregularity));
+      const io::CsvTable rows = io::read_csv(csv_path);
+      doc["track"] = results::vehicle_track_statistics_json(s.parameters.irregularity, s.parameters.vehicle.vehicle, s.speed,
+                                                            [&rows](const std::string& c) { return rows.numbers(c); });
+    }
+    io::write_file_atomically(json_path, doc.dump(2) + "\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     std::remove(json_path.c_str());

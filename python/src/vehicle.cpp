@@ -4,12 +4,16 @@
 // `wheelset stability`'s files byte for byte.
 #include "vehicle.hpp"
 
+#include <algorithm>
 #include <memory>
+#include <stdexcept>
 #include <utility>
 
 #include "wheelset/analysis/vehicle_simulation.hpp"
 #include "wheelset/analysis/vehicle_stability.hpp"
+#include "wheelset/results/irregularity_csv.hpp"
 #include "wheelset/results/vehicle_run.hpp"
+#include "wheelset/results/vehicle_track_statistics.hpp"
 
 namespace wheelset::python {
 
@@ -28,7 +32,35 @@ std::shared_ptr<FileResult> vehicle_run(const Scenario& s) {
   auto result = std::make_shared<FileResult>("run");
   result->add_table("timeseries.csv", results::vehicle_timeseries_table(v, *rows),
                     [rows, v](const std::string& path) { results::write_vehicle_timeseries_csv(path, v, *rows); });
-  result->add_summary("summary.json", results::vehicle_summary_document(s, r));
+  nlohmann::ordered_json doc = results::vehicle_summary_document(s, r);
+  if (s.parameters.irregularity.active()) {
+    // as `wheelset run` on a vehicle (docs/model.md §29.12): the realisation every wheelset ran
+    // on, and each wheelset's track statistics from its columns of the rows
+    std::shared_ptr<const TrackIrregularity> track = make_track_irregularity(s.parameters.irregularity);
+    results::Table irr;
+    irr.comments = {"track irregularities over one period of the realisation (docs/model.md §28); SI: m"};
+    irr.columns.push_back({"s", false, {}, {}});
+    for (std::string_view n : irregularity_component_names) irr.columns.push_back({std::string(n), false, {}, {}});
+    for (std::size_t i = 0; i < track->points(); ++i) {
+      irr.columns[0].numbers.push_back(static_cast<double>(i) * track->step());
+      for (int c = 0; c < irregularity_components; ++c)
+        irr.columns[std::size_t(c) + 1].numbers.push_back(track->grid(static_cast<IrregularityComponent>(c))[i]);
+    }
+    irr.rows = track->points();
+    result->add_table("irregularity.csv", std::move(irr),
+                      [track](const std::string& path) { results::write_irregularity_csv(path, *track); });
+    const std::vector<std::string> names = results::vehicle_timeseries_columns(v);
+    doc["track"] = results::vehicle_track_statistics_json(
+        s.parameters.irregularity, v, s.speed, [&](const std::string& name) {
+          const std::size_t k = std::size_t(std::find(names.begin(), names.end(), name) - names.begin());
+          if (k == names.size()) throw std::logic_error("no timeseries column " + name);
+          std::vector<double> c;
+          c.reserve(rows->size());
+          for (const std::vector<double>& row : *rows) c.push_back(row[k]);
+          return c;
+        });
+  }
+  result->add_summary("summary.json", doc);
   return result;
 }
 
