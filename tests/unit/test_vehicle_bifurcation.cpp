@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -191,5 +192,47 @@ TEST(VehicleBifurcation, CommandWritesEachBodysAmplitudeAndTheWorstWheel) {
   EXPECT_TRUE(j["nonlinear"]["found"].get<bool>());
   EXPECT_LE(j["nonlinear"]["v_lim"].get<double>(), lin.v_cr + 0.02);
   EXPECT_TRUE(j["speeds"][0].contains("frame2.max_y"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(VehicleBifurcation, CooperriderOnDytsisTableIsSubcritical) {
+  // §29.13 on DYTSI's RSGEO table (LGPL, not in this repository): WHEELSET_DYTSI_RSGEO names
+  // DYTSI's input/RSGEO/1o40/RSGEO.dat, converted here by scripts/dytsi_rsgeo_to_contact_table.py.
+  // The ramp must find the flange cycle well below v_cr: hunting coexists with the stable
+  // centred state (a subcritical Hopf point, §10.2), a large cycle: at least half the
+  // table's flange clearance (§27.4; measured 8.2 mm, on the flange).
+  const char* rsgeo = std::getenv("WHEELSET_DYTSI_RSGEO");
+  if (rsgeo == nullptr || !std::filesystem::exists(rsgeo)) GTEST_SKIP() << "WHEELSET_DYTSI_RSGEO is not set";
+  const auto dir = std::filesystem::temp_directory_path() / "wheelset_test_vehicle_bifurcation_dytsi";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string table = (dir / "dytsi.csv").string();
+  const CommandResult conv = run_command(std::string("/usr/bin/python3 ") + WHEELSET_SOURCE_DIR +
+                                         "/scripts/dytsi_rsgeo_to_contact_table.py " + rsgeo + " " + table + " 2>&1");
+  ASSERT_EQ(conv.code, 0) << conv.output;
+  const std::string scenario = (dir / "car.toml").string();
+  {
+    std::ifstream in(std::string(WHEELSET_SOURCE_DIR) + "/examples/cooperrider_car.toml");
+    std::ofstream out(scenario);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("e_L =", 0) == 0 || line.rfind("e_R =", 0) == 0) line = line.substr(0, 3) + " = 0";
+      if (line.rfind("r0 =", 0) == 0) line = "r0 = \"0.4248829 m\"";  // the table's centred radius (§29.8)
+      out << line << "\n";
+      if (line == "[model]") out << "geometry = \"profiles\"\n";
+    }
+    out << "\n[geometry]\ntable = \"" << table << "\"\n";
+  }
+  const Parameters p = input::load_scenario(scenario).parameters;
+  const VehicleCriticalSpeed lin = vehicle_linear_critical_speed(p, p.vehicle, 1.0, 600.0, 200, 1e-4);
+  ASSERT_TRUE(lin.found);
+  RampOptions ro;
+  ro.tol = 0.02;
+  const RampResult r = vehicle_ramp_down(p, lin.v_cr + 5.0, ro);
+  ASSERT_TRUE(r.found) << r.message;
+  EXPECT_LT(r.v_lim, lin.v_cr - 10.0 * ro.coarse_step);
+  EXPECT_GT(r.amplitude_at_v_persist, 0.5 * flange_clearance(p));
+  std::printf("  DYTSI's table: linear v_cr %.4f m/s, nonlinear v_lim %.4f m/s, cycle %.3g mm\n", lin.v_cr, r.v_lim,
+              r.amplitude_at_v_persist * 1e3);
   std::filesystem::remove_all(dir);
 }
