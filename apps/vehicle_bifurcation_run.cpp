@@ -84,8 +84,8 @@ int run_vehicle_bifurcation(const Scenario& s, const VehicleBifurcationRequest& 
   const bool forced = vehicle_has_gpe(p);
 
   // the linear v_cr of the centred vehicle (§29.6) and the ramp from 5 m/s above it (§10.2)
-  const VehicleCriticalSpeed lin =
-      vehicle_linear_critical_speed(p, p.vehicle, 1.0, std::max(600.0, r.speeds.back()), 200, 1e-4);
+  const double v_top = std::max(600.0, *std::max_element(r.speeds.begin(), r.speeds.end()));  // [m/s]
+  const VehicleCriticalSpeed lin = vehicle_linear_critical_speed(p, p.vehicle, 1.0, v_top, 200, 1e-4);
   RampResult ramp;
   bool ramped = false;
   if (r.ramp && !forced && lin.found && !interrupted()) {
