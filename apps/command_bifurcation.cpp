@@ -14,6 +14,7 @@
 #include "plot_after.hpp"
 #include "progress_bar.hpp"
 #include "stability_cli.hpp"
+#include "vehicle_bifurcation_run.hpp"
 #include "wheelset/analysis/bifurcation.hpp"
 #include "wheelset/input/scenario_file.hpp"
 #include "wheelset/analysis/continuation.hpp"
@@ -45,17 +46,33 @@ int bifurcation_command(const BifurcationOptions& o) {
   double settle = 0.0, window = 0.0, y0 = -1.0;
   try {
     s = input::load_scenario(o.scenario);
-    require_single_wheelset(s, "bifurcation");
     speeds = input::parse_step_range(o.speeds, "speed", "--speeds");
     input::require_positive(speeds, "--speeds");
     if (o.direction != "up" && o.direction != "down" && o.direction != "both")
       throw std::invalid_argument("--direction: must be up, down or both");
     parse_run_windows(o.settle, o.window, settle, window);
     if (!o.y0.empty()) y0 = parse_value(o.y0, "length", "--hunting-y0");
+    if (o.plot && s.parameters.vehicle.vehicle != Vehicle::wheelset)
+      throw std::invalid_argument("--plot: no figure is drawn of a bogie's or a car's bifurcation (model.vehicle)");
     io::prepare_output_directory(o.out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_input_error;
+  }
+  if (s.parameters.vehicle.vehicle != Vehicle::wheelset) {  // a bogie or a car: docs/model.md §29.13
+    VehicleBifurcationRequest r;
+    r.speeds = speeds;
+    r.direction = o.direction;
+    r.attractor = attractor_options(s, settle, window);
+    r.y0 = y0;
+    r.ramp = !o.no_branch;
+    install_interrupt_handler();
+    try {
+      return run_vehicle_bifurcation(s, r, o.out, o.quiet);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "wheelset: error: bifurcation: %s\n", e.what());
+      return exit_computation_failed;
+    }
   }
   const Parameters& p = s.parameters;
   const bool forced = p.e_L != 0.0 || p.e_R != 0.0;
@@ -133,7 +150,10 @@ void register_bifurcation(CLI::App& app) {
       "and the Poincare section points of the attractor reached from the previous speed's end state\n"
       "(up: from rest, re-seeded with the 1 um rest offset once the motion has decayed below it;\n"
       "down: from a hunting state). Writes DIR/bifurcation.csv, DIR/poincare.csv and,\n"
-      "for e = 0, DIR/branch.csv (continuation of the hunting cycle, stable and unstable parts).");
+      "for e = 0, DIR/branch.csv (continuation of the hunting cycle, stable and unstable parts).\n"
+      "On a bogie or a car ([model] vehicle): DIR/vehicle_bifurcation.csv (each body's amplitudes, the\n"
+      "worst wheel) and DIR/summary.json with the linear v_cr and, without GPE, the nonlinear v_lim by\n"
+      "the speed ramp (docs/model.md §29.13).");
   c->add_option("scenario", o->scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
   c->add_option("--speeds", o->speeds, "Speeds A:B:step (m/s, or with a unit)")->required();
   c->add_option("--direction", o->direction, "up, down or both")->capture_default_str();
