@@ -98,7 +98,7 @@ wheelset_layer(analysis
   SOURCES
     src/analysis/simulation.cpp src/analysis/linear_stability.cpp src/analysis/variational.cpp
     src/analysis/vehicle_stability.cpp src/analysis/vehicle_simulation.cpp src/analysis/vehicle_attractor.cpp
-    src/analysis/floquet.cpp src/analysis/shooting.cpp src/analysis/psd.cpp src/analysis/track_statistics.cpp
+    src/analysis/floquet.cpp src/analysis/shooting.cpp src/analysis/psd.cpp src/analysis/irregularity_psd.cpp src/analysis/track_statistics.cpp
     src/analysis/poincare.cpp src/analysis/attractor.cpp src/analysis/continuation.cpp
     src/analysis/speed_ramp.cpp src/analysis/bifurcation.cpp src/analysis/vertical_modes.cpp src/analysis/vertical_response.cpp
     src/analysis/lyapunov.cpp src/analysis/creep_curve.cpp src/analysis/nonlinear_critical_speed.cpp
@@ -147,7 +147,7 @@ wheelset_layer(input
   PUBLIC wheelset_config PRIVATE tomlplusplus::tomlplusplus)
 # every result file: writers, readers, checkpoints
 wheelset_layer(results
-  SOURCES src/results/parameters_json.cpp src/results/timeseries_csv.cpp src/results/irregularity_csv.cpp
+  SOURCES src/results/parameters_json.cpp src/results/timeseries_csv.cpp src/results/irregularity_csv.cpp src/results/irregularity_psd_csv.cpp
           src/results/track_statistics_json.cpp src/results/track_realisations_json.cpp
           src/results/summary_json.cpp src/results/vehicle_run.cpp src/results/vehicle_tolerance_csv.cpp src/results/stability_summary_json.cpp src/results/wear_checkpoint.cpp src/results/wear_csv.cpp
           src/results/growth_csv.cpp src/results/reprofiling_csv.cpp src/results/life_csv.cpp

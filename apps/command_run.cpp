@@ -13,7 +13,7 @@
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/io/atomic_file.hpp"
 #include "wheelset/input/scenario_file.hpp"
-#include "wheelset/results/irregularity_csv.hpp"
+#include "wheelset/results/irregularity_psd_csv.hpp"
 #include "wheelset/results/summary_json.hpp"
 #include "wheelset/results/track_statistics_json.hpp"
 #include "wheelset/study/timeseries_run.hpp"
@@ -49,8 +49,7 @@ int run_vehicle_command(const RunOptions& o, const Scenario& s) {
     io::write_file_atomically(json_path, results::vehicle_summary_document(s, r).dump(2) + "\n");
     // the realisation every wheelset ran on, each at its own distance (docs/model.md §29.12)
     if (s.parameters.irregularity.active())
-      results::write_irregularity_csv((std::filesystem::path(o.out) / "irregularity.csv").string(),
-                                      *make_track_irregularity(s.parameters.irregularity));
+      results::write_irregularity_files(o.out, s.parameters.irregularity);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     std::remove(json_path.c_str());
@@ -105,10 +104,9 @@ int run_command(const RunOptions& o) {
     if (!irregular) {
       io::write_file_atomically(json_path, results::summary_json(s, r));
     } else {
-      // the realisation the run used and the statistics on it (docs/model.md §28.6)
+      // the realisation the run used, its PSD (§28.9) and the statistics on it (docs/model.md §28.6)
       const IrregularitySettings& track = s.parameters.irregularity;
-      results::write_irregularity_csv((std::filesystem::path(o.out) / "irregularity.csv").string(),
-                                      *make_track_irregularity(track));
+      results::write_irregularity_files(o.out, track);
       nlohmann::ordered_json doc = results::run_summary_document(s, r);
       doc["track"] = results::track_statistics_json(track, track_statistics(safety));
       io::write_file_atomically(json_path, doc.dump(2) + "\n");

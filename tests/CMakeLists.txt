@@ -25,13 +25,16 @@ wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_
 # track irregularities: spectra, realisations, measured tracks, the response (docs/model.md §28)
 wheelset_add_gtest(test_irregularity unit/test_irregularity_spectra.cpp unit/test_irregularity_response.cpp
                    unit/test_irregularity_runs.cpp unit/test_irregularity_realisations.cpp
-                   unit/test_irregularity_lanes.cpp)
+                   unit/test_irregularity_lanes.cpp unit/test_irregularity_psd.cpp)
 target_link_libraries(test_irregularity PRIVATE nlohmann_json::nlohmann_json)
 # the equations of motion on a contact table (docs/model.md §27): links only the layers it
 # tests (analysis and below), so that it builds without the front ends
 add_executable(test_profile_equations unit/test_profile_equations.cpp)
 target_link_libraries(test_profile_equations PRIVATE wheelset_analysis GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_profile_equations DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# the contact table on an irregular track (docs/model.md §28.5): the cone's limit, the linear
+# response on S1002 / UIC60, the sweeps on N realisations
+wheelset_add_gtest(test_profile_irregularity unit/test_profile_irregularity.cpp)
 # [model] geometry = "profiles" where the scenario is read, the lookup on the table, symmetry
 wheelset_add_gtest(test_profile_scenario unit/test_profile_scenario.cpp unit/test_contact_table_file.cpp)
 # the track variant of the vertical model, against tests/reference/vertical_ref.py

@@ -13,7 +13,7 @@
 #include "vehicle.hpp"
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/io/atomic_file.hpp"
-#include "wheelset/results/irregularity_csv.hpp"
+#include "wheelset/results/irregularity_psd_csv.hpp"
 #include "wheelset/results/summary_json.hpp"
 #include "wheelset/results/timeseries_csv.hpp"
 #include "wheelset/results/track_statistics_json.hpp"
@@ -99,8 +99,7 @@ struct RunResult {
     }
     // on an irregular track the realisation and the track object, as `wheelset run` writes
     // them (docs/model.md §28.6)
-    results::write_irregularity_csv((std::filesystem::path(dir) / "irregularity.csv").string(),
-                                    *make_track_irregularity(scenario.parameters.irregularity));
+    results::write_irregularity_files(dir, scenario.parameters.irregularity);
     io::write_file_atomically(json_path, summary_document().dump(2) + "\n");
   }
 
@@ -171,7 +170,7 @@ const char* run_doc =
     "With [model] vertical = 'track' also z, phi [m, rad], dQ_L, dQ_R [-] and the rail, sleeper and\n"
     "ballast displacements z_r_L, z_s_L, z_b_L, z_r_R, z_s_R, z_b_R [m] (docs/model.md §17).\n"
     "result.save(dir) writes timeseries.csv and summary.json, the same as `wheelset run`\n"
-    "(on an irregular track also irregularity.csv, and summary.json's track object).\n"
+    "(on an irregular track also irregularity.csv, irregularity_psd.csv and summary.json's track object).\n"
     "The GIL is released while it runs; Ctrl-C raises KeyboardInterrupt.\n"
     "On a bogie or a car ([model] vehicle) the result is a FileResult with timeseries.csv's\n"
     "every body's columns (wheelset1.y, frame1.psi, ...) and summary.json (docs/model.md §29.5a).";

@@ -80,7 +80,7 @@ def test_run_irregular_track(scenario_file, tmp_path):
     run_cli("run", path, "--out", tmp_path / "cli", "--quiet", "--no-progress")
     r = wheelset.run(wheelset.Scenario(path))
     r.save(str(tmp_path / "py"))
-    assert_same_files(tmp_path / "py", tmp_path / "cli", ["timeseries.csv", "irregularity.csv"])
+    assert_same_files(tmp_path / "py", tmp_path / "cli", ["timeseries.csv", "irregularity.csv", "irregularity_psd.csv"])
     assert without_wall_time(tmp_path / "py" / "summary.json") == without_wall_time(tmp_path / "cli" / "summary.json")
     with open(tmp_path / "cli" / "summary.json") as f:
         cli_track = json.load(f)["track"]

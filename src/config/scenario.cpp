@@ -54,9 +54,6 @@ void validate_relations(const Scenario& s) {
   auto fail = [&](const std::string& key, const std::string& why) { wheelset::fail(s, key, why); };
   const ContactProblem contact = check_contact_relations(s.parameters.contact, s.parameters.a / s.parameters.b);
   if (!contact.key.empty()) fail("contact." + contact.key, contact.reason);
-  // the track's irregularities move the rails under the cone's contact only (docs/model.md §28.5)
-  if (s.geometry.in_equations && s.parameters.irregularity.spectrum != IrregularitySpectrum::none)
-    fail("track.irregularity", "runs on the cone only, not yet on [model] geometry = \"profiles\" (docs/model.md §28.5)");
   // a table file replaces the profiles it would be computed from (docs/model.md §27.8)
   if (!s.geometry.table.empty())
     for (const char* key : {"wheel", "wheel_L", "wheel_R", "rail", "inclination", "gauge", "flange_back_distance",

@@ -120,7 +120,8 @@ const std::vector<std::string>& figure_kinds() {
       "time_series", "phase_portrait", "poincare",  "psd",        "root_locus",
       "max_real_part", "floquet",      "branch",    "bifurcation", "stability_map",
       "work_bars",   "work_polar",     "egg",       "harmonics",  "wear_load", "growth", "lyapunov", "param_study",
-      "gpe_tolerance", "violation_probability", "life_map", "conicity", "contact_points", "delta_r_angles", "profile_pair"};
+      "gpe_tolerance", "violation_probability", "life_map", "conicity", "contact_points", "delta_r_angles", "profile_pair",
+      "irregularity_psd"};
   return k;
 }
 

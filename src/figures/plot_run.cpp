@@ -1,4 +1,5 @@
-// Figures of a run (timeseries.csv + summary.json) and of its signal analysis (analyze:
+// Figures of a run (timeseries.csv + summary.json, on an irregular track irregularity_psd.csv)
+// and of its signal analysis (analyze:
 // psd.csv, phase_portrait.csv, poincare.csv, lyapunov.csv). Only what the files hold is drawn: the
 // spectra and Poincare sections are computed by `wheelset analyze`, never here.
 
@@ -10,6 +11,7 @@
 #include "plot_common.hpp"
 #include "wheelset/model/state.hpp"
 #include "wheelset/results/analysis_csv.hpp"
+#include "wheelset/results/irregularity_psd_csv.hpp"
 #include "wheelset/results/poincare_csv.hpp"
 #include "wheelset/results/timeseries_csv.hpp"
 
@@ -132,6 +134,70 @@ void plot_time_series(Plotter& plotter, const std::string& title, const Scenario
   plotter.add(fig, {d});
 }
 
+// The Welch PSD of each component of the run's track beside its target spectrum
+// (irregularity_psd.csv, docs/model.md §28.9), on log axes over Omega, with the wavelength
+// band of the realisation marked.
+void plot_irregularity_psd(Plotter& plotter, const std::string& title, const ScenarioInfo& info,
+                           const IrregularityPsd& psd) {
+  FigureData d{"irregularity_psd_plot.csv",
+               {"irregularity_psd.csv: Welch PSD and target spectrum, m^2/(rad/m), over Omega [rad/m] (docs/model.md "
+                "§28.9); zeros as nan for the log axis"},
+               {"Omega"}, {}};
+  for (int c = 0; c < irregularity_components; ++c) {
+    d.columns.push_back(std::string(irregularity_component_names[c]) + "_psd");
+    d.columns.push_back(std::string(irregularity_component_names[c]) + "_target");
+  }
+  for (std::size_t k = 0; k < psd.Omega.size(); ++k) {
+    std::vector<double> r{psd.Omega[k]};
+    for (int c = 0; c < irregularity_components; ++c) {
+      r.push_back(psd.estimated[c][k] > 0.0 ? psd.estimated[c][k] : nan);
+      r.push_back(psd.target[c][k] > 0.0 ? psd.target[c][k] : nan);
+    }
+    d.rows.push_back(r);
+  }
+  const char* what[irregularity_components] = {"alignment", "level", "cross level (height difference of the rails)",
+                                               "gauge deviation"};
+  Figure fig{"irregularity_psd", "irregularity_psd", title + " - track irregularities", "", {}, 1000, 1200};
+  const IrregularitySettings& track = info.p.irregularity;
+  const bool band = info.have && track.spectrum != IrregularitySpectrum::sinusoid;
+  // the components' panels, each drawn when its estimate is not zero everywhere
+  for (int c = 0; c < irregularity_components; ++c) {
+    const std::string name(irregularity_component_names[c]);
+    bool has_estimate = false;
+    for (double v : psd.estimated[c]) has_estimate = has_estimate || v > 0.0;
+    if (!has_estimate) continue;  // a component that is zero: nothing on a log axis
+    FigurePanel p;
+    p.title = what[c];
+    p.x = {"spatial angular frequency Omega [rad/m]", true};
+    p.y = {"PSD [m^2/(rad/m)]", true};
+    if (band)
+      for (double wavelength : {track.wavelength_min, track.wavelength_max})
+        p.settings.push_back("set arrow from " + fmtg(2.0 * std::numbers::pi / wavelength, 8) +
+                             ", graph 0 to " + fmtg(2.0 * std::numbers::pi / wavelength, 8) +
+                             ", graph 1 nohead dt 2 lc rgb " + c_grey);
+    p.series.push_back(data_series(d.file, col("Omega") + ":" + col(name + "_psd"), "lines lw 1.2 lc rgb " + c_blue,
+                                   "Welch estimate"));
+    bool has_target = false;
+    for (double v : psd.target[c]) has_target = has_target || v > 0.0;
+    if (has_target)
+      p.series.push_back(data_series(d.file, col("Omega") + ":" + col(name + "_target"),
+                                     "lines lw 2 dt 2 lc rgb " + c_orange, "target spectrum"));
+    fig.panels.push_back(p);
+  }
+  if (fig.panels.empty()) {
+    plotter.note("irregularity_psd: every component of the track is zero; figure left out");
+    return;
+  }
+  fig.height = 300 + 260 * static_cast<int>(fig.panels.size());
+  fig.caption = "Welch PSD (Hann, 50 % overlap) of each component of the realisation in irregularity.csv, beside the "
+                "spectrum it was generated from (docs/model.md §28.1; none for a measured track or the sinusoid)" +
+                std::string(band ? "; the dashed grey lines bound the wavelength band " + fmtg(track.wavelength_min) +
+                                       " - " + fmtg(track.wavelength_max) + " m"
+                                 : "") +
+                ".";
+  plotter.add(fig, {d});
+}
+
 }  // namespace
 
 void plot_run(Plotter& plotter, const fs::path& dir) {
@@ -145,6 +211,8 @@ void plot_run(Plotter& plotter, const fs::path& dir) {
   }
   plot_time_series(plotter, title, info, c);
   plot_phase(plotter, title, t, y, ydot);
+  if (file_present(dir / "irregularity_psd.csv"))
+    plot_irregularity_psd(plotter, title, info, results::read_irregularity_psd_csv((dir / "irregularity_psd.csv").string()));
   if (!file_present(dir / "analysis" / "analysis.json"))
     plotter.note("poincare, psd: computed by `wheelset analyze " + dir.string() + "` (figures in its analysis/)");
 }

@@ -8,7 +8,10 @@ Runs the tool, then with NumPy/SciPy alone:
      transcribed here from docs/model.md §28.1, averaged over the octave bands inside the
      wavelength band with at least 8 Welch bins: within 15 % (the issue's tolerance); the
      variance against the spectrum's integral over the band (scipy.integrate.quad): 3 %.
-  2. summary.json's `track` object against the statistics recomputed from timeseries.csv:
+  2. irregularity_psd.csv (docs/model.md §28.9): scipy.signal.welch of irregularity.csv with
+     the segment rule of §28.9, in m^2/(rad/m) over Omega = 2 pi f, to 1e-9 of each column's
+     largest value, and the target column against the transcribed ERRI PSD to 1e-12.
+  3. summary.json's `track` object against the statistics recomputed from timeseries.csv:
      2 m sliding means (numpy.convolve), maxima and numpy.percentile(99.85): to 1e-9.
 Prints one line per check and "irregularity_ref: N passed, M failed"; exit 1 on a failure.
 """
@@ -85,6 +88,28 @@ def main():
         var = np.var(x)
         expected = integrate.quad(lambda o: erri_psd(name, comp, o), 2 * np.pi / lmax, 2 * np.pi / lmin, limit=200)[0]
         check(abs(var / expected - 1.0) <= TOL_VAR, f"{comp} variance ratio {var / expected:.4f}")
+
+    # irregularity_psd.csv: the segment rule of docs/model.md §28.9, written here from it
+    psd = read_csv(os.path.join(out, "irregularity_psd.csv"))
+    n = len(irr["s"])
+    nperseg = 1
+    while 2 * nperseg <= n // 16:
+        nperseg *= 2
+    while nperseg * ds < lmax and nperseg < n:
+        nperseg *= 2
+    nperseg = min(nperseg, n)
+    for comp in ("alignment", "level", "cross_level", "gauge"):
+        f, p = signal.welch(irr[comp], fs=1.0 / ds, nperseg=nperseg)
+        omega, ref = 2.0 * np.pi * f[1:], p[1:] / (2.0 * np.pi)
+        same_bins = len(psd["Omega"]) == len(omega) and np.allclose(psd["Omega"], omega, rtol=1e-12, atol=0)
+        check(same_bins, f"{comp} PSD bins: {len(psd['Omega'])} against scipy's {len(omega)} (nperseg {nperseg})")
+        if not same_bins:
+            continue
+        diff = np.max(np.abs(psd[comp + "_psd"] - ref)) / np.max(ref)
+        check(diff <= 1e-9, f"{comp} PSD against scipy.signal.welch: {diff:.2e} of the largest value")
+        target = erri_psd(name, comp, omega)
+        tdiff = np.max(np.abs(psd[comp + "_target"] - target) / target)
+        check(tdiff <= 1e-12, f"{comp} target against the ERRI PSD: {tdiff:.2e}")
 
     ts = read_csv(os.path.join(out, "timeseries.csv"))
     v = summary["input"]["run"]["speed"]

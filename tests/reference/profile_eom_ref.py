@@ -6,7 +6,12 @@ lateral normal forces -s Q tan(gamma) in place of the flange spring, and the Ver
 Johnson law of wheelset_ref.py (docs/model.md §4), integrated with DOP853. The case "track"
 takes the vertical load of each wheel from the track model's Hertz contact instead
 (track_ref.py / vertical_ref.py, docs/model.md §17 and the last paragraph of §27.3), on 22
-states, and compares the vertical coordinates as well.
+states, and compares the vertical coordinates as well. The cases "irregular" (rigid) and
+"irregular_track" (the track model) run on the built-in sinusoid of docs/model.md §28.7 (all
+four components, one wavelength), written here from §28.2 and §28.5: each wheel's radius and
+angle are the table's at its displacement relative to its own rail, y - (a + s_j g / 2); the
+rigid wheel's load gains m_w v^2 times its rail's height curvature, z_v'' + s_j c'' / 2, and
+on the track model the rail's height z_v + s_j c / 2 adds to the Hertz compression, at s = v t.
 
 Runs `wheelset geometry` (the table: contact_table.csv) and `wheelset run` on one scenario
 with [model] geometry = "profiles" on S1002 / UIC60 1:40, and compares the run's states and
@@ -39,7 +44,39 @@ CASES = {
     "tread": ("3 mm", "40 m/s", "0.5 s", "0.5 mm", "0.3 mm", "rigid"),
     "flange": ("9 mm", "30 m/s", "0.4 s", "0.2 mm", "0.2 mm", "rigid"),
     "track": ("3 mm", "80 m/s", "0.3 s", "0.3 mm", "0.3 mm", "track"),
+    "irregular": ("1 mm", "40 m/s", "0.6 s", "0.3 mm", "0.2 mm", "rigid"),
+    "irregular_track": ("1 mm", "80 m/s", "0.3 s", "0.3 mm", "0.3 mm", "track"),
 }
+# the sinusoids of the irregular cases (docs/model.md §28.7): amplitudes [m] in the order of
+# §28.2 and the wavelength [m]; the gauge widens each side's clearance by up to 0.5 mm; on the
+# track model level and cross level stay below the static Hertz approach (~0.1 mm), so that
+# no wheel lifts
+SINUSOIDS = {
+    "irregular": ({"alignment": 1.0e-3, "level": 2.0e-3, "cross_level": 1.0e-3, "gauge": 1.0e-3}, 12.0),
+    "irregular_track": ({"alignment": 1.0e-3, "level": 2.0e-5, "cross_level": 1.0e-5, "gauge": 1.0e-3}, 12.0),
+}
+
+
+def track_section(name):
+    if name not in SINUSOIDS:
+        return ""
+    amplitudes, wavelength = SINUSOIDS[name]
+    lines = ['[track]', 'irregularity = "sinusoid"', f'wavelength = "{wavelength} m"']
+    lines += [f'{c}_amplitude = "{a!r} m"' for c, a in amplitudes.items()]
+    return "\n".join(lines) + "\n"
+
+
+def sinusoid_of(name):
+    """The four components of the case's sinusoid at s [m] and their second derivatives along
+    s (§28.7)."""
+    amplitudes, wavelength = SINUSOIDS[name]
+    k = 2.0 * math.pi / wavelength
+
+    def track(s):
+        value = {c: a * math.sin(k * s) for c, a in amplitudes.items()}
+        return value, {c: -k * k * x for c, x in value.items()}
+
+    return track
 
 
 def scenario(y0, speed, duration, e_L, e_R, vertical):
@@ -85,19 +122,37 @@ def table_interpolants(path):
     return y, [PchipInterpolator(y, c, extrapolate=False) for c in cols]
 
 
-def make_rhs(p, interp, pv=None):
+def make_rhs(p, interp, pv=None, track=None):
     """The right-hand side and the forces; with pv (the track model's parameters) on the 22
-    states of §17, the vertical loads Q_j being the Hertz loads of both contacts."""
+    states of §17, the vertical loads Q_j being the Hertz loads of both contacts; with track
+    (a function of s returning the components and their curvatures) on that rigid track."""
     S = (1.0, -1.0)
+
+    def rails(t):
+        """The rails' heights under the wheels, z_v + s_j c / 2 [m] (§28.2)."""
+        if track is None:
+            return (0.0, 0.0)
+        value, _ = track(p.v * t)
+        return tuple(value["level"] + S[j] * value["cross_level"] / 2.0 for j in range(2))
 
     def forces(t, s):
         x, y, psi, xd, yd, pd = s[:6]
-        dr = [float(interp[0](y)), float(interp[1](y))]
-        tg = [float(interp[2](y)), float(interp[3](y))]
+        y_rel = [y, y]  # each wheel relative to its own rail (§28.5)
+        dQ = [0.0, 0.0]
+        rail = rails(t)
+        if track is not None:
+            value, curvature = track(p.v * t)
+            for j in range(2):
+                y_rel[j] = y - (value["alignment"] + S[j] * value["gauge"] / 2.0)
+                if pv is None:  # the rigid wheel follows its rail's height
+                    dQ[j] = p.m_w * p.v ** 2 * (curvature["level"] + S[j] * curvature["cross_level"] / 2.0)
+        dr = [float(interp[0](y_rel[0])), float(interp[1](y_rel[1]))]
+        tg = [float(interp[2](y_rel[0])), float(interp[3](y_rel[1]))]
         Fcx_L, Fcx_R, Q_L, Q_R = wheelset_ref.unbalance(p, t)  # Q_j: the loads of §5
-        Q, Fcx = (Q_L, Q_R), (Fcx_L, Fcx_R)
-        if pv is not None:
-            Q = track_ref.normal_loads(pv, s[6:], (True, True))
+        Q, Fcx = (Q_L + dQ[0], Q_R + dQ[1]), (Fcx_L, Fcx_R)
+        if pv is not None:  # the Hertz loads, the rails' heights in the compressions
+            pen = [vertical_ref.compression(pv, s[6:], j, rail[j]) for j in range(2)]
+            Q = [pv["C_H"] * q * math.sqrt(abs(q)) for q in pen]
             if min(Q) <= 0.0:
                 raise RuntimeError(f"a wheel lifts at t = {t}: the case must keep both in contact")
         out = {"Fx": [0, 0], "Fy": [0, 0], "N": [0, 0], "Fn": [0, 0], "Fcx": Fcx}
@@ -123,7 +178,7 @@ def make_rhs(p, interp, pv=None):
         lateral = [xd, yd, pd, xdd, ydd, pdd]
         if pv is None:
             return lateral
-        return np.concatenate([lateral, vertical_ref.vertical_rhs(t, s[6:], pv, (True, True))])
+        return np.concatenate([lateral, vertical_ref.vertical_rhs(t, s[6:], pv, (True, True), rails(t))])
 
     return rhs, forces
 
@@ -133,7 +188,7 @@ def run_case(binary, workdir, name, rtol):
     os.makedirs(d, exist_ok=True)
     scen = os.path.join(d, "scenario.toml")
     with open(scen, "w") as fh:
-        fh.write(scenario(*CASES[name]))
+        fh.write(scenario(*CASES[name]) + track_section(name))
     for args in (["geometry", scen, "--out", os.path.join(d, "geometry"), "--quiet"],
                  ["run", scen, "--out", os.path.join(d, "run"), "--quiet", "--no-progress"]):
         proc = subprocess.run([binary] + args, capture_output=True, text=True)
@@ -153,7 +208,7 @@ def run_case(binary, workdir, name, rtol):
         pv["v"] = speed
         state0 = np.concatenate([np.asarray(state0, dtype=float), np.zeros(16)])  # the static equilibrium
         atol = np.concatenate([np.full(6, 1e-15), np.full(8, 1e-16), np.full(8, 1e-13)])
-    rhs, forces = make_rhs(p, interp, pv)
+    rhs, forces = make_rhs(p, interp, pv, sinusoid_of(name) if name in SINUSOIDS else None)
     sol = solve_ivp(rhs, (0.0, float(t_eval[-1])), state0, method="DOP853", t_eval=t_eval, rtol=1e-12, atol=atol)
     if not sol.success:
         print(f"{name}: the reference's integration failed: {sol.message}")

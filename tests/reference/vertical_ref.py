@@ -105,7 +105,9 @@ def frf(p):
     return out
 
 
-def vertical_rhs(t, y, p, contact):
+def vertical_rhs(t, y, p, contact, rail=(0.0, 0.0)):
+    """rail: the rails' heights under the wheels [m] (+ up) on an irregular track, which add
+    to the Hertz compressions (docs/model.md §28.5)."""
     q, qd = y[:8], y[8:]
     Om, _ = unbalance_amplitudes(p)
     e = (p["e_L"], p["e_R"])
@@ -115,7 +117,7 @@ def vertical_rhs(t, y, p, contact):
     mphi = 0.0
     for j, (s, r) in enumerate(zip(SIGNS, RAIL)):
         Fu = p["m_w"] * e[j] * Om * Om * math.cos(Om * t + phase[j])
-        pen = delta0(p) + q[0] + s * p["b0"] * q[1] - q[r]
+        pen = delta0(p) + q[0] + s * p["b0"] * q[1] - q[r] + rail[j]
         # the contact branch continued smoothly as C_H pen |pen|^(1/2) up to the event
         N = p["C_H"] * pen * math.sqrt(abs(pen)) if contact[j] else 0.0
         dN = N - p["N0"]
@@ -133,9 +135,9 @@ def vertical_rhs(t, y, p, contact):
     return np.concatenate([qd, acc])
 
 
-def compression(p, y, j):
+def compression(p, y, j, rail=0.0):
     s, r = SIGNS[j], RAIL[j]
-    return delta0(p) + y[0] + s * p["b0"] * y[1] - y[r]
+    return delta0(p) + y[0] + s * p["b0"] * y[1] - y[r] + rail
 
 
 def loads(p, y, contact):

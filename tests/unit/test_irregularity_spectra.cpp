@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "wheelset/analysis/psd.hpp"
+#include "wheelset/analysis/irregularity_psd.hpp"
 #include "wheelset/model/irregularity/track_irregularity.hpp"
 
 using namespace wheelset;
@@ -61,32 +62,29 @@ TEST(IrregularitySpectra, ErriHighLevelMatchesGensysTable) {
 // lie inside the 1-120 m band, within 15 % of the target averaged over the same bins (the
 // tolerance the issue states; the sum of harmonics has exact amplitudes, so what remains is
 // Welch's estimate, 31 half-overlapping segments, and the Hann window's leakage at the
-// band's edges); and the variance equals the spectrum's integral over the band to 3 %.
+// band's edges); and the variance equals the spectrum's integral over the band to 3 %. The
+// PSD is irregularity_psd's, the code of `wheelset run`'s irregularity_psd.csv (§28.9).
 TEST(IrregularitySpectra, ErriRealisationsFollowTheirSpectra) {
   for (IrregularitySpectrum s : {IrregularitySpectrum::erri_low, IrregularitySpectrum::erri_high}) {
     const IrregularitySettings o = long_track(s);
     const TrackIrregularity track(o);
-    WelchOptions w;
-    w.fs = 1.0 / track.step();  // [samples/m]
-    w.nperseg = 1 << 15;        // segments of 1250 m: 10 bins in the longest octave
+    ASSERT_EQ(irregularity_welch_options(track, o.wavelength_max).nperseg, 1 << 15);  // segments of 1250 m: 10 bins in the longest octave
+    const IrregularityPsd psd = irregularity_psd(track, o);
+    EXPECT_EQ(psd.segments, 31);
     for (int c = 0; c < irregularity_components; ++c) {
       const auto comp = static_cast<IrregularityComponent>(c);
-      const std::vector<double>& x = track.grid(comp);
-      const Spectrum p = welch_psd(x, w);
-      for (double f_lo = 1.0 / o.wavelength_max; 2.0 * f_lo <= 1.0 / o.wavelength_min; f_lo *= 2.0) {
-        double measured = 0.0, target = 0.0;
-        int bins = 0;
-        for (std::size_t k = 0; k < p.frequency.size(); ++k) {
-          const double f = p.frequency[k];
-          if (f < f_lo || f >= 2.0 * f_lo) continue;
-          measured += p.density[k] / two_pi;  // m^2/Hz over s -> m^2/(rad/m)
-          target += spectrum_psd(s, comp, two_pi * f);
-          ++bins;
-        }
-        ASSERT_GE(bins, 8);
-        EXPECT_NEAR(measured / target, 1.0, 0.15)
-            << to_string(s) << " " << irregularity_component_names[c] << " octave from " << f_lo << " 1/m";
+      const std::vector<OctaveBand> bands = octave_bands(psd, comp, o.wavelength_min, o.wavelength_max);
+      ASSERT_EQ(bands.size(), 6u);  // 120-60, ..., 3.75-1.875 m
+      double lowest = 1e300, highest = 0.0;
+      for (const OctaveBand& b : bands) {
+        lowest = std::min(lowest, b.estimated / b.target), highest = std::max(highest, b.estimated / b.target);
+        ASSERT_GE(b.bins, 8);
+        EXPECT_NEAR(b.estimated / b.target, 1.0, 0.15)
+            << to_string(s) << " " << irregularity_component_names[c] << " octave from " << b.Omega_low << " rad/m";
       }
+      std::printf("  %s %s: octave ratios %.4f to %.4f\n", std::string(to_string(s)).c_str(),
+                  std::string(irregularity_component_names[c]).c_str(), lowest, highest);
+      const std::vector<double>& x = track.grid(comp);
       double var = 0.0, mean = 0.0;
       for (double v : x) mean += v;
       mean /= static_cast<double>(x.size());

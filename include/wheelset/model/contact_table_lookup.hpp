@@ -65,6 +65,18 @@ class ContactTableLookup {
     return c;
   }
 
+  // Each wheel's contact geometry at its own displacement relative to its own rail [m]
+  // (docs/model.md §28.5): the left wheel's columns at y_L, the right wheel's at y_R. With
+  // y_L == y_R (the ideal track) it is at(y) itself, to the bit.
+  TableContact at(double y_L, double y_R) const noexcept {
+    if (y_L == y_R) return at(y_L);
+    const TableContact l = at(y_L), r = at(y_R);
+    TableContact c;
+    c.dr[0] = l.dr[0], c.tan_gamma[0] = l.tan_gamma[0];
+    c.dr[1] = r.dr[1], c.tan_gamma[1] = r.tan_gamma[1];
+    return c;
+  }
+
   double y_first() const noexcept { return y_first_; }
   double y_last() const noexcept { return y_last_; }
   double step() const noexcept { return step_; }

@@ -153,12 +153,13 @@ template <ContactPath path, class M, class StateT, class Real, class Branch, cla
   // (model/irregularity/rail_hook.hpp; the lanes' overload in src/lanes/lane_step.cpp)
   const std::array<Real, 2> y_rail = lateral_relative_to_rails(m, y, t);
   // the geometry hook (docs/model.md §27): on the profiles' contact table (general path
-  // only, the lanes never see it) the radii, contact angles and normal loads come from it
+  // only, the lanes never see it) the radii, contact angles and normal loads come from it,
+  // each wheel's at its displacement relative to its own rail (§28.5)
   [[maybe_unused]] const ContactTableLookup* table = nullptr;
   [[maybe_unused]] TableContact tc;
   if constexpr (path == ContactPath::general) {
     table = p.contact_table.get();
-    if (table) tc = table->at(y);
+    if (table) tc = table->at(y_rail[LEFT], y_rail[RIGHT]);
   }
 
   for (int j = 0; j < 2; ++j) {

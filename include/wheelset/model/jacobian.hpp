@@ -227,8 +227,12 @@ inline State rhs_speed_derivative(const Model& m, const State& x, double t,
   Forces f;
   // on the profiles' table (docs/model.md §27.3) the normal load is Q sec(gamma) and the
   // lateral normal force -s Q tan(gamma): both follow dQ/dv; the table does not depend on v
+  // (each wheel looked up relative to its rail, §28.5, as the right-hand side does)
   TableContact tc{};
-  if (m.p.contact_table) tc = m.p.contact_table->at(x[Y]);
+  if (m.p.contact_table) {
+    const std::array<double, 2> y_rail = lateral_relative_to_rails(m, x[Y], t);
+    tc = m.p.contact_table->at(y_rail[LEFT], y_rail[RIGHT]);
+  }
   evaluate_forces(m, x, t, branch, f);
   const Parameters& p = m.p;
   const double vartheta = left_mass_angle(m, t);
