@@ -3,6 +3,7 @@
 // psd.csv, phase_portrait.csv, poincare.csv, lyapunov.csv). Only what the files hold is drawn: the
 // spectra and Poincare sections are computed by `wheelset analyze`, never here.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -163,13 +164,15 @@ void plot_irregularity_psd(Plotter& plotter, const std::string& title, const Sce
   // the components' panels, each drawn when its estimate is not zero everywhere
   for (int c = 0; c < irregularity_components; ++c) {
     const std::string name(irregularity_component_names[c]);
-    bool has_estimate = false;
-    for (double v : psd.estimated[c]) has_estimate = has_estimate || v > 0.0;
-    if (!has_estimate) continue;  // a component that is zero: nothing on a log axis
+    double largest = 0.0;
+    for (double v : psd.estimated[c]) largest = std::max(largest, v);
+    if (!(largest > 0.0)) continue;  // a component that is zero: nothing on a log axis
     FigurePanel p;
     p.title = what[c];
     p.x = {"spatial angular frequency Omega [rad/m]", true};
-    p.y = {"PSD [m^2/(rad/m)]", true};
+    // eight decades below the largest value: the band-limited track's leakage outside the
+    // band (down to rounding, 1e-30) would flatten the band itself
+    p.y = {"PSD [m^2/(rad/m)]", true, 1e-8 * largest};
     if (band)
       for (double wavelength : {track.wavelength_min, track.wavelength_max})
         p.settings.push_back("set arrow from " + fmtg(2.0 * std::numbers::pi / wavelength, 8) +
