@@ -14,7 +14,7 @@
 #include "wheelset/io/atomic_file.hpp"
 #include "wheelset/io/csv.hpp"
 #include "wheelset/input/scenario_file.hpp"
-#include "wheelset/results/irregularity_csv.hpp"
+#include "wheelset/results/irregularity_psd_csv.hpp"
 #include "wheelset/results/summary_json.hpp"
 #include "wheelset/results/track_statistics_json.hpp"
 #include "wheelset/results/vehicle_track_statistics.hpp"
@@ -52,8 +52,7 @@ int run_vehicle_command(const RunOptions& o, const Scenario& s) {
     if (s.parameters.irregularity.active()) {
       // the realisation every wheelset ran on, each at its own distance, and each wheelset's
       // track statistics from its columns of the file just written (docs/model.md §29.12)
-      results::write_irregularity_csv((std::filesystem::path(o.out) / "irregularity.csv").string(),
-                                      *make_track_irregularity(s.parameters.irregularity));
+      results::write_irregularity_files(o.out, s.parameters.irregularity);
       const io::CsvTable rows = io::read_csv(csv_path);
       doc["track"] = results::vehicle_track_statistics_json(s.parameters.irregularity, s.parameters.vehicle.vehicle, s.speed,
                                                             [&rows](const std::string& c) { return rows.numbers(c); });
@@ -113,10 +112,9 @@ int run_command(const RunOptions& o) {
     if (!irregular) {
       io::write_file_atomically(json_path, results::summary_json(s, r));
     } else {
-      // the realisation the run used and the statistics on it (docs/model.md §28.6)
+      // the realisation the run used, its PSD (§28.9) and the statistics on it (docs/model.md §28.6)
       const IrregularitySettings& track = s.parameters.irregularity;
-      results::write_irregularity_csv((std::filesystem::path(o.out) / "irregularity.csv").string(),
-                                      *make_track_irregularity(track));
+      results::write_irregularity_files(o.out, track);
       nlohmann::ordered_json doc = results::run_summary_document(s, r);
       doc["track"] = results::track_statistics_json(track, track_statistics(safety));
       io::write_file_atomically(json_path, doc.dump(2) + "\n");

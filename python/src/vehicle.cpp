@@ -12,6 +12,7 @@
 #include "wheelset/analysis/vehicle_simulation.hpp"
 #include "wheelset/analysis/vehicle_stability.hpp"
 #include "wheelset/results/irregularity_csv.hpp"
+#include "wheelset/results/irregularity_psd_csv.hpp"
 #include "wheelset/results/vehicle_run.hpp"
 #include "wheelset/results/vehicle_track_statistics.hpp"
 
@@ -49,6 +50,19 @@ std::shared_ptr<FileResult> vehicle_run(const Scenario& s) {
     irr.rows = track->points();
     result->add_table("irregularity.csv", std::move(irr),
                       [track](const std::string& path) { results::write_irregularity_csv(path, *track); });
+    // and its PSD beside the target spectrum, as `wheelset run` writes it (§28.9)
+    auto psd = std::make_shared<const IrregularityPsd>(irregularity_psd(*track, s.parameters.irregularity));
+    results::Table psd_table;
+    psd_table.comments = {"Welch PSD of the realisation beside its target spectrum (docs/model.md §28.9); SI"};
+    psd_table.columns.push_back({"Omega", false, psd->Omega, {}});
+    for (int c = 0; c < irregularity_components; ++c) {
+      const std::string n(irregularity_component_names[std::size_t(c)]);
+      psd_table.columns.push_back({n + "_psd", false, psd->estimated[std::size_t(c)], {}});
+      psd_table.columns.push_back({n + "_target", false, psd->target[std::size_t(c)], {}});
+    }
+    psd_table.rows = psd->Omega.size();
+    result->add_table("irregularity_psd.csv", std::move(psd_table),
+                      [psd](const std::string& path) { results::write_irregularity_psd_csv(path, *psd); });
     const std::vector<std::string> names = results::vehicle_timeseries_columns(v);
     doc["track"] = results::vehicle_track_statistics_json(
         s.parameters.irregularity, v, s.speed, [&](const std::string& name) {

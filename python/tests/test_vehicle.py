@@ -79,6 +79,7 @@ def test_run_on_a_bogie_on_an_irregular_track_is_the_clis_with_each_wheelsets_tr
     r.save(str(tmp_path / "py"))
     assert same(tmp_path / "py", tmp_path / "cli", "timeseries.csv")
     assert same(tmp_path / "py", tmp_path / "cli", "irregularity.csv")
+    assert same(tmp_path / "py", tmp_path / "cli", "irregularity_psd.csv")
     assert without_wall_time(tmp_path / "py" / "summary.json") == without_wall_time(tmp_path / "cli" / "summary.json")
     track = r.summary["track"]
     ts = r.tables["timeseries"]
