@@ -54,13 +54,16 @@ wheelset_add_gtest(test_stability unit/test_stability_jacobian.cpp unit/test_sta
 wheelset_add_gtest(test_early_decision unit/test_early_decision.cpp)
 wheelset_add_gtest(test_map_refinement unit/test_map_refinement.cpp)
 wheelset_add_gtest(test_attractor_lanes unit/test_attractor_lanes.cpp)
+# measured wheels' constant radius difference (docs/model.md §1.1): offset, mirror, lanes, profiles
+wheelset_add_gtest(test_radius_difference unit/test_radius_difference.cpp)
 wheelset_add_gtest(test_psd unit/test_psd.cpp)
 wheelset_add_gtest(test_enum_names unit/test_enum_names.cpp)
 wheelset_add_gtest(test_safety_envelope unit/test_safety_envelope.cpp)
 wheelset_add_gtest(test_gpe_tolerance unit/test_gpe_tolerance.cpp unit/test_predicted_phase_limit.cpp)
 wheelset_add_gtest(test_sweep_lanes unit/test_sweep_lanes.cpp)
 # a fleet's table through the tolerance (docs/model.md §30)
-wheelset_add_gtest(test_fleet unit/test_fleet_table.cpp unit/test_fleet.cpp unit/test_fleet_cli.cpp)
+wheelset_add_gtest(test_fleet unit/test_fleet_table.cpp unit/test_fleet.cpp unit/test_fleet_cli.cpp
+                   unit/test_fleet_radii.cpp)
 wheelset_add_gtest(test_creep_curve unit/test_creep_curve.cpp)
 # wear (and the wear run of the study layer, killed and resumed)
 wheelset_add_gtest(test_wear unit/test_wear_profile.cpp unit/test_wear_work.cpp unit/test_wear_loop.cpp

@@ -54,6 +54,9 @@ void validate_relations(const Scenario& s) {
   auto fail = [&](const std::string& key, const std::string& why) { wheelset::fail(s, key, why); };
   const ContactProblem contact = check_contact_relations(s.parameters.contact, s.parameters.a / s.parameters.b);
   if (!contact.key.empty()) fail("contact." + contact.key, contact.reason);
+  // both measured radii r0 +- radius_difference / 2 above 0 (docs/model.md §1.1)
+  if (!(std::abs(s.parameters.radius_difference) < 2.0 * s.parameters.r0))
+    fail("parameters.radius_difference", "must be smaller in magnitude than 2 r0 (both radii r0 +- radius_difference / 2 above 0)");
   // the track's irregularities move the rails under the cone's contact only (docs/model.md §28.5)
   if (s.geometry.in_equations && s.parameters.irregularity.spectrum != IrregularitySpectrum::none)
     fail("track.irregularity", "runs on the cone only, not yet on [model] geometry = \"profiles\" (docs/model.md §28.5)");

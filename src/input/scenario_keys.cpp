@@ -71,6 +71,20 @@ ScenarioKey unbalance_key(int j) {
   return k;
 }
 
+// [parameters] radius_difference: measured wheels' constant rolling-radius difference
+// Delta r0 = r_L - r_R, with r0 their mean (docs/model.md §1.1). Written only where it is
+// not 0, so that every file of a scenario without it stays as it was; the bound between it
+// and r0 (both radii > 0) is validate_relations'.
+ScenarioKey radius_difference_key() {
+  const Rule rule{"finite, magnitude < 2 r0", finite().check};
+  ScenarioKey k = quantity_key("parameters", "radius_difference", "length", rule,
+                               "constant rolling-radius difference r_L - r_R of measured wheels, r0 being their "
+                               "mean (docs/model.md §1.1)",
+                               [](auto& s) -> auto& { return s.parameters.radius_difference; });
+  k.written = [](const Scenario& s) { return s.parameters.radius_difference != 0.0; };
+  return k;
+}
+
 // [parameters]: one row per row of parameter_table() (docs/model.md §2)
 void parameter_rows(std::vector<ScenarioKey>& keys) {
   for (const ParameterInfo& info : parameter_table()) {
@@ -83,6 +97,7 @@ void parameter_rows(std::vector<ScenarioKey>& keys) {
     keys.push_back(quantity_key("parameters", std::string(info.name), std::string(info.dimension),
                                 parameter_rule(info), std::string(info.meaning),
                                 [field](auto& s) -> auto& { return s.parameters.*field; }));
+    if (info.name == "lambda") keys.push_back(radius_difference_key());
     if (info.name == "e_R") {
       keys.push_back(unbalance_key(0));
       keys.push_back(unbalance_key(1));

@@ -39,7 +39,7 @@ struct LaneModel {
   struct {
     Lanes b0, lambda, N0, k0, delta;
   } p;
-  Lanes inv_v, rbar, inv_rbar, F_c[2], cos_beta, sin_beta;
+  Lanes inv_v, rbar, inv_rbar, half_radius_difference, F_c[2], cos_beta, sin_beta;
   Lanes two_s_x, two_k_x, two_s_y, two_k_y, yaw_stiffness, yaw_damping, inv_m, inv_I;
   CreepConstantsOf<Lanes> creep;
   // the rails at the stage being evaluated (docs/model.md §28.5); any: a lane of the chunk is
@@ -58,6 +58,7 @@ HWY_INLINE LaneModel load_model(const LaneConstants& c, std::size_t base) {
   m.inv_v = l(c.inv_v);
   m.rbar = l(c.rbar);
   m.inv_rbar = l(c.inv_rbar);
+  m.half_radius_difference = l(c.half_radius_difference);
   m.F_c[LEFT] = l(c.F_c[LEFT]);
   m.F_c[RIGHT] = l(c.F_c[RIGHT]);
   m.cos_beta = l(c.cos_beta);
@@ -74,8 +75,11 @@ HWY_INLINE LaneModel load_model(const LaneConstants& c, std::size_t base) {
   return m;
 }
 
-// The lanes hold round wheels only (lanes_apply, lanes/attractor_lanes.hpp).
-inline std::array<Lanes, 2> centred_radii(const LaneModel& m, Lanes) { return {m.rbar, m.rbar}; }
+// The lanes hold round wheels only (lanes_apply, lanes/attractor_lanes.hpp), with the
+// measured wheels' radius difference as the scalar path's centred_radii (docs/model.md §1.1).
+inline std::array<Lanes, 2> centred_radii(const LaneModel& m, Lanes) {
+  return {m.rbar + m.half_radius_difference, m.rbar - m.half_radius_difference};
+}
 
 // The rail hooks of model/irregularity/rail_hook.hpp for the lanes: the wheelset relative to
 // each rail, y - y_rail,j (y itself on the ideal track: a lane there has y_rail = 0, and
@@ -298,6 +302,7 @@ void set_lane_model(LaneConstants& c, int lane, const Model& m) {
   c.inv_v[lane] = m.inv_v;
   c.rbar[lane] = m.rbar;
   c.inv_rbar[lane] = m.inv_rbar;
+  c.half_radius_difference[lane] = m.half_radius_difference;
   for (int j = 0; j < 2; ++j) c.F_c[j][lane] = m.F_c[j];
   c.cos_beta[lane] = m.cos_beta;
   c.sin_beta[lane] = m.sin_beta;

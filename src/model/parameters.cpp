@@ -94,6 +94,10 @@ void validate_values(const Parameters& p) {
 }
 
 void validate_relations(const Parameters& p) {
+  // both measured radii r0 +- radius_difference / 2 must be positive (docs/model.md §1.1)
+  if (!(std::abs(p.radius_difference) < 2.0 * p.r0))
+    throw std::invalid_argument("parameter 'radius_difference' must be smaller in magnitude than 2 r0 (both radii "
+                                "r0 +- radius_difference / 2 above 0)");
   const ContactProblem c = check_contact_relations(p.contact, p.a / p.b);
   if (!c.key.empty()) throw std::invalid_argument("contact." + c.key + " " + c.reason);
 }

@@ -26,6 +26,7 @@ Model make_model(const Parameters& p, double speed, WheelProfile left, WheelProf
   m.rbar = 0.5 * (m.profile[LEFT].mean_radius() + m.profile[RIGHT].mean_radius());
   m.inv_rbar = 1.0 / m.rbar;
   m.Omega = speed / m.rbar;
+  m.half_radius_difference = 0.5 * p.radius_difference;
   m.F_c[LEFT] = unbalance_magnitude(p.m_w, p.e_L, m.Omega);
   m.F_c[RIGHT] = unbalance_magnitude(p.m_w, p.e_R, m.Omega);
   m.cos_beta = std::cos(p.beta);

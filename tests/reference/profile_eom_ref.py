@@ -32,17 +32,21 @@ import wheelset_ref  # noqa: E402  (the paper's creep law and parameters, docs/m
 import track_ref  # noqa: E402  (the track model's vertical chain and Hertz loads, docs/model.md §17)
 import vertical_ref  # noqa: E402
 
-# Three cases: on the tread (3 mm, GPE at 60 deg, 40 m/s), released at 9 mm, where the
-# contact jumps to the flange and back (the table's steep ramp of §27.2), and on the track
-# model at 80 m/s, where the GPE swings the Hertz loads (no wheel lifts: checked).
+# Four cases: on the tread (3 mm, GPE at 60 deg, 40 m/s), released at 9 mm, where the
+# contact jumps to the flange and back (the table's steep ramp of §27.2), on the track
+# model at 80 m/s, where the GPE swings the Hertz loads (no wheel lifts: checked), and
+# measured wheels whose left radius is 0.4 mm larger (docs/model.md §1.1: r_j gains
+# s_j Delta r0 / 2), released from the centre, so the run moves towards its offset.
 CASES = {
-    "tread": ("3 mm", "40 m/s", "0.5 s", "0.5 mm", "0.3 mm", "rigid"),
-    "flange": ("9 mm", "30 m/s", "0.4 s", "0.2 mm", "0.2 mm", "rigid"),
-    "track": ("3 mm", "80 m/s", "0.3 s", "0.3 mm", "0.3 mm", "track"),
+    "tread": ("3 mm", "40 m/s", "0.5 s", "0.5 mm", "0.3 mm", "rigid", "0 mm"),
+    "flange": ("9 mm", "30 m/s", "0.4 s", "0.2 mm", "0.2 mm", "rigid", "0 mm"),
+    "track": ("3 mm", "80 m/s", "0.3 s", "0.3 mm", "0.3 mm", "track", "0 mm"),
+    "radius_difference": ("0 mm", "40 m/s", "0.5 s", "0.3 mm", "0.2 mm", "rigid", "0.4 mm"),
 }
 
 
-def scenario(y0, speed, duration, e_L, e_R, vertical):
+def scenario(y0, speed, duration, e_L, e_R, vertical, radius_difference):
+    dr = "" if radius_difference == "0 mm" else f'radius_difference = "{radius_difference}"\n'
     return f"""# the equations of motion on S1002 / UIC60 1:40 (docs/model.md §27), tests/reference/profile_eom_ref.py
 [model]
 geometry = "profiles"
@@ -51,7 +55,7 @@ vertical = "{vertical}"
 e_L = "{e_L}"
 e_R = "{e_R}"
 beta = "60 deg"
-[run]
+{dr}[run]
 speed = "{speed}"
 duration = "{duration}"
 derail_limit = "40 mm"
@@ -85,9 +89,10 @@ def table_interpolants(path):
     return y, [PchipInterpolator(y, c, extrapolate=False) for c in cols]
 
 
-def make_rhs(p, interp, pv=None):
+def make_rhs(p, interp, pv=None, radius_difference=0.0):
     """The right-hand side and the forces; with pv (the track model's parameters) on the 22
-    states of §17, the vertical loads Q_j being the Hertz loads of both contacts."""
+    states of §17, the vertical loads Q_j being the Hertz loads of both contacts;
+    radius_difference: Delta r0 = r_L - r_R of measured wheels [m] (docs/model.md §1.1)."""
     S = (1.0, -1.0)
 
     def forces(t, s):
@@ -102,7 +107,7 @@ def make_rhs(p, interp, pv=None):
                 raise RuntimeError(f"a wheel lifts at t = {t}: the case must keep both in contact")
         out = {"Fx": [0, 0], "Fy": [0, 0], "N": [0, 0], "Fn": [0, 0], "Fcx": Fcx}
         for j in range(2):
-            r_j = p.r0 + dr[j]
+            r_j = p.r0 + S[j] * 0.5 * radius_difference + dr[j]
             xi_x = xd / p.v - S[j] * p.b0 * pd / p.v + (p.rbar - r_j) / p.rbar
             xi_y = yd / p.v - psi
             N = Q[j] * math.sqrt(1.0 + tg[j] ** 2)
@@ -153,7 +158,12 @@ def run_case(binary, workdir, name, rtol):
         pv["v"] = speed
         state0 = np.concatenate([np.asarray(state0, dtype=float), np.zeros(16)])  # the static equilibrium
         atol = np.concatenate([np.full(6, 1e-15), np.full(8, 1e-16), np.full(8, 1e-13)])
-    rhs, forces = make_rhs(p, interp, pv)
+    with open(os.path.join(d, "run", "summary.json")) as fh:
+        radius_difference = float(wheelset_ref.summary_input(json.load(fh))[0].get("radius_difference", 0.0))
+    if CASES[name][6] != "0 mm" and radius_difference == 0.0:
+        print(f"{name}: the run's summary.json does not hold the radius difference")
+        return False
+    rhs, forces = make_rhs(p, interp, pv, radius_difference)
     sol = solve_ivp(rhs, (0.0, float(t_eval[-1])), state0, method="DOP853", t_eval=t_eval, rtol=1e-12, atol=atol)
     if not sol.success:
         print(f"{name}: the reference's integration failed: {sol.message}")

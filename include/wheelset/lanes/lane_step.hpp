@@ -25,7 +25,7 @@ inline constexpr int n_state = 6;
 // under Model's names.
 struct LaneConstants {
   alignas(64) double b0[max_lanes], lambda[max_lanes], N0[max_lanes], k0[max_lanes], delta[max_lanes];  // Model::p
-  alignas(64) double inv_v[max_lanes], rbar[max_lanes], inv_rbar[max_lanes];
+  alignas(64) double inv_v[max_lanes], rbar[max_lanes], inv_rbar[max_lanes], half_radius_difference[max_lanes];
   alignas(64) double F_c[2][max_lanes];  // unbalance magnitudes [N]
   alignas(64) double cos_beta[max_lanes], sin_beta[max_lanes];
   alignas(64) double two_s_x[max_lanes], two_k_x[max_lanes], two_s_y[max_lanes], two_k_y[max_lanes];

@@ -95,12 +95,14 @@ inline std::array<double, 2> normal_loads(const Model& m, double t) noexcept {
 }
 
 // Rolling radii of both wheels in the centred position at time t [s]: rbar for round
-// wheels, the profiles' radii at the contact angle otherwise (docs/model.md §3). The lanes
-// hold round wheels only (their overload returns rbar).
+// wheels, the profiles' radii at the contact angle otherwise (docs/model.md §3), each plus
+// s_j Delta r0 / 2, the measured wheels' constant radius difference (§1.1; + 0.0 leaves a
+// radius bit for bit). The lanes hold round wheels only (their overload: rbar +- Delta r0 / 2).
 inline std::array<double, 2> centred_radii(const Model& m, double t) noexcept {
-  if (m.round_wheels) return {m.rbar, m.rbar};
+  const double h = m.half_radius_difference;
+  if (m.round_wheels) return {m.rbar + h, m.rbar - h};
   const double sigma_c = contact_angle(m, t);
-  return {m.profile[LEFT].radius_at(sigma_c), m.profile[RIGHT].radius_at(sigma_c)};
+  return {m.profile[LEFT].radius_at(sigma_c) + h, m.profile[RIGHT].radius_at(sigma_c) - h};
 }
 
 // Spin creepage of the wheel with sign s (s_L = +1, s_R = -1) at yaw rate psidot [rad/s]

@@ -37,6 +37,10 @@ struct Parameters {
   double h2 = 0.60252;       // Vermeulen-Johnson coefficient, lateral [-]
   double r0 = 0.4572;        // nominal rolling radius [m]
   double lambda = 0.05;      // conicity [-]
+  // measured wheels: the constant rolling-radius difference Delta r0 = r_L - r_R of the
+  // centred wheelset, r0 being their mean (docs/model.md §1.1) [m]; [parameters]
+  // radius_difference, not in parameter_table()
+  double radius_difference = 0.0;
   double e_L = 0.0;          // gravity point eccentricity of the left wheel [m]
   double e_R = 0.0;          // gravity point eccentricity of the right wheel [m]
   double beta = 0.0;         // phase of the right eccentric mass relative to the left [rad]

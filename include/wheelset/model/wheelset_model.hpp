@@ -30,6 +30,7 @@ struct Model {
   double rbar = 0.0;        // reference rolling radius [m]
   double inv_rbar = 0.0;    // [1/m]
   double Omega = 0.0;       // wheel spin rate v/rbar [rad/s]
+  double half_radius_difference = 0.0;  // Delta r0 / 2, added to the left wheel's radius, taken from the right's (docs/model.md §1.1) [m]
   double F_c[2] = {0, 0};   // unbalance force magnitudes [N]
   double cos_beta = 1.0, sin_beta = 0.0;
   double two_s_x = 0, two_k_x = 0, two_s_y = 0, two_k_y = 0;  // [N/m], [N s/m]
