@@ -248,7 +248,8 @@ void register_fleet(CLI::App& app) {
       "is not admissible. The rows of one scenario share one surface e_tol(v, beta) on --speeds; a row\n"
       "within the surface's error band is run exactly. Writes DIR/fleet.csv, DIR/fleet_summary.json and\n"
       "the surface in DIR/surface/ (tolerance.csv, tolerance_phases.csv, its scenario.toml; surface_K/ for the\n"
-      "rows' own scenarios).\n"
+      "rows' own scenarios, profile classes and pairs of measured radii r_L, r_R: r0 their mean, radius_difference\n"
+      "r_L - r_R, docs/model.md §1.1, §30.1).\n"
       "Exit 0: every row computed; 3: some rows rejected (status error, with the reason); 2: bad input.");
   c->add_option("scenario", o->scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
   c->add_option("table", o->table, "FLEET.csv: one row per wheelset")->required();

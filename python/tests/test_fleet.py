@@ -138,3 +138,30 @@ def test_profiles_same_as_cli(tmp_path):
     assert_same_as_cli(result, cli_header, cli_rows, len(header))
     assert list(result["status"]) == ["ok", "ok", "error", "ok"]
     assert result["reason"][2].startswith("column 'wheel_L': no file")
+
+
+def test_measured_radii_same_as_cli(tmp_path):
+    """Rows with measured rolling radii r_L, r_R (docs/model.md §30.1, §1.1): wheelset.fleet
+    runs each pair as the CLI does (r0 their mean, radius_difference their difference), a radius
+    that is not above 0 and a half pair rejected with the CLI's reasons; the radii change e_tol."""
+    header = ["id", "e_L [mm]", "e_R [mm]", "max_speed [m/s]", "r_L", "r_R"]
+    rows = [["shop", "0.3", "0.3", "150", "457.45 mm", "456.95 mm"], ["worn", "0.3", "0.3", "150", "440 mm", "440 mm"],
+            ["plain", "0.3", "0.3", "150", "", ""], ["half", "0.3", "0.3", "150", "457 mm", ""],
+            ["zero", "0.3", "0.3", "150", "0 mm", "457 mm"]]
+    table = tmp_path / "radii.csv"
+    with open(table, "w", newline="", encoding="utf-8") as f:
+        csv.writer(f, lineterminator="\n").writerows([header] + rows)
+    out = tmp_path / "cli_radii"
+    p = run_cli("fleet", os.path.join(DATA, "paper.toml"), table, "--out", out, "--speeds", "110:190:3", *CLI_SEARCH,
+                check=False)
+    assert p.returncode == 3, p.stderr
+    cli_header, cli_rows = read_csv(out / "fleet.csv")
+    given = {name: [row[k] for row in rows] for k, name in enumerate(header)}
+    result = wheelset.fleet(wheelset.Scenario(os.path.join(DATA, "paper.toml")), given, speeds="110:190:3",
+                            directory=str(tmp_path), **SEARCH)
+    assert list(result) == cli_header
+    assert_same_as_cli(result, cli_header, cli_rows, len(header))
+    assert list(result["status"]) == ["ok", "ok", "ok", "error", "error"]
+    assert result["reason"][3].startswith("column 'r_R': empty while 'r_L' is given")
+    assert result["reason"][4].startswith("column 'r_L': '0 mm' is not above 0")
+    assert result["e_tol_mm"][1] != result["e_tol_mm"][2]  # a worn wheel's r0 changes the tolerance

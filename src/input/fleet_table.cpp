@@ -143,6 +143,10 @@ Header parse_header(const CsvRecord& record, const std::string& path) {
     if (hu == nullptr && he == nullptr)
       throw std::runtime_error(path + ": no column 'unbalance_" + w + "' (or 'e_" + w + "') in the header");
   }
+  // a measured radius is a pair: its mean and difference are what the model takes (§1.1)
+  if ((h.find(Column::r_L) == nullptr) != (h.find(Column::r_R) == nullptr))
+    throw std::runtime_error(path + ": column '" + (h.find(Column::r_L) ? "r_L" : "r_R") + "' without '" +
+                             (h.find(Column::r_L) ? "r_R" : "r_L") + "': measured rolling radii come as a pair");
   return h;
 }
 
@@ -207,18 +211,23 @@ std::string read_cells(FleetRow& row, const std::vector<std::string>& values, co
           if (!std::filesystem::is_regular_file(file)) return "column '" + name + "': no file '" + file + "'";
           break;
         }
-        case Column::r_L: case Column::r_R:
-          // the model has one nominal radius r0 for both wheels and no per-wheel radius
-          // offset in its equations of motion (docs/model.md §30.1)
-          if (!empty)
-            return "column '" + name + "': measured rolling radii per row are not honoured (docs/model.md §30.1); "
-                   "the row is not run on the scenario's r0 instead";
+        case Column::r_L: case Column::r_R: {
+          // the row's r0 and radius difference (docs/model.md §30.1, §1.1); both or neither is
+          // checked once every cell is read
+          if (empty) break;
+          const double r = cell_quantity(cell, c);
+          if (!(r > 0.0)) return "column '" + name + "': '" + trimmed(cell) + "' is not above 0";
+          (c.name->column == Column::r_L ? row.r_L : row.r_R) = r;
           break;
+        }
       }
     } catch (const std::invalid_argument& e) {
       return "column '" + name + "': " + e.what();
     }
   }
+  if (row.r_L.has_value() != row.r_R.has_value())
+    return std::string("column '") + (row.r_L ? "r_R" : "r_L") + "': empty while '" + (row.r_L ? "r_L" : "r_R") +
+           "' is given (measured rolling radii come as a pair)";
   return {};
 }
 

@@ -35,7 +35,7 @@ FleetGroup& group_of_row(const input::FleetRow& row, const std::string& main_key
 // file, or two copies of it, share one contact table and one surface). Returns the reason
 // the row cannot run on it ("" if it can), naming the column.
 std::string profile_group_of_row(const input::FleetRow& row, const std::string& main_key, FleetGroup& base,
-                                 FleetAssignment& a, FleetGroup*& out) {
+                                 FleetAssignment& a, FleetGroup*& out, std::string& out_key) {
   std::string key = (row.scenario.empty() ? main_key : row.scenario) + std::string(fleet_profile_class_marker);
   for (const auto& [file, column] : {std::pair{&row.wheel_L, "wheel_L"}, std::pair{&row.wheel_R, "wheel_R"}}) {
     if (file->empty()) {
@@ -66,6 +66,43 @@ std::string profile_group_of_row(const input::FleetRow& row, const std::string& 
       g.scenario.parameters.contact_table = input::scenario_contact_table(g.scenario);
     } catch (const std::exception& e) {
       return columns + ": " + e.what();
+    }
+    g.options = base.options;
+    it = a.groups.emplace(key, std::move(g)).first;
+    a.order.push_back(key);
+  }
+  out = &it->second;
+  out_key = key;
+  return {};
+}
+
+// The group of a row with measured rolling radii (docs/model.md §30.1, §30.3): its group's
+// scenario (the command's, its own or its profile class's) with r0 = (r_L + r_R) / 2 and
+// [parameters] radius_difference = r_L - r_R (§1.1), one group per pair of radii as written
+// (their shortest round-trip text, so bit for bit), each with its own surface; the group itself
+// where the pair gives its scenario's own r0 and difference. Returns the reason the row
+// cannot run on it ("" if it can), naming the columns.
+std::string radius_group_of_row(const input::FleetRow& row, const std::string& base_key, FleetGroup& base,
+                                FleetAssignment& a, FleetGroup*& out) {
+  const double r0 = 0.5 * (*row.r_L + *row.r_R), difference = *row.r_L - *row.r_R;
+  out = &base;
+  if (r0 == base.scenario.parameters.r0 && difference == base.scenario.parameters.radius_difference) return {};
+  const std::string key = base_key + std::string(fleet_radii_marker) + io::format_number(*row.r_L) + " " +
+                          io::format_number(*row.r_R);
+  auto it = a.groups.find(key);
+  if (it == a.groups.end()) {
+    FleetGroup g;
+    g.scenario = base.scenario;
+    g.scenario.parameters.r0 = r0;
+    g.scenario.parameters.radius_difference = difference;
+    g.scenario.keys_set.insert("parameters.r0");
+    g.scenario.keys_set.insert("parameters.radius_difference");
+    try {
+      validate_relations(g.scenario);
+      // the profiles' contact table is computed for wheels of nominal radius r0 (§27.1)
+      if (g.scenario.geometry.in_equations) g.scenario.parameters.contact_table = input::scenario_contact_table(g.scenario);
+    } catch (const std::exception& e) {
+      return std::string("columns 'r_L', 'r_R': ") + e.what();
     }
     g.options = base.options;
     it = a.groups.emplace(key, std::move(g)).first;
@@ -106,6 +143,7 @@ FleetAssignment assign_fleet_rows(const input::FleetTable& table, const std::str
     const input::FleetRow& row = table.rows[i];
     results::FleetResultRow r{row.cells, std::nullopt, 0.0, row.error, std::nullopt};
     FleetGroup* g = nullptr;
+    std::string key = row.scenario.empty() ? main_key : row.scenario;
     if (r.reason.empty()) {
       try {
         g = &group_of_row(row, main_key, options_of, a);
@@ -115,8 +153,13 @@ FleetAssignment assign_fleet_rows(const input::FleetTable& table, const std::str
     }
     if (g != nullptr && (!row.wheel_L.empty() || !row.wheel_R.empty())) {
       FleetGroup* own = nullptr;
-      r.reason = profile_group_of_row(row, main_key, *g, a, own);
+      r.reason = profile_group_of_row(row, main_key, *g, a, own, key);
       g = own;
+    }
+    if (g != nullptr && row.r_L) {
+      FleetGroup* own = nullptr;
+      r.reason = radius_group_of_row(row, key, *g, a, own);
+      g = r.reason.empty() ? own : nullptr;
     }
     sweeps::FleetWheelset w;
     if (g != nullptr) r.reason = wheelset_of_row(row, *g, w);

@@ -172,19 +172,3 @@ TEST(FleetTable, DefaultSpeedGridSpansTheRowsSpeeds) {
   EXPECT_THROW((void)study::default_fleet_speeds(parse_fleet_table("id,e_L,e_R\na,0,0\n", "F.csv")),
                std::invalid_argument);
 }
-
-// Measured rolling radii have no home in the tolerance's equations (docs/model.md §30.1): a
-// row that gives one is rejected naming its column, never run on the scenario's r0; a row
-// that leaves them empty is read.
-TEST(FleetTable, MeasuredRadiiRejectTheirRow) {
-  const auto t = wheelset::input::parse_fleet_table("id,e_L,e_R,r_L,r_R\n"
-                                                    "left,1 mm,1 mm,0.46 m,\n"
-                                                    "right,1 mm,1 mm,,460 mm\n"
-                                                    "none,1 mm,1 mm,,\n",
-                                                    "FLEET.csv");
-  ASSERT_EQ(t.rows.size(), 3u);
-  EXPECT_EQ(t.rows[0].error.rfind("column 'r_L': ", 0), 0u) << t.rows[0].error;
-  EXPECT_EQ(t.rows[1].error.rfind("column 'r_R': ", 0), 0u) << t.rows[1].error;
-  EXPECT_NE(t.rows[0].error.find("not honoured"), std::string::npos);
-  EXPECT_EQ(t.rows[2].error, "");
-}

@@ -49,6 +49,8 @@ struct FleetRow {
   // the wheels' measured profile files (docs/model.md §30.1), resolved against FLEET.csv's
   // directory; empty: the scenario's [geometry] wheel for that wheel
   std::string wheel_L, wheel_R;
+  // the wheels' measured rolling radii [m] (docs/model.md §30.1, §1.1): both or neither
+  std::optional<double> r_L, r_R;
   std::string error;                // non-empty: the row is rejected, this is the reason
 };
 

@@ -29,6 +29,9 @@ struct FleetGroup {
 // In the key of a profile class's group (docs/model.md §30.1), between the scenario's path
 // and the bytes of its profile files.
 inline constexpr std::string_view fleet_profile_class_marker = "\n#profile class#\n";
+// In the key of a group of measured rolling radii (§30.1), between its base group's key and
+// the radii r_L, r_R.
+inline constexpr std::string_view fleet_radii_marker = "\n#measured radii#\n";
 
 struct FleetAssignment {
   // by the scenario's path (the command's under its own key); a row with its own wheel_L /
