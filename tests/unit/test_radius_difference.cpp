@@ -75,7 +75,9 @@ TEST(RadiusDifference, EquilibriumIsTheClosedFormOffset) {
     const double y0 = closed_form_offset(p);
     std::printf("Delta r0 = %g mm: y0 = %.6g mm (closed form %.6g mm, free-yaw %.6g mm), psi0 = %.4g mrad, u = %.3g\n",
                 dr * 1e3, x[Y] * 1e3, y0 * 1e3, -dr / (2 * p.lambda) * 1e3, x[PSI] * 1e3, u);
-    if (dr < 0.1e-3) EXPECT_NEAR(x[Y], y0, u * std::abs(y0)) << dr;
+    if (dr < 0.1e-3) {
+      EXPECT_NEAR(x[Y], y0, u * std::abs(y0)) << dr;
+    }
     // the signs of §1.1: towards the side of the smaller wheel, yawed so that the lateral
     // creep forces hold the lateral springs (psi0 = s_y y0 / f_y in the linear law)
     EXPECT_LT(x[Y] * dr, 0.0);
