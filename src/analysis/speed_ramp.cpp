@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "wheelset/analysis/ramp_search.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset {
@@ -62,50 +63,15 @@ RampResult ramp_down(const Parameters& p, double v_start, const RampOptions& o) 
     return r;
   }
   State x = a0.end_state;
-  double A = A0;
-  double v_hi = v_start;  // persisting
-  double v_lo = -1.0;     // died
-  auto try_speed = [&](double v, AttractorResult& res) {
-    res = run_attractor(make_model(p, v), x, o.attractor);
+  ramp_search(v_start, A0, o, r, [&](double v) {
+    const AttractorResult res = run_attractor(make_model(p, v), x, o.attractor);
     const double Al = limit_amplitude_estimate(res.plane);
     const bool ok = persists(res, Al);
     r.points.push_back({v, res.envelope.max_abs_y, Al, ok});
-    return ok;
-  };
-  for (double v = v_start - o.coarse_step; v >= o.v_floor; v -= o.coarse_step) {
-    AttractorResult res;
-    if (try_speed(v, res)) {
-      v_hi = v;
-      x = res.end_state;
-      A = r.points.back().limit_amplitude;
-    } else {
-      v_lo = v;
-      break;
-    }
-  }
-  if (v_lo < 0.0) {
-    r.message = "hunting persisted down to v_floor";
-    r.v_persist = v_hi;
-    return r;
-  }
-  // bisection, always continuing from the state at the lowest persisting speed
-  while (v_hi - v_lo > o.tol) {
-    const double v = 0.5 * (v_hi + v_lo);
-    AttractorResult res;
-    if (try_speed(v, res)) {
-      v_hi = v;
-      x = res.end_state;
-      A = r.points.back().limit_amplitude;
-    } else {
-      v_lo = v;
-    }
-  }
-  r.found = true;
-  r.v_persist = v_hi;
-  r.v_died = v_lo;
-  r.v_lim = 0.5 * (v_hi + v_lo);
-  r.amplitude_at_v_persist = A;
-  r.message = "hunting died";
+    if (!ok) return RampTry::died;
+    x = res.end_state;
+    return RampTry::persists;
+  });
   return r;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "wheelset/analysis/linear_stability.hpp"
+#include "wheelset/analysis/ramp_search.hpp"
 #include "wheelset/model/vehicle/system.hpp"
 
 namespace wheelset {
@@ -90,49 +91,16 @@ RampResult vehicle_ramp_down(const Parameters& p, double v_start, const RampOpti
     return r;
   }
   Eigen::VectorXd x = a0.end_state;
-  double A = A0;
-  double v_hi = v_start;  // persisting
-  double v_lo = -1.0;     // died
-  bool stopped = false;
-  auto try_speed = [&](double v) {
+  ramp_search(v_start, A0, o, r, [&](double v) {
     const VehicleAttractorResult res = run_vehicle_attractor_from(make_vehicle_model(p, v), x, o.attractor);
-    stopped = res.worst.stopped;
     const double Al = limit_amplitude(res);
     const bool ok = persists(res, Al);
     r.points.push_back({v, res.worst.envelope.max_abs_y, Al, ok});
-    if (ok) {
-      v_hi = v;
-      x = res.end_state;
-      A = Al;
-    } else {
-      v_lo = v;
-    }
-    return ok;
-  };
-  for (double v = v_start - o.coarse_step; v >= o.v_floor; v -= o.coarse_step)
-    if (!try_speed(v) || stopped) break;
-  if (stopped) {
-    r.message = "stopped";
-    return r;
-  }
-  if (v_lo < 0.0) {
-    r.message = "hunting persisted down to v_floor";
-    r.v_persist = v_hi;
-    return r;
-  }
-  while (v_hi - v_lo > o.tol) {
-    try_speed(0.5 * (v_hi + v_lo));
-    if (stopped) {
-      r.message = "stopped";
-      return r;
-    }
-  }
-  r.found = true;
-  r.v_persist = v_hi;
-  r.v_died = v_lo;
-  r.v_lim = 0.5 * (v_hi + v_lo);
-  r.amplitude_at_v_persist = A;
-  r.message = "hunting died";
+    if (res.worst.stopped) return RampTry::stopped;
+    if (!ok) return RampTry::died;
+    x = res.end_state;
+    return RampTry::persists;
+  });
   return r;
 }
 
