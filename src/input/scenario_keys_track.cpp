@@ -34,8 +34,8 @@ std::vector<ScenarioKey> track_keys() {
   ScenarioKey spectrum = choice_key(
       "track", "irregularity", names,
       "the track's irregularities: `none` (ideal track), the ERRI B176 spectra at low or high level, "
-      "a measured track (`file`), one sinusoid per component (`sinusoid`) or the FRA track classes 5 and 6 "
-      "(`fra5`, `fra6`); docs/model.md §28",
+      "a measured track (`file`), one sinusoid per component (`sinusoid`) or the FRA track classes 1 to 6 "
+      "(`fra1` ... `fra6`); docs/model.md §28",
       [](Scenario& s, const std::string& v) { return parse(v, settings(s).spectrum); },
       [](const Scenario& s) { return std::string(to_string(settings(s).spectrum)); });
   spectrum.written = irregular;

@@ -23,7 +23,7 @@ sweeps::TrackRealisations track_realisations_of(const Scenario& s, long long cou
   if (count < 0) throw std::invalid_argument(count_name + ": must be >= 1");
   if (!generated_spectrum(s.parameters.irregularity.spectrum))
     throw std::invalid_argument(count_name + ": needs a generated track, [track] irregularity = \"erri_low\", "
-                                "\"erri_high\", \"fra5\" or \"fra6\" in " + s.source +
+                                "\"erri_high\" or \"fra1\" ... \"fra6\" in " + s.source +
                                 " (a measured track or a sinusoid has one realisation)");
   t.count = static_cast<std::uint64_t>(count);
   return t;

@@ -1,7 +1,7 @@
 // Track irregularities (docs/model.md §28): the generated realisations against their target
 // spectra (Welch's PSD in octave bands, the variance against the spectrum's integral), the
 // ERRI constants against GENSYS's tabulated ORE B176 high level, the FRA classes against two
-// public transcriptions, the reproducibility of a
+// public transcriptions and the order of their track quality, the reproducibility of a
 // (seed, realisation) pair, and the measured-track path against an analytic sinusoid.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -90,11 +90,36 @@ TEST(IrregularitySpectra, FraClassesMatchTheirTranscriptions) {
       EXPECT_NEAR(spectrum_psd(c.s, ALIGNMENT, O) / (lateral * l * l * mm2 / two_pi), 1.0, 1e-12) << l;
       EXPECT_NEAR(spectrum_psd(c.s, CROSS_LEVEL, O) / (crossed * l * l * mm2 / two_pi), 1.0, 1e-12) << l;
       EXPECT_EQ(spectrum_psd(c.s, GAUGE, O), spectrum_psd(c.s, CROSS_LEVEL, O)) << l;
-      const double A_v_m2 = c.s == IrregularitySpectrum::fra5 ? 0.2095e-4 : 0.0339e-4;  // the second transcription
-      EXPECT_NEAR(spectrum_psd(c.s, LEVEL, O) / (0.25 * A_v_m2 * Omega_c * Omega_c / (O * O) / (O * O + Omega_c * Omega_c)),
-                  1.0, 1e-12) << l;
     }
   }
+  // the second transcription's vertical profile, classes 1-6
+  const double irreg_fun_A_v[] = {1.2107e-4, 1.0181e-4, 0.6816e-4, 0.5376e-4, 0.2095e-4, 0.0339e-4};  // [m^2 rad/m]
+  const IrregularitySpectrum classes[] = {IrregularitySpectrum::fra1, IrregularitySpectrum::fra2, IrregularitySpectrum::fra3,
+                                          IrregularitySpectrum::fra4, IrregularitySpectrum::fra5, IrregularitySpectrum::fra6};
+  for (int i = 0; i < 6; ++i)
+    for (double l : {1.5, 5.0, 20.0, 60.0, 120.0}) {  // [m]
+      const double O = two_pi / l;
+      EXPECT_NEAR(spectrum_psd(classes[i], LEVEL, O) /
+                      (0.25 * irreg_fun_A_v[i] * Omega_c * Omega_c / (O * O) / (O * O + Omega_c * Omega_c)),
+                  1.0, 1e-12) << "class " << i + 1 << " at " << l << " m";
+    }
+}
+
+// What the rows of the FRA table must satisfy, beyond the transcriptions (classes 1-4's A_a
+// and Omega_s have none, docs/model.md §28.1): a class of a higher number is a better track,
+// so over the 1-120 m band the variance of the level, the alignment and the cross level falls
+// strictly from class 1 to class 6; and the printed table's class 2 alignment constant is
+// class 1's level constant.
+TEST(IrregularitySpectra, FraClassesAreOrderedByTrackQuality) {
+  const IrregularitySpectrum classes[] = {IrregularitySpectrum::fra1, IrregularitySpectrum::fra2, IrregularitySpectrum::fra3,
+                                          IrregularitySpectrum::fra4, IrregularitySpectrum::fra5, IrregularitySpectrum::fra6};
+  const double lo = two_pi / 120.0, hi = two_pi / 1.0;  // [rad/m]
+  for (IrregularityComponent c : {LEVEL, ALIGNMENT, CROSS_LEVEL})
+    for (int i = 0; i + 1 < 6; ++i)
+      EXPECT_GT(integral(classes[i], c, lo, hi), integral(classes[i + 1], c, lo, hi))
+          << irregularity_component_names[c] << ": class " << i + 1 << " against " << i + 2;
+  EXPECT_EQ(fra2_constants.A_a, fra1_constants.A_v);
+  for (IrregularitySpectrum s : classes) EXPECT_TRUE(generated_spectrum(s)) << to_string(s);
 }
 
 // Welch's PSD of each component of a 20 km realisation, averaged over the octave bands that

@@ -35,16 +35,10 @@ double fra_psd(const FraSpectrumConstants& k, IrregularityComponent c, double Om
 }
 
 double spectrum_psd(IrregularitySpectrum s, IrregularityComponent c, double Omega) noexcept {
-  switch (s) {
-    case IrregularitySpectrum::erri_low: return erri_psd(erri_low_constants, c, Omega);
-    case IrregularitySpectrum::erri_high: return erri_psd(erri_high_constants, c, Omega);
-    case IrregularitySpectrum::fra5: return fra_psd(fra5_constants, c, Omega);
-    case IrregularitySpectrum::fra6: return fra_psd(fra6_constants, c, Omega);
-    case IrregularitySpectrum::none:
-    case IrregularitySpectrum::file:
-    case IrregularitySpectrum::sinusoid: break;
-  }
-  return 0.0;
+  if (s == IrregularitySpectrum::erri_low) return erri_psd(erri_low_constants, c, Omega);
+  if (s == IrregularitySpectrum::erri_high) return erri_psd(erri_high_constants, c, Omega);
+  if (const FraSpectrumConstants* k = fra_class(s)) return fra_psd(*k, c, Omega);
+  return 0.0;  // none, file, sinusoid
 }
 
 }  // namespace wheelset
