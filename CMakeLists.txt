@@ -105,9 +105,9 @@ wheelset_layer(analysis
     src/analysis/lyapunov.cpp src/analysis/creep_curve.cpp src/analysis/nonlinear_critical_speed.cpp
     src/analysis/early_decision.cpp
   PUBLIC wheelset_model wheelset_integrate Threads::Threads)
-# the ensemble engine: attractor runs in SIMD lanes, one run per lane
+# the ensemble engine: attractor and time-domain runs in SIMD lanes, one run per lane
 wheelset_layer(lanes
-  SOURCES src/lanes/lane_step.cpp src/lanes/attractor_lanes.cpp
+  SOURCES src/lanes/lane_step.cpp src/lanes/attractor_lanes.cpp src/lanes/simulation_lanes.cpp
   PUBLIC wheelset_analysis)
 # The SIMD lanes (docs/performance.md): Highway re-includes lane_step.cpp once per target
 # (from the source root), and no multiply-add may be contracted into an FMA there, so that

@@ -29,7 +29,7 @@ wheelset_add_gtest(test_model unit/test_equations_of_motion.cpp unit/test_wheel_
 wheelset_add_gtest(test_irregularity unit/test_irregularity_spectra.cpp unit/test_irregularity_response.cpp
                    unit/test_irregularity_runs.cpp unit/test_irregularity_realisations.cpp
                    unit/test_irregularity_lanes.cpp unit/test_irregularity_psd.cpp
-                   unit/test_irregularity_flange.cpp)
+                   unit/test_irregularity_flange.cpp unit/test_simulation_lanes.cpp)
 target_link_libraries(test_irregularity PRIVATE nlohmann_json::nlohmann_json)
 # the equations of motion on a contact table (docs/model.md §27): links only the layers it
 # tests (analysis and below), so that it builds without the front ends

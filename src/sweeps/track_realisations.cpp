@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
 
 #include "wheelset/analysis/simulation.hpp"
 #include "wheelset/analysis/track_statistics.hpp"
 #include "wheelset/analysis/vehicle_simulation.hpp"
+#include "wheelset/lanes/lane_step.hpp"
+#include "wheelset/lanes/simulation_lanes.hpp"
 #include "wheelset/model/counter_random.hpp"
 #include "wheelset/sweeps/point_on_track_realisations.hpp"
 #include "wheelset/sweeps/vehicle_points.hpp"
@@ -93,13 +98,8 @@ double window_start(const RunSpec& run, const MapOptions& o) { return o.attracto
 
 bool keep_running(const MapOptions& o) { return o.attractor.stop == nullptr || !o.attractor.stop->load(std::memory_order_relaxed); }
 
-RealisationRun run_on_realisation(const Parameters& p, double speed, const MapOptions& o) {
-  const RunSpec run = realisation_run_spec(p, speed, o);
-  WindowSeries w(run, o.attractor.window);
-  const double t0 = window_start(run, o);
-  const RunSummary r = simulate(run, [&](double t, const State&, const Outputs& q) {
-    if (t >= t0) w.add(q);
-  }, [&](double) { return keep_running(o); });
+// What a finished run on a realisation gives, from its summary and its window's samples.
+RealisationRun realisation_outcome(const RunSummary& r, const WindowSeries& w, const MapOptions& o) {
   RealisationRun out;
   if (r.status == RunStatus::Interrupted) {
     out.stopped = true;
@@ -110,6 +110,16 @@ RealisationRun run_on_realisation(const Parameters& p, double speed, const MapOp
   // a lift between two samples: the envelope's first lift, if it fell in the window
   out.lift = out.lift || (r.envelope.wheel_lift && r.envelope.wheel_lift_time >= o.attractor.settle);
   return out;
+}
+
+RealisationRun run_on_realisation(const Parameters& p, double speed, const MapOptions& o) {
+  const RunSpec run = realisation_run_spec(p, speed, o);
+  WindowSeries w(run, o.attractor.window);
+  const double t0 = window_start(run, o);
+  const RunSummary r = simulate(run, [&](double t, const State&, const Outputs& q) {
+    if (t >= t0) w.add(q);
+  }, [&](double) { return keep_running(o); });
+  return realisation_outcome(r, w, o);
 }
 
 // A bogie's or a car's run on a realisation (docs/model.md §29.12): each wheelset's window
@@ -133,6 +143,70 @@ RealisationRun run_vehicle_on_realisation(const Parameters& p, double speed, con
   return out;
 }
 
+// A run on a realisation that breaks a limit: the point is inadmissible whatever the
+// other realisations give (docs/model.md §28.8).
+bool violates(const RealisationRun& run, double sumy, bool track_model) {
+  return run.derailed || run.lift || run.YQ > yq_limit || run.SumY > sumy ||
+         (track_model && run.max_unloading > unloading_limit);
+}
+
+// A point's realisations first .. first + count - 1 in the SIMD lanes: handed out in order,
+// none after the first that violates a limit or was stopped, where the scalar loop ends
+// (the runs already in flight then finish and are not read). Each run is run_on_realisation's
+// bit for bit (lanes/simulation_lanes.hpp).
+class RealisationQueue final : public lanes::SimulationRunQueue {
+ public:
+  RealisationQueue(const Parameters& p, double speed, const MapOptions& o, std::uint64_t first, std::uint64_t count)
+      : p_(p), speed_(speed), o_(o), first_(first), slots_(count), runs_(count), sumy_(sumy_limit(p)),
+        track_model_(p.vertical.model == VerticalModel::Track) {}
+  std::optional<lanes::SimulationJob> next() override {
+    if (next_ == slots_.size() || next_ > end_) return std::nullopt;
+    Parameters pr = p_;
+    pr.irregularity.realisation = first_ + next_;
+    Slot& s = slots_[next_++].emplace(pr, speed_, o_);
+    return lanes::SimulationJob{&s.model, &s.spec,
+                                [w = &s.window, t0 = s.t0](double t, const State&, const Outputs& q) {
+                                  if (t >= t0) w->add(q);
+                                },
+                                [o = &o_](double) { return keep_running(*o); }};
+  }
+  void finished(std::size_t run, RunSummary r) override {
+    runs_[run] = realisation_outcome(r, slots_[run]->window, o_);
+    slots_[run].reset();
+    if (runs_[run]->stopped || violates(*runs_[run], sumy_, track_model_)) end_ = std::min(end_, run);
+  }
+  // the runs' outcomes, by realisation; set for every one the scalar loop reads
+  std::vector<std::optional<RealisationRun>> take_runs() { return std::move(runs_); }
+
+ private:
+  struct Slot {
+    Slot(const Parameters& p, double speed, const MapOptions& o)
+        : spec(realisation_run_spec(p, speed, o)), model(make_model(spec.parameters, spec.speed)),
+          window(spec, o.attractor.window), t0(window_start(spec, o)) {}
+    RunSpec spec;
+    Model model;
+    WindowSeries window;
+    double t0;
+  };
+  const Parameters& p_;
+  double speed_;
+  const MapOptions& o_;
+  std::uint64_t first_;
+  std::vector<std::optional<Slot>> slots_;
+  std::vector<std::optional<RealisationRun>> runs_;
+  double sumy_;
+  bool track_model_;
+  std::size_t next_ = 0, end_ = std::numeric_limits<std::size_t>::max();
+};
+
+// A point's realisation runs take the lanes when there are several of them on one wheelset
+// and the lanes hold the run (lanes/simulation_lanes.hpp).
+bool realisations_use_lanes(const Parameters& p, double speed, const MapOptions& o, std::uint64_t count) {
+  if (!o.simd_lanes || count < 2 || is_vehicle(p)) return false;
+  const RunSpec run = realisation_run_spec(p, speed, o);
+  return lanes::simulation_lanes_apply(make_model(run.parameters, run.speed), run);
+}
+
 }  // namespace
 
 MapPoint assess_point_on_track_realisations(const Parameters& p, double speed, const MapOptions& o, std::uint64_t first,
@@ -147,10 +221,18 @@ MapPoint assess_point_on_track_realisations(const Parameters& p, double speed, c
   const bool track_model = p.vertical.model == VerticalModel::Track;
   const bool vehicle = is_vehicle(p);
   const bool stable = q.map_class == MapClass::stable && q.from_hunting_state.flange_contact_fraction == 0.0;
+  std::vector<std::optional<RealisationRun>> in_lanes;
+  if (stable && realisations_use_lanes(p, speed, o, count)) {
+    RealisationQueue queue(p, speed, o, first, count);
+    lanes::run_simulation_queue_in_lanes(queue, lanes::max_lanes);
+    in_lanes = queue.take_runs();
+  }
   for (std::uint64_t k = 0; stable && k < count; ++k) {
     Parameters pr = p;
     pr.irregularity.realisation = first + k;
-    const RealisationRun run = vehicle ? run_vehicle_on_realisation(pr, speed, o) : run_on_realisation(pr, speed, o);
+    const RealisationRun run = !in_lanes.empty() ? *in_lanes[k]
+                               : vehicle         ? run_vehicle_on_realisation(pr, speed, o)
+                                                 : run_on_realisation(pr, speed, o);
     if (run.stopped) return MapPoint{};
     ++rec.realisations_run;
     if (run.YQ > rec.YQ_2m || k == 0) rec.binding = first + k;
@@ -159,9 +241,7 @@ MapPoint assess_point_on_track_realisations(const Parameters& p, double speed, c
     rec.max_unloading = std::max(rec.max_unloading, run.max_unloading);
     rec.lift = rec.lift || run.lift;
     rec.derailed = rec.derailed || run.derailed;
-    const bool violated = run.derailed || run.lift || run.YQ > yq_limit || run.SumY > sumy ||
-                          (track_model && run.max_unloading > unloading_limit);
-    if (violated) {
+    if (violates(run, sumy, track_model)) {
       rec.binding = first + k;
       break;
     }

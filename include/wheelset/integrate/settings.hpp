@@ -26,6 +26,7 @@ struct IntegratorSettings {
   double max_step = 2e-3;   // dopri5 largest step [s]
   bool adaptive = true;     // dopri5: false keeps the step dt (convergence studies)
   bool locate_events = true;  // dopri5: locate flange contact switches as events
+  bool operator==(const IntegratorSettings&) const = default;
 };
 
 // dopri5 with the given tolerances [-], [SI units per state component] and largest step [s].

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "wheelset/analysis/attractor.hpp"
+#include "wheelset/lanes/run_queue.hpp"
 
 namespace wheelset::lanes {
 
@@ -31,24 +32,16 @@ inline constexpr int track_lanes_min_width = 4;
 // irregular track (§28.5), the track model on a target of track_lanes_min_width or more.
 // Every other configuration takes the scalar path.
 bool lanes_apply(const Model& m, const AttractorOptions& o);
+// The same for a run on m with the integrator settings s (o.flow above).
+bool lanes_apply(const Model& m, const IntegratorSettings& s);
 
 // results[i] = run_attractor_on_vertical_model(*jobs[i].model, jobs[i].x0, o) for jobs that
 // lanes_apply to, all on one vertical model, in `slots` lanes (1 .. lanes::max_lanes) in flight.
 std::vector<AttractorResult> run_attractors_in_lanes(const std::vector<AttractorJob>& jobs, const AttractorOptions& o,
                                                      int slots);
 
-// A queue of runs that grows while the lanes run: a sweep whose next point depends on the
-// last one (the tolerance's bisections) adds that point's runs once the last one's have
-// ended. The lanes number the runs in the order next() hands them out, from 0.
-class AttractorRunQueue {
- public:
-  virtual ~AttractorRunQueue() = default;
-  // The next run to start; std::nullopt if none is ready now (a finished run may add more).
-  // The job's model must outlive its run.
-  virtual std::optional<AttractorJob> next() = 0;
-  // Run `run` ended with `result` (run_attractor's result for its job, bit for bit).
-  virtual void finished(std::size_t run, AttractorResult result) = 0;
-};
+// The queue of attractor runs (lanes/run_queue.hpp), e.g. the tolerance's bisections.
+using AttractorRunQueue = RunQueue<AttractorJob, AttractorResult>;
 
 // Every run of the queue in `slots` lanes (1 .. lanes::max_lanes); returns once no lane
 // runs and the queue has nothing ready. The runs of one queue are on one vertical model
