@@ -58,6 +58,11 @@ int bifurcation_command(const BifurcationOptions& o) {
     return exit_input_error;
   }
   if (s.parameters.vehicle.vehicle != Vehicle::wheelset) {  // a bogie or a car: docs/model.md §29.13
+    // the continuation state is the rigid model's (docs/model.md §29.16), as one wheelset's
+    if (s.parameters.vertical.model == VerticalModel::Track)
+      warn_ignored_keys(s, "bifurcation",
+                        {{{"model.vertical", "vertical.*"},
+                          "the speeds continue the rigid vertical model of docs/model.md §5 (§29.16)"}});
     VehicleBifurcationRequest r;
     r.speeds = speeds;
     r.direction = o.direction;

@@ -7,6 +7,7 @@
 #include <complex>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <memory>
 #include <mutex>
 #include <numbers>
@@ -165,13 +166,19 @@ int vehicle_stability_command(const StabilityOptions& o, const StabilityInput& i
   const Scenario& s = in.s;
   const auto dir = std::filesystem::path(o.out);
   VehicleCriticalSpeed c;
+  std::optional<VerticalModes> vertical;
   try {
     std::vector<results::VehicleSpeedEigenvalues> eigen;
     for (double v : in.speeds) eigen.push_back({v, vehicle_eigenvalues(s.parameters, s.parameters.vehicle, v)});
     results::write_vehicle_eigen_csv((dir / "eigen.csv").string(), eigen);
     c = vehicle_linear_critical_speed(s.parameters, s.parameters.vehicle, in.vcr_min, in.vcr_max, 200, in.tol);
-    io::write_file_atomically((dir / "summary.json").string(),
-                              results::vehicle_stability_document(s, c, in.vcr_min, in.vcr_max).dump(2) + "\n");
+    // on the track model, as for the single wheelset's `stability`, the lateral eigenvalues are
+    // the rigid model's and the vertical modes each wheelset's own, the single wheelset's
+    // (docs/model.md §17.4, §29.16)
+    if (s.parameters.vertical.model == VerticalModel::Track) vertical = vertical_modes(s.parameters, 4, in.speeds.back());
+    io::write_file_atomically(
+        (dir / "summary.json").string(),
+        results::vehicle_stability_document(s, c, in.vcr_min, in.vcr_max, vertical ? &*vertical : nullptr).dump(2) + "\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: %s\n", e.what());
     return exit_computation_failed;
@@ -182,6 +189,9 @@ int vehicle_stability_command(const StabilityOptions& o, const StabilityInput& i
       std::printf("  v_cr %.6g m/s, hunting %.4g Hz, moves most: %s\n", c.v_cr, c.frequency_hz, c.moves_most.c_str());
     else
       std::printf("  no linear critical speed in [%g, %g] m/s\n", in.vcr_min, in.vcr_max);
+    if (vertical)
+      for (const VerticalMode& m : vertical->modes)
+        std::printf("  vertical mode %.2f Hz, damping ratio %.3f (every wheelset)\n", m.frequency_hz, m.damping_ratio);
     std::printf("  wrote %s, %s\n", (dir / "eigen.csv").string().c_str(), (dir / "summary.json").string().c_str());
   }
   return exit_ok;

@@ -49,6 +49,9 @@ wheelset_add_gtest(test_vehicle unit/test_vehicle_model.cpp unit/test_vehicle_co
                    unit/test_vehicle_irregularity.cpp unit/test_vehicle_bifurcation.cpp unit/test_vehicle_dytsi_creep.cpp
                    unit/test_vehicle_bifurcation_figure.cpp unit/test_vehicle_wear.cpp unit/test_vehicle_life.cpp)
 wheelset_add_gtest(test_vehicle_track_realisations unit/test_vehicle_track_realisations.cpp)
+# the bogie and the car on the track model (docs/model.md §29.16)
+wheelset_add_gtest(test_vehicle_track_model unit/test_vehicle_track.cpp)
+target_link_libraries(test_vehicle_track_model PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_vehicle PRIVATE nlohmann_json::nlohmann_json)
 # the map, the tolerance and the unloading criterion on the track model
 wheelset_add_gtest(test_track_map unit/test_track_map.cpp)
@@ -223,7 +226,8 @@ set(bad_cli_cases
   "wear_reprofile_on_a_bogie|wear ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_wear/reprofile_on_a_bogie.toml --out {out}|wear.reprofile: reprofiling cycles run on the single wheelset only"
   "wear_newton_start_on_a_car|wear ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_wear/newton_start_on_a_car.toml --out {out}|wear.newton_resettle: not built for a bogie or a car"
   "wear_plot_on_a_bogie|wear ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_wear/bogie.toml --plot --out {out}|--plot: no figures are drawn for a bogie's or a car's wear"
-  "wear_on_a_car_with_a_track_model|wear ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/vehicle_on_the_track_model.toml --out {out}|model.vehicle: a bogie or a car takes the rigid vertical model"
+  "wear_on_a_car_with_a_track_model|wear ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_wear/car_on_the_track_model.toml --out {out}|model.vertical: the wear model runs the rigid vertical model only"
+  "life_on_a_car_with_a_track_model|life ${CMAKE_CURRENT_SOURCE_DIR}/vehicle_wear/car_on_the_track_model.toml --gpe 0:1e-3:2 --beta '0 deg:90 deg:2' --out {out}|model.vertical: the wear model runs the rigid vertical model only"
   "tolerance_resume_on_a_bogie|tolerance ${PROJECT_SOURCE_DIR}/examples/cooperrider_bogie.toml --speeds 20:30:2 --resume {dir}|--resume: the tolerance search on a bogie or a car keeps no checkpoint"
   "fleet_on_a_car|fleet ${PROJECT_SOURCE_DIR}/examples/cooperrider_car.toml ${CMAKE_CURRENT_SOURCE_DIR}/fleet/no_max_speed.csv --speeds 20:30:2 --out {out}|model.vehicle"
   "stability_nonlinear_on_a_bogie|stability ${PROJECT_SOURCE_DIR}/examples/cooperrider_bogie.toml --nonlinear --out {out}|--nonlinear: not built for a bogie or a car"

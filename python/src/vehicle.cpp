@@ -22,6 +22,7 @@ namespace wheelset::python {
 
 std::shared_ptr<FileResult> vehicle_run(const Scenario& s) {
   const Vehicle v = s.parameters.vehicle.vehicle;
+  const bool vertical = s.parameters.vertical.model == VerticalModel::Track;  // docs/model.md §29.16
   auto rows = std::make_shared<std::vector<std::vector<double>>>();
   VehicleRunSummary r;
   run_interruptible([&](const std::atomic<bool>& stop) {
@@ -33,8 +34,10 @@ std::shared_ptr<FileResult> vehicle_run(const Scenario& s) {
         [&](double) { return !stop.load(std::memory_order_relaxed); });
   });
   auto result = std::make_shared<FileResult>("run");
-  result->add_table("timeseries.csv", results::vehicle_timeseries_table(v, *rows),
-                    [rows, v](const std::string& path) { results::write_vehicle_timeseries_csv(path, v, *rows); });
+  result->add_table("timeseries.csv", results::vehicle_timeseries_table(v, *rows, vertical),
+                    [rows, v, vertical](const std::string& path) {
+                      results::write_vehicle_timeseries_csv(path, v, *rows, vertical);
+                    });
   nlohmann::ordered_json doc = results::vehicle_summary_document(s, r);
   if (s.parameters.irregularity.active()) {
     // as `wheelset run` on a vehicle (docs/model.md §29.12): the realisation every wheelset ran
@@ -65,7 +68,7 @@ std::shared_ptr<FileResult> vehicle_run(const Scenario& s) {
     psd_table.rows = psd->Omega.size();
     result->add_table("irregularity_psd.csv", std::move(psd_table),
                       [psd](const std::string& path) { results::write_irregularity_psd_csv(path, *psd); });
-    const std::vector<std::string> names = results::vehicle_timeseries_columns(v);
+    const std::vector<std::string> names = results::vehicle_timeseries_columns(v, vertical);
     doc["track"] = results::vehicle_track_statistics_json(
         s.parameters.irregularity, v, s.speed, [&](const std::string& name) {
           const std::size_t k = std::size_t(std::find(names.begin(), names.end(), name) - names.begin());

@@ -10,7 +10,7 @@
 
 #include "wheelset/analysis/attractor_observer.hpp"
 #include "wheelset/integrate/dispatch.hpp"
-#include "wheelset/model/vehicle/system.hpp"
+#include "wheelset/model/vehicle/track_system.hpp"
 
 namespace wheelset {
 
@@ -35,41 +35,43 @@ SafetyEnvelope worst_wheel_envelope(const std::vector<SafetyEnvelope>& per_wheel
 namespace {
 
 // Wheelset i's part of one accepted step of the vehicle's integration, as the single
-// wheelset's observer reads a step (t_begin, t_end, state_begin, state_end, dense).
-template <class Step>
+// wheelset's observer reads a step (t_begin, t_end, state_begin, state_end, dense); W: the
+// wheelset's state (State on the rigid model, TrackState on the track model).
+template <class Step, class W>
 class WheelsetStepView {
   using FullState = std::remove_cvref_t<decltype(std::declval<const Step&>().state_end())>;
+  static constexpr int n = W::RowsAtCompileTime;
 
  public:
   WheelsetStepView(const Step& step, int offset)
-      : step_(&step), offset_(offset), x0_(step.state_begin().template segment<state_size>(offset)),
-        x1_(step.state_end().template segment<state_size>(offset)) {}
+      : step_(&step), offset_(offset), x0_(step.state_begin().template segment<n>(offset)),
+        x1_(step.state_end().template segment<n>(offset)) {}
   double t_begin() const noexcept { return step_->t_begin(); }
   double t_end() const noexcept { return step_->t_end(); }
   double step_size() const noexcept { return step_->t_end() - step_->t_begin(); }
-  const State& state_begin() const noexcept { return x0_; }
-  const State& state_end() const noexcept { return x1_; }
-  void dense(double t, State& out) const {
+  const W& state_begin() const noexcept { return x0_; }
+  const W& state_end() const noexcept { return x1_; }
+  void dense(double t, W& out) const {
     FullState full;
     step_->dense(t, full);
-    out = full.template segment<state_size>(offset_);
+    out = full.template segment<n>(offset_);
   }
 
  private:
   const Step* step_;
   int offset_;
-  State x0_, x1_;
+  W x0_, x1_;
 };
 
-template <int N>
-VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm,
-                                                const typename VehicleSystem<N>::state_type& x_start,
+template <class Sys>
+VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm, const typename Sys::state_type& x_start,
                                                 const AttractorOptions& o) {
-  using Sys = VehicleSystem<N>;
-  using Layout = VehicleLayout<N>;
+  using Layout = typename Sys::layout;
   using Vec = typename Sys::state_type;
+  using W = Eigen::Matrix<double, Layout::wheelset_size, 1>;  // one wheelset's state
+  constexpr int N = Layout::n_wheelsets;
   Sys sys(vm);
-  std::vector<AttractorObserver> observers;
+  std::vector<BasicAttractorObserver<W>> observers;
   observers.reserve(N);
   for (int i = 0; i < N; ++i) observers.emplace_back(vm.wheelset[std::size_t(i)], o);
   Vec x = x_start;
@@ -78,9 +80,9 @@ VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm,
   std::array<bool, N> running;
   running.fill(true);
   std::array<integrate::Statistics, N> ended{};
-  std::array<State, N> x_end;
+  std::array<W, N> x_end;
   // a wheelset's observer that finished, at the end of the step it finished in
-  auto end_wheelset = [&](int i, integrate::Stop why, double t, const State& xi) {
+  auto end_wheelset = [&](int i, integrate::Stop why, double t, const W& xi) {
     running[std::size_t(i)] = false;
     ended[std::size_t(i)].stop = why;
     ended[std::size_t(i)].t = t;
@@ -98,7 +100,7 @@ VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm,
         bool stop_all = false, all_done = true;
         for (int i = 0; i < N; ++i) {
           if (!running[std::size_t(i)]) continue;
-          const WheelsetStepView view(step, Layout::wheelset_offset(i));
+          const WheelsetStepView<std::remove_cvref_t<decltype(step)>, W> view(step, Layout::wheelset_offset(i));
           if (observers[std::size_t(i)].on_step(view)) {
             all_done = false;
             continue;
@@ -113,12 +115,12 @@ VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm,
           for (int i = 0; i < N; ++i)
             if (running[std::size_t(i)])
               end_wheelset(i, integrate::Stop::Completed, step.t_end(),
-                           step.state_end().template segment<state_size>(Layout::wheelset_offset(i)));
+                           W(step.state_end().template segment<Layout::wheelset_size>(Layout::wheelset_offset(i))));
         return !stop_all && !all_done;
       });
   for (int i = 0; i < N; ++i)
     if (running[std::size_t(i)])
-      end_wheelset(i, st.stop, st.t, x.template segment<state_size>(Layout::wheelset_offset(i)));
+      end_wheelset(i, st.stop, st.t, W(x.template segment<Layout::wheelset_size>(Layout::wheelset_offset(i))));
   VehicleAttractorResult r;
   std::vector<SafetyEnvelope> envelopes;
   for (int i = 0; i < N; ++i) {
@@ -150,26 +152,36 @@ VehicleAttractorResult run_vehicle_attractor_of(const VehicleModel& vm,
   return r;
 }
 
-template <int N>
-typename VehicleSystem<N>::state_type every_wheelset_at(const State& x0) {
-  typename VehicleSystem<N>::state_type x = VehicleSystem<N>::state_type::Zero();
-  for (int i = 0; i < N; ++i) x.template segment<state_size>(VehicleLayout<N>::wheelset_offset(i)) = x0;
+// Every wheelset at the lateral state x0 (§1; on the track model at its static equilibrium,
+// docs/model.md §17.1), the frames and the body at rest.
+template <class Sys>
+typename Sys::state_type every_wheelset_at(const State& x0) {
+  using Layout = typename Sys::layout;
+  typename Sys::state_type x = Sys::state_type::Zero();
+  for (int i = 0; i < Layout::n_wheelsets; ++i) x.template segment<state_size>(Layout::wheelset_offset(i)) = x0;
   return x;
+}
+
+template <class Sys>
+VehicleAttractorResult run_from_lateral(const VehicleModel& vm, const State& x0, const AttractorOptions& o) {
+  return run_vehicle_attractor_of<Sys>(vm, every_wheelset_at<Sys>(x0), o);
 }
 
 }  // namespace
 
 VehicleAttractorResult run_vehicle_attractor(const VehicleModel& vm, const State& x0, const AttractorOptions& o) {
-  return vm.vehicle == Vehicle::car ? run_vehicle_attractor_of<4>(vm, every_wheelset_at<4>(x0), o)
-                                     : run_vehicle_attractor_of<2>(vm, every_wheelset_at<2>(x0), o);
+  const bool car = vm.vehicle == Vehicle::car;
+  if (vm.wheelset[0].p.vertical.model == VerticalModel::Track)  // docs/model.md §29.16
+    return car ? run_from_lateral<CarTrackSystem>(vm, x0, o) : run_from_lateral<BogieTrackSystem>(vm, x0, o);
+  return car ? run_from_lateral<CarSystem>(vm, x0, o) : run_from_lateral<BogieSystem>(vm, x0, o);
 }
 
 VehicleAttractorResult run_vehicle_attractor_from(const VehicleModel& vm, const Eigen::VectorXd& x_start,
                                                   const AttractorOptions& o) {
   const int n = vm.vehicle == Vehicle::car ? VehicleLayout<4>::size : VehicleLayout<2>::size;
   if (x_start.size() != n) throw std::invalid_argument("run_vehicle_attractor_from: the state has the wrong size");
-  if (vm.vehicle == Vehicle::car) return run_vehicle_attractor_of<4>(vm, VehicleSystem<4>::state_type(x_start), o);
-  return run_vehicle_attractor_of<2>(vm, VehicleSystem<2>::state_type(x_start), o);
+  if (vm.vehicle == Vehicle::car) return run_vehicle_attractor_of<CarSystem>(vm, CarSystem::state_type(x_start), o);
+  return run_vehicle_attractor_of<BogieSystem>(vm, BogieSystem::state_type(x_start), o);
 }
 
 }  // namespace wheelset

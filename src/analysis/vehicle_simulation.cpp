@@ -8,35 +8,51 @@
 #include "wheelset/analysis/vehicle_attractor.hpp"
 #include "wheelset/integrate/dispatch.hpp"
 #include "wheelset/model/irregularity/rail_hook.hpp"
-#include "wheelset/model/vehicle/system.hpp"
+#include "wheelset/model/vehicle/track_system.hpp"
 
 namespace wheelset {
 namespace {
 
-// Each wheelset's outputs of §7.2 at state x, with its lateral acceleration from the
-// vehicle's right-hand side (the frame's motion enters it, docs/model.md §29.3).
-template <int N>
-std::vector<Outputs> vehicle_outputs(const VehicleSystem<N>& sys, const typename VehicleSystem<N>::state_type& x,
-                                     double t) {
-  typename VehicleSystem<N>::state_type dx;
-  VehicleSystem<N> copy = sys;
+// Each wheelset's outputs of §7.2 at state x (with §17's vertical ones on the track model),
+// with its lateral acceleration from the vehicle's right-hand side (the frame's motion enters
+// it, docs/model.md §29.3).
+template <class Sys>
+std::vector<Outputs> vehicle_outputs(const Sys& sys, const typename Sys::state_type& x, double t) {
+  using Layout = typename Sys::layout;
+  typename Sys::state_type dx;
+  Sys copy = sys;
   copy.unlock();
   copy(x, dx, t);
   std::vector<Outputs> out;
-  for (int i = 0; i < N; ++i) {
+  for (int i = 0; i < Layout::n_wheelsets; ++i) {
     const Model& m = sys.model().wheelset[std::size_t(i)];
-    Outputs o = evaluate_outputs(m, VehicleSystem<N>::wheelset_state(x, i), t);
-    o.yddot = dx[6 * i + YDOT];
+    Outputs o;
+    if constexpr (Layout::wheelset_size == track_state_size) o = evaluate_track_outputs(m, Sys::wheelset_state(x, i), t);
+    else o = evaluate_outputs(m, Sys::wheelset_state(x, i), t);
+    o.yddot = dx[Layout::wheelset_offset(i) + YDOT];
     out.push_back(o);
   }
   return out;
 }
 
-template <int N>
+// The state in the rigid model's layout (docs/model.md §29.1: each wheelset's §1 state, the
+// frames, the body), as the sink reads it; the track model's vertical states go out in the
+// outputs (Outputs::vertical).
+template <class Layout, class Vec>
+Eigen::VectorXd lateral_layout(const Vec& x) {
+  using Rigid = VehicleLayout<Layout::n_wheelsets>;
+  Eigen::VectorXd out(Rigid::size);
+  for (int i = 0; i < Layout::n_wheelsets; ++i)
+    out.segment<state_size>(Rigid::wheelset_offset(i)) = x.template segment<state_size>(Layout::wheelset_offset(i));
+  out.tail(Rigid::size - Rigid::frame_offset(0)) = x.tail(Layout::size - Layout::frame_offset(0));
+  return out;
+}
+
+template <class Sys>
 VehicleRunSummary run(const RunSpec& spec, const VehicleSampleSink& sink, const ProgressFn& progress) {
-  using Sys = VehicleSystem<N>;
   using Vec = typename Sys::state_type;
-  using Layout = VehicleLayout<N>;
+  using Layout = typename Sys::layout;
+  constexpr int N = Layout::n_wheelsets;
   const auto wall0 = std::chrono::steady_clock::now();
   const VehicleModel vm = make_vehicle_model(spec.parameters, spec.speed);
   Sys sys(vm);
@@ -53,16 +69,16 @@ VehicleRunSummary run(const RunSpec& spec, const VehicleSampleSink& sink, const 
   auto take_sample = [&](double t, const Vec& xs) {
     const std::vector<Outputs> o = vehicle_outputs(sys, xs, t);
     for (int i = 0; i < N; ++i) {
-      acc[std::size_t(i)].add_displacement(xs[6 * i + Y]);
+      acc[std::size_t(i)].add_displacement(xs[Layout::wheelset_offset(i) + Y]);
       acc[std::size_t(i)].add_outputs(t, o[std::size_t(i)]);
     }
     for (std::size_t b = 0; b < r.bodies.size(); ++b) {
-      const int off = 6 * N + 6 * int(b);
+      const int off = Layout::frame_offset(0) + 6 * int(b);
       r.bodies[b].max_y = std::max(r.bodies[b].max_y, std::abs(xs[off + BY]));
       r.bodies[b].max_psi = std::max(r.bodies[b].max_psi, std::abs(xs[off + BPSI]));
       r.bodies[b].max_phi = std::max(r.bodies[b].max_phi, std::abs(xs[off + BPHI]));
     }
-    if (sink) sink(t, Eigen::VectorXd(xs), o);
+    if (sink) sink(t, lateral_layout<Layout>(xs), o);
     ++r.samples;
   };
   take_sample(0.0, x);
@@ -70,7 +86,7 @@ VehicleRunSummary run(const RunSpec& spec, const VehicleSampleSink& sink, const 
   const integrate::Statistics st = integrate::integrate_with(spec.integrator, sys, x, 0.0, spec.duration, [&](const auto& step) {
     const Vec& xe = step.state_end();
     for (int i = 0; i < N; ++i) {
-      const double y = xe[6 * i + Y];
+      const double y = xe[Layout::wheelset_offset(i) + Y];
       acc[std::size_t(i)].add_step_end(step.t_begin(), step.t_end(), y,
                                        lateral_relative_to_rails(vm.wheelset[std::size_t(i)], y, step.t_end()));
     }
@@ -82,7 +98,7 @@ VehicleRunSummary run(const RunSpec& spec, const VehicleSampleSink& sink, const 
       ++k_next;
     }
     for (int i = 0; i < N; ++i)
-      if (std::abs(xe[6 * i + Y]) > spec.derail_limit) {
+      if (std::abs(xe[Layout::wheelset_offset(i) + Y]) > spec.derail_limit) {
         r.status = RunStatus::Derailed;
         r.status_time = step.t_end();
         stopped = true;
@@ -118,7 +134,10 @@ VehicleRunSummary run(const RunSpec& spec, const VehicleSampleSink& sink, const 
 }  // namespace
 
 VehicleRunSummary simulate_vehicle(const RunSpec& spec, const VehicleSampleSink& sink, const ProgressFn& progress) {
-  return spec.parameters.vehicle.vehicle == Vehicle::car ? run<4>(spec, sink, progress) : run<2>(spec, sink, progress);
+  const bool car = spec.parameters.vehicle.vehicle == Vehicle::car;
+  if (spec.parameters.vertical.model == VerticalModel::Track)  // docs/model.md §29.16
+    return car ? run<CarTrackSystem>(spec, sink, progress) : run<BogieTrackSystem>(spec, sink, progress);
+  return car ? run<CarSystem>(spec, sink, progress) : run<BogieSystem>(spec, sink, progress);
 }
 
 }  // namespace wheelset

@@ -90,11 +90,8 @@ void finish_vehicle(const Scenario& s) {
     if (section == "bogie" && v == Vehicle::wheelset) fail(key, "needs model.vehicle = \"bogie\" or \"car\"");
     if (section == "car" && v != Vehicle::car) fail(key, "needs model.vehicle = \"car\"");
   }
-  if (v == Vehicle::wheelset) return;
-  // docs/model.md §29.3: the vehicle keeps the rigid vertical model (on the ideal or an
-  // irregular track, §29.12)
-  if (s.parameters.vertical.model == VerticalModel::Track)
-    fail("model.vehicle", "a bogie or a car takes the rigid vertical model (model.vertical = \"track\" is not built for it)");
+  // a bogie or a car takes vertical = "track" too (docs/model.md §29.16); the commands that
+  // run the rigid model only say so themselves
 }
 
 }  // namespace wheelset::input

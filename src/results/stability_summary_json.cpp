@@ -88,6 +88,8 @@ json forced_json(const ForcedStability& f, const Parameters& p) {
   return j;
 }
 
+}  // namespace
+
 json vertical_modes_json(const VerticalModes& v) {
   json modes = json::array();
   for (const VerticalMode& m : v.modes)
@@ -100,7 +102,6 @@ json vertical_modes_json(const VerticalModes& v) {
   return {{"modes", modes}, {"crossings", crossings}};
 }
 
-}  // namespace
 
 nlohmann::ordered_json stability_summary_document(const StabilitySummary& s) {
   const LinearCriticalSpeed& lin = s.linear;

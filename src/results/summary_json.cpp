@@ -26,6 +26,12 @@ void safety_envelope_json(nlohmann::ordered_json& j, const SafetyEnvelope& e, co
   j[prefix + "wheel_lift_time"] = e.wheel_lift ? num(e.wheel_lift_time) : nlohmann::ordered_json(nullptr);
 }
 
+void vertical_envelope_json(nlohmann::ordered_json& j, const SafetyEnvelope& e, const std::string& prefix) {
+  j[prefix + "max_unloading"] = num(e.max_unloading);
+  j[prefix + "contact_loss_time"] = num(e.contact_loss_time);
+  j[prefix + "max_wheel_load"] = num(e.max_wheel_load);
+}
+
 nlohmann::ordered_json run_summary_document(const Scenario& s, const RunSummary& r) {
   nlohmann::ordered_json j;
   j["wheelset_version"] = WHEELSET_VERSION;
@@ -34,11 +40,7 @@ nlohmann::ordered_json run_summary_document(const Scenario& s, const RunSummary&
   j["status_time"] = num(r.status_time);
   const SafetyEnvelope& e = r.envelope;
   safety_envelope_json(j, e);
-  if (s.parameters.vertical.model == VerticalModel::Track) {  // docs/model.md §17
-    j["max_unloading"] = num(e.max_unloading);
-    j["contact_loss_time"] = num(e.contact_loss_time);
-    j["max_wheel_load"] = num(e.max_wheel_load);
-  }
+  if (s.parameters.vertical.model == VerticalModel::Track) vertical_envelope_json(j, e);  // docs/model.md §17
   j["derailed"] = r.derailed;
   j["t_end"] = num(r.t_end);
   j["steps"] = r.steps;

@@ -7,7 +7,9 @@
 #include "wheelset/io/json_file.hpp"
 #include "wheelset/model/vehicle/system.hpp"
 #include "wheelset/results/parameters_json.hpp"
+#include "wheelset/results/stability_summary_json.hpp"
 #include "wheelset/results/summary_json.hpp"
+#include "wheelset/results/timeseries_csv.hpp"
 
 namespace wheelset::results {
 namespace {
@@ -56,14 +58,15 @@ std::string vehicle_timeseries_comment(Vehicle v) {
   return "wheelset " + std::string(to_string(v)) + " run (docs/model.md §29.5), SI units";
 }
 
-void write_vehicle_timeseries_csv(const std::string& path, Vehicle v, const std::vector<std::vector<double>>& rows) {
-  io::CsvWriter w(path, vehicle_timeseries_columns(v), {vehicle_timeseries_comment(v)});
+void write_vehicle_timeseries_csv(const std::string& path, Vehicle v, const std::vector<std::vector<double>>& rows,
+                                  bool vertical) {
+  io::CsvWriter w(path, vehicle_timeseries_columns(v, vertical), {vehicle_timeseries_comment(v)});
   write_timeseries_rows(w, rows);
   w.commit();
 }
 
-Table vehicle_timeseries_table(Vehicle v, const std::vector<std::vector<double>>& rows) {
-  TableWriter w(vehicle_timeseries_columns(v), {vehicle_timeseries_comment(v)});
+Table vehicle_timeseries_table(Vehicle v, const std::vector<std::vector<double>>& rows, bool vertical) {
+  TableWriter w(vehicle_timeseries_columns(v, vertical), {vehicle_timeseries_comment(v)});
   write_timeseries_rows(w, rows);
   return std::move(w).take();
 }
@@ -80,11 +83,13 @@ Table vehicle_eigen_table(const std::vector<VehicleSpeedEigenvalues>& e) {
   return std::move(w).take();
 }
 
-std::vector<std::string> vehicle_timeseries_columns(Vehicle v) {
+std::vector<std::string> vehicle_timeseries_columns(Vehicle v, bool vertical) {
   std::vector<std::string> c = {"t"};
   for (int i = 0; i < wheelset_count(v); ++i) {
     for (std::string_view s : state_names) c.push_back(wheelset_name(i) + "." + std::string(s));
     for (const char* o : output_names) c.push_back(wheelset_name(i) + "." + o);
+    if (vertical)
+      for (const std::string& q : timeseries_vertical_columns()) c.push_back(wheelset_name(i) + "." + q);
   }
   for (const std::string& b : body_names(v))
     for (std::string_view s : body_state_names) c.push_back(b + "." + std::string(s));
@@ -98,6 +103,8 @@ std::vector<double> vehicle_timeseries_row(Vehicle v, double t, const Eigen::Vec
     for (int c = 0; c < 6; ++c) row.push_back(x[6 * i + c]);
     const Outputs& w = o[std::size_t(i)];
     for (double value : {w.N[LEFT], w.N[RIGHT], w.YQ[LEFT], w.YQ[RIGHT], w.SumY, w.F_flange, w.yddot}) row.push_back(value);
+    if (w.has_vertical)
+      for (double value : timeseries_vertical_values(w)) row.push_back(value);
   }
   for (Eigen::Index k = 6 * n; k < x.size(); ++k) row.push_back(x[k]);
   return row;
@@ -112,10 +119,13 @@ nlohmann::ordered_json vehicle_summary_document(const Scenario& s, const Vehicle
   j["status_time"] = num(r.status_time);
   // the safety criteria over the worst wheel (docs/model.md §29.5)
   safety_envelope_json(j, r.worst);
+  const bool track_model = s.parameters.vertical.model == VerticalModel::Track;  // docs/model.md §29.16
+  if (track_model) vertical_envelope_json(j, r.worst);
   j["derailed"] = r.status == RunStatus::Derailed;
   for (std::size_t i = 0; i < r.wheelset.size(); ++i) {
     const std::string w = wheelset_name(int(i));
     safety_envelope_json(j, r.wheelset[i], w + ".");
+    if (track_model) vertical_envelope_json(j, r.wheelset[i], w + ".");
   }
   for (const BodyEnvelope& b : r.bodies) {
     j[b.name + ".max_y"] = num(b.max_y);
@@ -134,7 +144,7 @@ nlohmann::ordered_json vehicle_summary_document(const Scenario& s, const Vehicle
 }
 
 nlohmann::ordered_json vehicle_stability_document(const Scenario& s, const VehicleCriticalSpeed& c, double v_lo,
-                                                  double v_hi) {
+                                                  double v_hi, const VerticalModes* vertical) {
   nlohmann::ordered_json j;
   j["wheelset_version"] = WHEELSET_VERSION;
   j["scenario"] = {{"source", s.source}, {"name", s.name}, {"description", s.description}};
@@ -151,6 +161,7 @@ nlohmann::ordered_json vehicle_stability_document(const Scenario& s, const Vehic
     j["mode_shape"] = shape;
     j["moves_most"] = c.moves_most;
   }
+  if (vertical) j["vertical"] = vertical_modes_json(*vertical);
   j["input"] = parameters_json(s.parameters);
   j["units"] = "SI (m, s, kg, N, rad); mode shape scaled to the largest lateral amplitude 1";
   return j;

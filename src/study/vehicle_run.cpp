@@ -9,7 +9,8 @@ namespace wheelset::study {
 VehicleRunSummary run_vehicle_to_timeseries(const RunSpec& spec, const std::string& csv_path,
                                             const ProgressFn& progress) {
   const Vehicle v = spec.parameters.vehicle.vehicle;
-  io::CsvWriter csv(csv_path, results::vehicle_timeseries_columns(v),
+  const bool vertical = spec.parameters.vertical.model == VerticalModel::Track;  // docs/model.md §29.16
+  io::CsvWriter csv(csv_path, results::vehicle_timeseries_columns(v, vertical),
                     {results::vehicle_timeseries_comment(v)});
   const VehicleRunSummary r = simulate_vehicle(
       spec,

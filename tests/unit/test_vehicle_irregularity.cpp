@@ -2,8 +2,8 @@
 // one realisation at its own distance a_i behind the leading wheelset. Checked against the
 // single wheelset in the fixed-frame limit of §29.7 on a measured-track sinusoid shifted by
 // a_i (the file path of §28.4, which knows nothing of the vehicle's offsets), the linear
-// analysis on the ideal track, and `wheelset run` on a bogie on a sinusoid; what still
-// refuses is in tests/bad_inputs (vehicle_on_the_track_model, vehicle_irregular_on_the_track_model).
+// analysis on the ideal track, and `wheelset run` on a bogie on a sinusoid; the track model
+// on a vehicle is tests/unit/test_vehicle_track.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>

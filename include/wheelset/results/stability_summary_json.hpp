@@ -42,5 +42,7 @@ struct StabilitySummary {
 
 void write_stability_summary_json(const std::string& path, const StabilitySummary& s);
 nlohmann::ordered_json stability_summary_document(const StabilitySummary& s);  // the file's JSON in memory
+// The "vertical" object of that file: the track model's modes and their crossings (docs/model.md §17.4).
+nlohmann::ordered_json vertical_modes_json(const VerticalModes& v);
 
 }  // namespace wheelset::results

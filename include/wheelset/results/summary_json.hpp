@@ -19,6 +19,9 @@ nlohmann::ordered_json run_summary_document(const Scenario& s, const RunSummary&
 // key after `prefix` ("" for a wheelset alone, "wheelset2." for one of a vehicle's):
 // max_abs_y, flange_contact_fraction, max_YQ, max_SumY, wheel_lift, wheel_lift_time.
 void safety_envelope_json(nlohmann::ordered_json& j, const SafetyEnvelope& e, const std::string& prefix = "");
+// The track model's quantities of e (docs/model.md §17, §21): max_unloading, contact_loss_time,
+// max_wheel_load, each key prefixed.
+void vertical_envelope_json(nlohmann::ordered_json& j, const SafetyEnvelope& e, const std::string& prefix = "");
 
 // A run's summary.json read back: the run part of the scenario (parameters, speed,
 // duration, derail limit, initial state, integrator, output interval, source, name,

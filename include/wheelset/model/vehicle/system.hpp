@@ -24,16 +24,19 @@ namespace wheelset {
 enum BodyIndex : int { BY = 0, BPSI = 1, BPHI = 2, BYDOT = 3, BPSIDOT = 4, BPHIDOT = 5 };
 inline constexpr std::array<std::string_view, 6> body_state_names = {"y", "psi", "phi", "ydot", "psidot", "phidot"};
 
-template <int N>
+// W: the size of one wheelset's state, state_size (the rigid vertical model) or
+// track_state_size (the track model of docs/model.md §17, §29.16).
+template <int N, int W = state_size>
 struct VehicleLayout {
   static_assert(N == 2 || N == 4, "a bogie (2 wheelsets) or a car (4)");
   static constexpr int n_wheelsets = N;
+  static constexpr int wheelset_size = W;
   static constexpr int n_frames = N / 2;
   static constexpr bool has_body = N == 4;
-  static constexpr int size = 6 * N + 6 * n_frames + (has_body ? 6 : 0);
-  static constexpr int wheelset_offset(int i) noexcept { return 6 * i; }
-  static constexpr int frame_offset(int k) noexcept { return 6 * N + 6 * k; }
-  static constexpr int body_offset = 6 * N + 6 * n_frames;
+  static constexpr int size = W * N + 6 * n_frames + (has_body ? 6 : 0);
+  static constexpr int wheelset_offset(int i) noexcept { return W * i; }
+  static constexpr int frame_offset(int k) noexcept { return W * N + 6 * k; }
+  static constexpr int body_offset = W * N + 6 * n_frames;
   // frame of wheelset i
   static constexpr int frame_of(int i) noexcept { return i / 2; }
 };
@@ -48,6 +51,106 @@ struct SuspensionForces {
   std::array<double, N> Mpsi{};  // primary yaw moment on wheelset i [N m]
   std::array<double, N / 2> S{};  // secondary lateral force on frame k (both sides) [N]
 };
+
+// The suspension forces of docs/model.md §29.2 at the state x of layout L (any per-wheelset
+// state whose first components are §1's: the rigid and the track model share them).
+template <class L, class Vec>
+SuspensionForces<L::n_wheelsets> vehicle_suspension(const VehicleModel& vm, const Vec& x) noexcept {
+  constexpr int N = L::n_wheelsets;
+  const BogieParameters& b = vm.bogie;
+  SuspensionForces<N> s;
+  for (int i = 0; i < N; ++i) {
+    const Model& m = vm.wheelset[std::size_t(i)];
+    const int w = L::wheelset_offset(i), f = L::frame_offset(L::frame_of(i));
+    const double a = axle_position(vm, i);
+    // the wheelset relative to its axle boxes' frame point (§29.2)
+    s.y_box[i] = x[f + BY] + a * x[f + BPSI] + b.h_p * x[f + BPHI];
+    s.ydot_box[i] = x[f + BYDOT] + a * x[f + BPSIDOT] + b.h_p * x[f + BPHIDOT];
+    s.P[i] = -m.two_s_y * (x[w + Y] - s.y_box[i]) - m.two_k_y * (x[w + YDOT] - s.ydot_box[i]);
+    s.Mpsi[i] = -m.yaw_stiffness * (x[w + PSI] - x[f + BPSI]) - m.yaw_damping * (x[w + PSIDOT] - x[f + BPSIDOT]);
+  }
+  for (int k = 0; k < N / 2; ++k) {
+    const int f = L::frame_offset(k);
+    double yc = 0.0, ycd = 0.0;  // the body's point at the secondary suspension (0: the body moves straight)
+    if constexpr (L::has_body) {
+      const int c = L::body_offset;
+      const double l = pivot_position(vm, k);
+      yc = x[c + BY] + l * x[c + BPSI] + vm.car.h_cs * x[c + BPHI];
+      ycd = x[c + BYDOT] + l * x[c + BPSIDOT] + vm.car.h_cs * x[c + BPHIDOT];
+    }
+    const double dys = x[f + BY] - b.h_fs * x[f + BPHI] - yc;
+    const double dysd = x[f + BYDOT] - b.h_fs * x[f + BPHIDOT] - ycd;
+    s.S[k] = -vm.two_k_sy * dys - vm.two_c_sy * dysd;
+  }
+  return s;
+}
+
+// The frame's motion seen by wheelset i through its primary suspension (docs/model.md
+// §29.3): of P_i = -2 s_y (y - y_box) - 2 k_y (ydot - ydot_box) the fixed frame's part
+// -2 s_y y - 2 k_y ydot is in §7's accelerations already; the frame adds 2 s_y y_box +
+// 2 k_y ydot_box laterally and 2 s_x d^2 psi_f + 2 k_x d^2 psidot_f in yaw (0 for a frame at
+// rest, where the wheelset's equations are §7's to the bit). dxdt holds §7's slopes.
+template <class L, class Vec>
+inline void add_frame_motion(const VehicleModel& vm, const SuspensionForces<L::n_wheelsets>& s, const Vec& x, int i,
+                             Vec& dxdt) noexcept {
+  const Model& m = vm.wheelset[std::size_t(i)];
+  const int w = L::wheelset_offset(i), fo = L::frame_offset(L::frame_of(i));
+  const double frame_lateral = m.two_s_y * s.y_box[i] + m.two_k_y * s.ydot_box[i];
+  const double frame_yaw = m.yaw_stiffness * x[fo + BPSI] + m.yaw_damping * x[fo + BPSIDOT];
+  dxdt[w + YDOT] += frame_lateral * m.inv_m;
+  dxdt[w + PSIDOT] += frame_yaw * m.inv_I;
+}
+
+// The frames' and the body's slopes (docs/model.md §29.3) at the state x of layout L, from
+// the suspension forces s.
+template <class L, class Vec>
+void frames_and_body_rhs(const VehicleModel& vm, const Vec& x, const SuspensionForces<L::n_wheelsets>& s,
+                         Vec& dxdt) noexcept {
+  constexpr int N = L::n_wheelsets;
+  const BogieParameters& b = vm.bogie;
+  // the frames (§29.3)
+  for (int k = 0; k < N / 2; ++k) {
+    const int f0 = L::frame_offset(k);
+    double Fy = s.S[k], Mz = 0.0, Mx = -b.h_fs * s.S[k];
+    for (int i = 2 * k; i < 2 * k + 2; ++i) {
+      const double a = axle_position(vm, i);
+      Fy -= s.P[i];
+      Mz += -a * s.P[i] - s.Mpsi[i];
+      Mx += -b.h_p * s.P[i];
+    }
+    // the primary vertical springs of both wheelsets at +-d (the wheelsets do not roll in the
+    // frame's equation, also on the track model: §29.16)
+    Mx -= 2.0 * (vm.primary_roll_stiffness * x[f0 + BPHI] + vm.primary_roll_damping * x[f0 + BPHIDOT]);
+    double psi_c = 0.0, psid_c = 0.0, phi_c = 0.0, phid_c = 0.0;
+    if constexpr (L::has_body) {
+      const int c = L::body_offset;
+      psi_c = x[c + BPSI], psid_c = x[c + BPSIDOT], phi_c = x[c + BPHI], phid_c = x[c + BPHIDOT];
+    }
+    Mz -= b.k_spsi * (x[f0 + BPSI] - psi_c) + b.c_spsi * (x[f0 + BPSIDOT] - psid_c);
+    Mx -= vm.secondary_roll_stiffness * (x[f0 + BPHI] - phi_c) + vm.secondary_roll_damping * (x[f0 + BPHIDOT] - phid_c);
+    for (int q = 0; q < 3; ++q) dxdt[f0 + q] = x[f0 + 3 + q];
+    dxdt[f0 + BYDOT] = Fy * vm.inv_m_f;
+    dxdt[f0 + BPSIDOT] = Mz * vm.inv_I_fz;
+    dxdt[f0 + BPHIDOT] = Mx * vm.inv_I_fx;
+  }
+  // the car body (§29.3)
+  if constexpr (L::has_body) {
+    const int c = L::body_offset;
+    double Fy = 0.0, Mz = 0.0, Mx = 0.0;
+    for (int k = 0; k < N / 2; ++k) {
+      const int f0 = L::frame_offset(k);
+      const double l = pivot_position(vm, k);
+      Fy -= s.S[k];
+      Mz += -l * s.S[k] + b.k_spsi * (x[f0 + BPSI] - x[c + BPSI]) + b.c_spsi * (x[f0 + BPSIDOT] - x[c + BPSIDOT]);
+      Mx += -vm.car.h_cs * s.S[k] + vm.secondary_roll_stiffness * (x[f0 + BPHI] - x[c + BPHI]) +
+            vm.secondary_roll_damping * (x[f0 + BPHIDOT] - x[c + BPHIDOT]);
+    }
+    for (int q = 0; q < 3; ++q) dxdt[c + q] = x[c + 3 + q];
+    dxdt[c + BYDOT] = Fy * vm.inv_m_c;
+    dxdt[c + BPSIDOT] = Mz * vm.inv_I_cz;
+    dxdt[c + BPHIDOT] = Mx * vm.inv_I_cx;
+  }
+}
 
 template <int N>
 class VehicleSystem {
@@ -67,35 +170,7 @@ class VehicleSystem {
   static State wheelset_state(const state_type& x, int i) noexcept { return x.template segment<6>(layout::wheelset_offset(i)); }
 
   // The suspension forces at state x (docs/model.md §29.3).
-  SuspensionForces<N> suspension(const state_type& x) const noexcept {
-    const VehicleModel& vm = *vm_;
-    const BogieParameters& b = vm.bogie;
-    SuspensionForces<N> s;
-    for (int i = 0; i < N; ++i) {
-      const Model& m = vm.wheelset[std::size_t(i)];
-      const int w = layout::wheelset_offset(i), f = layout::frame_offset(layout::frame_of(i));
-      const double a = axle_position(vm, i);
-      // the wheelset relative to its axle boxes' frame point (§29.2)
-      s.y_box[i] = x[f + BY] + a * x[f + BPSI] + b.h_p * x[f + BPHI];
-      s.ydot_box[i] = x[f + BYDOT] + a * x[f + BPSIDOT] + b.h_p * x[f + BPHIDOT];
-      s.P[i] = -m.two_s_y * (x[w + Y] - s.y_box[i]) - m.two_k_y * (x[w + YDOT] - s.ydot_box[i]);
-      s.Mpsi[i] = -m.yaw_stiffness * (x[w + PSI] - x[f + BPSI]) - m.yaw_damping * (x[w + PSIDOT] - x[f + BPSIDOT]);
-    }
-    for (int k = 0; k < N / 2; ++k) {
-      const int f = layout::frame_offset(k);
-      double yc = 0.0, ycd = 0.0;  // the body's point at the secondary suspension (0: the body moves straight)
-      if constexpr (layout::has_body) {
-        const int c = layout::body_offset;
-        const double l = pivot_position(vm, k);
-        yc = x[c + BY] + l * x[c + BPSI] + vm.car.h_cs * x[c + BPHI];
-        ycd = x[c + BYDOT] + l * x[c + BPSIDOT] + vm.car.h_cs * x[c + BPHIDOT];
-      }
-      const double dys = x[f + BY] - b.h_fs * x[f + BPHI] - yc;
-      const double dysd = x[f + BYDOT] - b.h_fs * x[f + BPHIDOT] - ycd;
-      s.S[k] = -vm.two_k_sy * dys - vm.two_c_sy * dysd;
-    }
-    return s;
-  }
+  SuspensionForces<N> suspension(const state_type& x) const noexcept { return vehicle_suspension<layout>(*vm_, x); }
 
   void operator()(const state_type& x, state_type& dxdt, double t) const noexcept {
     std::array<Forces, N> f;
@@ -105,72 +180,27 @@ class VehicleSystem {
   // The right-hand side with each wheelset's contact forces.
   void rhs(const state_type& x, state_type& dxdt, double t, std::array<Forces, N>& f) const noexcept {
     const VehicleModel& vm = *vm_;
-    const BogieParameters& b = vm.bogie;
     const SuspensionForces<N> s = suspension(x);
     // the wheelsets: the single wheelset's accelerations on a fixed frame (§7), plus the
     // frame's motion seen through the primary suspension (§29.3)
     for (int i = 0; i < N; ++i) {
       const Model& m = vm.wheelset[std::size_t(i)];
-      const int w = layout::wheelset_offset(i), fo = layout::frame_offset(layout::frame_of(i));
+      const int w = layout::wheelset_offset(i);
       const State xi = wheelset_state(x, i);
       const FlangeBranch br = locked_ ? branch_[i] : flange_branch_at(m, xi[Y], t);
       double sn, cs;
       angle_[i].sincos(t, sn, cs);
       evaluate_forces(m, xi, t, sn, cs, br, f[i]);
       const Accelerations acc = accelerations(m, xi, f[i]);
-      // P_i = -2 s_y (y - y_box) - 2 k_y (ydot - ydot_box): the fixed frame's part -2 s_y y -
-      // 2 k_y ydot is in acc already, the frame's motion adds 2 s_y y_box + 2 k_y ydot_box
-      // (0 for a frame at rest, where the wheelset's equations are §7's to the bit)
-      const double frame_lateral = m.two_s_y * s.y_box[i] + m.two_k_y * s.ydot_box[i];
-      const double frame_yaw = m.yaw_stiffness * x[fo + BPSI] + m.yaw_damping * x[fo + BPSIDOT];
       dxdt[w + X] = xi[XDOT];
       dxdt[w + Y] = xi[YDOT];
       dxdt[w + PSI] = xi[PSIDOT];
       dxdt[w + XDOT] = acc.xddot;
-      dxdt[w + YDOT] = acc.yddot + frame_lateral * m.inv_m;
-      dxdt[w + PSIDOT] = acc.psiddot + frame_yaw * m.inv_I;
+      dxdt[w + YDOT] = acc.yddot;
+      dxdt[w + PSIDOT] = acc.psiddot;
+      add_frame_motion<layout>(vm, s, x, i, dxdt);
     }
-    // the frames (§29.3)
-    for (int k = 0; k < N / 2; ++k) {
-      const int f0 = layout::frame_offset(k);
-      double Fy = s.S[k], Mz = 0.0, Mx = -b.h_fs * s.S[k];
-      for (int i = 2 * k; i < 2 * k + 2; ++i) {
-        const double a = axle_position(vm, i);
-        Fy -= s.P[i];
-        Mz += -a * s.P[i] - s.Mpsi[i];
-        Mx += -b.h_p * s.P[i];
-      }
-      // the primary vertical springs of both wheelsets at +-d (the wheelsets do not roll)
-      Mx -= 2.0 * (vm.primary_roll_stiffness * x[f0 + BPHI] + vm.primary_roll_damping * x[f0 + BPHIDOT]);
-      double psi_c = 0.0, psid_c = 0.0, phi_c = 0.0, phid_c = 0.0;
-      if constexpr (layout::has_body) {
-        const int c = layout::body_offset;
-        psi_c = x[c + BPSI], psid_c = x[c + BPSIDOT], phi_c = x[c + BPHI], phid_c = x[c + BPHIDOT];
-      }
-      Mz -= b.k_spsi * (x[f0 + BPSI] - psi_c) + b.c_spsi * (x[f0 + BPSIDOT] - psid_c);
-      Mx -= vm.secondary_roll_stiffness * (x[f0 + BPHI] - phi_c) + vm.secondary_roll_damping * (x[f0 + BPHIDOT] - phid_c);
-      for (int q = 0; q < 3; ++q) dxdt[f0 + q] = x[f0 + 3 + q];
-      dxdt[f0 + BYDOT] = Fy * vm.inv_m_f;
-      dxdt[f0 + BPSIDOT] = Mz * vm.inv_I_fz;
-      dxdt[f0 + BPHIDOT] = Mx * vm.inv_I_fx;
-    }
-    // the car body (§29.3)
-    if constexpr (layout::has_body) {
-      const int c = layout::body_offset;
-      double Fy = 0.0, Mz = 0.0, Mx = 0.0;
-      for (int k = 0; k < N / 2; ++k) {
-        const int f0 = layout::frame_offset(k);
-        const double l = pivot_position(vm, k);
-        Fy -= s.S[k];
-        Mz += -l * s.S[k] + b.k_spsi * (x[f0 + BPSI] - x[c + BPSI]) + b.c_spsi * (x[f0 + BPSIDOT] - x[c + BPSIDOT]);
-        Mx += -vm.car.h_cs * s.S[k] + vm.secondary_roll_stiffness * (x[f0 + BPHI] - x[c + BPHI]) +
-              vm.secondary_roll_damping * (x[f0 + BPHIDOT] - x[c + BPHIDOT]);
-      }
-      for (int q = 0; q < 3; ++q) dxdt[c + q] = x[c + 3 + q];
-      dxdt[c + BYDOT] = Fy * vm.inv_m_c;
-      dxdt[c + BPSIDOT] = Mz * vm.inv_I_cz;
-      dxdt[c + BPHIDOT] = Mx * vm.inv_I_cx;
-    }
+    frames_and_body_rhs<layout>(vm, x, s, dxdt);
   }
 
   // The flange's switching functions of every wheelset, two each (§6, §29.1).
