@@ -17,6 +17,8 @@
 #include "wheelset/io/atomic_file.hpp"
 #include "wheelset/config/scenario.hpp"
 #include "wheelset/wear/profile_analysis.hpp"
+#include "wheelset/io/text_file.hpp"
+#include "wheelset/study/vehicle_wear_run.hpp"
 #include "wheelset/study/wear_run.hpp"
 
 namespace wheelset::app {
@@ -45,12 +47,16 @@ int wear_command(const WearOptions& o) {
   if (o.resume.empty()) {
     // a bogie or a car runs the vehicle's own loop (docs/model.md §29.14)
     Scenario s;
+    std::string text;  // the scenario file's text, kept for --resume
+    const std::string out = o.out.empty() ? std::string("out/wear") : o.out;
     try {
       s = input::load_scenario(o.scenario);
       if (s.parameters.vehicle.vehicle != Vehicle::wheelset) {
         validate_for_vehicle_wear(s);
         if (o.plot) throw std::invalid_argument("--plot: no figures are drawn for a bogie's or a car's wear (docs/model.md §29.14)");
-        io::prepare_output_directory(o.out.empty() ? std::string("out/wear") : o.out);
+        study::check_fresh_vehicle_wear_directory(out);
+        io::prepare_output_directory(out);
+        text = io::read_text_file(o.scenario);
       }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "wheelset: error: %s\n", e.what());
@@ -59,11 +65,23 @@ int wear_command(const WearOptions& o) {
     if (s.parameters.vehicle.vehicle != Vehicle::wheelset) {
       install_interrupt_handler();
       try {
-        return run_vehicle_wear(s, o.out.empty() ? std::string("out/wear") : o.out, o.quiet);
+        return run_vehicle_wear(s, text, out, o.quiet);
       } catch (const std::exception& e) {
         std::fprintf(stderr, "wheelset: error: wear: %s\n", e.what());
         return exit_computation_failed;
       }
+    }
+  }
+  if (!o.resume.empty() && study::holds_vehicle_wear_checkpoint(o.resume)) {  // a bogie's or a car's (§29.14)
+    install_interrupt_handler();
+    try {
+      return resume_vehicle_wear(o.resume, o.quiet);
+    } catch (const ScenarioError& e) {
+      std::fprintf(stderr, "wheelset: error: %s\n", e.what());
+      return exit_input_error;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "wheelset: error: wear: %s\n", e.what());
+      return exit_computation_failed;
     }
   }
   study::WearRunOptions ro;
@@ -153,7 +171,7 @@ void register_wear(CLI::App& app) {
       "is checkpointed atomically in DIR/checkpoint, so a killed run continues with --resume DIR\n"
       "and ends with the same files bit for bit. On a bogie or a car: vehicle_wear_history.csv,\n"
       "vehicle_profiles.csv, vehicle_frictional_work.csv and summary.json, each wheel's columns named\n"
-      "wheelsetK. (no checkpoint; docs/model.md §29.14). See docs/wear.md.");
+      "wheelsetK., checkpointed as well (docs/model.md §29.14, docs/wear.md §5a). See docs/wear.md.");
   cmd->add_option("scenario", opts->scenario, "Scenario file (TOML) with a [wear] section; see examples/wear_*.toml")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", opts->out, "Output directory (created if missing; default out/wear)");

@@ -10,13 +10,14 @@
 
 namespace wheelset::app {
 
-int run_vehicle_wear(const Scenario& s, const std::string& out, bool quiet) {
-  const study::VehicleWearRun r = study::run_vehicle_wear(s, [] { return !interrupted(); });
-  study::write_vehicle_wear_files(out, s, r);
+namespace {
+
+// The exit code and the report of a run that ended or stopped.
+int report(const Scenario& s, const study::VehicleWearRun& r, const std::string& out, bool quiet) {
   const wear::VehicleWearState& st = r.state;
   if (r.interrupted) {
-    std::fprintf(stderr, "wheelset: interrupted after wear step %ld (%.6g km); wrote the finished steps to %s\n", st.step,
-                 st.distance / 1000.0, out.c_str());
+    std::fprintf(stderr, "wheelset: interrupted after wear step %ld (%.6g km); continue with: wheelset wear --resume %s\n",
+                 st.step, st.distance / 1000.0, out.c_str());
     return exit_interrupted;
   }
   if (!quiet) {
@@ -36,6 +37,18 @@ int run_vehicle_wear(const Scenario& s, const std::string& out, bool quiet) {
                 out.c_str());
   }
   return exit_ok;  // a failed simulation is the run's end (summary.json's status and end), as for one wheelset
+}
+
+}  // namespace
+
+int run_vehicle_wear(const Scenario& s, const std::string& scenario_text, const std::string& out, bool quiet) {
+  return report(s, study::run_vehicle_wear_into(out, s, scenario_text, [] { return !interrupted(); }), out, quiet);
+}
+
+int resume_vehicle_wear(const std::string& dir, bool quiet) {
+  Scenario s;
+  const study::VehicleWearRun r = study::resume_vehicle_wear(dir, s, [] { return !interrupted(); });
+  return report(s, r, dir, quiet);
 }
 
 }  // namespace wheelset::app

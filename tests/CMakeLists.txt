@@ -51,6 +51,8 @@ wheelset_add_gtest(test_vehicle unit/test_vehicle_model.cpp unit/test_vehicle_co
 wheelset_add_gtest(test_vehicle_track_realisations unit/test_vehicle_track_realisations.cpp)
 # the bogie and the car on the track model (docs/model.md §29.16)
 wheelset_add_gtest(test_vehicle_track_model unit/test_vehicle_track.cpp)
+# checkpoint and --resume of a vehicle's wear run (docs/wear.md §5)
+wheelset_add_gtest(test_vehicle_wear_resume unit/test_vehicle_wear_resume.cpp)
 target_link_libraries(test_vehicle_track_model PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_vehicle PRIVATE nlohmann_json::nlohmann_json)
 # the map, the tolerance and the unloading criterion on the track model
