@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
@@ -35,15 +36,9 @@ struct WearOptions {
   bool plot = false;  // --plot (docs/figures.md)
 };
 
-int wear_command(const WearOptions& o) {
-  if (o.resume.empty() == o.scenario.empty()) {
-    std::fprintf(stderr, "wheelset: error: wear: give either SCENARIO (with --out DIR) or --resume DIR\n");
-    return exit_input_error;
-  }
-  if (!o.resume.empty() && !o.out.empty() && o.out != o.resume) {
-    std::fprintf(stderr, "wheelset: error: wear: --resume continues in its own directory; drop --out\n");
-    return exit_input_error;
-  }
+// A bogie's or a car's wear run or resume (docs/model.md §29.14, docs/wear.md §5a): its exit
+// code, or nothing when the scenario or the checkpoint is the single wheelset's.
+std::optional<int> vehicle_wear_command(const WearOptions& o) {
   if (o.resume.empty()) {
     // a bogie or a car runs the vehicle's own loop (docs/model.md §29.14)
     Scenario s;
@@ -72,7 +67,7 @@ int wear_command(const WearOptions& o) {
       }
     }
   }
-  if (!o.resume.empty() && study::holds_vehicle_wear_checkpoint(o.resume)) {  // a bogie's or a car's (§29.14)
+  if (!o.resume.empty() && study::holds_vehicle_wear_checkpoint(o.resume)) {
     install_interrupt_handler();
     try {
       return resume_vehicle_wear(o.resume, o.quiet);
@@ -84,6 +79,19 @@ int wear_command(const WearOptions& o) {
       return exit_computation_failed;
     }
   }
+  return std::nullopt;
+}
+
+int wear_command(const WearOptions& o) {
+  if (o.resume.empty() == o.scenario.empty()) {
+    std::fprintf(stderr, "wheelset: error: wear: give either SCENARIO (with --out DIR) or --resume DIR\n");
+    return exit_input_error;
+  }
+  if (!o.resume.empty() && !o.out.empty() && o.out != o.resume) {
+    std::fprintf(stderr, "wheelset: error: wear: --resume continues in its own directory; drop --out\n");
+    return exit_input_error;
+  }
+  if (const std::optional<int> code = vehicle_wear_command(o)) return *code;
   study::WearRunOptions ro;
   ro.resume = !o.resume.empty();
   ro.scenario = o.scenario;

@@ -186,7 +186,8 @@ def test_wear_on_a_bogie_is_the_clis(tmp_path):
     path = bogie_wear_scenario(tmp_path)
     run_cli("wear", path, "--out", tmp_path / "cli", "--quiet", "--no-progress")
     files = ["summary.json", "vehicle_frictional_work.csv", "vehicle_profiles.csv", "vehicle_wear_history.csv"]
-    assert sorted(os.listdir(tmp_path / "cli")) == files
+    # the CLI also keeps its checkpoint (docs/wear.md §5a); Python's runs keep none
+    assert sorted(os.listdir(tmp_path / "cli")) == ["checkpoint"] + files
     r = wheelset.wear(wheelset.Scenario(path))
     r.save(str(tmp_path / "py"))
     d = wheelset.wear(wheelset.Scenario(path), out=str(tmp_path / "py_dir"))
