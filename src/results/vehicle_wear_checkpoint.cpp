@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "wheelset/results/checkpoint_format.hpp"
+#include "wheelset/results/wear_checkpoint.hpp"
 
 namespace wheelset::results {
 namespace {
@@ -52,14 +53,7 @@ void write_state(CheckpointWriter& w, const wear::VehicleWearState& st) {
   w.text("end", wear::to_string(st.end));
   w.values("limit_distance", {st.limit_distance});
   w.integer("limit_wheelset", st.limit_wheelset);
-  const wear::SegmentWorkStatistics& s = st.stats;
-  w.integer("stat_steps", s.steps);
-  w.integer("stat_rejected", s.rejected_steps);
-  w.integer("stat_events", s.flange_events);
-  w.integer("stat_rhs", s.rhs_evaluations);
-  w.integer("stat_revolutions", s.revolutions);
-  w.values("stat_max_abs_y", {s.max_abs_y});
-  w.integer("stat_wheel_lift", s.wheel_lift ? 1L : 0L);
+  write_segment_statistics(w, st.stats);
 }
 
 wear::VehicleWearState read_state(const CheckpointReader& r) {
@@ -98,14 +92,7 @@ wear::VehicleWearState read_state(const CheckpointReader& r) {
   if (!wear::parse_wear_end(r.text("end"), st.end)) r.fail("bad 'end'");
   st.limit_distance = r.scalar("limit_distance");
   st.limit_wheelset = int(r.integer("limit_wheelset"));
-  wear::SegmentWorkStatistics& s = st.stats;
-  s.steps = r.integer("stat_steps");
-  s.rejected_steps = r.integer("stat_rejected");
-  s.flange_events = r.integer("stat_events");
-  s.rhs_evaluations = r.integer("stat_rhs");
-  s.revolutions = r.integer("stat_revolutions");
-  s.max_abs_y = r.scalar("stat_max_abs_y");
-  s.wheel_lift = r.integer("stat_wheel_lift") != 0;
+  st.stats = read_segment_statistics(r);
   return st;
 }
 

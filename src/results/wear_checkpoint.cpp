@@ -61,6 +61,28 @@ void read_reprofilings(wear::WearState& st, const CheckpointReader& r) {
 
 }  // namespace
 
+void write_segment_statistics(CheckpointWriter& w, const wear::SegmentWorkStatistics& s) {
+  w.integer("stat_steps", s.steps);
+  w.integer("stat_rejected", s.rejected_steps);
+  w.integer("stat_events", s.flange_events);
+  w.integer("stat_rhs", s.rhs_evaluations);
+  w.integer("stat_revolutions", s.revolutions);
+  w.values("stat_max_abs_y", {s.max_abs_y});
+  w.integer("stat_wheel_lift", s.wheel_lift ? 1L : 0L);
+}
+
+wear::SegmentWorkStatistics read_segment_statistics(const CheckpointReader& r) {
+  wear::SegmentWorkStatistics s;
+  s.steps = r.integer("stat_steps");
+  s.rejected_steps = r.integer("stat_rejected");
+  s.flange_events = r.integer("stat_events");
+  s.rhs_evaluations = r.integer("stat_rhs");
+  s.revolutions = r.integer("stat_revolutions");
+  s.max_abs_y = r.scalar("stat_max_abs_y");
+  s.wheel_lift = r.integer("stat_wheel_lift") != 0;
+  return s;
+}
+
 std::string checkpoint_text(const wear::WearState& st, const CheckpointMeta& meta) {
   CheckpointWriter o(magic);
   o.text("source", meta.source);
@@ -110,14 +132,7 @@ std::string checkpoint_text(const wear::WearState& st, const CheckpointMeta& met
   o.values("last_step_revolutions", {st.last_step_revolutions});
   o.values("last_max_dr", {st.last_max_dr});
   o.integer("snapshots", st.snapshots);
-  const wear::SegmentWorkStatistics& s = st.stats;
-  o.integer("stat_steps", s.steps);
-  o.integer("stat_rejected", s.rejected_steps);
-  o.integer("stat_events", s.flange_events);
-  o.integer("stat_rhs", s.rhs_evaluations);
-  o.integer("stat_revolutions", s.revolutions);
-  o.values("stat_max_abs_y", {s.max_abs_y});
-  o.integer("stat_wheel_lift", s.wheel_lift ? 1L : 0L);
+  write_segment_statistics(o, st.stats);
   const char* side[2] = {"L", "R"};
   for (int j = 0; j < 2; ++j) {
     const std::string sd = side[j];
@@ -166,14 +181,7 @@ void parse_checkpoint(std::string_view text, const std::string& where, wear::Wea
   st.last_step_revolutions = r.scalar("last_step_revolutions");
   st.last_max_dr = r.scalar("last_max_dr");
   st.snapshots = r.integer("snapshots");
-  wear::SegmentWorkStatistics& s = st.stats;
-  s.steps = r.integer("stat_steps");
-  s.rejected_steps = r.integer("stat_rejected");
-  s.flange_events = r.integer("stat_events");
-  s.rhs_evaluations = r.integer("stat_rhs");
-  s.revolutions = r.integer("stat_revolutions");
-  s.max_abs_y = r.scalar("stat_max_abs_y");
-  s.wheel_lift = r.integer("stat_wheel_lift") != 0;
+  st.stats = read_segment_statistics(r);
   const char* side[2] = {"L", "R"};
   for (int j = 0; j < 2; ++j) {
     const std::string sd = side[j];

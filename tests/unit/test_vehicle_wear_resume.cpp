@@ -36,14 +36,24 @@ std::string bytes(const std::filesystem::path& p) {
 const char* const files[] = {"vehicle_wear_history.csv", "vehicle_profiles.csv", "vehicle_frictional_work.csv",
                              "summary.json"};
 
+// A fresh directory `name` with the scenario file in it, and the two runs' directories.
+struct Case {
+  std::filesystem::path dir;
+  std::string path, whole, parts;
+  Scenario s;
+  explicit Case(const std::string& name)
+      : dir(test::fresh_directory(std::filesystem::temp_directory_path() / name)), path((dir / "bogie.toml").string()),
+        whole((dir / "whole").string()), parts((dir / "parts").string()) {
+    std::ofstream(path) << scenario_text;
+    s = input::load_scenario(path);
+  }
+};
+
 }  // namespace
 
 TEST(VehicleWearResume, StoppedAndResumedRunWritesTheUninterruptedFiles) {
-  const auto dir = test::fresh_directory(std::filesystem::temp_directory_path() / "wheelset_test_vehicle_wear_resume");
-  const std::string path = (dir / "bogie.toml").string();
-  std::ofstream(path) << scenario_text;
-  const Scenario s = input::load_scenario(path);
-  const std::string whole = (dir / "whole").string(), parts = (dir / "parts").string();
+  const Case k("wheelset_test_vehicle_wear_resume");
+  const auto& [dir, path, whole, parts, s] = k;
   const study::VehicleWearRun a = study::run_vehicle_wear_into(whole, s, scenario_text);
   ASSERT_FALSE(a.interrupted);
   ASSERT_GE(a.state.step, 4) << "the run must outlast the stop";
@@ -68,11 +78,8 @@ TEST(VehicleWearResume, StoppedAndResumedRunWritesTheUninterruptedFiles) {
 }
 
 TEST(VehicleWearResume, CliResumesAStoppedBogieRun) {
-  const auto dir = test::fresh_directory(std::filesystem::temp_directory_path() / "wheelset_test_vehicle_wear_resume_cli");
-  const std::string path = (dir / "bogie.toml").string();
-  std::ofstream(path) << scenario_text;
-  const Scenario s = input::load_scenario(path);
-  const std::string whole = (dir / "whole").string(), parts = (dir / "parts").string();
+  const Case k("wheelset_test_vehicle_wear_resume_cli");
+  const auto& [dir, path, whole, parts, s] = k;
   const CommandResult w = run_wheelset("wear " + path + " --quiet --out " + whole);
   ASSERT_EQ(w.code, 0) << w.output;
   int asked = 0;

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "wheelset/results/checkpoint_format.hpp"
 #include "wheelset/wear/wear_loop.hpp"
 
 namespace wheelset::results {
@@ -26,5 +27,10 @@ std::string checkpoint_text(const wear::WearState& st, const CheckpointMeta& met
 
 // Reads a checkpoint; throws std::runtime_error("<where>: corrupt checkpoint: ...").
 void parse_checkpoint(std::string_view text, const std::string& where, wear::WearState& st, CheckpointMeta& meta);
+
+// The simulations' statistics as the single wheelset's and the vehicle's checkpoints hold them
+// (the stat_* lines).
+void write_segment_statistics(CheckpointWriter& w, const wear::SegmentWorkStatistics& s);
+wear::SegmentWorkStatistics read_segment_statistics(const CheckpointReader& r);
 
 }  // namespace wheelset::results
