@@ -7,6 +7,12 @@ the unbalance, the flange), without the C++ of model/vehicle/. Here the primary 
 written in their relative form P_i = -2 s_y dy_i - 2 k_y d(dy_i)/dt of §29.2 (the C++ adds
 the frame's part to §7's fixed-frame accelerations instead).
 
+With "vertical" (the [vertical] keys of docs/model.md §17.3) every wheelset runs the track
+model (§29.16): its 22 states are §1's six and vertical_ref.py's q, qdot (its own unbalance,
+its own rail, sleeper and ballast), the creep forces take the Hertz loads, and the wheelset's
+block is 22 long in the layout. The wheels must stay in contact (contact loss is not located
+here).
+
 Reads one JSON object on stdin and writes one on stdout:
     {"command": "trajectory" | "eigenvalues", "vehicle": "bogie" | "car",
      "wheelset": {§2 keys}, "bogie": {§29.4 keys}, "car": {§29.4 keys},
@@ -28,6 +34,7 @@ import sys
 import numpy as np
 from scipy.integrate import solve_ivp
 
+import vertical_ref as vr
 import wheelset_ref as wr
 
 BOGIE_DEFAULTS = dict(m_f=2918.9, I_fz=6780.0, I_fx=6780.0, a_b=1.074, h_p=0.0762, s_z=3.646e6, k_z=0.0,
@@ -47,16 +54,25 @@ class Vehicle:
         gpe = js.get("gpe", [])
         self.gpe = [tuple(gpe[i]) if i < len(gpe) else (0.0, 0.0, 0.0, 0.0) for i in range(self.n)]
         self.linear = False
+        # the track model of each wheelset (§29.16): vertical_ref's parameters with its GPE
+        self.vertical = None
+        if "vertical" in js:
+            w = js.get("wheelset", {})
+            base = {k: float(w[k]) for k in ("m_w", "I", "b0", "d", "N0", "r0") if k in w}
+            base.update({k: float(v) for k, v in js["vertical"].items()})
+            base["v"] = float(js["v"])
+            self.vertical = [vr.params(dict(base, e_L=g[0], e_R=g[1], beta=g[2], sigma_L=g[3])) for g in self.gpe]
+        self.ws = 22 if self.vertical else 6  # one wheelset's states
 
     # §29.1 layout
     def w(self, i):
-        return 6 * i
+        return self.ws * i
 
     def f(self, k):
-        return 6 * self.n + 6 * k
+        return self.ws * self.n + 6 * k
 
     def body(self):
-        return 6 * self.n + 6 * self.frames
+        return self.ws * self.n + 6 * self.frames
 
     def axle(self, i):
         return self.b["a_b"] if i % 2 == 0 else -self.b["a_b"]
@@ -78,11 +94,14 @@ class Vehicle:
         return (-Fc_L * math.sin(th_L), -Fc_R * math.sin(th_R),
                 p.N0 + Fc_L * math.cos(th_L), p.N0 + Fc_R * math.cos(th_R))
 
-    def contact(self, i, t, s):
-        """Creep, unbalance and flange forces of wheelset i (§3-§6)."""
+    def contact(self, i, t, s, loads=None):
+        """Creep, unbalance and flange forces of wheelset i (§3-§6), on the normal loads of §5
+        or, on the track model, the Hertz loads `loads`."""
         p = self.p
         xi_x_L, xi_x_R, xi_y_L, xi_y_R = wr.creepages(p, s)
         Fcx_L, Fcx_R, N_L, N_R = self.unbalance(i, t)
+        if loads is not None:
+            N_L, N_R = loads
         if self.linear:
             fx, fy = p.C / p.h1, p.C / p.h2
             Fx_L, Fy_L, Fx_R, Fy_R = -fx * xi_x_L, -fy * xi_y_L, -fx * xi_x_R, -fy * xi_y_R
@@ -109,7 +128,12 @@ class Vehicle:
             dyd = yd - (ydf + a * pdf + b["h_p"] * phdf)
             P[i] = -2 * p.s_y * dy - 2 * p.k_y * dyd
             M[i] = -2 * p.s_x * d2 * (psi - psif) - 2 * p.k_x * d2 * (pd - pdf)
-            Fx_L, Fx_R, Fy_L, Fy_R, Fcx_L, Fcx_R, FT = self.contact(i, t, x[w:w + 6])
+            loads = None
+            if self.vertical:
+                pv, q = self.vertical[i], x[w + 6:w + 22]
+                loads = [pv["C_H"] * max(vr.compression(pv, q, j), 0.0) ** 1.5 for j in range(2)]
+                dx[w + 6:w + 22] = vr.vertical_rhs(t, q, pv, (True, True))
+            Fx_L, Fx_R, Fy_L, Fy_R, Fcx_L, Fcx_R, FT = self.contact(i, t, x[w:w + 6], loads)
             Fcx = Fcx_L + Fcx_R
             dx[w:w + 3] = x[w + 3:w + 6]
             dx[w + 3] = (-2 * p.s_x * X - 2 * p.k_x * xd + Fx_L + Fx_R + Fcx) / m
@@ -158,14 +182,16 @@ class Vehicle:
         return dx
 
     def size(self):
-        return 6 * self.n + 6 * self.frames + (6 if self.kind == "car" else 0)
+        return self.ws * self.n + 6 * self.frames + (6 if self.kind == "car" else 0)
 
 
 def trajectory(js):
     veh = Vehicle(js)
     t = np.asarray(js["times"], dtype=float)
     # absolute tolerances: positions 1e-15 m/rad, rates 1e-13 (wheelset_ref.py's scales)
-    atol = np.tile([1e-15, 1e-15, 1e-15, 1e-13, 1e-13, 1e-13], veh.size() // 6)
+    wheelset = [1e-15, 1e-15, 1e-15, 1e-13, 1e-13, 1e-13] + ([1e-15] * 8 + [1e-13] * 8 if veh.vertical else [])
+    bodies = [1e-15, 1e-15, 1e-15, 1e-13, 1e-13, 1e-13] * ((veh.size() - veh.ws * veh.n) // 6)
+    atol = np.asarray(wheelset * veh.n + bodies)
     sol = solve_ivp(veh.rhs, (0.0, float(t[-1])), np.asarray(js["x0"], dtype=float), method="DOP853",
                     t_eval=t, rtol=1e-12, atol=atol)
     if not sol.success:

@@ -20,6 +20,7 @@
 #include "wheelset/results/vehicle_run.hpp"
 #include "command_output.hpp"
 #include <nlohmann/json.hpp>
+#include "vehicle_reference.hpp"
 #include "vehicle_test_support.hpp"
 #include "wheelset_test_paths.hpp"
 
@@ -76,35 +77,6 @@ LimitError fixed_frame_error(double F, double v) {
   return e;
 }
 
-// Runs tests/reference/vehicle_ref.py with `in` on stdin.
-nlohmann::json vehicle_reference(const nlohmann::json& in) {
-  const std::string cmd = "echo '" + in.dump() + "' | /usr/bin/python3 " WHEELSET_SOURCE_DIR
-                          "/tests/reference/vehicle_ref.py";
-  return nlohmann::json::parse(command_output(cmd), nullptr, false);
-}
-
-// The reference's input for a vehicle (its key names are docs/model.md §2 and §29.4's).
-nlohmann::json reference_input(const Parameters& p, const VehicleParameters& vp, double v) {
-  nlohmann::json w;
-  for (const ParameterInfo& info : parameter_table())
-    if (info.field != nullptr) w[std::string(info.name)] = p.*info.field;
-  const BogieParameters& b = vp.bogie;
-  const CarParameters& c = vp.car;
-  nlohmann::json gpe = nlohmann::json::array({{p.e_L, p.e_R, p.beta, p.sigma_L}});
-  for (int i = 1; i < wheelset_count(vp.vehicle); ++i) {
-    const WheelsetGpe& g = vp.other_wheelsets[std::size_t(i - 1)];
-    gpe.push_back({g.e_L, g.e_R, g.beta, g.sigma_L});
-  }
-  return {{"vehicle", vp.vehicle == Vehicle::car ? "car" : "bogie"},
-          {"wheelset", w},
-          {"bogie", {{"m_f", b.m_f}, {"I_fz", b.I_fz}, {"I_fx", b.I_fx}, {"a_b", b.a_b}, {"h_p", b.h_p},
-                     {"s_z", b.s_z}, {"k_z", b.k_z}, {"k_sy", b.k_sy}, {"c_sy", b.c_sy}, {"h_fs", b.h_fs},
-                     {"k_sz", b.k_sz}, {"c_sz", b.c_sz}, {"d_s", b.d_s}, {"k_spsi", b.k_spsi}, {"c_spsi", b.c_spsi}}},
-          {"car", {{"m_c", c.m_c}, {"I_cz", c.I_cz}, {"I_cx", c.I_cx}, {"l_c", c.l_c}, {"h_cs", c.h_cs}}},
-          {"gpe", gpe},
-          {"v", v}};
-}
-
 // A bogie and a car with GPE on every wheelset and damped frames (k_z > 0 so that every
 // parameter enters).
 VehicleParameters reference_vehicle(Vehicle kind) {
@@ -134,11 +106,11 @@ void compare_trajectory_with_reference(Vehicle kind, double v) {
   x0[6 * N + BPHIDOT] = 2e-3;
   const std::vector<double> times = sample_times(1.0, 50);
   const std::vector<Vec> ours = test::dense_samples(sys, x0, times);
-  nlohmann::json in = reference_input(p, vp, v);
+  nlohmann::json in = test::reference_input(p, vp, v);
   in["command"] = "trajectory";
   in["x0"] = std::vector<double>(x0.data(), x0.data() + x0.size());
   in["times"] = times;
-  const nlohmann::json out = vehicle_reference(in);
+  const nlohmann::json out = test::vehicle_reference(in);
   ASSERT_TRUE(out.contains("states")) << out.dump();
   Vec scale = Vec::Zero();
   for (const Vec& x : ours) scale = scale.cwiseMax(x.cwiseAbs());
@@ -158,9 +130,9 @@ void compare_trajectory_with_reference(Vehicle kind, double v) {
 void compare_eigenvalues_with_reference(Vehicle kind, double v) {
   const Parameters p;
   const VehicleParameters vp = reference_vehicle(kind);
-  nlohmann::json in = reference_input(p, vp, v);
+  nlohmann::json in = test::reference_input(p, vp, v);
   in["command"] = "eigenvalues";
-  const nlohmann::json out = vehicle_reference(in);
+  const nlohmann::json out = test::vehicle_reference(in);
   ASSERT_TRUE(out.contains("re")) << out.dump();
   std::vector<std::complex<double>> ref;
   for (std::size_t k = 0; k < out["re"].size(); ++k) ref.emplace_back(out["re"][k].get<double>(), out["im"][k].get<double>());

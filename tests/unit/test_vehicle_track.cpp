@@ -2,12 +2,14 @@
 // wheelset the single wheelset's track-model slopes to the bit; in the fixed-frame limit of
 // §29.7 each wheelset's run is the single wheelset's track-model run; the trailing wheelset's
 // vertical response is the leading one's a_i / v later on a level sinusoid (an independent
-// check of the delay: the sinusoid knows nothing of the vehicle); mirror symmetry; and
+// check of the delay: the sinusoid knows nothing of the vehicle); mirror symmetry; the
+// independent SciPy reference (tests/reference/vehicle_ref.py with its track model); and
 // `wheelset run`, `stability` and `map` on a bogie with vertical = "track".
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -17,6 +19,7 @@
 
 #include "wheelset/model/vehicle/track_system.hpp"
 #include "command_output.hpp"
+#include "vehicle_reference.hpp"
 #include "vehicle_test_support.hpp"
 #include "wheelset_test_paths.hpp"
 
@@ -196,6 +199,52 @@ TEST(VehicleTrack, MirroredBogieRunsTheMirroredTrajectory) {
     for (int c = 0; c < Vec::RowsAtCompileTime; ++c)
       EXPECT_NEAR(tb[k][c], ma_k[c], 1e-9 * scale[c]) << "t=" << times[k] << " c=" << c;
   }
+}
+
+TEST(VehicleTrackReference, BogieTrajectory) {
+  // GPE on both wheelsets, damped frame, 0.3 s from a lateral start: every one of the 50
+  // components against the reference's (both integrate to rtol 1e-12) to 1e-6 of its largest
+  // value, the reference comparisons' tolerance (tests/reference/README.md)
+  Parameters p = on_track_model(Parameters{});
+  p.e_L = 0.8e-3;
+  p.e_R = 0.3e-3;
+  p.beta = 1.1;
+  p.sigma_L = 0.4;
+  VehicleParameters vp;
+  vp.vehicle = Vehicle::bogie;
+  vp.bogie.k_z = 3.0e3;
+  vp.other_wheelsets[0] = {0.2e-3, 0.6e-3, 2.5, 1.3};
+  p.vehicle = vp;
+  const double v = 40.0;
+  const VehicleModel vm = make_vehicle_model(p, v);
+  BogieTrackSystem sys(vm);
+  using L = BogieTrackSystem::layout;
+  using Vec = BogieTrackSystem::state_type;
+  Vec x0 = vehicle_track_state<2>(State::Zero());
+  x0[L::wheelset_offset(0) + Y] = 3e-3;
+  x0[L::wheelset_offset(1) + Y] = -1e-3;
+  x0[L::frame_offset(0) + BY] = 1e-3;
+  const std::vector<double> times = sample_times(0.0, 0.3, 30);
+  const std::vector<Vec> ours = test::dense_samples(sys, x0, times);
+  nlohmann::json in = test::reference_input(p, vp, v);
+  in["vertical"] = test::vertical_reference_input(p);
+  in["command"] = "trajectory";
+  in["x0"] = std::vector<double>(x0.data(), x0.data() + x0.size());
+  in["times"] = times;
+  const nlohmann::json out = test::vehicle_reference(in);
+  ASSERT_TRUE(out.contains("states")) << out.dump();
+  Vec scale = Vec::Zero();
+  for (const Vec& x : ours) scale = scale.cwiseMax(x.cwiseAbs());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < times.size(); ++k)
+    for (int c = 0; c < Vec::RowsAtCompileTime; ++c) {
+      if (scale[c] == 0.0) continue;  // x of the frame rows that stay 0
+      const double err = std::abs(ours[k][c] - out["states"][k][std::size_t(c)].get<double>()) / scale[c];
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 1e-6) << "t=" << times[k] << " component " << c;
+    }
+  RecordProperty("worst_relative_error", testing::PrintToString(worst));
+  std::printf("  bogie on the track model against vehicle_ref.py: %.2g of each component's largest value\n", worst);
 }
 
 namespace {

@@ -1,0 +1,52 @@
+#pragma once
+// The independent SciPy reference of the bogie and the car (tests/reference/vehicle_ref.py,
+// docs/model.md §29.7, §29.16): its input from the C++ parameters, and one call of it.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "wheelset/model/parameters.hpp"
+#include "wheelset/model/track/parameters.hpp"
+#include "wheelset/model/vehicle/parameters.hpp"
+#include "command_output.hpp"
+#include "wheelset_test_paths.hpp"
+
+namespace wheelset::test {
+
+// Runs tests/reference/vehicle_ref.py with `in` on stdin.
+inline nlohmann::json vehicle_reference(const nlohmann::json& in) {
+  const std::string cmd = "echo '" + in.dump() + "' | /usr/bin/python3 " WHEELSET_SOURCE_DIR
+                          "/tests/reference/vehicle_ref.py";
+  return nlohmann::json::parse(command_output(cmd), nullptr, false);
+}
+
+// The reference's input for a vehicle (its key names are docs/model.md §2 and §29.4's).
+inline nlohmann::json reference_input(const Parameters& p, const VehicleParameters& vp, double v) {
+  nlohmann::json w;
+  for (const ParameterInfo& info : parameter_table())
+    if (info.field != nullptr) w[std::string(info.name)] = p.*info.field;
+  const BogieParameters& b = vp.bogie;
+  const CarParameters& c = vp.car;
+  nlohmann::json gpe = nlohmann::json::array({{p.e_L, p.e_R, p.beta, p.sigma_L}});
+  for (int i = 1; i < wheelset_count(vp.vehicle); ++i) {
+    const WheelsetGpe& g = vp.other_wheelsets[std::size_t(i - 1)];
+    gpe.push_back({g.e_L, g.e_R, g.beta, g.sigma_L});
+  }
+  return {{"vehicle", vp.vehicle == Vehicle::car ? "car" : "bogie"},
+          {"wheelset", w},
+          {"bogie", {{"m_f", b.m_f}, {"I_fz", b.I_fz}, {"I_fx", b.I_fx}, {"a_b", b.a_b}, {"h_p", b.h_p},
+                     {"s_z", b.s_z}, {"k_z", b.k_z}, {"k_sy", b.k_sy}, {"c_sy", b.c_sy}, {"h_fs", b.h_fs},
+                     {"k_sz", b.k_sz}, {"c_sz", b.c_sz}, {"d_s", b.d_s}, {"k_spsi", b.k_spsi}, {"c_spsi", b.c_spsi}}},
+          {"car", {{"m_c", c.m_c}, {"I_cz", c.I_cz}, {"I_cx", c.I_cx}, {"l_c", c.l_c}, {"h_cs", c.h_cs}}},
+          {"gpe", gpe},
+          {"v", v}};
+}
+
+// The [vertical] keys of p (docs/model.md §17.3), for the reference's track model.
+inline nlohmann::json vertical_reference_input(const Parameters& p) {
+  nlohmann::json v;
+  for (const VerticalKeyInfo& info : vertical_key_table()) v[std::string(info.name)] = p.vertical.*info.field;
+  return v;
+}
+
+}  // namespace wheelset::test
