@@ -30,6 +30,21 @@ def test_run_on_a_bogie_is_the_clis(tmp_path):
     assert r.summary["vehicle"] == "bogie"
 
 
+def test_run_on_a_bogie_on_the_track_model_is_the_clis(tmp_path):
+    # docs/model.md §29.16: each wheelset's vertical columns and its track model's quantities
+    path = tmp_path / "bogie_track.toml"
+    text = open(example("cooperrider_bogie.toml")).read()
+    path.write_text(text.replace('[model]\n', '[model]\nvertical = "track"\n').replace('duration = "3 s"', 'duration = "0.2 s"'))
+    run_cli("run", path, "--out", tmp_path / "cli", "--quiet", "--no-progress")
+    r = wheelset.run(wheelset.Scenario(str(path)))
+    r.save(str(tmp_path / "py"))
+    assert same(tmp_path / "py", tmp_path / "cli", "timeseries.csv")
+    assert without_wall_time(tmp_path / "py" / "summary.json") == without_wall_time(tmp_path / "cli" / "summary.json")
+    t = r.tables["timeseries"]
+    assert "wheelset2.z_b_R" in t and t["wheelset1.z"][0] == 0.0  # from the static equilibrium
+    assert r.summary["wheelset1.max_unloading"] > 0.0
+
+
 def test_stability_on_a_car_is_the_clis(tmp_path):
     path = example("cooperrider_car.toml")
     run_cli("stability", path, "--speeds", "20:120:6", "--out", tmp_path / "cli", "--quiet", "--no-progress")
