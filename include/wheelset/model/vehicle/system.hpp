@@ -52,10 +52,12 @@ struct SuspensionForces {
   std::array<double, N / 2> S{};  // secondary lateral force on frame k (both sides) [N]
 };
 
+// The three functions below are the right-hand side's, shared by the rigid and the track
+// model and always inlined into it, as the code they replaced was: the hot path.
 // The suspension forces of docs/model.md §29.2 at the state x of layout L (any per-wheelset
 // state whose first components are §1's: the rigid and the track model share them).
 template <class L, class Vec>
-SuspensionForces<L::n_wheelsets> vehicle_suspension(const VehicleModel& vm, const Vec& x) noexcept {
+[[gnu::always_inline]] inline SuspensionForces<L::n_wheelsets> vehicle_suspension(const VehicleModel& vm, const Vec& x) noexcept {
   constexpr int N = L::n_wheelsets;
   const BogieParameters& b = vm.bogie;
   SuspensionForces<N> s;
@@ -89,22 +91,25 @@ SuspensionForces<L::n_wheelsets> vehicle_suspension(const VehicleModel& vm, cons
 // §29.3): of P_i = -2 s_y (y - y_box) - 2 k_y (ydot - ydot_box) the fixed frame's part
 // -2 s_y y - 2 k_y ydot is in §7's accelerations already; the frame adds 2 s_y y_box +
 // 2 k_y ydot_box laterally and 2 s_x d^2 psi_f + 2 k_x d^2 psidot_f in yaw (0 for a frame at
-// rest, where the wheelset's equations are §7's to the bit). dxdt holds §7's slopes.
+// rest, where the wheelset's equations are §7's to the bit): the accelerations it adds to
+// §7's yddot [m/s^2] and psiddot [rad/s^2].
+struct FrameMotion {
+  double yddot, psiddot;
+};
 template <class L, class Vec>
-inline void add_frame_motion(const VehicleModel& vm, const SuspensionForces<L::n_wheelsets>& s, const Vec& x, int i,
-                             Vec& dxdt) noexcept {
+[[gnu::always_inline]] inline FrameMotion frame_motion(const VehicleModel& vm, const SuspensionForces<L::n_wheelsets>& s,
+                                                       const Vec& x, int i) noexcept {
   const Model& m = vm.wheelset[std::size_t(i)];
-  const int w = L::wheelset_offset(i), fo = L::frame_offset(L::frame_of(i));
+  const int fo = L::frame_offset(L::frame_of(i));
   const double frame_lateral = m.two_s_y * s.y_box[i] + m.two_k_y * s.ydot_box[i];
   const double frame_yaw = m.yaw_stiffness * x[fo + BPSI] + m.yaw_damping * x[fo + BPSIDOT];
-  dxdt[w + YDOT] += frame_lateral * m.inv_m;
-  dxdt[w + PSIDOT] += frame_yaw * m.inv_I;
+  return {frame_lateral * m.inv_m, frame_yaw * m.inv_I};
 }
 
 // The frames' and the body's slopes (docs/model.md §29.3) at the state x of layout L, from
 // the suspension forces s.
 template <class L, class Vec>
-void frames_and_body_rhs(const VehicleModel& vm, const Vec& x, const SuspensionForces<L::n_wheelsets>& s,
+[[gnu::always_inline]] inline void frames_and_body_rhs(const VehicleModel& vm, const Vec& x, const SuspensionForces<L::n_wheelsets>& s,
                          Vec& dxdt) noexcept {
   constexpr int N = L::n_wheelsets;
   const BogieParameters& b = vm.bogie;
@@ -192,13 +197,13 @@ class VehicleSystem {
       angle_[i].sincos(t, sn, cs);
       evaluate_forces(m, xi, t, sn, cs, br, f[i]);
       const Accelerations acc = accelerations(m, xi, f[i]);
+      const FrameMotion fm = frame_motion<layout>(vm, s, x, i);
       dxdt[w + X] = xi[XDOT];
       dxdt[w + Y] = xi[YDOT];
       dxdt[w + PSI] = xi[PSIDOT];
       dxdt[w + XDOT] = acc.xddot;
-      dxdt[w + YDOT] = acc.yddot;
-      dxdt[w + PSIDOT] = acc.psiddot;
-      add_frame_motion<layout>(vm, s, x, i, dxdt);
+      dxdt[w + YDOT] = acc.yddot + fm.yddot;
+      dxdt[w + PSIDOT] = acc.psiddot + fm.psiddot;
     }
     frames_and_body_rhs<layout>(vm, x, s, dxdt);
   }

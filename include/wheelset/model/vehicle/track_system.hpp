@@ -46,9 +46,11 @@ class VehicleTrackSystem {
       const TrackState xi = wheelset_state(x, i);
       TrackState di;
       wheelset_[std::size_t(i)].rhs(xi, di, t, f[std::size_t(i)], load[std::size_t(i)].data());
+      const FrameMotion fm = frame_motion<layout>(*vm_, s, x, i);
+      di[YDOT] += fm.yddot;
+      di[PSIDOT] += fm.psiddot;
       dxdt.template segment<track_state_size>(layout::wheelset_offset(i)) = di;
     }
-    for (int i = 0; i < N; ++i) add_frame_motion<layout>(*vm_, s, x, i, dxdt);
     frames_and_body_rhs<layout>(*vm_, x, s, dxdt);
   }
 
