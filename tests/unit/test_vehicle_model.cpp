@@ -106,22 +106,7 @@ void compare_trajectory_with_reference(Vehicle kind, double v) {
   x0[6 * N + BPHIDOT] = 2e-3;
   const std::vector<double> times = sample_times(1.0, 50);
   const std::vector<Vec> ours = test::dense_samples(sys, x0, times);
-  nlohmann::json in = test::reference_input(p, vp, v);
-  in["command"] = "trajectory";
-  in["x0"] = std::vector<double>(x0.data(), x0.data() + x0.size());
-  in["times"] = times;
-  const nlohmann::json out = test::vehicle_reference(in);
-  ASSERT_TRUE(out.contains("states")) << out.dump();
-  Vec scale = Vec::Zero();
-  for (const Vec& x : ours) scale = scale.cwiseMax(x.cwiseAbs());
-  double worst = 0.0;
-  for (std::size_t k = 0; k < times.size(); ++k)
-    for (int c = 0; c < Vec::RowsAtCompileTime; ++c) {
-      const double ref = out["states"][k][std::size_t(c)].get<double>();
-      const double err = std::abs(ours[k][c] - ref) / scale[c];
-      worst = std::max(worst, err);
-      EXPECT_LT(err, 1e-6) << "t=" << times[k] << " component " << c;
-    }
+  const double worst = test::compare_trajectory_with_reference(test::reference_input(p, vp, v), x0, times, ours);
   testing::Test::RecordProperty("worst_relative_error", testing::PrintToString(worst));
 }
 

@@ -228,21 +228,7 @@ TEST(VehicleTrackReference, BogieTrajectory) {
   const std::vector<Vec> ours = test::dense_samples(sys, x0, times);
   nlohmann::json in = test::reference_input(p, vp, v);
   in["vertical"] = test::vertical_reference_input(p);
-  in["command"] = "trajectory";
-  in["x0"] = std::vector<double>(x0.data(), x0.data() + x0.size());
-  in["times"] = times;
-  const nlohmann::json out = test::vehicle_reference(in);
-  ASSERT_TRUE(out.contains("states")) << out.dump();
-  Vec scale = Vec::Zero();
-  for (const Vec& x : ours) scale = scale.cwiseMax(x.cwiseAbs());
-  double worst = 0.0;
-  for (std::size_t k = 0; k < times.size(); ++k)
-    for (int c = 0; c < Vec::RowsAtCompileTime; ++c) {
-      if (scale[c] == 0.0) continue;  // x of the frame rows that stay 0
-      const double err = std::abs(ours[k][c] - out["states"][k][std::size_t(c)].get<double>()) / scale[c];
-      worst = std::max(worst, err);
-      EXPECT_LT(err, 1e-6) << "t=" << times[k] << " component " << c;
-    }
+  const double worst = test::compare_trajectory_with_reference(in, x0, times, ours);
   RecordProperty("worst_relative_error", testing::PrintToString(worst));
   std::printf("  bogie on the track model against vehicle_ref.py: %.2g of each component's largest value\n", worst);
 }

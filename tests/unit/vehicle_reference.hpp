@@ -1,7 +1,12 @@
 #pragma once
 // The independent SciPy reference of the bogie and the car (tests/reference/vehicle_ref.py,
 // docs/model.md §29.7, §29.16): its input from the C++ parameters, and one call of it.
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
@@ -47,6 +52,34 @@ inline nlohmann::json vertical_reference_input(const Parameters& p) {
   nlohmann::json v;
   for (const VerticalKeyInfo& info : vertical_key_table()) v[std::string(info.name)] = p.vertical.*info.field;
   return v;
+}
+
+// Runs the reference's trajectory from x0 (`in` as reference_input gives it) at `times` and
+// compares ours, sampled there, to 1e-6 of each component's largest value (both integrate to
+// rtol 1e-12; 1e-6 is the reference comparisons' tolerance, tests/reference/README.md); a
+// component that stays 0 is skipped. Returns the largest relative error.
+template <class Vec>
+double compare_trajectory_with_reference(nlohmann::json in, const Vec& x0, const std::vector<double>& times,
+                                         const std::vector<Vec>& ours) {
+  in["command"] = "trajectory";
+  in["x0"] = std::vector<double>(x0.data(), x0.data() + x0.size());
+  in["times"] = times;
+  const nlohmann::json out = vehicle_reference(in);
+  if (!out.contains("states")) {
+    ADD_FAILURE() << out.dump();
+    return 1.0;
+  }
+  Vec scale = Vec::Zero();
+  for (const Vec& x : ours) scale = scale.cwiseMax(x.cwiseAbs());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < times.size(); ++k)
+    for (int c = 0; c < Vec::RowsAtCompileTime; ++c) {
+      if (scale[c] == 0.0) continue;
+      const double err = std::abs(ours[k][c] - out["states"][k][std::size_t(c)].template get<double>()) / scale[c];
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 1e-6) << "t=" << times[k] << " component " << c;
+    }
+  return worst;
 }
 
 }  // namespace wheelset::test
