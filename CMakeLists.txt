@@ -167,7 +167,8 @@ wheelset_layer(figures
           src/figures/plot_run.cpp src/figures/plot_stability.cpp src/figures/plot_bifurcation.cpp src/figures/plot_vehicle_bifurcation.cpp
           src/figures/plot_map.cpp src/figures/plot_wear.cpp src/figures/plot_tolerance.cpp src/figures/plot_creep.cpp src/figures/plot_geometry.cpp
           src/figures/plot_life.cpp src/figures/report_html.cpp
-          src/figures/report_summary.cpp src/figures/report_contact_table.cpp src/figures/fleet_report.cpp
+          src/figures/report_summary.cpp src/figures/report_contact_table.cpp src/figures/report_beyond.cpp
+          src/figures/fleet_report.cpp
   PUBLIC wheelset_results PRIVATE nlohmann_json::nlohmann_json)
 # jobs that write result directories: the run's timeseries, the wear run with checkpoints,
 # where a sweep's points run
@@ -187,7 +188,8 @@ add_library(wheelset_paper STATIC
   paper/paper_study.cpp paper/common.cpp paper/linear_stability.cpp paper/contact_laws.cpp paper/fig5_map.cpp
   paper/fig6_bifurcation.cpp paper/fig7_psd.cpp paper/wear_scenario.cpp
   paper/fig8_work.cpp paper/fig9_wear.cpp paper/tolerance.cpp paper/contact_table.cpp
-  paper/track_model.cpp paper/track_tolerance.cpp paper/track_figures.cpp paper/claims.cpp paper/figures.cpp)
+  paper/track_model.cpp paper/track_tolerance.cpp paper/track_figures.cpp paper/claims.cpp paper/figures.cpp
+  paper/real_profiles.cpp paper/irregular_track.cpp paper/car.cpp)
 target_link_libraries(wheelset_paper PUBLIC wheelset_core PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(wheelset_paper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -6,6 +6,7 @@
 
 #include "paper/stages.hpp"
 #include "wheelset/io/atomic_file.hpp"
+#include "wheelset/results/unbalance.hpp"
 
 namespace wheelset::paper {
 
@@ -48,6 +49,20 @@ sweeps::ToleranceOptions paper_tolerance_search(const Context& c) {
   t.reference_beta = map_beta;
   t.point = paper_point_runs(c);
   return t;
+}
+
+json tolerance_allowable_json(const std::vector<sweeps::ToleranceResult>& results, double m_w) {
+  json a = json::array();
+  for (const sweeps::ToleranceResult& x : results)
+    a.push_back({{"speed", x.speed},
+                 {"any", x.any},
+                 {"e_tol", x.any ? json(x.e_tol) : json(nullptr)},
+                 {"unbalance_tol_g_m", x.any ? json(results::unbalance_g_m(x.e_tol, m_w)) : json(nullptr)},
+                 {"worst_beta", x.worst_beta},
+                 {"worst_case", to_string(x.worst_case)},
+                 {"limited_by", to_string(x.limited_by)},
+                 {"points", x.points}});
+  return a;
 }
 
 void fresh_dir(const fs::path& d) {

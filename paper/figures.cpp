@@ -157,6 +157,7 @@ FigureTally render_study_figures(const Context& c, const StudyStages& s) {
     t.errors.push_back(std::string("creep_laws: ") + e.what());
   }
   render_track_figures(d_fig, c, s.track, t);
+  render_irregular_figure(c, s.track, s.irregular, t);
   return t;
 }
 

@@ -191,6 +191,9 @@ PaperStudyResult run_paper_study(const PaperStudyOptions& o) {
       {"contact models", "contact_table", [&] { return paper::run_contact_table(c, s.contact); }},
       {"GPE limit on the track model", "track_model",
        [&] { return paper::run_track_model(c, s.linear, s.map, s.track); }},
+      {"real profiles", "real_profiles", [&] { return paper::run_real_profiles(c, s.profiles); }},
+      {"irregular track", "irregular_track", [&] { return paper::run_irregular_track(c, s.track, s.irregular); }},
+      {"the car", "car", [&] { return paper::run_car(c, s.car); }},
   };
   int number = 3 + static_cast<int>(side.size());
   for (const Stage& stage : stages) {

@@ -24,6 +24,8 @@
 #include "wheelset/analysis/shooting.hpp"
 #include "wheelset/analysis/speed_ramp.hpp"
 #include "wheelset/sweeps/stability_map.hpp"
+#include "wheelset/sweeps/vehicle_tolerance.hpp"
+#include "wheelset/analysis/vehicle_stability.hpp"
 #include "wheelset/analysis/vertical_response.hpp"
 #include "wheelset/config/scenario.hpp"
 #include "wheelset/results/sweep_summary_json.hpp"
@@ -46,7 +48,7 @@ constexpr double fig6_gpe = 1.0e-3;     // Fig. 6 "with GPE" [m], beta = 45 deg
 constexpr double fig7_gpe = 0.2e-3;     // Fig. 7 "with GPE" [m], beta = 45 deg (the Fig. 8 case)
 constexpr double fig8_gpe = 0.2e-3;     // Fig. 8 [m], beta = 45 deg
 constexpr double fig9_gpe = 0.4e-3;     // Fig. 9 [m], beta = 180 deg
-constexpr int stage_count = 10;
+constexpr int stage_count = 13;
 // The Hopf search of every linear critical speed of the study: a scan of the range, then
 // bisection (docs/model.md §10.1) [m/s].
 constexpr double vcr_scan_from = 1.0, vcr_scan_to = 1000.0, vcr_tolerance = 1e-4;
@@ -65,6 +67,14 @@ constexpr std::array<double, 2> contact_table_speeds = {100.0, 200.0};
 constexpr int track_stage = 9;
 constexpr std::size_t track_speed_stride_quick = 3, track_speed_stride = 6;
 constexpr int load_speed_points = 200;
+// The stages of the real profiles (docs/model.md §27), the irregular track (§28) and the car
+// (§29), after the track model's.
+constexpr int real_profiles_stage = 10, irregular_track_stage = 11, car_stage = 12;
+// The profiles' tolerance runs at this speed too [m/s]: at 100 m/s S1002 / UIC60 1:40 hunts
+// from the hunting start already at e = 0 (its nonlinear critical speed lies below).
+constexpr double profiles_low_speed = 50.0;
+// The irregular track's point runs, settle and window [s] (the quick study's, in both).
+constexpr double irregular_settle = 1.0, irregular_window = 0.5;
 // The soft primary suspension of docs/stability.md §8, the likely reading of the paper's
 // stiffnesses: the study's second model column [N/m per axle box].
 constexpr double soft_s_x = 0.3e6;
@@ -233,6 +243,31 @@ struct TrackStage {
   sweeps::LimitingCriterion smallest_by = sweeps::LimitingCriterion::none;
 };
 
+// Stage 10: S1002 / UIC60 1:40 against the cone: v_cr, the tolerance, the frictional work.
+struct RealProfilesStage {
+  GeometrySettings settings;  // the profiles and the track layout of the table
+  LinearCriticalSpeed lin;    // e = 0
+  sweeps::ToleranceOptions search;
+  std::vector<sweeps::ToleranceResult> tolerance;  // at profiles_low_speed, tolerance_named_speeds
+  std::vector<sweeps::ToleranceResult> cone_low;   // the paper's cone at profiles_low_speed
+  wear::SimulationStatus work_status = wear::SimulationStatus::Ok;
+  std::array<double, 2> work_per_rev = {nan, nan};  // Fig. 8 case, left and right wheel [J]
+};
+
+// Stage 11: the track model's tolerance on ERRI B176 low and high level tracks.
+struct IrregularTrackStage {
+  sweeps::ToleranceOptions search;
+  std::array<std::vector<sweeps::ToleranceResult>, 2> levels;  // erri_low, erri_high
+};
+
+// Stage 12: the car's tolerance over every phase of every wheel (docs/model.md §29.10).
+constexpr double car_probe_gpe = 1e-4;  // the single-wheel responses' GPE [m], as §29.10's
+struct CarStage {
+  VehicleCriticalSpeed lin;  // e = 0
+  sweeps::ToleranceOptions search;
+  std::vector<sweeps::VehicleToleranceResult> tolerance;  // at tolerance_named_speeds
+};
+
 struct StudyStages {
   LinearStage linear;
   MapStage map;
@@ -243,6 +278,9 @@ struct StudyStages {
   ToleranceStage tolerance;
   ContactTableStage contact;
   TrackStage track;
+  RealProfilesStage profiles;
+  IrregularTrackStage irregular;
+  CarStage car;
 };
 
 // Each stage writes its result directory and its numbers; false: stopped before its end.
@@ -257,6 +295,18 @@ bool run_fig9_wear(Context& c, WearStage& r);
 bool run_tolerance(Context& c, ToleranceStage& r);
 bool run_contact_table(Context& c, ContactTableStage& r);
 bool run_track_model(Context& c, const LinearStage& lin, const MapStage& fig5, TrackStage& r);
+bool run_real_profiles(Context& c, RealProfilesStage& r);
+bool run_irregular_track(Context& c, const TrackStage& perfect, IrregularTrackStage& r);
+bool run_car(Context& c, CarStage& r);
+// vehicle_gpe_tolerance's e_tol at one speed whose e = 0 is admissible, over `candidates`,
+// with fewer points: in rounds, as many candidates as threads bisected in full, every other
+// assessed at the smallest e_lim so far (again when it falls) and bisected in a later round
+// only where it fails there. Where admissibility is monotone in e (docs/model.md §16.1) e_tol,
+// next_gpe and the criterion are vehicle_gpe_tolerance's; in any case every candidate not
+// bisected is admissible at the e_tol returned. checks: the points assessed at those e.
+sweeps::VehicleToleranceResult min_over_candidates(const Parameters& p, double speed,
+                                                   const std::vector<sweeps::WheelPhases>& candidates,
+                                                   const sweeps::ToleranceOptions& o, int& checks);
 // Part of stage 9: the track model's tolerance over every phase, up to speed v_max [m/s].
 bool run_track_tolerance(Context& c, double v_max, TrackStage& r);
 
@@ -278,6 +328,10 @@ FigureTally render_figures(const Context& c, const StudyStages& s);
 // The track model's two composites (GPE limit of both models, load amplitude), into d_fig.
 void render_track_figures(const fs::path& d_fig, const Context& c, const TrackStage& t, FigureTally& tally);
 
+// Stage 11's figure, into irregular_track/figures/ (without a manifest: the report shows it in its section).
+void render_irregular_figure(const Context& c, const TrackStage& perfect, const IrregularTrackStage& r,
+                             FigureTally& tally);
+
 // The result directories, relative to the study's directory.
 inline const char* const dir_linear = "stability";
 inline const char* const dir_map = "fig5_map";
@@ -287,6 +341,9 @@ inline const char* const dir_work = "fig8_work";
 inline const char* const dir_wear = "fig9_wear";
 inline const char* const dir_tolerance = "tolerance";
 inline const char* const dir_track = "track_model";
+inline const char* const dir_real_profiles = "real_profiles";
+inline const char* const dir_irregular = "irregular_track";
+inline const char* const dir_car = "car";
 
 // helpers
 // The map-point runs of Fig. 5, which the tolerance and the contact-model stages share, so
@@ -300,6 +357,9 @@ json jnum(double v);                      // v, or null if not finite
 std::vector<double> linspace(double a, double b, int n);
 Parameters with_gpe(Parameters p, double e, double beta);
 void fresh_dir(const fs::path& d);
+// The tolerance per speed for study.json (speed [m/s], any, e_tol [m] and unbalance_tol_g_m,
+// worst_beta [rad], worst_case, limited_by, points); e_tol null where e = 0 is not admissible.
+json tolerance_allowable_json(const std::vector<sweeps::ToleranceResult>& results, double m_w);
 // The marks of v_cr of e = 0 and of v_lim where it lies apart from it, labelled "<label> = v m/s".
 std::vector<results::SpeedMark> speed_marks(double v_cr, double v_lim, const std::string& v_cr_label,
                                        const std::string& v_lim_label);

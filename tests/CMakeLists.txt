@@ -296,6 +296,9 @@ foreach(example ${example_scenarios})
 endforeach()
 
 # --- figures and report ---
+# the paper's study: the car stage's search against the vehicle tolerance's (paper/car.cpp)
+wheelset_add_gtest(test_paper unit/test_paper_car_search.cpp)
+target_link_libraries(test_paper PRIVATE wheelset_paper)
 # Figure writer, `wheelset plot`, `wheelset paper` and its report (docs/figures.md).
 wheelset_add_gtest(test_figures unit/test_figures.cpp)
 foreach(check render replot missing-gnuplot bad-results)

@@ -291,7 +291,7 @@ void write_report_html(const std::string& dir) {
                        [&](const Item& i) { return report::figure_anchor(i.rel, i.f.name) == anchor; });
   };
   std::string h = head_html(j, study) + report::summary_html(j, has_file, has_figure) +
-                  report::contact_table_html(j) + parameters_html(j);
+                  report::contact_table_html(j) + report::beyond_paper_html(j) + parameters_html(j);
   h += paper_figures_html(root, items, shown);
   h += claims_html(j) + choices_html(j, study);
   h += supplementary_html(root, items, shown);

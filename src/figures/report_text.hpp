@@ -68,4 +68,9 @@ std::string summary_html(const json& study, const std::function<bool(const std::
 // nothing where the study has none.
 std::string contact_table_html(const json& study);
 
+// The section beyond the paper's wheelset (report_beyond.cpp): real profiles, the irregular
+// track and the car against the paper's model (study.json numbers.real_profiles,
+// irregular_track, car), or nothing where the study has none of them.
+std::string beyond_paper_html(const json& study);
+
 }  // namespace wheelset::figures::report

@@ -13,7 +13,10 @@
       cited section exists in it. Every image is a PNG that is not blank. The first answer is
       the track model's tolerance over every phase (speed, binding criterion, mm), the rigid
       model's answers are labelled as the paper's model, and the 0.3 mm row of the comparison
-      cites the track model's smallest tolerance from study.json.
+      cites the track model's smallest tolerance from study.json. The section beyond the paper's
+      wheelset has a row for each quantity of the real profiles, the irregular track and the car
+      (every value cell carrying study.json's number, the paper's model beside it) and a
+      sentence for each that cites study.json's numbers.
 """
 import argparse
 import json
@@ -61,6 +64,7 @@ class Report(HTMLParser):
         self.missing = 0
         self.answers = []
         self.text = ""
+        self.sentences, self._sentence = {}, None
 
     def handle_starttag(self, tag, attrs):
         a = dict(attrs)
@@ -68,6 +72,9 @@ class Report(HTMLParser):
             self.ids.add(a["id"])
         if a.get("class") == "missing":
             self.missing += 1
+        if tag == "p" and a.get("id", "").endswith("_sentence"):
+            self._sentence = a["id"]
+            self.sentences[self._sentence] = ""
         if tag == "img":
             self.imgs.append(a.get("src", ""))
             if self._fig is not None:
@@ -87,6 +94,8 @@ class Report(HTMLParser):
                                      "cell": len(self._row["cells"])})
 
     def handle_endtag(self, tag):
+        if tag == "p":
+            self._sentence = None
         if tag == "figure" and self._fig is not None:
             self.figures.append(self._fig)
             self._fig = None
@@ -101,6 +110,8 @@ class Report(HTMLParser):
 
     def handle_data(self, data):
         self.text += data
+        if self._sentence is not None:
+            self.sentences[self._sentence] += data
         if self._in_caption and self._fig is not None:
             self._fig["caption"] += data
         if self._cell is not None:
@@ -235,6 +246,71 @@ def check_track_claim(claim_rows, study):
     return failures
 
 
+def g4(v):
+    """A number as the report's prose shows it (%.4g)."""
+    return "%.4g" % v
+
+
+def tolerance_text(entry):
+    """A tolerance as the report's sentences give it: "x mm (criterion)" or "none (...)"."""
+    if entry["e_tol"] is None:
+        return "none (" + entry["limited_by"] + " at e = 0)"
+    why = "none up to 3 mm" if entry["limited_by"] == "search_end" else entry["limited_by"]
+    return g4(entry["e_tol"] * 1e3) + " mm (" + why + ")"
+
+
+def row_keys(r, row_id):
+    """The data-keys of the value cells of the row with this id."""
+    for i, row in enumerate(r.rows):
+        if row["id"] == row_id:
+            return [a["key"] for a in r.answers if a["row"] == i]
+    return None
+
+
+def check_beyond(r, study):
+    """Real profiles, the irregular track and the car: every row with the paper's model's key
+    beside the stage's own, and each sentence citing study.json's numbers."""
+    n = study["numbers"]
+    failures = []
+    want = {"profiles-v_cr": ["v_cr_e0", "real_profiles.v_cr"],
+            "profiles-work": ["fig8.work_per_rev_L", "real_profiles.work_per_rev_L"],
+            "car-v_cr": ["v_cr_e0", "car.v_cr"]}
+    for i, e in enumerate(n["real_profiles"]["allowable"]):
+        cone = [k for k, a in enumerate(n["tolerance"]["allowable"]) if a and a["speed"] == e["speed"]]
+        want[f"profiles-tolerance-{i}"] = [f"tolerance.allowable.{cone[0]}.e_tol" if cone else
+                                           "real_profiles.cone_allowable.0.e_tol", f"real_profiles.allowable.{i}.e_tol"]
+    for i, v in enumerate(n["irregular_track"]["speeds"]):
+        k = [j for j, a in enumerate(n["track_model"]["tolerance"]["allowable"]) if a["speed"] == v]
+        want[f"irregular-{i}"] = [f"track_model.tolerance.allowable.{k[0]}.e_tol" if k else "?"] + [
+            f"irregular_track.levels.{lv}.allowable.{i}.e_tol" for lv in (0, 1)]
+    for i, e in enumerate(n["car"]["allowable"]):
+        k = [j for j, a in enumerate(n["tolerance"]["allowable"]) if a and a["speed"] == e["speed"]]
+        want[f"car-tolerance-{i}"] = [f"tolerance.allowable.{k[0]}.e_tol" if k else "?", f"car.allowable.{i}.e_tol"]
+    for row_id, keys in want.items():
+        got = row_keys(r, row_id)
+        if got is None:
+            failures.append(f"beyond: no row {row_id}")
+        elif got != keys:
+            failures.append(f"beyond: row {row_id} cites {got}, not {keys}")
+    single_100 = [a for a in n["tolerance"]["allowable"] if a and a["speed"] == 100.0][0]
+    needles = {"real_profiles_sentence": [g4(n["v_cr_e0"]) + " m/s", g4(n["real_profiles"]["v_cr"]) + " m/s",
+                                          tolerance_text([a for a in n["real_profiles"]["allowable"]
+                                                          if a["speed"] == 100.0][0]),
+                                          tolerance_text(single_100), g4(n["real_profiles"]["work_per_rev_L"]) + " J"],
+               "irregular_track_sentence": [g4(n["irregular_track"]["speeds"][0]) + " m/s"] + [
+                   tolerance_text(lv["allowable"][0]) for lv in n["irregular_track"]["levels"]],
+               "car_sentence": [g4(n["car"]["v_cr"]) + " m/s", tolerance_text(n["car"]["allowable"][0]),
+                                tolerance_text(single_100)]}
+    for sid, wants in needles.items():
+        text = " ".join(r.sentences.get(sid, "").split())
+        if not text:
+            failures.append(f"beyond: no sentence {sid}")
+        for w in wants:
+            if w not in text:
+                failures.append(f"beyond: {sid} does not cite {w!r} (study.json): {text!r}")
+    return failures
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--dir", required=True)
@@ -287,6 +363,7 @@ def main():
     failures += check_answers(r, study)
     failures += check_track_first(r, study)
     failures += check_track_claim(claim_rows, study)
+    failures += check_beyond(r, study)
     failures += check_units(r)
     failures += check_citations(r.text, a.docs)
     # every image and link resolves
