@@ -108,6 +108,8 @@ bool run_car(Context& c, CarStage& r) {
   sweeps::ToleranceOptions& t = r.search;
   t = paper_tolerance_search(c);
   t.beta_points = car_beta_points(c);
+  // the quick study's runs in both (short_settle): a car's point costs four wheelsets' and more
+  t.point.attractor.settle = short_settle, t.point.attractor.window = short_window;
   t.speeds.assign(tolerance_named_speeds.begin(), tolerance_named_speeds.end());
   const int n = wheelset_count(p.vehicle.vehicle);
   json allowable = json::array();
@@ -150,6 +152,8 @@ bool run_car(Context& c, CarStage& r) {
                       {"gpe_resolution", t.gpe_resolution},
                       {"beta_points", t.beta_points},
                       {"probe_gpe", car_probe_gpe},
+                      {"settle", t.point.attractor.settle},
+                      {"window", t.point.attractor.window},
                       {"allowable", allowable}};
   return true;
 }

@@ -38,9 +38,9 @@ bool run_irregular_track(Context& c, const TrackStage& perfect, IrregularTrackSt
   sweeps::ToleranceOptions& t = r.search;
   t = paper_tolerance_search(c);
   // the quick study's phase grid and runs in both studies: each point runs the track model
-  // once more per realisation, some 14 s of CPU with the full study's (measured)
+  // once more per realisation
   t.beta_points = 5, t.refine_levels = 1;
-  t.point.attractor.settle = irregular_settle, t.point.attractor.window = irregular_window;
+  t.point.attractor.settle = short_settle, t.point.attractor.window = short_window;
   if (std::isfinite(perfect.resonance_speed)) t.speeds.push_back(perfect.resonance_speed);
   if (!c.quick) t.speeds.push_back(tolerance_named_speeds[0]);
   t.point.track_realisations.count = realisations(c);

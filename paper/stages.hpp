@@ -73,8 +73,9 @@ constexpr int real_profiles_stage = 10, irregular_track_stage = 11, car_stage = 
 // The profiles' tolerance runs at this speed too [m/s]: at 100 m/s S1002 / UIC60 1:40 hunts
 // from the hunting start already at e = 0 (its nonlinear critical speed lies below).
 constexpr double profiles_low_speed = 50.0;
-// The irregular track's point runs, settle and window [s] (the quick study's, in both).
-constexpr double irregular_settle = 1.0, irregular_window = 0.5;
+// The point runs of the irregular track's and the car's stages, settle and window [s]: the
+// quick study's, in both studies (each point there costs several of the paper's).
+constexpr double short_settle = 1.0, short_window = 0.5;
 // The soft primary suspension of docs/stability.md §8, the likely reading of the paper's
 // stiffnesses: the study's second model column [N/m per axle box].
 constexpr double soft_s_x = 0.3e6;

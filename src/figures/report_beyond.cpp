@@ -156,7 +156,8 @@ std::string car_html(const json& n) {
       "(docs/model.md §29.10: the aligned phases of the single-wheel responses, from linearity below instability, "
       "and the same-phase and one-wheelset candidates of a grid of " +
       number_text(number_of(n, "car.beta_points"), 3) +
-      " phases), every candidate assessed at the smallest limit found so far (again whenever it falls) and bisected "
+      " phases; runs of " + number_text(number_of(n, "car.settle"), 3) + " s to settle and a window of " +
+      number_text(number_of(n, "car.window"), 3) + " s), every candidate assessed at the smallest limit found so far (again whenever it falls) and bisected "
       "only where it fails there: every candidate not bisected is admissible at the tolerance found, and on a bogie "
       "at 100 m/s the search gives the e_tol of bisecting every candidate bit for bit "
       "(tests/unit/test_paper_car_search.cpp).</p>\n<table>\n"
