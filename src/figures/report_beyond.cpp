@@ -72,9 +72,9 @@ std::string profiles_html(const json& n) {
     const std::string mine = "real_profiles.allowable." + std::to_string(i);
     const double v = number_of(n, mine + ".speed");
     const int k = index_at_speed(n, "tolerance.allowable", v);
-    const std::string cone =
-        k >= 0 ? "tolerance.allowable." + std::to_string(k) : "real_profiles.cone_allowable." +
-                                                                  std::to_string(index_at_speed(n, "real_profiles.cone_allowable", v));
+    const int kc = index_at_speed(n, "real_profiles.cone_allowable", v);
+    const std::string cone = k >= 0 ? "tolerance.allowable." + std::to_string(k)
+                                    : "real_profiles.cone_allowable." + std::to_string(kc);
     // the cone's tolerance is the paper's model's answer (labelled so, as in the summary)
     h += "<tr id=\"profiles-tolerance-" + std::to_string(i) + "\"><td>the paper's model vs. real profiles: GPE "
          "tolerance over every phase at " +
@@ -157,7 +157,8 @@ std::string car_html(const json& n) {
       "and the same-phase and one-wheelset candidates of a grid of " +
       number_text(number_of(n, "car.beta_points"), 3) +
       " phases; runs of " + number_text(number_of(n, "car.settle"), 3) + " s to settle and a window of " +
-      number_text(number_of(n, "car.window"), 3) + " s), every candidate assessed at the smallest limit found so far (again whenever it falls) and bisected "
+      number_text(number_of(n, "car.window"), 3) +
+      " s), every candidate assessed at the smallest limit found so far (again whenever it falls) and bisected "
       "only where it fails there: every candidate not bisected is admissible at the tolerance found, and on a bogie "
       "at 100 m/s the search gives the e_tol of bisecting every candidate bit for bit "
       "(tests/unit/test_paper_car_search.cpp).</p>\n<table>\n"
@@ -171,7 +172,8 @@ std::string car_html(const json& n) {
     const double v = number_of(n, mine + ".speed");
     const std::string single = "tolerance.allowable." + std::to_string(index_at_speed(n, "tolerance.allowable", v));
     h += "<tr id=\"car-tolerance-" + std::to_string(i) + "\"><td>the paper's model vs. the car: GPE tolerance over "
-         "every phase at " + number_text(v, 4) + " m/s</td>" + value_cell(n, single + ".e_tol", millimetre) + why_cell(n, single) +
+         "every phase at " + number_text(v, 4) + " m/s</td>" + value_cell(n, single + ".e_tol", millimetre) +
+         why_cell(n, single) +
          value_cell(n, mine + ".e_tol", millimetre) + why_cell(n, mine) + "</tr>\n";
     if (i == 0)
       at100 = "; at " + number_text(v, 4) + " m/s the tolerance over every phase is " + tolerance_text(n, mine) +
