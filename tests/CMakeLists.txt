@@ -72,6 +72,8 @@ wheelset_add_gtest(test_gpe_tolerance unit/test_gpe_tolerance.cpp unit/test_pred
                    unit/test_guided_phase_limit.cpp)
 wheelset_add_gtest(test_sweep_lanes unit/test_sweep_lanes.cpp)
 wheelset_add_gtest(test_track_lanes unit/test_track_lanes.cpp)
+# the frictional work on worn wheels in the SIMD lanes, and the life map through them
+wheelset_add_gtest(test_work_lanes unit/test_work_lanes.cpp)
 # a fleet's table through the tolerance (docs/model.md §30)
 wheelset_add_gtest(test_fleet unit/test_fleet_table.cpp unit/test_fleet.cpp unit/test_fleet_cli.cpp
                    unit/test_fleet_radii.cpp unit/test_fleet_realisations.cpp)

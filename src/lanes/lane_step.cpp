@@ -20,6 +20,7 @@
 #include <type_traits>
 
 #include "wheelset/lanes/lane_step.hpp"
+#include "wheelset/lanes/work_lanes.hpp"
 #include "wheelset/integrate/adaptive.hpp"
 #include "wheelset/integrate/dormand_prince.hpp"
 #include "wheelset/model/cpu_features.hpp"
@@ -256,6 +257,8 @@ HWY_FLATTEN void TrySteps(const LaneConstants& c, LaneBatch& b) {
   for (std::size_t base = 0; base < static_cast<std::size_t>(b.lanes); base += n) try_step_chunk(c, b, base);
 }
 
+#include "src/lanes/work_step-inl.hpp"  // the wheelset with its frictional work, on worn wheels
+
 int VectorLanes() { return static_cast<int>(hn::Lanes(LaneTag())); }
 
 }  // namespace HWY_NAMESPACE
@@ -276,6 +279,7 @@ struct TargetCode {
   bool (*supported)();
   void (*try_steps)(const LaneConstants&, LaneBatch&);
   void (*try_track_steps)(const LaneConstants&, TrackLaneBatch&);
+  void (*try_work_steps)(const LaneConstants&, WorkLaneBatch&);
   int (*vector_lanes)();
 };
 
@@ -283,22 +287,22 @@ using cpu::always, cpu::has_avx2, cpu::has_avx3, cpu::has_sse4, cpu::has_ssse3; 
 
 constexpr TargetCode target_code[] = {
 #if HWY_TARGETS & HWY_AVX3
-    {HWY_AVX3, has_avx3, N_AVX3::TrySteps, N_AVX3::TryTrackSteps, N_AVX3::VectorLanes},
+    {HWY_AVX3, has_avx3, N_AVX3::TrySteps, N_AVX3::TryTrackSteps, N_AVX3::TryWorkSteps, N_AVX3::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-    {HWY_AVX2, has_avx2, N_AVX2::TrySteps, N_AVX2::TryTrackSteps, N_AVX2::VectorLanes},
+    {HWY_AVX2, has_avx2, N_AVX2::TrySteps, N_AVX2::TryTrackSteps, N_AVX2::TryWorkSteps, N_AVX2::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_SSE4
-    {HWY_SSE4, has_sse4, N_SSE4::TrySteps, N_SSE4::TryTrackSteps, N_SSE4::VectorLanes},
+    {HWY_SSE4, has_sse4, N_SSE4::TrySteps, N_SSE4::TryTrackSteps, N_SSE4::TryWorkSteps, N_SSE4::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_SSSE3
-    {HWY_SSSE3, has_ssse3, N_SSSE3::TrySteps, N_SSSE3::TryTrackSteps, N_SSSE3::VectorLanes},
+    {HWY_SSSE3, has_ssse3, N_SSSE3::TrySteps, N_SSSE3::TryTrackSteps, N_SSSE3::TryWorkSteps, N_SSSE3::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_EMU128
-    {HWY_EMU128, always, N_EMU128::TrySteps, N_EMU128::TryTrackSteps, N_EMU128::VectorLanes},
+    {HWY_EMU128, always, N_EMU128::TrySteps, N_EMU128::TryTrackSteps, N_EMU128::TryWorkSteps, N_EMU128::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_SCALAR
-    {HWY_SCALAR, always, N_SCALAR::TrySteps, N_SCALAR::TryTrackSteps, N_SCALAR::VectorLanes},
+    {HWY_SCALAR, always, N_SCALAR::TrySteps, N_SCALAR::TryTrackSteps, N_SCALAR::TryWorkSteps, N_SCALAR::VectorLanes},
 #endif
 };
 
@@ -321,6 +325,7 @@ const TargetCode& chosen() {
 
 void try_steps(const LaneConstants& c, LaneBatch& b) { chosen().try_steps(c, b); }
 void try_track_steps(const LaneConstants& c, TrackLaneBatch& b) { chosen().try_track_steps(c, b); }
+void try_work_steps(const LaneConstants& c, WorkLaneBatch& b) { chosen().try_work_steps(c, b); }
 int vector_lanes() { return chosen().vector_lanes(); }
 
 std::int64_t supported_targets() {
