@@ -142,6 +142,7 @@ wheelset_layer(wear
           src/wear/wear_loop.cpp src/wear/oor_growth.cpp src/wear/wear_end.cpp src/wear/growth_analysis.cpp
           src/wear/contact_filter.cpp src/wear/reprofiling.cpp src/wear/life_map.cpp
           src/wear/periodic_start.cpp src/wear/vehicle_segment_work.cpp src/wear/vehicle_wear.cpp
+          src/wear/life_lanes.cpp
   PUBLIC wheelset_sweeps)
 # the scenario and settings types, defaults, validation (no file format)
 wheelset_layer(config SOURCES src/config/scenario.cpp PUBLIC wheelset_wear)

@@ -32,6 +32,7 @@ struct LifeCliOptions {
   int threads = 0;  // 0: all cores
   bool quiet = false, no_progress = false, log_progress = false;
   bool plot = false;  // --plot (docs/figures.md)
+  bool scalar = false;  // --scalar: no SIMD lanes (docs/performance.md)
 };
 
 int life_command(const LifeCliOptions& o) {
@@ -45,6 +46,7 @@ int life_command(const LifeCliOptions& o) {
       if (!(g >= 0.0)) throw std::invalid_argument("--gpe: every value must be >= 0");
     lo.betas = input::parse_count_range(o.beta, "angle", "--beta");
     if (o.threads < 0) throw std::invalid_argument("--threads: must be >= 0");
+    lo.simd_lanes = !o.scalar;
     lo.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     io::prepare_output_directory(o.out);
   } catch (const std::exception& e) {
@@ -113,6 +115,8 @@ void register_life(CLI::App& app) {
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
   c->add_flag("--log-progress", o->log_progress, "One line per finished point on stderr");
+  c->add_flag("--scalar", o->scalar,
+              "Run the points one by one on the scalar path instead of their wear steps in SIMD lanes (the same life.csv)");
   add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
   run_command_with_figures(c, o->plot, o->quiet, [o] { return life_command(*o); },
                            [o] { return std::string(o->out); });

@@ -3,23 +3,13 @@
 #include <algorithm>
 
 #include "wheelset/sweeps/vehicle_points.hpp"
+#include "wheelset/wear/life_lanes.hpp"
 #include "wheelset/wear/vehicle_wear.hpp"
 #include "wheelset/wear/wear_end.hpp"
 
 namespace wheelset::wear {
 
 namespace {
-
-// The spec of one point: the map's GPE and phase, the limits on and no cycles (the distance
-// to the first limit, not the whole life; §19).
-WearSpec point_spec(const WearSpec& base, double e_L, double e_R, double beta) {
-  WearSpec s = base;
-  // on a vehicle every wheelset at the GPE and phase, each at its own sigma_L (§29.15)
-  s.parameters = sweeps::with_gpe_on_every_wheelset(base.parameters, e_L, e_R, beta);
-  s.wear.reprofile = false;
-  s.wear.limits.enabled = true;
-  return s;
-}
 
 // The end of a point's run (WearState or VehicleWearState): why and where it ended; the
 // distance is where a reprofiling limit or the OOR guard was reached (within the step, §15).
@@ -42,26 +32,47 @@ LifePoint vehicle_life_point(const WearSpec& s, LifePoint q) {
   return q;
 }
 
-}  // namespace
-
-LifePoint life_point(const WearSpec& base, double gpe, double beta) { return life_point_of_wheels(base, gpe, gpe, beta); }
-
-LifePoint life_point_of_wheels(const WearSpec& base, double e_L, double e_R, double beta) {
-  const WearSpec s = point_spec(base, e_L, e_R, beta);
+LifePoint start_point(const WearSpec& s, double e_L, double e_R, double beta) {
   LifePoint q;
   q.speed = s.speed;
   q.gpe = std::max(e_L, e_R);
   q.beta = beta;
   q.done = true;
-  if (s.parameters.vehicle.vehicle != Vehicle::wheelset) return vehicle_life_point(s, q);
-  WearState st = initial_wear_state(s);
-  while (!wear_finished(s, st)) wear_step(s, st);
+  return q;
+}
+
+}  // namespace
+
+// The spec of one point: the map's GPE and phase, the limits on and no cycles (the distance
+// to the first limit, not the whole life; §19).
+WearSpec life_point_spec(const WearSpec& base, double e_L, double e_R, double beta) {
+  WearSpec s = base;
+  // on a vehicle every wheelset at the GPE and phase, each at its own sigma_L (§29.15)
+  s.parameters = sweeps::with_gpe_on_every_wheelset(base.parameters, e_L, e_R, beta);
+  s.wear.reprofile = false;
+  s.wear.limits.enabled = true;
+  return s;
+}
+
+LifePoint life_point_result(const WearSpec& s, double e_L, double e_R, double beta, const WearState& st) {
+  LifePoint q = start_point(s, e_L, e_R, beta);
   put_end(q, st);
   q.oor_pp = limit_measure(WearEnd::LimitOor, st.initial_radius, st.radius);
   return q;
 }
 
+LifePoint life_point(const WearSpec& base, double gpe, double beta) { return life_point_of_wheels(base, gpe, gpe, beta); }
+
+LifePoint life_point_of_wheels(const WearSpec& base, double e_L, double e_R, double beta) {
+  const WearSpec s = life_point_spec(base, e_L, e_R, beta);
+  if (s.parameters.vehicle.vehicle != Vehicle::wheelset) return vehicle_life_point(s, start_point(s, e_L, e_R, beta));
+  WearState st = initial_wear_state(s);
+  while (!wear_finished(s, st)) wear_step(s, st);
+  return life_point_result(s, e_L, e_R, beta, st);
+}
+
 std::vector<LifePoint> life_map(const WearSpec& base, const LifeMapOptions& o, const sweeps::PointProgress& progress) {
+  if (o.simd_lanes && life_lanes_apply(base)) return life_map_in_lanes(base, o, progress);
   const std::size_t nb = o.betas.size();
   std::vector<LifePoint> points(o.gpes.size() * nb);
   sweeps::run_point_pool(

@@ -82,63 +82,103 @@ bool full_settle(const WearState& st) {
   return st.step == 0 || turned;
 }
 
-// A later step with wear.newton_resettle (docs/model.md §23): a probe revolution from the
-// carried state x, the Newton step onto the periodic response, then the averaged
-// revolutions from there. The monodromy is kept while the Newton step stays strong: the
-// averaged revolutions must end within a tenth of the probe's residual of where they
-// started, else the next step recomputes it.
-SimulationStatus newton_then_average(const WearSpec& s, const Model& model, const SegmentWorkRequest& rq,
-                                     WearState& st, State& x, std::vector<double> (&Wbar)[2]) {
-  SegmentWorkRequest probe = rq;
-  probe.settle = 0;
-  probe.n_rev = 1;
-  State x1 = x;
-  SimulationStatus status = simulate_segment_work(model, s.integrator, probe, x1, Wbar, st.stats);
-  if (status != SimulationStatus::Ok) return status;
-  const State start = newton_periodic_start(x, x1, st.monodromy);
-  SegmentWorkRequest average = rq;
-  average.settle = 0;
-  const double probe_residual = (x1 - x).lpNorm<Eigen::Infinity>();
-  x = start;
-  status = simulate_segment_work(model, s.integrator, average, x, Wbar, st.stats);
-  st.has_monodromy = (x - start).lpNorm<Eigen::Infinity>() <= 0.1 * probe_residual;
-  return status;
-}
+}  // namespace
 
-// The step's simulation with frozen profiles: settle (or the Newton start), then average
-// the work over n_rev revolutions; x is replaced by the state at the end.
-SimulationStatus simulate_step(const WearSpec& s, const Model& model, WearState& st, State& x,
-                               std::vector<double> (&Wbar)[2]) {
-  SegmentWorkRequest rq;
-  rq.settle = full_settle(st) ? s.wear.settle_revolutions : s.wear.resettle_revolutions;
-  rq.n_rev = s.wear.n_rev;
-  rq.derail_limit = s.derail_limit;
-  if (!s.wear.newton_resettle) return simulate_segment_work(model, s.integrator, rq, x, Wbar, st.stats);
+// The step's simulation with frozen profiles as a sequence of segment-work runs: settle (or
+// the Newton start), then average the work over n_rev revolutions; x is replaced by the state
+// at the end. A later step with wear.newton_resettle (docs/model.md §23) runs a probe
+// revolution from the carried state x (into x1), takes the Newton step onto the periodic
+// response, then the averaged revolutions from there. The monodromy is kept while the Newton
+// step stays strong: the averaged revolutions must end within a tenth of the probe's residual
+// of where they started, else the next step recomputes it.
+std::optional<SegmentWorkRequest> WearStepRun::next(WearState& st) {
+  const WearSpec& s = *s_;
+  switch (phase_) {
+    case Phase::Start: break;
+    case Phase::AverageNext: {
+      SegmentWorkRequest average = request_;
+      average.settle = 0;
+      phase_ = Phase::Average;
+      run_x_ = &x_;
+      return average;
+    }
+    default: return std::nullopt;
+  }
+  request_.settle = full_settle(st) ? s.wear.settle_revolutions : s.wear.resettle_revolutions;
+  request_.n_rev = s.wear.n_rev;
+  request_.derail_limit = s.derail_limit;
+  run_x_ = &x_;
+  phase_ = Phase::Plain;
+  if (!s.wear.newton_resettle) return request_;
   if (full_settle(st)) {
     // the monodromy of the settled orbit serves the next steps
-    const SimulationStatus status = simulate_segment_work(model, s.integrator, rq, x, Wbar, st.stats);
-    st.has_monodromy = status == SimulationStatus::Ok && revolution_monodromy(model, x, st.monodromy);
-    return status;
+    phase_ = Phase::Settle;
+    return request_;
   }
-  if (!st.has_monodromy) st.has_monodromy = revolution_monodromy(model, x, st.monodromy);
+  if (!st.has_monodromy) st.has_monodromy = revolution_monodromy(model_, x_, st.monodromy);
   // without a monodromy (a failed variational integration) the step resettles by revolutions
-  if (!st.has_monodromy) return simulate_segment_work(model, s.integrator, rq, x, Wbar, st.stats);
-  return newton_then_average(s, model, rq, st, x, Wbar);
+  if (!st.has_monodromy) return request_;
+  SegmentWorkRequest probe = request_;
+  probe.settle = 0;
+  probe.n_rev = 1;
+  x1_ = x_;
+  run_x_ = &x1_;
+  phase_ = Phase::Probe;
+  return probe;
+}
+
+void WearStepRun::finished(SimulationStatus status, WearState& st) {
+  status_ = status;
+  switch (phase_) {
+    case Phase::Settle:
+      st.has_monodromy = status == SimulationStatus::Ok && revolution_monodromy(model_, x_, st.monodromy);
+      break;
+    case Phase::Probe:
+      if (status != SimulationStatus::Ok) break;
+      start_ = newton_periodic_start(x_, x1_, st.monodromy);
+      probe_residual_ = (x1_ - x_).lpNorm<Eigen::Infinity>();
+      x_ = start_;
+      phase_ = Phase::AverageNext;
+      return;
+    case Phase::Average: st.has_monodromy = (x_ - start_).lpNorm<Eigen::Infinity>() <= 0.1 * probe_residual_; break;
+    default: break;
+  }
+  phase_ = Phase::Done;
+}
+
+namespace {
+
+// [wear] gpe_angle is the wheel-fixed angle of the left mass, added to sigma_L
+Parameters step_parameters(const WearSpec& s) {
+  Parameters p = s.parameters;
+  p.sigma_L += s.wear.gpe_angle;
+  return p;
 }
 
 }  // namespace
 
-WearStepResult wear_step(const WearSpec& s, WearState& st) {
-  // [wear] gpe_angle is the wheel-fixed angle of the left mass, added to sigma_L
-  Parameters p = s.parameters;
-  p.sigma_L += s.wear.gpe_angle;
-  const int n = p.n_seg;
-  const Model model = make_model(p, s.speed, WheelProfile(st.radius[LEFT]), WheelProfile(st.radius[RIGHT]));
+WearStepRun::WearStepRun(const WearSpec& s, const WearState& st)
+    : s_(&s), p_(step_parameters(s)),
+      model_(make_model(p_, s.speed, WheelProfile(st.radius[LEFT]), WheelProfile(st.radius[RIGHT]))), x_(st.x) {
+  for (std::vector<double>& w : Wbar_) w.assign(static_cast<std::size_t>(p_.n_seg), 0.0);
+}
 
-  std::vector<double> Wbar[2];
-  for (std::vector<double>& w : Wbar) w.assign(static_cast<std::size_t>(n), 0.0);
-  State x = st.x;
-  const SimulationStatus status = simulate_step(s, model, st, x, Wbar);
+WearStepResult wear_step(const WearSpec& s, WearState& st) {
+  WearStepRun r(s, st);
+  while (const std::optional<SegmentWorkRequest> rq = r.next(st))
+    r.finished(simulate_segment_work(r.model(), s.integrator, *rq, r.run_state(), r.work(), st.stats), st);
+  return r.finish(st);
+}
+
+WearStepResult WearStepRun::finish(WearState& st) {
+  const WearSpec& s = *s_;
+  const Parameters& p = p_;
+  const int n = p.n_seg;
+  const Model& model = model_;
+  std::vector<double>(&Wbar)[2] = Wbar_;
+  const State& x = x_;
+  const SimulationStatus status = status_;
+
   WearStepResult res;
   if (status != SimulationStatus::Ok) {
     st.status = status;

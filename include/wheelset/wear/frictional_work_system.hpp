@@ -42,6 +42,7 @@ class FrictionalWorkSystem {
   }
   void set_region(const std::array<int, n_switching>& signs) noexcept { sys_.set_region(signs); }
   void unlock() noexcept { sys_.unlock(); }
+  FlangeBranch branch() const noexcept { return sys_.branch(); }  // the locked flange branch
   // the lift times (docs/model.md §25): the powers P_j kink there with the creep forces
   double next_breakpoint(double t) const noexcept { return sys_.next_breakpoint(t); }
   const Model& model() const noexcept { return sys_.model(); }

@@ -37,6 +37,9 @@ struct LifeMapOptions {
   std::vector<double> betas;  // [rad]
   int threads = 1;
   const std::atomic<bool>* stop = nullptr;  // no new point is started once it is set
+  // the points' wear steps in SIMD lanes where life_lanes_apply (wear/life_lanes.hpp): the
+  // same points bit for bit (docs/performance.md)
+  bool simd_lanes = true;
 };
 
 // Points in the order gpe-major (all betas of the first GPE, then the next).
@@ -50,5 +53,10 @@ LifePoint life_point(const WearSpec& base, double gpe, double beta);
 // docs/model.md §30.5; on a vehicle every wheelset's); gpe of the result is max(e_L, e_R).
 // life_point is this with e_L = e_R.
 LifePoint life_point_of_wheels(const WearSpec& base, double e_L, double e_R, double beta);
+
+// The wear run of a single wheelset's point (life_point_of_wheels's): its spec, and its
+// result once the run st of that spec has finished.
+WearSpec life_point_spec(const WearSpec& base, double e_L, double e_R, double beta);
+LifePoint life_point_result(const WearSpec& s, double e_L, double e_R, double beta, const WearState& st);
 
 }  // namespace wheelset::wear

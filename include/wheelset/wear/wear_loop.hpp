@@ -10,6 +10,7 @@
 // after any step and continue bit for bit (wear/checkpoint.hpp).
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "wheelset/wear/reprofiling.hpp"
@@ -17,6 +18,7 @@
 #include "wheelset/wear/wear_settings.hpp"
 #include "wheelset/model/jacobian.hpp"
 #include "wheelset/model/state.hpp"
+#include "wheelset/model/wheelset_model.hpp"
 #include "wheelset/wear/segment_work.hpp"
 
 namespace wheelset::wear {
@@ -68,5 +70,36 @@ struct WearStepResult {
 // goes on (docs/model.md §19); one that leaves too short a step for the distance left
 // within wear.max_steps ends the run with WearEnd::GuardStepFloor.
 WearStepResult wear_step(const WearSpec& s, WearState& st);
+
+// wear_step in parts, for a driver that runs the step's simulations itself (the SIMD lanes,
+// wear/life_lanes.hpp): the step's model from st's profiles, then while next(st) gives a
+// request, simulate_segment_work(model(), s.integrator, *request, run_state(), work(),
+// st.stats) and finished(its status, st); then finish(st). wear_step is exactly this loop.
+// Holds the model the runs integrate: not copied or moved while one runs.
+class WearStepRun {
+ public:
+  WearStepRun(const WearSpec& s, const WearState& st);
+  WearStepRun(const WearStepRun&) = delete;
+  WearStepRun& operator=(const WearStepRun&) = delete;
+  std::optional<SegmentWorkRequest> next(WearState& st);
+  void finished(SimulationStatus status, WearState& st);
+  WearStepResult finish(WearState& st);
+  const Model& model() const noexcept { return model_; }
+  State& run_state() noexcept { return *run_x_; }
+  std::vector<double> (&work() noexcept)[2] { return Wbar_; }
+
+ private:
+  enum class Phase { Start, Plain, Settle, Probe, AverageNext, Average, Done };
+  const WearSpec* s_;
+  Parameters p_;
+  Model model_;
+  State x_, x1_ = State::Zero(), start_ = State::Zero();  // the carried state, the probe's end, the Newton start
+  State* run_x_ = &x_;
+  std::vector<double> Wbar_[2];
+  SegmentWorkRequest request_;
+  double probe_residual_ = 0.0;
+  SimulationStatus status_ = SimulationStatus::Ok;
+  Phase phase_ = Phase::Start;
+};
 
 }  // namespace wheelset::wear
