@@ -107,7 +107,7 @@ wheelset_layer(analysis
   PUBLIC wheelset_model wheelset_integrate Threads::Threads)
 # the ensemble engine: attractor and time-domain runs in SIMD lanes, one run per lane
 wheelset_layer(lanes
-  SOURCES src/lanes/lane_step.cpp src/lanes/attractor_lanes.cpp src/lanes/simulation_lanes.cpp
+  SOURCES src/lanes/lane_step.cpp src/lanes/attractor_lanes.cpp src/lanes/simulation_lanes.cpp src/lanes/work_lanes.cpp
   PUBLIC wheelset_analysis)
 # The SIMD lanes (docs/performance.md): Highway re-includes lane_step.cpp once per target
 # (from the source root), and no multiply-add may be contracted into an FMA there, so that
@@ -142,6 +142,7 @@ wheelset_layer(wear
           src/wear/wear_loop.cpp src/wear/oor_growth.cpp src/wear/wear_end.cpp src/wear/growth_analysis.cpp
           src/wear/contact_filter.cpp src/wear/reprofiling.cpp src/wear/life_map.cpp
           src/wear/periodic_start.cpp src/wear/vehicle_segment_work.cpp src/wear/vehicle_wear.cpp
+          src/wear/life_lanes.cpp
   PUBLIC wheelset_sweeps)
 # the scenario and settings types, defaults, validation (no file format)
 wheelset_layer(config SOURCES src/config/scenario.cpp PUBLIC wheelset_wear)
