@@ -72,6 +72,8 @@ wheelset_add_gtest(test_gpe_tolerance unit/test_gpe_tolerance.cpp unit/test_pred
                    unit/test_guided_phase_limit.cpp)
 wheelset_add_gtest(test_sweep_lanes unit/test_sweep_lanes.cpp)
 wheelset_add_gtest(test_track_lanes unit/test_track_lanes.cpp)
+# the profiles' contact table in the SIMD lanes against the scalar path (docs/model.md §27)
+wheelset_add_gtest(test_table_lanes unit/test_table_lanes.cpp)
 # a fleet's table through the tolerance (docs/model.md §30)
 wheelset_add_gtest(test_fleet unit/test_fleet_table.cpp unit/test_fleet.cpp unit/test_fleet_cli.cpp
                    unit/test_fleet_radii.cpp unit/test_fleet_realisations.cpp)
@@ -258,7 +260,7 @@ foreach(sweep map map_refined tolerance monte_carlo fleet fleet_life)
   set_tests_properties(sweeps.resume.${sweep} PROPERTIES TIMEOUT 300)
 endforeach()
 # the SIMD lanes of the tolerance search and of Monte Carlo against --scalar (docs/performance.md)
-foreach(sweep tolerance monte_carlo fleet_surface)
+foreach(sweep tolerance monte_carlo fleet_surface map_profiles)
   add_test(NAME sweeps.scalar.${sweep}
            COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_${sweep} scalar ${sweep})
 endforeach()

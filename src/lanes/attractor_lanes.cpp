@@ -10,15 +10,19 @@
 #include "wheelset/analysis/attractor_observer.hpp"
 #include "wheelset/lanes/lane_step.hpp"
 #include "wheelset/integrate/dispatch.hpp"
+#include "wheelset/model/equations_of_motion.hpp"
 #include "wheelset/model/track/system.hpp"
 
 namespace wheelset::lanes {
 
 bool lanes_apply(const Model& m, const AttractorOptions& o) {
   const IntegratorSettings& s = o.flow;
-  if (!(s.method == Method::DormandPrince && s.adaptive && s.locate_events && m.round_wheels && !m.contact.general &&
-        !m.contact.spin))
+  if (!(s.method == Method::DormandPrince && s.adaptive && s.locate_events && m.round_wheels && !m.contact.spin))
     return false;
+  // on the profiles' table: Vermeulen-Johnson's law (model/table_forces.hpp) on the rigid
+  // contact; every other contact model and law runs on the scalar path
+  if (m.p.contact_table) return table_forces_are_generic(m) && m.p.vertical.model != VerticalModel::Track;
+  if (m.contact.general) return false;
   // the track model's lanes pay only on vectors of track_lanes_min_width doubles or more;
   // either vertical model runs on the ideal or an irregular track
   return m.p.vertical.model != VerticalModel::Track || vector_lanes() >= track_lanes_min_width;
@@ -84,12 +88,16 @@ struct BatchOf;
 template <>
 struct BatchOf<WheelsetSystem> {
   lanes::LaneBatch b{};
+  bool table = false;  // the runs are on the profiles' contact table
   void set(int i, Lane<WheelsetSystem>& l) {
     lanes::set_lane_step(b, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys.branch(),
                          l.sys.model().p.delta);
     lanes::set_lane_rails(b, i, l.sys.model(), l.run.t(), l.run.h());
   }
-  void run(const lanes::LaneConstants& c) { lanes::try_steps(c, b); }
+  void run(const lanes::LaneConstants& c) {
+    if (table) lanes::try_table_steps(c, b);
+    else lanes::try_steps(c, b);
+  }
   // the error's mean square came with the batch
   double error_mean_square(int i, Lane<WheelsetSystem>&) const { return b.err_mean_square[i]; }
 };
@@ -163,6 +171,7 @@ void run_queue_on(AttractorRunQueue& queue, AttractorJob first, const AttractorO
     const integrate::AdaptiveOptions adaptive = integrate::adaptive_options(o.flow);
     batch.b.rtol = adaptive.rtol;
     batch.b.atol = adaptive.atol;
+    batch.table = first.model->p.contact_table != nullptr;
   }
   // columns without a run compute on the first job's model (finite), and are ignored
   for (int c = 0; c < lanes::max_lanes; ++c) lanes::set_lane_model(consts, c, *first.model);
@@ -183,6 +192,8 @@ void run_queue_on(AttractorRunQueue& queue, AttractorJob first, const AttractorO
       // one queue holds the runs of one sweep, on one vertical model
       if (job->model->p.vertical.model != vertical)
         throw std::logic_error("run_attractor_queue_in_lanes: runs of two vertical models in one queue");
+      if ((job->model->p.contact_table != nullptr) != (first.model->p.contact_table != nullptr))
+        throw std::logic_error("run_attractor_queue_in_lanes: runs on a contact table and on the cone in one queue");
       lane[i].emplace(*job->model, job->x0, o, handed_out++);
       if (lane[i]->run.next_trial()) {
         lanes::set_lane_model(consts, i, *job->model);

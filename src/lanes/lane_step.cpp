@@ -172,12 +172,13 @@ HWY_INLINE integrate::DormandPrinceTrial<StateV> batch_trial(Sys& sys, Batch& b,
   return r;
 }
 
-// DormandPrince54::try_step with WheelsetSystem's right-hand side on the paper's path for the
-// lanes [base, base + Lanes): the templates of integrate/ and model/ instantiated with the
-// lanes' types.
-HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t base) {
-  LaneModel m = load_model(c, base);
-  const LaneFlange branch{load(b.flange_on, base) != 0.0, load(b.flange_offset, base)};
+// DormandPrince54::try_step on a LaneBatch for the lanes [base, base + Lanes) with
+// WheelsetSystem's right-hand side from the forces forces(x, t, s_th, c_th, f) on the model's
+// constants m (LaneModel, or the table's model of table_lane_step-inl.hpp): the templates of
+// integrate/ and model/ instantiated with the lanes' types.
+template <class M, class EvaluateForces>
+HWY_INLINE void try_batch_chunk(M& m, const LaneConstants& c, LaneBatch& b, std::size_t base,
+                                EvaluateForces&& forces) {
   m.rails.on = load(b.rail_on, base) != 0.0;
   m.rails.any = !no_lane(m.rails.on);
   // WheelsetSystem::rhs_on; the last two stages are at one time (t0 + h), whose wheel angle
@@ -197,12 +198,22 @@ HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t
     }
     ++stage;
     ForcesOf<Lanes, LaneFlange> f;
-    evaluate_forces_on<ContactPath::paper>(m, x, t, s_th, c_th, branch, f);
+    forces(x, t, s_th, c_th, f);
     rhs_from_forces_on<ContactPath::paper>(m, x, f, dxdt);
   };
   LaneState x0;
   const integrate::DormandPrinceTrial<LaneState> r = batch_trial(sys, b, base, x0);
   store(integrate::detail::error_mean_square_6(r.err, x0, r.x1, Lanes(b.rtol), Lanes(b.atol)), b.err_mean_square, base);
+}
+
+// The paper's path (docs/model.md §3-7), each lane on its flange branch.
+HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t base) {
+  LaneModel m = load_model(c, base);
+  const LaneFlange branch{load(b.flange_on, base) != 0.0, load(b.flange_offset, base)};
+  try_batch_chunk(m, c, b, base,
+                  [&](const LaneState& x, Lanes t, Lanes s_th, Lanes c_th, ForcesOf<Lanes, LaneFlange>& f) HWY_ATTR {
+                    evaluate_forces_on<ContactPath::paper>(m, x, t, s_th, c_th, branch, f);
+                  });
 }
 
 using TrackLaneState = LaneVector<n_track_state>;
@@ -256,6 +267,16 @@ HWY_FLATTEN void TrySteps(const LaneConstants& c, LaneBatch& b) {
   for (std::size_t base = 0; base < static_cast<std::size_t>(b.lanes); base += n) try_step_chunk(c, b, base);
 }
 
+}  // namespace HWY_NAMESPACE
+}  // namespace wheelset::lanes
+HWY_AFTER_NAMESPACE();
+
+#include "src/lanes/table_lane_step-inl.hpp"  // once per target: the contact table's trial
+
+HWY_BEFORE_NAMESPACE();
+namespace wheelset::lanes {
+namespace HWY_NAMESPACE {
+
 int VectorLanes() { return static_cast<int>(hn::Lanes(LaneTag())); }
 
 }  // namespace HWY_NAMESPACE
@@ -276,6 +297,7 @@ struct TargetCode {
   bool (*supported)();
   void (*try_steps)(const LaneConstants&, LaneBatch&);
   void (*try_track_steps)(const LaneConstants&, TrackLaneBatch&);
+  void (*try_table_steps)(const LaneConstants&, LaneBatch&);
   int (*vector_lanes)();
 };
 
@@ -283,22 +305,22 @@ using cpu::always, cpu::has_avx2, cpu::has_avx3, cpu::has_sse4, cpu::has_ssse3; 
 
 constexpr TargetCode target_code[] = {
 #if HWY_TARGETS & HWY_AVX3
-    {HWY_AVX3, has_avx3, N_AVX3::TrySteps, N_AVX3::TryTrackSteps, N_AVX3::VectorLanes},
+    {HWY_AVX3, has_avx3, N_AVX3::TrySteps, N_AVX3::TryTrackSteps, N_AVX3::TryTableSteps, N_AVX3::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-    {HWY_AVX2, has_avx2, N_AVX2::TrySteps, N_AVX2::TryTrackSteps, N_AVX2::VectorLanes},
+    {HWY_AVX2, has_avx2, N_AVX2::TrySteps, N_AVX2::TryTrackSteps, N_AVX2::TryTableSteps, N_AVX2::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_SSE4
-    {HWY_SSE4, has_sse4, N_SSE4::TrySteps, N_SSE4::TryTrackSteps, N_SSE4::VectorLanes},
+    {HWY_SSE4, has_sse4, N_SSE4::TrySteps, N_SSE4::TryTrackSteps, N_SSE4::TryTableSteps, N_SSE4::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_SSSE3
-    {HWY_SSSE3, has_ssse3, N_SSSE3::TrySteps, N_SSSE3::TryTrackSteps, N_SSSE3::VectorLanes},
+    {HWY_SSSE3, has_ssse3, N_SSSE3::TrySteps, N_SSSE3::TryTrackSteps, N_SSSE3::TryTableSteps, N_SSSE3::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_EMU128
-    {HWY_EMU128, always, N_EMU128::TrySteps, N_EMU128::TryTrackSteps, N_EMU128::VectorLanes},
+    {HWY_EMU128, always, N_EMU128::TrySteps, N_EMU128::TryTrackSteps, N_EMU128::TryTableSteps, N_EMU128::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_SCALAR
-    {HWY_SCALAR, always, N_SCALAR::TrySteps, N_SCALAR::TryTrackSteps, N_SCALAR::VectorLanes},
+    {HWY_SCALAR, always, N_SCALAR::TrySteps, N_SCALAR::TryTrackSteps, N_SCALAR::TryTableSteps, N_SCALAR::VectorLanes},
 #endif
 };
 
@@ -321,6 +343,7 @@ const TargetCode& chosen() {
 
 void try_steps(const LaneConstants& c, LaneBatch& b) { chosen().try_steps(c, b); }
 void try_track_steps(const LaneConstants& c, TrackLaneBatch& b) { chosen().try_track_steps(c, b); }
+void try_table_steps(const LaneConstants& c, LaneBatch& b) { chosen().try_table_steps(c, b); }
 int vector_lanes() { return chosen().vector_lanes(); }
 
 std::int64_t supported_targets() {
@@ -462,6 +485,11 @@ void set_lane_model(LaneConstants& c, int lane, const Model& m) {
   c.inv_m_r[lane] = t.inv_m_r;
   c.inv_m_s[lane] = t.inv_m_s;
   c.inv_m_b[lane] = t.inv_m_b;
+  c.table[lane] = m.p.contact_table.get();
+  const TableLaw law = table_law(m);
+  c.table_G_pi[lane] = law.G_pi;
+  c.table_mu[lane] = law.mu;
+  c.table_hertz[lane] = law.hertz ? 1.0 : 0.0;
 }
 
 }  // namespace wheelset::lanes

@@ -41,6 +41,9 @@ SWEEPS = {
     "map": (["map", SCENARIO, "--speeds", "60:200:6", "--gpe", "0 mm:1 mm:4", "--beta", "45 deg"],
             ["map.csv", "gpe_limit.csv"]),
     # refined (docs/model.md §24): several batches, each planned from the records before
+    # on S1002 / UIC60's contact table (docs/model.md §27): the table's lanes against --scalar
+    "map_profiles": (["map", os.path.join(ROOT, "tests", "sweeps", "profiles_map.toml"), "--speeds", "60:200:6",
+                      "--gpe", "0 mm:1 mm:3", "--beta", "45 deg"], ["map.csv", "gpe_limit.csv"]),
     "map_refined": (["map", SCENARIO, "--speeds", "60:220:17", "--gpe", "0 mm:1 mm:5", "--beta", "45 deg",
                      "--refine", "2"], ["map.csv", "gpe_limit.csv"]),
     "tolerance": (["tolerance", SCENARIO, "--speeds", "120:150:2", "--beta-points", "3", "--refine", "1",

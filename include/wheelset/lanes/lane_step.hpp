@@ -39,6 +39,10 @@ struct LaneConstants {
   alignas(64) double k_b[max_lanes], c_b[max_lanes], k_f[max_lanes], c_f[max_lanes];
   alignas(64) double track_N0[max_lanes], track_b0[max_lanes], track_d[max_lanes], delta0[max_lanes];
   alignas(64) double inv_mass[max_lanes], inv_I_x[max_lanes], inv_m_r[max_lanes], inv_m_s[max_lanes], inv_m_b[max_lanes];
+  // the profiles' contact table of each lane's run (docs/model.md §27; null on the cone) and its
+  // law's constants (model/table_forces.hpp's TableLaw; hertz 1 or 0), read by try_table_steps only
+  const ContactTableLookup* table[max_lanes];
+  alignas(64) double table_G_pi[max_lanes], table_mu[max_lanes], table_hertz[max_lanes];
 };
 
 // Copies the constants of model m into lane `lane`.
@@ -88,6 +92,10 @@ struct LaneBatch {
 };
 
 void try_steps(const LaneConstants& c, LaneBatch& b);
+// The same trial on the profiles' contact table (model/table_forces.hpp, docs/model.md §27:
+// Vermeulen-Johnson's law, each lane's lookup on its own interval); every lane's run has a
+// table (c.table), and the flange branch is not read (the table's flange has no dead band).
+void try_table_steps(const LaneConstants& c, LaneBatch& b);
 
 // The inputs of lane `lane`: the trial step (x0, t0 [s], h [s]) with first stage k1, on the
 // flange branch `branch` (clearance delta [m]).

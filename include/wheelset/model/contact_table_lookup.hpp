@@ -120,6 +120,17 @@ class ContactTableLookup {
     return c;
   }
 
+  // A node of the grid. The SIMD lanes' lookup (src/lanes/table_lane_step-inl.hpp) reads
+  // the nodes and repeats at()'s operations on each lane's own interval.
+  struct Node {
+    double v[n_channels];  // values
+    double d[n_channels];  // slopes d/dy
+    double p[n_patch_channels];   // the patch's values (when has_patch_)
+    double dp[n_patch_channels];  // their slopes d/dy
+  };
+  const Node* nodes() const noexcept { return nodes_.data(); }
+  double inv_step() const noexcept { return inv_step_; }
+
   double y_first() const noexcept { return y_first_; }
   double y_last() const noexcept { return y_last_; }
   double step() const noexcept { return step_; }
@@ -136,12 +147,6 @@ class ContactTableLookup {
   bool has_patch() const noexcept { return has_patch_; }
 
  private:
-  struct Node {
-    double v[n_channels];  // values
-    double d[n_channels];  // slopes d/dy
-    double p[n_patch_channels];   // the patch's values (when has_patch_)
-    double dp[n_patch_channels];  // their slopes d/dy
-  };
   static void set_patch(TableContact& c, const double* q, bool spin_coefficients) noexcept {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     c.has_patch = true;

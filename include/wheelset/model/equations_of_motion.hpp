@@ -105,6 +105,11 @@ inline std::array<double, 2> centred_radii(const Model& m, double t) noexcept {
   return {m.profile[LEFT].radius_at(sigma_c) + h, m.profile[RIGHT].radius_at(sigma_c) - h};
 }
 
+}  // namespace wheelset
+// the table's generic forces (they read the types and hooks above)
+#include "wheelset/model/table_forces.hpp"
+namespace wheelset {
+
 // Spin creepage of the wheel with sign s (s_L = +1, s_R = -1) at yaw rate psidot [rad/s]
 // and contact angle gamma: phi = psidot cos(gamma)/v - s sin(gamma)/rbar [1/m]
 // (docs/model.md §14; the cone's gamma = atan(lambda), the table's gamma_j(y), §27).
@@ -178,9 +183,13 @@ template <ContactPath path, class M, class StateT, class Real, class Branch, cla
   [[maybe_unused]] const ContactTableLookup* table = nullptr;
   [[maybe_unused]] TableContact tc;
   if constexpr (path == ContactPath::general) {
+    // Vermeulen-Johnson's law on the table: the text the lanes share (model/table_forces.hpp)
+    if (table_forces_are_generic(m)) {
+      evaluate_table_forces_on(m, x, t, s_th, c_th, y_rail, f, normal_load_of);
+      return;
+    }
     table = p.contact_table.get();
-    // Vermeulen-Johnson's law reads no spin coefficients (docs/model.md §27.9)
-    if (table) tc = table->at(y_rail[LEFT], y_rail[RIGHT], m.contact.settings.law != CreepLaw::vermeulen_johnson);
+    if (table) tc = table->at(y_rail[LEFT], y_rail[RIGHT]);
   }
 
   for (int j = 0; j < 2; ++j) {
@@ -208,25 +217,9 @@ template <ContactPath path, class M, class StateT, class Real, class Branch, cla
       const double Q = w.N;
       w.N = Q * sec_g;
       w.Fn_y = -s * Q * tan_g;
-      if (tc.has_patch && m.contact.settings.law == CreepLaw::vermeulen_johnson) {
-        // each contact's own patch (docs/model.md §27.9) under the default law: its closed
-        // form inline, the dispatcher's result bit for bit (no spin: phi = Mz = 0)
-        const CreepForce cf = table_vermeulen_johnson(m.contact, tc.a[j], tc.b[j], tc.kalker[j].C11, tc.kalker[j].C22,
-                                                      m.p.N0 * sec_g, w.xi_x, w.xi_y, w.N);
-        w.phi = 0.0;
-        w.Fx = cf.Fx;
-        w.Fy = cf.Fy;
-        w.Mz = 0.0;
-        w.u = cf.u;
-      } else if (tc.has_patch) {
+      if (tc.has_patch) {
         // each contact's own patch and coefficients (docs/model.md §27.9)
         table_patch_contact_forces(m, x[PSIDOT], s, tan_g / sec_g, 1.0 / sec_g, table_wheel_patch(m, tc, j, sec_g), w);
-      } else if (m.contact.settings.is_default_path()) {
-        // the paper's contact on the table: its closed form inline, as on the paper's path
-        const CreepForce cf = creep_force(m.creep, w.xi_x, w.xi_y, w.N);
-        w.Fx = cf.Fx;
-        w.Fy = cf.Fy;
-        w.u = cf.u;
       } else {
         general_contact_forces(m, x[PSIDOT], s, tan_g / sec_g, 1.0 / sec_g, w);
       }
