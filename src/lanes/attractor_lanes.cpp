@@ -162,6 +162,7 @@ namespace {
 template <class Sys>
 void run_queue_on(AttractorRunQueue& queue, AttractorJob first, const AttractorOptions& o, int slots) {
   const VerticalModel vertical = first.model->p.vertical.model;
+  const bool table = first.model->p.contact_table != nullptr;  // (the queue may drop first's model)
   std::optional<AttractorJob> pending = first;
   std::array<std::optional<Lane<Sys>>, lanes::max_lanes> lane;
   lanes::LaneConstants consts{};
@@ -171,7 +172,7 @@ void run_queue_on(AttractorRunQueue& queue, AttractorJob first, const AttractorO
     const integrate::AdaptiveOptions adaptive = integrate::adaptive_options(o.flow);
     batch.b.rtol = adaptive.rtol;
     batch.b.atol = adaptive.atol;
-    batch.table = first.model->p.contact_table != nullptr;
+    batch.table = table;
   }
   // columns without a run compute on the first job's model (finite), and are ignored
   for (int c = 0; c < lanes::max_lanes; ++c) lanes::set_lane_model(consts, c, *first.model);
@@ -192,7 +193,7 @@ void run_queue_on(AttractorRunQueue& queue, AttractorJob first, const AttractorO
       // one queue holds the runs of one sweep, on one vertical model
       if (job->model->p.vertical.model != vertical)
         throw std::logic_error("run_attractor_queue_in_lanes: runs of two vertical models in one queue");
-      if ((job->model->p.contact_table != nullptr) != (first.model->p.contact_table != nullptr))
+      if ((job->model->p.contact_table != nullptr) != table)
         throw std::logic_error("run_attractor_queue_in_lanes: runs on a contact table and on the cone in one queue");
       lane[i].emplace(*job->model, job->x0, o, handed_out++);
       if (lane[i]->run.next_trial()) {
