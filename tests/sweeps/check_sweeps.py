@@ -44,6 +44,13 @@ SWEEPS = {
     # on S1002 / UIC60's contact table (docs/model.md §27): the table's lanes against --scalar
     "map_profiles": (["map", os.path.join(ROOT, "tests", "sweeps", "profiles_map.toml"), "--speeds", "60:200:6",
                       "--gpe", "0 mm:1 mm:3", "--beta", "45 deg"], ["map.csv", "gpe_limit.csv"]),
+    # the tolerance search and Monte Carlo on the table (below and near the table's v_cr)
+    "tolerance_profiles": (["tolerance", os.path.join(ROOT, "tests", "sweeps", "profiles_map.toml"), "--speeds",
+                            "60:100:2", "--beta-points", "3", "--refine", "1", "--gpe-max", "3 mm",
+                            "--gpe-resolution", "0.1 mm"], ["tolerance.csv", "tolerance_phases.csv"]),
+    "monte_carlo_profiles": (["tolerance", os.path.join(ROOT, "tests", "sweeps", "profiles_map.toml"), "--speeds",
+                              "60:100:2", "--monte-carlo", "12", "--e-tol", "1.5 mm"],
+                             ["mc_samples.csv", "mc_probability.csv", "mc_convergence.csv"]),
     "map_refined": (["map", SCENARIO, "--speeds", "60:220:17", "--gpe", "0 mm:1 mm:5", "--beta", "45 deg",
                      "--refine", "2"], ["map.csv", "gpe_limit.csv"]),
     "tolerance": (["tolerance", SCENARIO, "--speeds", "120:150:2", "--beta-points", "3", "--refine", "1",
@@ -119,7 +126,7 @@ def scalar(a, sweep):
         out = os.path.join(a.workdir, f"lanes{threads}")
         run([a.wheelset] + args + runs + ["-j", threads, "--out", out])
         # (a fleet's fleet_summary.json holds its wall time: fleet.csv alone is compared)
-        same_files(reference, out, files + (["summary.json"] if threads == "1" and sweep in ("tolerance", "monte_carlo") else []))
+        same_files(reference, out, files + (["summary.json"] if threads == "1" and sweep.startswith(("tolerance", "monte_carlo")) else []))
         print(f"{sweep}: the lanes on {threads} thread(s) give the scalar path's files byte for byte")
 
 
