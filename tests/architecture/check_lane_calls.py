@@ -9,7 +9,8 @@ same bits, but it becomes a call from the target code into baseline code: its ve
 arguments then go through memory at every stage. Nothing but the object's code shows it, so
 this reads the disassembly of lane_step.cpp's object (objdump -dr) and lists every call or
 tail jump out of a per-target TrySteps (N_AVX3::TrySteps, N_AVX2::..., N_SSE4::...) whose
-target is not allowed: sin (the lanes' rare yaw sine, per lane), sqrt (the scalar target's
+target is not allowed: sin (the lanes' rare yaw sine, per lane), cbrt (the Hertz patch's
+cube root on a contact table, per lane; TryTableSteps), sqrt (the scalar target's
 std::sqrt, whose libm call is the errno path for a negative argument), and
 LaneAngleCells::refresh (a lane entering a new grid cell). An indirect call is never allowed.
 
@@ -19,10 +20,10 @@ LaneAngleCells::refresh (a lane entering a new grid cell). An indirect call is n
 Exits 1 with the list of the calls that are not allowed, or when no TrySteps is found."""
 import re, subprocess, sys
 
-ALLOWED = (re.compile(r"^sin(@plt)?$"), re.compile(r"^sqrt(@plt)?$"),
+ALLOWED = (re.compile(r"^sin(@plt)?$"), re.compile(r"^sqrt(@plt)?$"), re.compile(r"^cbrt(@plt)?$"),
            re.compile(r"^_ZN8wheelset5lanes14LaneAngleCells7refreshE"))
-# a per-target TrySteps, mangled: wheelset::lanes::N_<TARGET>::TrySteps(...)
-TRY_STEPS = re.compile(r"^_ZN8wheelset5lanes(\d+)N_[A-Z0-9_]+8TryStepsE")
+# a per-target TrySteps or TryTableSteps, mangled: wheelset::lanes::N_<TARGET>::TrySteps(...)
+TRY_STEPS = re.compile(r"^_ZN8wheelset5lanes(\d+)N_[A-Z0-9_]+(8TrySteps|13TryTableSteps)E")
 FUNCTION = re.compile(r"^[0-9a-f]+ <(.+)>:$")
 INSTRUCTION = re.compile(r"^\s*[0-9a-f]+:\s+(\S+)\s*(.*)$")
 RELOCATION = re.compile(r"^\s*[0-9a-f]+:\s+R_X86_64_\S+\s+(\S+?)(?:[-+]0x[0-9a-f]+)?$")
