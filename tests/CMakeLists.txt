@@ -329,7 +329,7 @@ add_test(NAME architecture.layers
                  ${PROJECT_SOURCE_DIR} "${WHEELSET_LAYERS}")
 add_test(NAME architecture.sizes
          COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_sizes.py ${PROJECT_SOURCE_DIR})
-# The SIMD lanes' target code calls only sin, sqrt and the grid refresh: the physics templates
+# The SIMD lanes' target code calls only sin, sqrt, cbrt (a table's Hertz patch) and the grid refresh: the physics templates
 # reach it by inlining (docs/architecture.md, "Physics for the scalar path and the lanes").
 # Read from lane_step.cpp's object with objdump; GCC's x86-64 code only, whose inlining
 # -fno-ipa-sra keeps (CMakeLists.txt); other compilers and targets are not checked.
