@@ -62,7 +62,8 @@ void expect_same_run(const AttractorResult& a, const AttractorResult& b, const s
 // One trial step in 8 lanes against DormandPrince54::try_step on WheelsetSystem: each lane its
 // own run (speed, GPE, beta), on S1002's table with each contact's patch (fixed and Hertz) and
 // without it side by side, at y on the tread, in two-point contact and flange contact (beyond
-// 6 mm), beyond the table's 12 mm (its linear continuation) and a wheel lifted by 3 mm of GPE.
+// 6 mm), beyond the table's 12 mm (its linear continuation), a wheel lifted by 3 mm of GPE, and
+// two lanes on an irregular track beside ideal ones.
 TEST(TableLanes, TrialStepEqualsTheScalarPathOnEveryTarget) {
   Parameters base;
   const auto with_patch = s1002_table(base, true), without = s1002_table(base, false);
@@ -73,6 +74,11 @@ TEST(TableLanes, TrialStepEqualsTheScalarPathOnEveryTarget) {
     Parameters p = base;
     p.contact_table = i % 3 == 2 ? without : with_patch;
     if (i == 4) p.contact.patch = PatchModel::hertz;
+    if (i == 1 || i == 3) {  // on an ERRI low track: each wheel's lookup at its own y_j (§28.5)
+      p.irregularity.spectrum = IrregularitySpectrum::erri_low;
+      p.irregularity.seed = 5;
+      p.irregularity.length = 240.0;
+    }
     p.e_L = p.e_R = i == 7 ? 3e-3 : 2e-4 * i;
     p.beta = 0.3 * i;
     models.push_back(make_model(p, 40.0 + 20.0 * i));
