@@ -79,6 +79,8 @@ wheelset_add_gtest(test_sweep_lanes unit/test_sweep_lanes.cpp)
 wheelset_add_gtest(test_track_lanes unit/test_track_lanes.cpp)
 # the frictional work on worn wheels in the SIMD lanes, and the life map through them
 wheelset_add_gtest(test_work_lanes unit/test_work_lanes.cpp)
+# the profiles' contact table in the SIMD lanes against the scalar path (docs/model.md §27)
+wheelset_add_gtest(test_table_lanes unit/test_table_lanes.cpp)
 # a fleet's table through the tolerance (docs/model.md §30)
 wheelset_add_gtest(test_fleet unit/test_fleet_table.cpp unit/test_fleet.cpp unit/test_fleet_cli.cpp
                    unit/test_fleet_radii.cpp unit/test_fleet_realisations.cpp)
@@ -266,7 +268,7 @@ foreach(sweep map map_refined tolerance monte_carlo fleet fleet_life)
   set_tests_properties(sweeps.resume.${sweep} PROPERTIES TIMEOUT 300)
 endforeach()
 # the SIMD lanes of the tolerance search and of Monte Carlo against --scalar (docs/performance.md)
-foreach(sweep tolerance monte_carlo fleet_surface)
+foreach(sweep tolerance monte_carlo fleet_surface map_profiles tolerance_profiles monte_carlo_profiles)
   add_test(NAME sweeps.scalar.${sweep}
            COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_${sweep} scalar ${sweep})
 endforeach()
@@ -338,7 +340,7 @@ add_test(NAME architecture.layers
                  ${PROJECT_SOURCE_DIR} "${WHEELSET_LAYERS}")
 add_test(NAME architecture.sizes
          COMMAND ${WHEELSET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_sizes.py ${PROJECT_SOURCE_DIR})
-# The SIMD lanes' target code calls only sin, sqrt and the grid refresh: the physics templates
+# The SIMD lanes' target code calls only sin, sqrt, cbrt (a table's Hertz patch) and the grid refresh: the physics templates
 # reach it by inlining (docs/architecture.md, "Physics for the scalar path and the lanes").
 # Read from lane_step.cpp's object with objdump; GCC's x86-64 code only, whose inlining
 # -fno-ipa-sra keeps (CMakeLists.txt); other compilers and targets are not checked.

@@ -68,17 +68,22 @@ struct BatchOf;
 template <>
 struct BatchOf<WheelsetSystem> {
   lanes::LaneBatch b{};
+  bool table = false;  // the runs are on the profiles' contact table
   void tolerances(const integrate::AdaptiveOptions& o) {
     b.rtol = o.rtol;
     b.atol = o.atol;
   }
+  void on_table(bool t) { table = t; }
   template <class L>
   void set(int i, L& l) {
     lanes::set_lane_step(b, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys.branch(),
                          l.sys.model().p.delta);
     lanes::set_lane_rails(b, i, l.sys.model(), l.run.t(), l.run.h());
   }
-  void run(const lanes::LaneConstants& c) { lanes::try_steps(c, b); }
+  void run(const lanes::LaneConstants& c) {
+    if (table) lanes::try_table_steps(c, b);
+    else lanes::try_steps(c, b);
+  }
   // the error's mean square came with the batch
   template <class L>
   double error_mean_square(int i, L&) const {
@@ -90,6 +95,7 @@ struct BatchOf<TrackWheelsetSystem> {
   lanes::TrackLaneBatch b{};
   TrackState err;
   void tolerances(const integrate::AdaptiveOptions&) {}  // the norm is the scalar path's
+  void on_table(bool) {}                                  // lanes_apply: no table here
   template <class L>
   void set(int i, L& l) {
     lanes::set_track_lane_step(b, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys.branch(),
@@ -117,12 +123,14 @@ void run_queue_on(RunQueue<Job, Result>& queue, Job first, const Options& o, con
                   int slots) {
   using Sys = typename L::System;
   const VerticalModel vertical = first.model->p.vertical.model;
+  const bool table = first.model->p.contact_table != nullptr;  // (the queue may drop first's model)
   std::optional<Job> pending = std::move(first);
   std::array<std::optional<L>, lanes::max_lanes> lane;
   lanes::LaneConstants consts{};
   BatchOf<Sys> batch;
   batch.b.lanes = slots;
   batch.tolerances(adaptive);
+  batch.on_table(table);
   // columns without a run compute on the first job's model (finite), and are ignored
   for (int c = 0; c < lanes::max_lanes; ++c) lanes::set_lane_model(consts, c, *pending->model);
   std::size_t handed_out = 0;
@@ -141,6 +149,8 @@ void run_queue_on(RunQueue<Job, Result>& queue, Job first, const Options& o, con
       // one queue holds the runs of one sweep, on one vertical model
       if (job->model->p.vertical.model != vertical)
         throw std::logic_error("lanes: runs of two vertical models in one queue");
+      if ((job->model->p.contact_table != nullptr) != table)
+        throw std::logic_error("lanes: runs on a contact table and on the cone in one queue");
       lane[i].emplace(*job, o, handed_out++);
       if (lane[i]->run.next_trial()) {
         lanes::set_lane_model(consts, i, *job->model);

@@ -29,7 +29,8 @@ inline constexpr int track_lanes_min_width = 4;
 // (Vermeulen-Johnson on the fixed patch, no spin) on round wheels, with adaptive
 // Dormand-Prince and the flange events (and the track model's contact-loss events) located;
 // the rigid vertical model or the track model (docs/model.md §17), on the ideal or an
-// irregular track (§28.5), the track model on a target of track_lanes_min_width or more.
+// irregular track (§28.5), the track model on a target of track_lanes_min_width or more;
+// or Vermeulen-Johnson on the profiles' contact table on the rigid model (§27.10).
 // Every other configuration takes the scalar path.
 bool lanes_apply(const Model& m, const AttractorOptions& o);
 // The same for a run on m with the integrator settings s (o.flow above).
