@@ -180,7 +180,7 @@ TEST(CliInterrupt, StabilityNonlinearParameterStudyKeepsTheFinishedValues) {
 TEST(CliInterrupt, PaperKeepsTheFinishedStages) {
   const fs::path out = scratch("paper") / "out";
   Child c({"paper", "--quick", "-j", "2", "--no-progress", "--out", out.string()});
-  ASSERT_TRUE(c.wait_for_line("paper [2/10]")) << c.stderr_text();
+  ASSERT_TRUE(c.wait_for_line("paper [2/")) << c.stderr_text();  // stage 2 of any count
   c.signal(SIGINT);
   ASSERT_EQ(c.finish(), 130) << c.stderr_text();
   const auto j = read_json(out / "study.json");
