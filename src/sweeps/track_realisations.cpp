@@ -200,9 +200,12 @@ class RealisationQueue final : public lanes::SimulationRunQueue {
 };
 
 // A point's realisation runs take the lanes when there are several of them on one wheelset
-// and the lanes hold the run (lanes/simulation_lanes.hpp).
+// on the rigid vertical model and the lanes hold the run (lanes/simulation_lanes.hpp). The
+// track model's stay scalar: in the lanes they cost twice the scalar path's CPU
+// (docs/performance.md, "Sweeps in SIMD lanes"), its monitor and error norm being each lane's
+// own scalar work, and runs past a violation wasted.
 bool realisations_use_lanes(const Parameters& p, double speed, const MapOptions& o, std::uint64_t count) {
-  if (!o.simd_lanes || count < 2 || is_vehicle(p)) return false;
+  if (!o.simd_lanes || count < 2 || is_vehicle(p) || p.vertical.model == VerticalModel::Track) return false;
   const RunSpec run = realisation_run_spec(p, speed, o);
   return lanes::simulation_lanes_apply(make_model(run.parameters, run.speed), run);
 }
