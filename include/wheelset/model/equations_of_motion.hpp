@@ -178,8 +178,8 @@ template <ContactPath path, class M, class StateT, class Real, class Branch, cla
   const Real xi_y = x[YDOT] * m.inv_v - x[PSI];
   const std::array<Real, 2> R = centred_radii(m, t);
   // the geometry hook (docs/model.md §27): on the profiles' contact table (general path
-  // only, the lanes never see it) the radii, contact angles and normal loads come from it,
-  // each wheel's at its displacement relative to its own rail (§28.5)
+  // only; the lanes' table runs take table_forces.hpp below) the radii, contact angles and
+  // normal loads come from it, each wheel's at its displacement relative to its own rail (§28.5)
   [[maybe_unused]] const ContactTableLookup* table = nullptr;
   [[maybe_unused]] TableContact tc;
   if constexpr (path == ContactPath::general) {
