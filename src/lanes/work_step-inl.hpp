@@ -36,11 +36,7 @@ HWY_INLINE void try_work_step_chunk(const LaneConstants& c, WorkLaneBatch& b, st
     evaluate_forces_on<ContactPath::paper>(m, z, t, s_th, c_th, branch, f);
     rhs_from_forces_on<ContactPath::paper>(m, z, f, dzdt);
     // frictional_power (model/equations_of_motion.hpp) without the spin term (no spin here)
-    for (int j = 0; j < 2; ++j) {
-      const WheelContactOf<Lanes>& w = f.wheel[j];
-      const Lanes work_rate = w.Fx * w.xi_x + w.Fy * w.xi_y;
-      dzdt[state_size + j] = -m.v * work_rate;
-    }
+    for (int j = 0; j < 2; ++j) dzdt[state_size + j] = -m.v * creep_work_rate(f.wheel[j]);
   };
   WorkLaneState z0;
   batch_trial(sys, b, base, z0);

@@ -105,6 +105,22 @@ inline std::array<double, 2> centred_radii(const Model& m, double t) noexcept {
   return {m.profile[LEFT].radius_at(sigma_c) + h, m.profile[RIGHT].radius_at(sigma_c) - h};
 }
 
+// What the creepages of both contact paths start from (docs/model.md §3, §4): the wheels'
+// mass angles, the longitudinal creepage's common part xdot / v and yaw part b0 psidot / v
+// [-], the lateral creepage ydot / v - psi [-] and the centred radii R_j(t) [m].
+template <class Real>
+struct CreepageBaseOf {
+  MassAnglesOf<Real> ma;
+  Real xi_x_common, yaw_term, xi_y;
+  std::array<Real, 2> R;
+};
+template <class M, class StateT, class Real>
+[[gnu::always_inline]] inline CreepageBaseOf<Real> creepage_base(const M& m, const StateT& x, Real t, Real s_th,
+                                                                Real c_th) noexcept {
+  return {mass_angles(m, s_th, c_th), x[XDOT] * m.inv_v, m.p.b0 * x[PSIDOT] * m.inv_v, x[YDOT] * m.inv_v - x[PSI],
+          centred_radii(m, t)};
+}
+
 }  // namespace wheelset
 // the table's generic forces (they read the types and hooks above)
 #include "wheelset/model/table_forces.hpp"
@@ -171,12 +187,7 @@ template <ContactPath path, class M, class StateT, class Real, class Branch, cla
                                                       Branch branch, const std::array<Real, 2>& y_rail,
                                                       ForcesOf<Real, Branch>& f, NormalLoadOf&& normal_load_of) noexcept {
   const auto& p = m.p;
-  const MassAnglesOf<Real> ma = mass_angles(m, s_th, c_th);
-
-  const Real xi_x_common = x[XDOT] * m.inv_v;
-  const Real yaw_term = p.b0 * x[PSIDOT] * m.inv_v;
-  const Real xi_y = x[YDOT] * m.inv_v - x[PSI];
-  const std::array<Real, 2> R = centred_radii(m, t);
+  const auto [ma, xi_x_common, yaw_term, xi_y, R] = creepage_base(m, x, t, s_th, c_th);
   // the geometry hook (docs/model.md §27): on the profiles' contact table (general path
   // only; the lanes' table runs take table_forces.hpp below) the radii, contact angles and
   // normal loads come from it, each wheel's at its displacement relative to its own rail (§28.5)
@@ -375,10 +386,17 @@ inline void rhs(const Model& m, const State& x, double t, FlangeBranch branch, S
   rhs_from_forces(m, x, f, dxdt);
 }
 
+// The creep forces' work rate on the creepages, Fx xi_x + Fy xi_y [N] (docs/model.md §8),
+// for the scalar path and the lanes; frictional_power adds the spin moment's term.
+template <class Real>
+[[gnu::always_inline]] inline Real creep_work_rate(const WheelContactOf<Real>& w) noexcept {
+  return w.Fx * w.xi_x + w.Fy * w.xi_y;
+}
+
 // Frictional power of one wheel, P_j = -v (F_x,j xi_x,j + F_y,j xi_y,j + M_z,j phi_j) >= 0
 // [W] (docs/model.md §8, the spin term §14).
 inline double frictional_power(const Model& m, const WheelContact& w) noexcept {
-  double work_rate = w.Fx * w.xi_x + w.Fy * w.xi_y;  // [N]
+  double work_rate = creep_work_rate(w);  // [N]
   if (m.contact.spin) work_rate += w.Mz * w.phi;
   return -m.v * work_rate;
 }

@@ -87,11 +87,7 @@ template <class M, class StateT, class Real, class Branch, class NormalLoadOf>
                                                             NormalLoadOf&& normal_load_of) noexcept {
   using std::sqrt, std::cbrt;
   const auto& p = m.p;
-  const MassAnglesOf<Real> ma = mass_angles(m, s_th, c_th);
-  const Real xi_x_common = x[XDOT] * m.inv_v;
-  const Real yaw_term = p.b0 * x[PSIDOT] * m.inv_v;
-  const Real xi_y = x[YDOT] * m.inv_v - x[PSI];
-  const std::array<Real, 2> R = centred_radii(m, t);
+  const auto [ma, xi_x_common, yaw_term, xi_y, R] = creepage_base(m, x, t, s_th, c_th);
   const auto tc = table_contact(m, y_rail);
   const auto law = table_law(m);
   for (int j = 0; j < 2; ++j) {
