@@ -202,6 +202,11 @@ add_executable(wheelset
   apps/command_analyze.cpp apps/command_plot.cpp apps/command_paper.cpp apps/command_creep.cpp apps/command_life.cpp apps/command_keys.cpp
   apps/command_geometry.cpp)
 target_link_libraries(wheelset PRIVATE wheelset_core wheelset_paper CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Compiled in batches of 8 files (a unity build): Debian's CLI11 (2.1) is header only and
+# compiles its whole implementation into every file that includes it, which made the front
+# end's 22 files a ninth of the build's CPU time. Names at file scope must therefore be
+# unique across apps/.
+set_target_properties(wheelset PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 
 # The MPI front end (mpi/, docs/scaling.md): linked into `wheelset`, which starts MPI only
 # when mpirun launched it.
@@ -246,7 +251,8 @@ if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
     set(WHEELSET_GIT_REVISION "${_rev}")
   endif()
 endif()
-target_compile_definitions(wheelset PRIVATE WHEELSET_GIT_REVISION="${WHEELSET_GIT_REVISION}")
+# on main.cpp alone, which prints it: the other files keep their compile line across commits
+set_source_files_properties(apps/main.cpp PROPERTIES COMPILE_DEFINITIONS WHEELSET_GIT_REVISION="${WHEELSET_GIT_REVISION}")
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
