@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan, the library instrumented too) in
-# ${FUZZ_BUILD_DIR:-build-fuzz} and runs each for ${FUZZ_RUNS:-400000} inputs (at most
-# ${FUZZ_SECONDS:-300} s), seeded from examples/ and tests/, with the random seed
+# Builds the libFuzzer targets with clang (ASan + UBSan on the whole library, libFuzzer's
+# coverage on the readers) in ${FUZZ_BUILD_DIR:-build-fuzz}, or uses that directory as it
+# is if it was configured with -DWHEELSET_BUILD_FUZZ=ON (CI's sanitizer build is), and runs
+# each for ${FUZZ_RUNS:-400000} inputs (at most ${FUZZ_SECONDS:-300} s), seeded from examples/ and tests/, with the random seed
 # ${FUZZ_SEED:-1}: the same commit tries the same inputs on every run, so a red fuzz stage
 # is reproducible and belongs to the commit that brought it, not to chance. To explore
 # new inputs, give another seed (FUZZ_SEED=0: libFuzzer picks one) and more runs. -reload=0:
@@ -14,14 +15,19 @@ build=${FUZZ_BUILD_DIR:-$root/build-fuzz}
 seconds=${FUZZ_SECONDS:-300}
 runs=${FUZZ_RUNS:-400000}
 seed=${FUZZ_SEED:-1}
-# fuzzer-no-link: the library reports its coverage to libFuzzer too, which only then steers
-# into the reader past the TOML syntax
-san="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-# -O1 -g1 as the sanitizer build (scripts/test-sanitizers.sh): half the compile time, line
-# numbers still in every report.
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-      -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$san" -DWHEELSET_BUILD_TESTS=OFF \
-      -DWHEELSET_BUILD_FUZZ=ON -DWHEELSET_BUILD_PYTHON=OFF -DWHEELSET_WITH_MPI=OFF >/dev/null
+if grep -qs '^WHEELSET_BUILD_FUZZ:BOOL=ON' "$build/CMakeCache.txt"; then
+  # a build that already holds the fuzz targets (CI's sanitizer build, scripts/test-sanitizers.sh):
+  # used as it is configured, so that the library is not compiled a third time
+  :
+else
+  # The sanitizers everywhere; tests/fuzz/CMakeLists.txt adds libFuzzer's coverage to the readers.
+  # -O1 -g1 as the sanitizer build (scripts/test-sanitizers.sh): half the compile time, line
+  # numbers still in every report.
+  san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+        -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$san" -DWHEELSET_BUILD_TESTS=OFF \
+        -DWHEELSET_BUILD_FUZZ=ON -DWHEELSET_BUILD_PYTHON=OFF -DWHEELSET_WITH_MPI=OFF >/dev/null
+fi
 cmake --build "$build" --target fuzz_targets
 status=0
 for target in $(cat "$build/tests/fuzz/targets.txt"); do

@@ -20,8 +20,11 @@ hwy="-DHWY_DISABLED_TARGETS=6144"  # HWY_SSE4 | HWY_SSSE3 (hwy/detect_targets.h:
 # files in a third to a half of g++'s time (the lanes' kernels 81 -> 22 s, test_vertical.cpp
 # 79 -> 43 s of CPU), and the suite then runs under a second compiler, whose checks differ
 # from g++'s: the test stage is built with g++.
+# -DWHEELSET_BUILD_FUZZ=ON: the same build holds the libFuzzer targets, which scripts/fuzz.sh
+# then runs from here (FUZZ_BUILD_DIR) instead of compiling the library a third time.
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-      -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$san $hwy" -DCMAKE_EXE_LINKER_FLAGS="$san" -DWHEELSET_BUILD_PYTHON=OFF -DWHEELSET_WITH_MPI=OFF >/dev/null
+      -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_FLAGS="$san $hwy" -DCMAKE_EXE_LINKER_FLAGS="$san" -DWHEELSET_BUILD_PYTHON=OFF -DWHEELSET_WITH_MPI=OFF \
+      -DWHEELSET_BUILD_FUZZ=ON >/dev/null
 cmake --build "$build" -j "$(nproc)"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
