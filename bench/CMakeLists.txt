@@ -36,3 +36,6 @@ target_link_libraries(bench_geometry PRIVATE wheelset_core benchmark::benchmark 
 # the equations of motion on the profiles' contact table against the cone (docs/model.md §27)
 add_executable(bench_profiles profile_bench.cpp)
 target_link_libraries(bench_profiles PRIVATE wheelset_analysis benchmark::benchmark benchmark::benchmark_main)
+# The car's trial step against one wheelset's, scalar and in the lanes, for callgrind (bench/vehicle-step)
+add_executable(bench_vehicle_step vehicle_step.cpp)
+target_link_libraries(bench_vehicle_step PRIVATE wheelset_core)

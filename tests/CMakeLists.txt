@@ -81,6 +81,8 @@ wheelset_add_gtest(test_track_lanes unit/test_track_lanes.cpp)
 wheelset_add_gtest(test_work_lanes unit/test_work_lanes.cpp)
 # the profiles' contact table in the SIMD lanes against the scalar path (docs/model.md §27)
 wheelset_add_gtest(test_table_lanes unit/test_table_lanes.cpp)
+# the bogie and the car in the SIMD lanes against the scalar path (docs/model.md §29.9)
+wheelset_add_gtest(test_vehicle_lanes unit/test_vehicle_lanes.cpp)
 # a fleet's table through the tolerance (docs/model.md §30)
 wheelset_add_gtest(test_fleet unit/test_fleet_table.cpp unit/test_fleet.cpp unit/test_fleet_cli.cpp
                    unit/test_fleet_radii.cpp unit/test_fleet_realisations.cpp)
@@ -272,6 +274,8 @@ foreach(sweep tolerance monte_carlo fleet_surface map_profiles tolerance_profile
   add_test(NAME sweeps.scalar.${sweep}
            COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_${sweep} scalar ${sweep})
 endforeach()
+# the car's map in the vehicle's lanes against --scalar (docs/model.md §29.9)
+add_test(NAME sweeps.scalar.map_car COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_map_car scalar map_car)
 add_test(NAME sweeps.interrupt.map COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/interrupt interrupt)
 set_tests_properties(sweeps.interrupt.map PROPERTIES TIMEOUT 300)
 add_test(NAME sweeps.resume_refused COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/refuse refuse)

@@ -50,33 +50,12 @@ struct Lane : detail::LaneIntegration<Sys> {
   BasicAttractorObserver<Vec> observer;
 };
 
-// The map's jobs as a queue taken from its end: the map's blocks list their points by
-// increasing speed and GPE, and the last ones (near and above v_cr, lifting a wheel) run
-// longest, so started first they do not leave the other lanes idle at the end of the block
-// (close to a longest-first order, without knowing the runs' lengths in advance).
-class JobListQueue final : public AttractorRunQueue {
- public:
-  JobListQueue(const std::vector<AttractorJob>& jobs, std::vector<AttractorResult>& out)
-      : jobs_(jobs), out_(out), left_(jobs.size()) {}
-  std::optional<AttractorJob> next() override {
-    if (left_ == 0) return std::nullopt;
-    return jobs_[--left_];
-  }
-  // the queue hands out runs 0, 1, ... from the last job on
-  void finished(std::size_t run, AttractorResult result) override { out_[jobs_.size() - 1 - run] = std::move(result); }
-
- private:
-  const std::vector<AttractorJob>& jobs_;
-  std::vector<AttractorResult>& out_;
-  std::size_t left_;
-};
-
 }  // namespace
 
 std::vector<AttractorResult> run_attractors_in_lanes(const std::vector<AttractorJob>& jobs, const AttractorOptions& o,
                                                      int slots) {
   std::vector<AttractorResult> out(jobs.size());
-  JobListQueue queue(jobs, out);
+  detail::JobListQueue<AttractorJob, AttractorResult> queue(jobs, out);
   run_attractor_queue_in_lanes(queue, o, slots);
   return out;
 }

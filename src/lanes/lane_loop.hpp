@@ -12,22 +12,25 @@
 #include <optional>
 #include <stdexcept>
 #include <type_traits>
+#include <vector>
 
 #include "wheelset/integrate/adaptive.hpp"
 #include "wheelset/integrate/dormand_prince.hpp"
 #include "wheelset/lanes/lane_step.hpp"
 #include "wheelset/lanes/run_queue.hpp"
 #include "wheelset/model/track/system.hpp"
+#include "wheelset/model/vehicle/vehicle_model.hpp"
 
 namespace wheelset::lanes::detail {
 
-// A run's integration in a lane: the adaptive Dormand-Prince run on Sys (WheelsetSystem, or
-// TrackWheelsetSystem), from x0.
+// A run's integration in a lane: the adaptive Dormand-Prince run on Sys (WheelsetSystem,
+// TrackWheelsetSystem, or a VehicleSystem on its VehicleModel), from x0.
 template <class Sys>
 struct LaneIntegration {
   using System = Sys;
   using Vec = typename Sys::state_type;
-  LaneIntegration(const Model& m, const Vec& x0, const integrate::AdaptiveOptions& o)
+  template <class M>
+  LaneIntegration(const M& m, const Vec& x0, const integrate::AdaptiveOptions& o)
       : sys(m), x(x0), opt(o), run(dp, sys, x, opt) {}
   Sys sys;
   integrate::DormandPrince54<Vec> dp;
@@ -65,6 +68,14 @@ void scatter(const Batch& b, int i, L& l) {
 // The batch of the lanes' trial steps for the runs on Sys, and what fills and runs it.
 template <class Sys>
 struct BatchOf;
+// The constants of the runs on Sys (set_lane_model fills a lane's from a run's model).
+template <class Sys>
+struct LaneConstantsOf {
+  using type = lanes::LaneConstants;
+};
+// The parameters that decide the runs' path: a wheelset's, a vehicle's first wheelset's.
+inline const Parameters& run_parameters(const Model& m) noexcept { return m.p; }
+inline const Parameters& run_parameters(const VehicleModel& vm) noexcept { return vm.wheelset[0].p; }
 template <>
 struct BatchOf<WheelsetSystem> {
   lanes::LaneBatch b{};
@@ -114,6 +125,28 @@ struct BatchOf<TrackWheelsetSystem> {
   }
 };
 
+// The map's jobs as a queue taken from its end: the map's blocks list their points by
+// increasing speed and GPE, and the last ones (near and above v_cr, lifting a wheel) run
+// longest, so started first they do not leave the other lanes idle at the end of the block
+// (close to a longest-first order, without knowing the runs' lengths in advance).
+template <class Job, class Result>
+class JobListQueue final : public RunQueue<Job, Result> {
+ public:
+  JobListQueue(const std::vector<Job>& jobs, std::vector<Result>& out)
+      : jobs_(jobs), out_(out), left_(jobs.size()) {}
+  std::optional<Job> next() override {
+    if (left_ == 0) return std::nullopt;
+    return jobs_[--left_];
+  }
+  // the queue hands out runs 0, 1, ... from the last job on
+  void finished(std::size_t run, Result result) override { out_[jobs_.size() - 1 - run] = std::move(result); }
+
+ private:
+  const std::vector<Job>& jobs_;
+  std::vector<Result>& out_;
+  std::size_t left_;
+};
+
 // The lanes' loop over the queue's runs, all on L::System with the adaptive options
 // `adaptive`; `first` is the queue's first job. L is a lane: a LaneIntegration with the
 // job's index `job`, an `observer` taking every accepted step, built as L(job, o, index),
@@ -122,17 +155,17 @@ template <class L, class Job, class Result, class Options>
 void run_queue_on(RunQueue<Job, Result>& queue, Job first, const Options& o, const integrate::AdaptiveOptions& adaptive,
                   int slots) {
   using Sys = typename L::System;
-  const VerticalModel vertical = first.model->p.vertical.model;
-  const bool table = first.model->p.contact_table != nullptr;  // (the queue may drop first's model)
+  const VerticalModel vertical = run_parameters(*first.model).vertical.model;
+  const bool table = run_parameters(*first.model).contact_table != nullptr;  // (the queue may drop first's model)
   std::optional<Job> pending = std::move(first);
   std::array<std::optional<L>, lanes::max_lanes> lane;
-  lanes::LaneConstants consts{};
+  typename LaneConstantsOf<Sys>::type consts{};
   BatchOf<Sys> batch;
   batch.b.lanes = slots;
   batch.tolerances(adaptive);
   batch.on_table(table);
   // columns without a run compute on the first job's model (finite), and are ignored
-  for (int c = 0; c < lanes::max_lanes; ++c) lanes::set_lane_model(consts, c, *pending->model);
+  for (int c = 0; c < lanes::max_lanes; ++c) set_lane_model(consts, c, *pending->model);
   std::size_t handed_out = 0;
   // the lane is freed before the queue hears of its end: the queue may then drop the model
   auto finish = [&](int i) {
@@ -147,13 +180,13 @@ void run_queue_on(RunQueue<Job, Result>& queue, Job first, const Options& o, con
       pending.reset();
       if (!job) return;
       // one queue holds the runs of one sweep, on one vertical model
-      if (job->model->p.vertical.model != vertical)
+      if (run_parameters(*job->model).vertical.model != vertical)
         throw std::logic_error("lanes: runs of two vertical models in one queue");
-      if ((job->model->p.contact_table != nullptr) != table)
+      if ((run_parameters(*job->model).contact_table != nullptr) != table)
         throw std::logic_error("lanes: runs on a contact table and on the cone in one queue");
       lane[i].emplace(*job, o, handed_out++);
       if (lane[i]->run.next_trial()) {
-        lanes::set_lane_model(consts, i, *job->model);
+        set_lane_model(consts, i, *job->model);
         return;
       }
       finish(i);

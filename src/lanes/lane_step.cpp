@@ -20,6 +20,7 @@
 #include <type_traits>
 
 #include "wheelset/lanes/lane_step.hpp"
+#include "wheelset/lanes/vehicle_lane_step.hpp"
 #include "wheelset/lanes/work_lanes.hpp"
 #include "wheelset/integrate/adaptive.hpp"
 #include "wheelset/integrate/dormand_prince.hpp"
@@ -274,6 +275,7 @@ HWY_FLATTEN void TrySteps(const LaneConstants& c, LaneBatch& b) {
 HWY_AFTER_NAMESPACE();
 
 #include "src/lanes/table_lane_step-inl.hpp"  // once per target: the contact table's trial
+#include "src/lanes/vehicle_lane_step-inl.hpp"  // once per target: the bogie's and the car's trial
 
 HWY_BEFORE_NAMESPACE();
 namespace wheelset::lanes {
@@ -497,4 +499,7 @@ void set_lane_model(LaneConstants& c, int lane, const Model& m) {
 }
 
 }  // namespace wheelset::lanes
+
+#define WHEELSET_VEHICLE_LANES_DISPATCH
+#include "src/lanes/vehicle_lane_step-inl.hpp"  // the bogie's and the car's dispatch
 #endif  // HWY_ONCE

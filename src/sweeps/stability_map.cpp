@@ -94,6 +94,18 @@ namespace {
 void map_block_in_lanes(const Parameters& p, const MapOptions& o, const std::vector<std::size_t>& grid_indices,
                         const std::vector<std::size_t>& index, std::vector<std::optional<MapPoint>>& records) {
   const std::size_t ng = o.gpes.size();
+  if (is_vehicle(p)) {  // docs/model.md §29.9
+    std::vector<Parameters> params;
+    std::vector<double> speeds;
+    for (std::size_t i : index) {
+      params.push_back(point_parameters(p, o.gpes[grid_indices[i] % ng], o));
+      speeds.push_back(o.speeds[grid_indices[i] / ng]);
+    }
+    std::vector<MapPoint> q = assess_vehicle_points_in_lanes(params, speeds, o);
+    for (std::size_t k = 0; k < index.size(); ++k)
+      if (q[k].map_class != MapClass::not_computed) records[k] = std::move(q[k]);
+    return;
+  }
   std::vector<Parameters> params;
   std::vector<Model> models;
   models.reserve(index.size());
@@ -114,8 +126,9 @@ void map_block_in_lanes(const Parameters& p, const MapOptions& o, const std::vec
 }
 
 bool map_uses_lanes(const Parameters& p, const MapOptions& o) {
-  if (!o.simd_lanes || o.speeds.empty() || o.gpes.empty() || is_vehicle(p)) return false;
+  if (!o.simd_lanes || o.speeds.empty() || o.gpes.empty()) return false;
   if (p.irregularity.active()) return false;  // its points run on the realisations, docs/model.md §28.8
+  if (is_vehicle(p)) return vehicle_points_use_lanes(point_parameters(p, o.gpes[0], o), o.speeds[0], o);
   return lanes::lanes_apply(make_model(point_parameters(p, o.gpes[0], o), o.speeds[0]), o.attractor);
 }
 

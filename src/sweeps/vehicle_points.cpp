@@ -4,6 +4,8 @@
 #include <cstddef>
 
 #include "wheelset/analysis/vehicle_attractor.hpp"
+#include "wheelset/lanes/lane_step.hpp"
+#include "wheelset/lanes/vehicle_attractor_lanes.hpp"
 #include "wheelset/model/vehicle/vehicle_model.hpp"
 
 namespace wheelset::sweeps {
@@ -43,6 +45,29 @@ MapPoint assess_vehicle_point(const Parameters& p, double speed, const MapOption
   const VehicleAttractorResult rest = run_vehicle_attractor(vm, rest_state(), o.attractor);
   const VehicleAttractorResult hunt = run_vehicle_attractor(vm, hunting_state(p, o.hunting_y0), o.attractor);
   return map_point_from_runs(p, speed, rest.worst, hunt.worst);
+}
+
+bool vehicle_points_use_lanes(const Parameters& p, double speed, const MapOptions& o) {
+  return o.simd_lanes && is_vehicle(p) && !p.irregularity.active() &&
+         lanes::vehicle_lanes_apply(make_vehicle_model(p, speed), o.attractor);
+}
+
+std::vector<MapPoint> assess_vehicle_points_in_lanes(const std::vector<Parameters>& params,
+                                                     const std::vector<double>& speeds, const MapOptions& o) {
+  std::vector<VehicleModel> models;
+  models.reserve(params.size());
+  for (std::size_t k = 0; k < params.size(); ++k) models.push_back(make_vehicle_model(params[k], speeds[k]));
+  std::vector<lanes::VehicleAttractorJob> jobs;
+  for (std::size_t k = 0; k < params.size(); ++k) {
+    jobs.push_back({&models[k], rest_state()});
+    jobs.push_back({&models[k], hunting_state(params[k], o.hunting_y0)});
+  }
+  const std::vector<VehicleAttractorResult> runs =
+      lanes::run_vehicle_attractors_in_lanes(jobs, o.attractor, lanes::max_lanes);
+  std::vector<MapPoint> out;
+  for (std::size_t k = 0; k < params.size(); ++k)
+    out.push_back(map_point_from_runs(params[k], speeds[k], runs[2 * k].worst, runs[2 * k + 1].worst));
+  return out;
 }
 
 }  // namespace wheelset::sweeps

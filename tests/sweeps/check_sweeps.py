@@ -51,6 +51,9 @@ SWEEPS = {
     "monte_carlo_profiles": (["tolerance", os.path.join(ROOT, "tests", "sweeps", "profiles_map.toml"), "--speeds",
                               "60:100:2", "--monte-carlo", "12", "--e-tol", "1.5 mm"],
                              ["mc_samples.csv", "mc_probability.csv", "mc_convergence.csv"]),
+    # the car (docs/model.md §29.9) below and above its v_cr (96.7 m/s): the vehicle's lanes
+    "map_car": (["map", os.path.join(ROOT, "examples", "cooperrider_car.toml"), "--speeds", "60:120:3",
+                 "--gpe", "0 mm:1 mm:3", "--beta", "45 deg"], ["map.csv", "gpe_limit.csv"]),
     "map_refined": (["map", SCENARIO, "--speeds", "60:220:17", "--gpe", "0 mm:1 mm:5", "--beta", "45 deg",
                      "--refine", "2"], ["map.csv", "gpe_limit.csv"]),
     "tolerance": (["tolerance", SCENARIO, "--speeds", "120:150:2", "--beta-points", "3", "--refine", "1",

@@ -6,6 +6,8 @@
 // on the worst wheel: hunting or derailed if any wheelset is, each safety flag if any wheel
 // raises it, flange contact if any wheelset touches its flange.
 
+#include <vector>
+
 #include "wheelset/model/vehicle/parameters.hpp"
 #include "wheelset/sweeps/stability_map.hpp"
 
@@ -27,5 +29,14 @@ Parameters with_wheelset_gpe(const Parameters& p, int i, const WheelsetGpe& g);
 // One point of a vehicle with the GPE every wheelset of p carries, classified as
 // assess_point classifies a single wheelset's (MapPoint::gpe: wheelset 1's max(e_L, e_R)).
 MapPoint assess_vehicle_point(const Parameters& p, double speed, const MapOptions& o);
+
+// True if the vehicle's points like (p, speed) run in SIMD lanes (o.simd_lanes, the ideal
+// track, lanes::vehicle_lanes_apply: the cone and the rigid vertical model; the contact table,
+// the track model and irregular tracks stay scalar).
+bool vehicle_points_use_lanes(const Parameters& p, double speed, const MapOptions& o);
+// assess_vehicle_point(params[k], speeds[k], o) for every k, bit for bit, the points' runs
+// in lanes: for points vehicle_points_use_lanes takes, all bogies or all cars.
+std::vector<MapPoint> assess_vehicle_points_in_lanes(const std::vector<Parameters>& params,
+                                                     const std::vector<double>& speeds, const MapOptions& o);
 
 }  // namespace wheelset::sweeps

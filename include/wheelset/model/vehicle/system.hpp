@@ -10,6 +10,8 @@
 #include <array>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -42,29 +44,41 @@ struct VehicleLayout {
 };
 
 // The forces of the suspensions at one instant (docs/model.md §29.3), for the right-hand
-// side and the outputs.
-template <int N>
-struct SuspensionForces {
-  std::array<double, N> y_box{};     // lateral displacement of the frame at wheelset i's axle boxes [m]
-  std::array<double, N> ydot_box{};  // its rate [m/s]
-  std::array<double, N> P{};     // primary lateral force on wheelset i (both boxes) [N]
-  std::array<double, N> Mpsi{};  // primary yaw moment on wheelset i [N m]
-  std::array<double, N / 2> S{};  // secondary lateral force on frame k (both sides) [N]
+// side and the outputs; Real: double on the scalar path, the lanes' number type in the lanes.
+template <int N, class Real = double>
+struct SuspensionForcesOf {
+  std::array<Real, N> y_box{};     // lateral displacement of the frame at wheelset i's axle boxes [m]
+  std::array<Real, N> ydot_box{};  // its rate [m/s]
+  std::array<Real, N> P{};     // primary lateral force on wheelset i (both boxes) [N]
+  std::array<Real, N> Mpsi{};  // primary yaw moment on wheelset i [N m]
+  std::array<Real, N / 2> S{};  // secondary lateral force on frame k (both sides) [N]
 };
+template <int N>
+using SuspensionForces = SuspensionForcesOf<N, double>;
+
+// The number type of a state vector's components (double, or the lanes' Lanes).
+template <class Vec>
+using VehicleReal = std::remove_cvref_t<decltype(std::declval<const Vec&>()[0])>;
 
 // The three functions below are the right-hand side's, shared by the rigid and the track
-// model and always inlined into it, as the code they replaced was: the hot path.
+// model and always inlined into it, as the code they replaced was: the hot path. They are
+// written once for the scalar path and the lanes (docs/architecture.md "Physics for the
+// scalar path and the lanes"): VM is VehicleModel or the lanes' vehicle constants under its
+// names (src/lanes/vehicle_lane_step-inl.hpp), axle_position and pivot_position found for
+// either, and only + - * on the states, each in the same order for both.
 // The suspension forces of docs/model.md §29.2 at the state x of layout L (any per-wheelset
 // state whose first components are §1's: the rigid and the track model share them).
-template <class L, class Vec>
-[[gnu::always_inline]] inline SuspensionForces<L::n_wheelsets> vehicle_suspension(const VehicleModel& vm, const Vec& x) noexcept {
+template <class L, class VM, class Vec>
+[[gnu::always_inline]] inline SuspensionForcesOf<L::n_wheelsets, VehicleReal<Vec>> vehicle_suspension(const VM& vm,
+                                                                                                    const Vec& x) noexcept {
+  using Real = VehicleReal<Vec>;
   constexpr int N = L::n_wheelsets;
-  const BogieParameters& b = vm.bogie;
-  SuspensionForces<N> s;
+  const auto& b = vm.bogie;
+  SuspensionForcesOf<N, Real> s;
   for (int i = 0; i < N; ++i) {
-    const Model& m = vm.wheelset[std::size_t(i)];
+    const auto& m = vm.wheelset[std::size_t(i)];
     const int w = L::wheelset_offset(i), f = L::frame_offset(L::frame_of(i));
-    const double a = axle_position(vm, i);
+    const auto a = axle_position(vm, i);
     // the wheelset relative to its axle boxes' frame point (§29.2)
     s.y_box[i] = x[f + BY] + a * x[f + BPSI] + b.h_p * x[f + BPHI];
     s.ydot_box[i] = x[f + BYDOT] + a * x[f + BPSIDOT] + b.h_p * x[f + BPHIDOT];
@@ -73,15 +87,15 @@ template <class L, class Vec>
   }
   for (int k = 0; k < N / 2; ++k) {
     const int f = L::frame_offset(k);
-    double yc = 0.0, ycd = 0.0;  // the body's point at the secondary suspension (0: the body moves straight)
+    Real yc(0.0), ycd(0.0);  // the body's point at the secondary suspension (0: the body moves straight)
     if constexpr (L::has_body) {
       const int c = L::body_offset;
-      const double l = pivot_position(vm, k);
+      const auto l = pivot_position(vm, k);
       yc = x[c + BY] + l * x[c + BPSI] + vm.car.h_cs * x[c + BPHI];
       ycd = x[c + BYDOT] + l * x[c + BPSIDOT] + vm.car.h_cs * x[c + BPHIDOT];
     }
-    const double dys = x[f + BY] - b.h_fs * x[f + BPHI] - yc;
-    const double dysd = x[f + BYDOT] - b.h_fs * x[f + BPHIDOT] - ycd;
+    const Real dys = x[f + BY] - b.h_fs * x[f + BPHI] - yc;
+    const Real dysd = x[f + BYDOT] - b.h_fs * x[f + BPHIDOT] - ycd;
     s.S[k] = -vm.two_k_sy * dys - vm.two_c_sy * dysd;
   }
   return s;
@@ -93,46 +107,68 @@ template <class L, class Vec>
 // 2 k_y ydot_box laterally and 2 s_x d^2 psi_f + 2 k_x d^2 psidot_f in yaw (0 for a frame at
 // rest, where the wheelset's equations are §7's to the bit): the accelerations it adds to
 // §7's yddot [m/s^2] and psiddot [rad/s^2].
-struct FrameMotion {
-  double yddot, psiddot;
+template <class Real>
+struct FrameMotionOf {
+  Real yddot, psiddot;
 };
-template <class L, class Vec>
-[[gnu::always_inline]] inline FrameMotion frame_motion(const VehicleModel& vm, const SuspensionForces<L::n_wheelsets>& s,
-                                                       const Vec& x, int i) noexcept {
-  const Model& m = vm.wheelset[std::size_t(i)];
+using FrameMotion = FrameMotionOf<double>;
+template <class L, class VM, class Vec>
+[[gnu::always_inline]] inline FrameMotionOf<VehicleReal<Vec>> frame_motion(
+    const VM& vm, const SuspensionForcesOf<L::n_wheelsets, VehicleReal<Vec>>& s, const Vec& x, int i) noexcept {
+  using Real = VehicleReal<Vec>;
+  const auto& m = vm.wheelset[std::size_t(i)];
   const int fo = L::frame_offset(L::frame_of(i));
-  const double frame_lateral = m.two_s_y * s.y_box[i] + m.two_k_y * s.ydot_box[i];
-  const double frame_yaw = m.yaw_stiffness * x[fo + BPSI] + m.yaw_damping * x[fo + BPSIDOT];
+  const Real frame_lateral = m.two_s_y * s.y_box[i] + m.two_k_y * s.ydot_box[i];
+  const Real frame_yaw = m.yaw_stiffness * x[fo + BPSI] + m.yaw_damping * x[fo + BPSIDOT];
   return {frame_lateral * m.inv_m, frame_yaw * m.inv_I};
+}
+
+// Wheelset i's slopes (docs/model.md §29.3): §7's accelerations acc on a fixed frame plus
+// the frame's motion seen through the primary suspension.
+template <class L, class VM, class Vec, class Acc>
+[[gnu::always_inline]] inline void wheelset_slopes(const VM& vm, const Vec& x,
+                                                   const SuspensionForcesOf<L::n_wheelsets, VehicleReal<Vec>>& s, int i,
+                                                   const Acc& acc, Vec& dxdt) noexcept {
+  const FrameMotionOf<VehicleReal<Vec>> fm = frame_motion<L>(vm, s, x, i);
+  const int w = L::wheelset_offset(i);
+  dxdt[w + X] = x[w + XDOT];
+  dxdt[w + Y] = x[w + YDOT];
+  dxdt[w + PSI] = x[w + PSIDOT];
+  dxdt[w + XDOT] = acc.xddot;
+  dxdt[w + YDOT] = acc.yddot + fm.yddot;
+  dxdt[w + PSIDOT] = acc.psiddot + fm.psiddot;
 }
 
 // The frames' and the body's slopes (docs/model.md §29.3) at the state x of layout L, from
 // the suspension forces s.
-template <class L, class Vec>
-[[gnu::always_inline]] inline void frames_and_body_rhs(const VehicleModel& vm, const Vec& x, const SuspensionForces<L::n_wheelsets>& s,
-                         Vec& dxdt) noexcept {
+template <class L, class VM, class Vec>
+[[gnu::always_inline]] inline void frames_and_body_rhs(const VM& vm, const Vec& x,
+                                                       const SuspensionForcesOf<L::n_wheelsets, VehicleReal<Vec>>& s,
+                                                       Vec& dxdt) noexcept {
+  using Real = VehicleReal<Vec>;
   constexpr int N = L::n_wheelsets;
-  const BogieParameters& b = vm.bogie;
+  const auto& b = vm.bogie;
   // the frames (§29.3)
   for (int k = 0; k < N / 2; ++k) {
     const int f0 = L::frame_offset(k);
-    double Fy = s.S[k], Mz = 0.0, Mx = -b.h_fs * s.S[k];
+    Real Fy = s.S[k], Mz(0.0), Mx = -b.h_fs * s.S[k];
     for (int i = 2 * k; i < 2 * k + 2; ++i) {
-      const double a = axle_position(vm, i);
-      Fy -= s.P[i];
-      Mz += -a * s.P[i] - s.Mpsi[i];
-      Mx += -b.h_p * s.P[i];
+      const auto a = axle_position(vm, i);
+      Fy = Fy - s.P[i];
+      Mz = Mz + (-a * s.P[i] - s.Mpsi[i]);
+      Mx = Mx + -b.h_p * s.P[i];
     }
     // the primary vertical springs of both wheelsets at +-d (the wheelsets do not roll in the
     // frame's equation, also on the track model: §29.16)
-    Mx -= 2.0 * (vm.primary_roll_stiffness * x[f0 + BPHI] + vm.primary_roll_damping * x[f0 + BPHIDOT]);
-    double psi_c = 0.0, psid_c = 0.0, phi_c = 0.0, phid_c = 0.0;
+    Mx = Mx - 2.0 * (vm.primary_roll_stiffness * x[f0 + BPHI] + vm.primary_roll_damping * x[f0 + BPHIDOT]);
+    Real psi_c(0.0), psid_c(0.0), phi_c(0.0), phid_c(0.0);
     if constexpr (L::has_body) {
       const int c = L::body_offset;
       psi_c = x[c + BPSI], psid_c = x[c + BPSIDOT], phi_c = x[c + BPHI], phid_c = x[c + BPHIDOT];
     }
-    Mz -= b.k_spsi * (x[f0 + BPSI] - psi_c) + b.c_spsi * (x[f0 + BPSIDOT] - psid_c);
-    Mx -= vm.secondary_roll_stiffness * (x[f0 + BPHI] - phi_c) + vm.secondary_roll_damping * (x[f0 + BPHIDOT] - phid_c);
+    Mz = Mz - (b.k_spsi * (x[f0 + BPSI] - psi_c) + b.c_spsi * (x[f0 + BPSIDOT] - psid_c));
+    Mx = Mx - (vm.secondary_roll_stiffness * (x[f0 + BPHI] - phi_c) +
+               vm.secondary_roll_damping * (x[f0 + BPHIDOT] - phid_c));
     for (int q = 0; q < 3; ++q) dxdt[f0 + q] = x[f0 + 3 + q];
     dxdt[f0 + BYDOT] = Fy * vm.inv_m_f;
     dxdt[f0 + BPSIDOT] = Mz * vm.inv_I_fz;
@@ -141,14 +177,14 @@ template <class L, class Vec>
   // the car body (§29.3)
   if constexpr (L::has_body) {
     const int c = L::body_offset;
-    double Fy = 0.0, Mz = 0.0, Mx = 0.0;
+    Real Fy(0.0), Mz(0.0), Mx(0.0);
     for (int k = 0; k < N / 2; ++k) {
       const int f0 = L::frame_offset(k);
-      const double l = pivot_position(vm, k);
-      Fy -= s.S[k];
-      Mz += -l * s.S[k] + b.k_spsi * (x[f0 + BPSI] - x[c + BPSI]) + b.c_spsi * (x[f0 + BPSIDOT] - x[c + BPSIDOT]);
-      Mx += -vm.car.h_cs * s.S[k] + vm.secondary_roll_stiffness * (x[f0 + BPHI] - x[c + BPHI]) +
-            vm.secondary_roll_damping * (x[f0 + BPHIDOT] - x[c + BPHIDOT]);
+      const auto l = pivot_position(vm, k);
+      Fy = Fy - s.S[k];
+      Mz = Mz + (-l * s.S[k] + b.k_spsi * (x[f0 + BPSI] - x[c + BPSI]) + b.c_spsi * (x[f0 + BPSIDOT] - x[c + BPSIDOT]));
+      Mx = Mx + (-vm.car.h_cs * s.S[k] + vm.secondary_roll_stiffness * (x[f0 + BPHI] - x[c + BPHI]) +
+                 vm.secondary_roll_damping * (x[f0 + BPHIDOT] - x[c + BPHIDOT]));
     }
     for (int q = 0; q < 3; ++q) dxdt[c + q] = x[c + 3 + q];
     dxdt[c + BYDOT] = Fy * vm.inv_m_c;
@@ -190,20 +226,12 @@ class VehicleSystem {
     // frame's motion seen through the primary suspension (§29.3)
     for (int i = 0; i < N; ++i) {
       const Model& m = vm.wheelset[std::size_t(i)];
-      const int w = layout::wheelset_offset(i);
       const State xi = wheelset_state(x, i);
       const FlangeBranch br = locked_ ? branch_[i] : flange_branch_at(m, xi[Y], t);
       double sn, cs;
       angle_[i].sincos(t, sn, cs);
       evaluate_forces(m, xi, t, sn, cs, br, f[i]);
-      const Accelerations acc = accelerations(m, xi, f[i]);
-      const FrameMotion fm = frame_motion<layout>(vm, s, x, i);
-      dxdt[w + X] = xi[XDOT];
-      dxdt[w + Y] = xi[YDOT];
-      dxdt[w + PSI] = xi[PSIDOT];
-      dxdt[w + XDOT] = acc.xddot;
-      dxdt[w + YDOT] = acc.yddot + fm.yddot;
-      dxdt[w + PSIDOT] = acc.psiddot + fm.psiddot;
+      wheelset_slopes<layout>(vm, x, s, i, accelerations(m, xi, f[i]), dxdt);
     }
     frames_and_body_rhs<layout>(vm, x, s, dxdt);
   }
@@ -226,6 +254,8 @@ class VehicleSystem {
   }
   void unlock() noexcept { locked_ = false; }
   bool locked() const noexcept { return locked_; }
+  // the flange branch wheelset i is locked to (set_region)
+  FlangeBranch branch(int i) const noexcept { return branch_[std::size_t(i)]; }
   // the first lift-off or landing time of any wheel after t [s]
   double next_breakpoint(double t) const noexcept {
     double tb = lift_[0].next_after(t);
