@@ -275,7 +275,10 @@ foreach(sweep tolerance monte_carlo fleet_surface map_profiles tolerance_profile
            COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_${sweep} scalar ${sweep})
 endforeach()
 # the car's map in the vehicle's lanes against --scalar (docs/model.md §29.9)
-add_test(NAME sweeps.scalar.map_car COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_map_car scalar map_car)
+foreach(sweep map_car monte_carlo_car)
+  add_test(NAME sweeps.scalar.${sweep}
+           COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_${sweep} scalar ${sweep})
+endforeach()
 add_test(NAME sweeps.interrupt.map COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/interrupt interrupt)
 set_tests_properties(sweeps.interrupt.map PROPERTIES TIMEOUT 300)
 add_test(NAME sweeps.resume_refused COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/refuse refuse)

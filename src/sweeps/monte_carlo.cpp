@@ -8,6 +8,7 @@
 #include "wheelset/sweeps/lane_blocks.hpp"
 #include "wheelset/sweeps/point_on_track_realisations.hpp"
 #include "wheelset/sweeps/point_searches_in_lanes.hpp"
+#include "wheelset/sweeps/vehicle_points.hpp"
 
 namespace wheelset::sweeps {
 
@@ -83,7 +84,15 @@ void assess_samples_in_lanes(const Parameters& p0, const MonteCarloOptions& o, c
     samples.push_back(sample_of(p0, o, index[k], points[k].p));
     points[k].speed = samples[k].speed;
   }
-  const std::vector<MapPoint> q = assess_points_in_lanes(points, o.point);
+  std::vector<MapPoint> q;
+  if (is_vehicle(p0)) {  // the vehicle's lanes (sweeps/vehicle_points.hpp, docs/model.md §29.11)
+    std::vector<Parameters> params;
+    std::vector<double> speeds;
+    for (const PointTrial& t : points) params.push_back(t.p), speeds.push_back(t.speed);
+    q = assess_vehicle_points_in_lanes(params, speeds, o.point);
+  } else {
+    q = assess_points_in_lanes(points, o.point);
+  }
   for (std::size_t k = 0; k < index.size(); ++k) records[k] = assessed(samples[k], q[k]);
 }
 
@@ -100,7 +109,7 @@ std::vector<MonteCarloSample> monte_carlo(const Parameters& p0, const MonteCarlo
   ThreadPointRunner<MonteCarloSample> threads(o.point.threads, o.point.attractor.stop);
   std::optional<LaneBlocks<MonteCarloSample>> blocks;
   // blocks of up to 32 samples (64 runs for 8 lanes), as the map's
-  if (total > 0 && sweep_uses_lanes(p0, o.speeds[0], o.point))
+  if (total > 0 && (sweep_uses_lanes(p0, o.speeds[0], o.point) || vehicle_points_use_lanes(p0, o.speeds[0], o.point)))
     blocks.emplace(total, o.point.threads, lane_block_points(total, o.point.threads, 1, 32),
                    [&](const std::vector<std::size_t>& index, std::vector<std::optional<MonteCarloSample>>& records) {
                      assess_samples_in_lanes(p0, o, index, records);
