@@ -65,6 +65,16 @@ void scatter(const Batch& b, int i, L& l) {
   l.dp.loaded_trial(l.x, l.run.t(), b.h[i], x1);
 }
 
+// The scalar path's error norm (AdaptiveRun::after_trial) on column i of batch b for lane l,
+// with err as the workspace: x1 goes where the accepted step's load puts it again.
+template <class Batch, class L, class Vec>
+double scalar_error_mean_square(const Batch& b, int i, L& l, Vec& err) {
+  Vec& x1 = l.run.trial_end();
+  copy_column(b.x1, i, x1);
+  copy_column(b.err, i, err);
+  return integrate::detail::error_mean_square(err, l.x, x1, l.opt.rtol, l.opt.atol);
+}
+
 // The batch of the lanes' trial steps for the runs on Sys, and what fills and runs it.
 template <class Sys>
 struct BatchOf;
@@ -114,14 +124,10 @@ struct BatchOf<TrackWheelsetSystem> {
     lanes::set_track_lane_rails(b, i, l.sys.model(), l.run.t(), l.run.h());
   }
   void run(const lanes::LaneConstants& c) { lanes::try_track_steps(c, b); }
-  // the scalar path's norm (AdaptiveRun::after_trial) on the lane's columns: x1 goes where
-  // the accepted step's load puts it again
+  // the scalar path's norm on the lane's columns
   template <class L>
   double error_mean_square(int i, L& l) {
-    TrackState& x1 = l.run.trial_end();
-    copy_column(b.x1, i, x1);
-    copy_column(b.err, i, err);
-    return integrate::detail::error_mean_square(err, l.x, x1, l.opt.rtol, l.opt.atol);
+    return scalar_error_mean_square(b, i, l, err);
   }
 };
 

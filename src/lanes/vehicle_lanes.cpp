@@ -91,14 +91,10 @@ struct BatchOf<VehicleSystem<N>> {
     set_vehicle_lane_step(b, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys);
   }
   void run(const VehicleLaneConstants<N>& c) { try_vehicle_steps(c, b); }
-  // the scalar path's norm (AdaptiveRun::after_trial) on the lane's columns, as the track
-  // model's batch (lane_loop.hpp)
+  // the scalar path's norm on the lane's columns, as the track model's batch (lane_loop.hpp)
   template <class L>
   double error_mean_square(int i, L& l) {
-    auto& x1 = l.run.trial_end();
-    copy_column(b.x1, i, x1);
-    copy_column(b.err, i, err);
-    return integrate::detail::error_mean_square(err, l.x, x1, l.opt.rtol, l.opt.atol);
+    return scalar_error_mean_square(b, i, l, err);
   }
 };
 
