@@ -2,7 +2,7 @@
 // without a directory kept in memory (study/wear_run_memory.hpp), with one through the study
 // layer's wear run, which checkpoints every wear step there. On a bogie or a car the
 // vehicle's loop (docs/model.md §29.14, study/vehicle_wear_run.hpp) with the CLI's files, in
-// memory or written to the directory (the vehicle keeps no checkpoint).
+// memory or into the directory with the CLI's checkpoint, which wear(resume=dir) continues.
 #include "common.hpp"
 #include "wheelset/config/vehicle_wear.hpp"
 #include "wheelset/results/growth_csv.hpp"
@@ -44,17 +44,23 @@ std::shared_ptr<FileResult> wear_in_memory(const Scenario& s) {
   return result;
 }
 
+// A bogie's or a car's run into out with the CLI's checkpoint (docs/wear.md §5a), or its
+// resume (resume: out is the run's directory): the run's files, read back when asked for.
+std::shared_ptr<FileResult> vehicle_wear_into(const Scenario* s, const std::string& dir) {
+  run_interruptible([&](const std::atomic<bool>& stop) {
+    Scenario resumed;
+    if (s != nullptr) study::run_vehicle_wear_into(dir, *s, [&stop] { return !stop; });
+    else study::resume_vehicle_wear(dir, resumed, [&stop] { return !stop; });
+  });
+  return std::make_shared<FileResult>("wear", dir);
+}
+
 // A bogie's or a car's run: `wheelset wear`'s files, kept in memory or written to out.
 std::shared_ptr<FileResult> vehicle_wear(const Scenario& s, py::object out) {
   validate_for_vehicle_wear(s);
-  std::string dir;
-  if (!out.is_none()) dir = std::string(py::str(py::module_::import("os").attr("fspath")(out)));
+  if (!out.is_none()) return vehicle_wear_into(&s, std::string(py::str(py::module_::import("os").attr("fspath")(out))));
   auto run = std::make_shared<study::VehicleWearRun>();
-  run_interruptible([&](const std::atomic<bool>& stop) {
-    *run = study::run_vehicle_wear(s, [&stop] { return !stop; });
-    if (!dir.empty()) study::write_vehicle_wear_files(dir, s, *run);  // the steps finished, as the CLI
-  });
-  if (!dir.empty()) return std::make_shared<FileResult>("wear", dir);
+  run_interruptible([&](const std::atomic<bool>& stop) { *run = study::run_vehicle_wear(s, [&stop] { return !stop; }); });
   auto result = std::make_shared<FileResult>("wear");
   result->add_table("vehicle_wear_history.csv", results::vehicle_wear_history_table(run->history),
                     [run](const std::string& path) { results::write_vehicle_wear_history_csv(path, run->history); });
@@ -76,6 +82,10 @@ std::shared_ptr<FileResult> wear(py::object scenario, py::object out, py::object
     return vehicle_wear(as_scenario(scenario), out);
   if (out.is_none() && resume.is_none()) return wear_in_memory(as_scenario(scenario));
   const py::object fspath = py::module_::import("os").attr("fspath");
+  if (!resume.is_none()) {
+    const std::string dir = std::string(py::str(fspath(resume)));
+    if (study::holds_vehicle_wear_checkpoint(dir)) return vehicle_wear_into(nullptr, dir);
+  }
   study::WearRunOptions ro;
   ro.resume = !resume.is_none();
   ro.out_dir = std::string(py::str(fspath(ro.resume ? resume : out)));
@@ -105,7 +115,8 @@ const char* wear_doc =
     "released; Ctrl-C raises KeyboardInterrupt after the wear step that runs (its checkpoint kept).\n\n"
     "On a bogie or a car (docs/model.md §29.14): result['vehicle_wear_history'],\n"
     "['vehicle_profiles'], ['vehicle_frictional_work'] with every wheel's columns (wheelsetK.);\n"
-    "out gets `wheelset wear --out out`'s files, without a checkpoint (no resume).";
+    "out gets `wheelset wear --out out`'s files and checkpoint (docs/wear.md §5a), which\n"
+    "wear(resume=out) or `wheelset wear --resume out` continues.";
 
 }  // namespace
 

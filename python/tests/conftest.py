@@ -1,7 +1,10 @@
 """Shared helpers of the Python module's tests: the CLI binary and the source tree (both from
 the environment CTest sets, python/tests/CMakeLists.txt), and running the CLI."""
 import os
+import signal
 import subprocess
+import sys
+import time
 
 import pytest
 
@@ -19,6 +22,25 @@ def run_cli(*args, check=True):
     if check and p.returncode != 0:
         raise AssertionError(f"wheelset {' '.join(map(str, args))} exited {p.returncode}: {p.stderr}")
     return p
+
+
+def interrupt_child(script, *args, before=lambda child: None):
+    """Starts `python -c script ARGS` (this environment, stdout a pipe), calls before(child) (it
+    waits until the child's work is under way), sends SIGINT and returns (the monotonic time it
+    was sent, the child's next stdout line split); the child must exit 0 within 60 s, and is
+    killed if it does not."""
+    child = subprocess.Popen([sys.executable, "-c", script, *map(str, args)], stdout=subprocess.PIPE, text=True,
+                             env=dict(os.environ))
+    try:
+        before(child)
+        sent = time.monotonic()
+        child.send_signal(signal.SIGINT)
+        line = child.stdout.readline().split()
+        assert child.wait(timeout=60) == 0
+    finally:
+        if child.poll() is None:
+            child.kill()
+    return sent, line
 
 
 @pytest.fixture

@@ -3,11 +3,9 @@ KeyboardInterrupt within 0.5 s, and writes nothing. The latency is measured from
 to the moment the child's computation has returned (its `except KeyboardInterrupt`), on the
 system-wide monotonic clock both processes read; the child's start-up (interpreter, import)
 happens before the signal and is not part of it."""
-import os
-import signal
-import subprocess
-import sys
 import time
+
+from conftest import interrupt_child
 
 CHILD = r"""
 import sys, time
@@ -26,18 +24,12 @@ except KeyboardInterrupt:
 
 def test_sigint_stops_a_map_within_half_a_second(tmp_path):
     out = tmp_path / "out"
-    child = subprocess.Popen([sys.executable, "-c", CHILD, str(out)], stdout=subprocess.PIPE, text=True,
-                             env=dict(os.environ))
-    try:
+
+    def map_running(child):
         assert child.stdout.readline().strip() == "ready"
         time.sleep(0.5)  # the map is running
-        sent = time.monotonic()
-        child.send_signal(signal.SIGINT)
-        line = child.stdout.readline().split()
-        assert child.wait(timeout=60) == 0
-    finally:
-        if child.poll() is None:
-            child.kill()
+
+    sent, line = interrupt_child(CHILD, out, before=map_running)
     assert line and line[0] == "interrupted", line
     latency = float(line[1]) - sent
     print(f"SIGINT -> KeyboardInterrupt after {latency * 1e3:.1f} ms")

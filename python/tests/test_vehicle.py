@@ -3,9 +3,11 @@ the tolerance, wear and life write the CLI's files bit for bit for the same scen
 wall_time_s of a run, a clock reading, left out)."""
 import filecmp
 import os
+import time
 
+import pytest
 import wheelset
-from conftest import example, run_cli
+from conftest import example, interrupt_child, run_cli
 
 
 def same(a, b, name):
@@ -201,13 +203,13 @@ def test_wear_on_a_bogie_is_the_clis(tmp_path):
     path = bogie_wear_scenario(tmp_path)
     run_cli("wear", path, "--out", tmp_path / "cli", "--quiet", "--no-progress")
     files = ["summary.json", "vehicle_frictional_work.csv", "vehicle_profiles.csv", "vehicle_wear_history.csv"]
-    # the CLI also keeps its checkpoint (docs/wear.md §5a); Python's runs keep none
+    # a run into a directory keeps its checkpoint there (docs/wear.md §5a); save() writes none
     assert sorted(os.listdir(tmp_path / "cli")) == ["checkpoint"] + files
     r = wheelset.wear(wheelset.Scenario(path))
     r.save(str(tmp_path / "py"))
     d = wheelset.wear(wheelset.Scenario(path), out=str(tmp_path / "py_dir"))
     for out in ("py", "py_dir"):
-        assert sorted(os.listdir(tmp_path / out)) == files, out
+        assert sorted(os.listdir(tmp_path / out)) == (files if out == "py" else ["checkpoint"] + files), out
         for name in files:
             assert same(tmp_path / out, tmp_path / "cli", name), (out, name)
     assert r.summary["vehicle"] == "bogie" and r.summary["end"] == "reprofiling_limit_oor"
@@ -215,6 +217,60 @@ def test_wear_on_a_bogie_is_the_clis(tmp_path):
     h = r.tables["vehicle_wear_history"]
     assert len(h["step"]) == r.summary["steps"] + 1  # the start and every step
     assert h["wheelset2.oor_pp_R"][0] == 0.0 and h["wheelset2.oor_pp_R"][-1] > 0.0
+
+
+# wheelset.wear(s, out=DIR) on a bogie, stopped by Ctrl-C after some wear steps; every step is
+# checkpointed ("0 s"), and ~9 steps of 1.5 um outlast the signal sent once the first is.
+STOPPED_WEAR = r"""
+import sys
+import wheelset
+try:
+    wheelset.wear(wheelset.Scenario(sys.argv[1]), out=sys.argv[2])
+    print("finished", flush=True)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+"""
+
+
+def checkpoint_step(directory):
+    # the checkpoint's "step N" and "finished 0|1" lines (results/vehicle_wear_checkpoint.cpp)
+    with open(os.path.join(directory, "checkpoint", "vehicle_state.txt")) as f:
+        lines = dict(line.split(" ", 1) for line in f.read().splitlines()[:7] if " " in line)
+    return int(lines["step"]), lines["finished"] == "1"
+
+
+def test_wear_on_a_bogie_stopped_and_resumed_is_the_clis(tmp_path):
+    # docs/wear.md §5a: Python's run into a directory, interrupted and continued with
+    # wear(resume=dir), ends with the uninterrupted CLI run's files byte for byte
+    path = tmp_path / "bogie_wear.toml"
+    path.write_text(BOGIE_WEAR_TOML.replace('"8 um"', '"1.5 um"').replace("n_rev = 2", "n_rev = 10")
+                    + 'checkpoint_interval = "0 s"\n')
+    path = str(path)
+    run_cli("wear", path, "--out", tmp_path / "cli", "--quiet", "--no-progress")
+    steps, finished = checkpoint_step(tmp_path / "cli")
+    assert finished and steps >= 6, steps  # long enough for the stop to fall inside it
+    parts = str(tmp_path / "parts")
+
+    def first_step_checkpointed(child):
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and child.poll() is None:
+            if os.path.exists(os.path.join(parts, "checkpoint", "vehicle_state.txt")) and checkpoint_step(parts)[0] >= 1:
+                return
+            time.sleep(0.005)
+
+    _, line = interrupt_child(STOPPED_WEAR, path, parts, before=first_step_checkpointed)
+    assert line == ["interrupted"], line
+    stopped, finished = checkpoint_step(parts)
+    print(f"stopped after wear step {stopped} of {steps}")
+    assert not finished and 1 <= stopped < steps, (stopped, steps)
+    with pytest.raises(ValueError, match="holds an unfinished wear run"):  # a fresh run would overwrite it
+        wheelset.wear(wheelset.Scenario(path), out=parts)
+    r = wheelset.wear(resume=parts)
+    assert checkpoint_step(parts) == (steps, True)
+    files = ["summary.json", "vehicle_frictional_work.csv", "vehicle_profiles.csv", "vehicle_wear_history.csv"]
+    for name in files:
+        assert same(parts, tmp_path / "cli", name), name
+    assert r.summary["steps"] == steps and r.summary["vehicle"] == "bogie"
 
 
 def test_life_on_a_bogie_is_the_clis(tmp_path):

@@ -8,6 +8,7 @@
 #include "wheelset/io/text_file.hpp"
 #include "wheelset/results/vehicle_wear_checkpoint.hpp"
 #include "wheelset/results/wear_checkpoint.hpp"
+#include "wheelset/study/wear_run.hpp"
 
 namespace wheelset::study {
 namespace fs = std::filesystem;
@@ -87,6 +88,17 @@ VehicleWearRun run_vehicle_wear_into(const std::string& dir, const Scenario& s, 
   c.history = r.history;
   io::write_file_atomically(P.state(), results::vehicle_wear_checkpoint_text(c));
   return checkpointed_run(dir, s, std::move(r), std::move(c), go_on);
+}
+
+VehicleWearRun run_vehicle_wear_into(const std::string& dir, const Scenario& s, const std::function<bool()>& go_on) {
+  const std::string text = checkpoint_scenario_copy(s);
+  check_fresh_vehicle_wear_directory(dir);
+  try {
+    io::prepare_output_directory(dir);
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(e.what());  // an out that cannot be used is bad input, as for one wheelset
+  }
+  return run_vehicle_wear_into(dir, s, text, go_on);
 }
 
 bool holds_vehicle_wear_checkpoint(const std::string& dir) {

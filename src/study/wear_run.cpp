@@ -261,14 +261,19 @@ WearRunReport run_wear(const WearRunOptions& o) {
   return run_from(P, o, s, st, meta, -1);
 }
 
+std::string checkpoint_scenario_copy(const Scenario& s) {
+  // resume reads the checkpoint's copy: it must give this scenario again, value for value
+  const std::string text = results::scenario_toml(s);
+  if (results::scenario_toml(input::parse_scenario(text, s.source)) != text)
+    throw std::logic_error("wear: the scenario does not read back from its TOML copy");
+  return text;
+}
+
 WearRunReport run_wear(const Scenario& s, const WearRunOptions& o) {
   if (o.resume || !o.scenario.empty())
     throw std::invalid_argument("run_wear(Scenario): a fresh run of the given scenario (no file, no resume)");
   validate_for_wear(s);
-  // resume reads the checkpoint's copy: it must give this scenario again, value for value
-  const std::string text = results::scenario_toml(s);
-  if (results::scenario_toml(input::parse_scenario(text, s.source)) != text)
-    throw std::logic_error("run_wear: the scenario does not read back from its TOML copy");
+  const std::string text = checkpoint_scenario_copy(s);
   const Paths P{fs::path(o.out_dir), fs::path(o.out_dir) / "checkpoint"};
   wear::WearState st;
   results::CheckpointMeta meta;

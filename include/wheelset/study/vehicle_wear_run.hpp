@@ -4,7 +4,7 @@
 // history rows of its files, and those files written by results/vehicle_wear_csv.hpp's
 // writers. Into a directory the run keeps a checkpoint (docs/wear.md §5: DIR/checkpoint/
 // vehicle_state.txt and the scenario's copy scenario.toml), from which --resume continues bit
-// for bit; in memory (Python) it keeps none.
+// for bit; in memory (Python without a directory) it keeps none.
 
 #include <functional>
 #include <string>
@@ -32,6 +32,11 @@ VehicleWearRun run_vehicle_wear(const Scenario& s, const std::function<bool()>& 
 // written when the run ends or stops.
 VehicleWearRun run_vehicle_wear_into(const std::string& dir, const Scenario& s, const std::string& scenario_text,
                                      const std::function<bool()>& go_on = {});
+
+// The same for s built in code (Python's wear(s, out=dir)): dir is refused (ScenarioError) where
+// it holds an unfinished run or cannot be used, and the checkpoint keeps s's TOML copy
+// (study/wear_run.hpp's checkpoint_scenario_copy).
+VehicleWearRun run_vehicle_wear_into(const std::string& dir, const Scenario& s, const std::function<bool()>& go_on = {});
 
 // Whether dir holds a bogie's or a car's wear checkpoint.
 bool holds_vehicle_wear_checkpoint(const std::string& dir);

@@ -57,4 +57,9 @@ WearRunReport run_wear(const WearRunOptions& options);
 // and std::invalid_argument for a scenario file or resume in options.
 WearRunReport run_wear(const Scenario& scenario, const WearRunOptions& options);
 
+// The copy of a scenario built in code that a checkpoint keeps for the resume
+// (results/scenario_toml.hpp), for one wheelset's run and a vehicle's; throws
+// std::logic_error if it does not read back as the same scenario, value for value.
+std::string checkpoint_scenario_copy(const Scenario& scenario);
+
 }  // namespace wheelset::study
