@@ -2,7 +2,8 @@
 // beyond his table (the thin-strip limit) against his asymptotes and his table's last
 // columns; a table whose patch is [parameters]' at every row against the runs on
 // [parameters]' patch; the Hertz scaling of each contact's patch with its load against
-// Kalker's linear theory in closed form; the conformal rows' semi-axes.
+// Kalker's linear theory in closed form; the conformal rows' semi-axes; WheelsetSystem's own table
+// right-hand side against the general path's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -354,4 +355,41 @@ TEST(TablePatch, VermeulenJohnsonInlineIsTheDispatchersForce) {
         EXPECT_EQ(c.u, d.u) << N << " " << xi;
       }
   }
+}
+
+TEST(TablePatch, WheelsetSystemsTableRightHandSideIsTheGeneralPaths) {
+  // WheelsetSystem takes the table's generic forces directly on the ideal track (table_rhs,
+  // docs/model.md §27.3) instead of the general path's tests of the track, the table and the
+  // law: evaluate_forces() still takes the general path (evaluate_forces_on), so the two must
+  // give the same bits at the same sin and cos of the wheel angle (WheelAngle's, as the
+  // system's), with each contact's patch (fixed and Hertz) and on §2's patch, at states on
+  // the tread, in two-point and flange contact and beyond the table's 12 mm.
+  const wg::ContactTable t = s1002_table();
+  for (bool own_patch : {true, false})
+    for (PatchModel pm : {PatchModel::fixed, PatchModel::hertz}) {
+      if (!own_patch && pm == PatchModel::hertz) continue;  // §2's patch is fixed on a table (§27.10)
+      Parameters p;
+      p.e_L = p.e_R = 0.3e-3;
+      p.contact.patch = pm;
+      p.contact_table = std::make_shared<const ContactTableLookup>(
+          own_patch ? ContactTableLookup::from_table(t, p.contact.poisson) : ContactTableLookup::from_table(t));
+      const Model m = make_model(p, 70.0);
+      ASSERT_TRUE(table_forces_are_generic(m));
+      const WheelsetSystem sys(m);
+      WheelAngle angle(m.Omega, m.p.sigma_L);
+      for (int i = 0; i < 40; ++i) {
+        State x;
+        x << 1e-5 * std::sin(i), 13e-3 * std::sin(0.7 * i), 2e-3 * std::cos(1.3 * i), 1e-3 * std::cos(i),
+            0.05 * std::sin(2.1 * i), 0.05 * std::cos(0.4 * i);
+        State a, b;
+        const double t = 0.01 * i;
+        sys(x, a, t);
+        double s_th, c_th;
+        angle.sincos(t, s_th, c_th);
+        Forces f;
+        evaluate_forces(m, x, t, s_th, c_th, FlangeBranch::Free, f);
+        rhs_from_forces(m, x, f, b);
+        for (int k = 0; k < state_size; ++k) EXPECT_EQ(a[k], b[k]) << own_patch << " " << i << " " << k;
+      }
+    }
 }

@@ -64,7 +64,7 @@ class ContactTableLookup {
   // with the end slopes (C1). With spin_coefficients false the patch's C23 and C33 are not
   // evaluated and are NaN: Vermeulen-Johnson's law reads a, b, C11, C22 alone (docs/model.md
   // §27.9), so it skips four of the sixteen cubics. Always inlined into its callers (among
-  // them at(y_L, y_R), which the right-hand side calls out of line), saving a call per lookup.
+  // them at(y_L, y_R), also always inlined), saving a call per lookup.
   [[gnu::always_inline]] TableContact at(double y, bool spin_coefficients = true) const noexcept {
     const double u = (y - y_first_) * inv_step_;
     const double last = static_cast<double>(nodes_.size() - 1);
@@ -105,8 +105,9 @@ class ContactTableLookup {
 
   // Each wheel's contact geometry at its own displacement relative to its own rail [m]
   // (docs/model.md §28.5): the left wheel's columns at y_L, the right wheel's at y_R. With
-  // y_L == y_R (the ideal track) it is at(y) itself, to the bit.
-  TableContact at(double y_L, double y_R, bool spin_coefficients = true) const noexcept {
+  // y_L == y_R (the ideal track) it is at(y) itself, to the bit. Always inlined, as at(y):
+  // the copies of the two lookups' halves and the channels a caller does not read then go.
+  [[gnu::always_inline]] TableContact at(double y_L, double y_R, bool spin_coefficients = true) const noexcept {
     if (y_L == y_R) return at(y_L, spin_coefficients);
     const TableContact l = at(y_L, spin_coefficients), r = at(y_R, spin_coefficients);
     TableContact c;

@@ -94,10 +94,10 @@ inline std::array<double, 2> normal_loads(const Model& m, double t) noexcept {
   return N;
 }
 
-// Rolling radii of both wheels in the centred position at time t [s]: rbar for round
-// wheels, the profiles' radii at the contact angle otherwise (docs/model.md §3), each plus
-// s_j Delta r0 / 2, the measured wheels' constant radius difference (§1.1; + 0.0 leaves a
-// radius bit for bit). The lanes hold round wheels only (their overload: rbar +- Delta r0 / 2).
+// Rolling radii of both wheels in the centred position at time t [s]: rbar for round wheels,
+// the profiles' radii at the contact angle otherwise (docs/model.md §3), each plus s_j Delta r0
+// / 2 (§1.1; + 0.0 leaves a radius bit for bit). The paper's and the table's lanes: round wheels
+// (their overload); the work lanes' worn wheels: this function's radii (lanes/work_lanes.hpp).
 inline std::array<double, 2> centred_radii(const Model& m, double t) noexcept {
   const double h = m.half_radius_difference;
   if (m.round_wheels) return {m.rbar + h, m.rbar - h};
@@ -492,13 +492,17 @@ class WheelsetSystem {
   static constexpr int n_switching = 2;
 
   explicit WheelsetSystem(const Model& model) noexcept
-      : m_(&model), angle_(model.Omega, model.p.sigma_L), lift_(model) {}
+      : m_(&model),
+        table_ideal_(table_forces_are_generic(model) && !model.irregularity),
+        angle_(model.Omega, model.p.sigma_L),
+        lift_(model) {}
 
   // Always inlined, like the force evaluation below it: a stepper's stages then keep the
   // state and the slopes in registers (DormandPrince54::try_step).
   [[gnu::always_inline]] inline void operator()(const State& x, State& dxdt, double t) const noexcept {
     if (m_->contact.general) [[unlikely]] {
-      general_rhs(x, dxdt, t);
+      if (table_ideal_) table_rhs(x, dxdt, t);
+      else general_rhs(x, dxdt, t);
       return;
     }
     Forces f;
@@ -558,7 +562,20 @@ class WheelsetSystem {
     rhs_on<ContactPath::general>(x, dxdt, t, f);
   }
 
+  // The table's generic forces on the ideal track (model/table_forces.hpp), taken directly:
+  // evaluate_forces_on's operations for such a model (the same forces to the bit) without its
+  // tests of the track, the table and the law on every evaluation (docs/model.md §27.3).
+  [[gnu::noinline]] void table_rhs(const State& x, State& dxdt, double t) const noexcept {
+    double s, c;
+    angle_.sincos(t, s, c);
+    Forces f;
+    evaluate_table_forces_on(*m_, x, t, s, c, std::array<double, 2>{x[Y], x[Y]}, f,
+                             [this](int, const UnbalanceForce& ub) noexcept { return normal_load(*m_, ub); });
+    rhs_from_forces_on<ContactPath::general>(*m_, x, f, dxdt);
+  }
+
   const Model* m_;
+  bool table_ideal_;  // table_forces_are_generic(model) on the ideal track: table_rhs
   mutable WheelAngle angle_;  // workspace: cached sin/cos of the wheel angle grid
   LiftTimes lift_;
   bool locked_ = false;
