@@ -104,8 +104,9 @@ HWY_INLINE LaneTrackConstants load_track(const LaneConstants& c, std::size_t bas
   return t;
 }
 
-// The lanes hold round wheels only (lanes_apply, lanes/attractor_lanes.hpp), with the
-// measured wheels' radius difference as the scalar path's centred_radii (docs/model.md §1.1).
+// The paper's and the table's lanes hold round wheels (lanes_apply, lanes/attractor_lanes.hpp;
+// the work lanes' worn wheels have their own overload, work_step-inl.hpp), with the measured
+// wheels' radius difference as the scalar path's centred_radii (docs/model.md §1.1).
 inline std::array<Lanes, 2> centred_radii(const LaneModel& m, Lanes) {
   return {m.rbar + m.half_radius_difference, m.rbar - m.half_radius_difference};
 }
@@ -183,8 +184,10 @@ HWY_INLINE void try_batch_chunk(M& m, const LaneConstants& c, LaneBatch& b, std:
   m.rails.on = load(b.rail_on, base) != 0.0;
   m.rails.any = !no_lane(m.rails.on);
   // WheelsetSystem::rhs_on; the last two stages are at one time (t0 + h), whose wheel angle
-  // is reused, as WheelAngle::sincos reuses it
-  Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th, c_th;
+  // is reused, as WheelAngle::sincos reuses it. s_th, c_th are set at the first stage (t_last
+  // NaN equals no t); zeroed only because GCC cannot see that through the lanes' test
+  // (-Wmaybe-uninitialized where the table's kernel inlines this trial; hn::Undefined keeps it)
+  Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th(0.0), c_th(0.0);
   int stage = 0;  // the stepper calls sys at stages 2..7, in order (k1 is given)
   auto sys = [&](const LaneState& x, LaneState& dxdt, Lanes t) HWY_ATTR {
     if (!all_lanes(t == t_last)) {
