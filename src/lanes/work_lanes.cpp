@@ -15,14 +15,16 @@ void set_work_lane_step(WorkLaneBatch& b, int lane, const Model& m, const double
   b.flange_on[lane] = branch == FlangeBranch::Free ? 0.0 : 1.0;
   b.flange_offset[lane] = branch == FlangeBranch::Left ? m.p.delta : (branch == FlangeBranch::Right ? -m.p.delta : 0.0);
   b.speed[lane] = m.v;
-  // the stage times of integrate::dormand_prince_trial, computed as it computes them, and the
-  // radii the scalar right-hand side reads there (docs/model.md §3)
-  constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
-  const double t[6] = {t0 + c2 * h, t0 + c3 * h, t0 + c4 * h, t0 + c5 * h, t0 + h, t0 + h};
-  for (int k = 0; k < 6; ++k) {
-    const std::array<double, 2> R = centred_radii(m, t[k]);
-    b.radius[k][LEFT][lane] = R[LEFT];
-    b.radius[k][RIGHT][lane] = R[RIGHT];
+  // the wheels the kernel's spline reads (WheelProfile::radius_at, centred_radii: docs/model.md §3)
+  b.half_radius_difference[lane] = m.half_radius_difference;
+  for (int j = 0; j < 2; ++j) {
+    const WheelProfile& w = m.profile[j];
+    const bool worn = !m.round_wheels && !w.is_round();
+    b.segment_radius[j][lane] = worn ? w.segment_radii().data() : nullptr;
+    b.segment_curvature[j][lane] = worn ? w.segment_curvatures().data() : nullptr;
+    b.segments[j][lane] = worn ? static_cast<double>(w.segments()) : 1.0;
+    b.inv_alpha[j][lane] = worn ? w.inverse_segment_angle() : 0.0;
+    b.round_radius[j][lane] = m.round_wheels ? m.rbar : w.mean_radius();
   }
 }
 

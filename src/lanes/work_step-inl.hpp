@@ -3,9 +3,9 @@
 // model (LaneModel, its hooks, wheel_angle, batch_trial), whose code this step shares. No
 // include guard: lane_step.cpp is compiled once per target.
 
-// The lanes' model on worn wheels: each stage's centred radii (the scalar path's, from the
-// batch) instead of the round wheels' rbar +- Delta r0 / 2 (docs/model.md §3), and the speed
-// for the frictional power (§8).
+// The lanes' model on worn wheels: each stage's centred radii (worn_centred_radii) instead
+// of the round wheels' rbar +- Delta r0 / 2 (docs/model.md §3), and the speed for the
+// frictional power (§8).
 struct WornLaneModel : LaneModel {
   Lanes R[2];
   Lanes v;
@@ -14,6 +14,54 @@ struct WornLaneModel : LaneModel {
 inline std::array<Lanes, 2> centred_radii(const WornLaneModel& m, Lanes) { return {m.R[LEFT], m.R[RIGHT]}; }
 
 using WorkLaneState = LaneVector<n_work_state>;
+
+// The centred radii of each lane's wheels at times t (centred_radii, model/equations_of_motion.hpp):
+// the contact angle (contact_angle's operations) and WheelProfile::radius_at's periodic spline
+// in the vectors, each lane's two radii and two curvatures of its segment gathered lane by
+// lane (docs/model.md §3). A lane on a round wheel takes the batch's round_radius.
+HWY_INLINE std::array<Lanes, 2> worn_centred_radii(const LaneConstants& c, const WorkLaneBatch& b, std::size_t base,
+                                                   Lanes t) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  const auto floor_of = [](Lanes x) HWY_ATTR { return Lanes(hn::Floor(x.v)); };
+  const Lanes s0 = -load(c.Omega, base) * t;
+  const Lanes sigma = s0 - Lanes(two_pi) * floor_of(s0 / Lanes(two_pi));
+  const Lanes h = load(b.half_radius_difference, base);
+  const std::size_t n_lanes = hn::Lanes(LaneTag());
+  std::array<Lanes, 2> R;
+  for (int j = 0; j < 2; ++j) {
+    const Lanes n = load(b.segments[j], base);
+    Lanes s = sigma * load(b.inv_alpha[j], base) - Lanes(0.5);
+    s = s - n * floor_of(s / n);
+    Lanes k = integer_part(s);
+    k = select(k >= n, n - Lanes(1.0), k);  // s == n after round-off
+    const Lanes tt = s - k;
+    alignas(64) double k_lane[max_lanes], r0[max_lanes], r1[max_lanes], m0[max_lanes], m1[max_lanes];
+    store(k, k_lane, 0);
+    for (std::size_t i = 0; i < n_lanes; ++i) {
+      const double* rad = b.segment_radius[j][base + i];
+      const double* cur = b.segment_curvature[j][base + i];
+      if (rad == nullptr) {
+        r0[i] = r1[i] = m0[i] = m1[i] = 0.0;
+        continue;
+      }
+      const int n_i = static_cast<int>(b.segments[j][base + i]);
+      const int k0 = static_cast<int>(k_lane[i]);
+      const int k1 = (k0 + 1 == n_i) ? 0 : k0 + 1;
+      r0[i] = rad[k0];
+      r1[i] = rad[k1];
+      m0[i] = cur[k0];
+      m1[i] = cur[k1];
+    }
+    const Lanes u = Lanes(1.0) - tt;
+    const Lanes spline = u * load(r0, 0) + tt * load(r1, 0) +
+                         ((u * u * u - u) * load(m0, 0) + (tt * tt * tt - tt) * load(m1, 0)) * Lanes(1.0 / 6.0);
+    alignas(64) double on[max_lanes];
+    for (std::size_t i = 0; i < n_lanes; ++i) on[i] = b.segment_radius[j][base + i] != nullptr ? 1.0 : 0.0;
+    const Lanes r = select(load(on, 0) != Lanes(0.0), spline, load(b.round_radius[j], base));
+    R[j] = j == LEFT ? r + h : r - h;
+  }
+  return R;
+}
 
 // DormandPrince54::try_step with FrictionalWorkSystem's right-hand side (the paper's path,
 // the ideal track) for the lanes [base, base + Lanes).
@@ -24,14 +72,14 @@ HWY_INLINE void try_work_step_chunk(const LaneConstants& c, WorkLaneBatch& b, st
   const LaneFlange branch{load(b.flange_on, base) != 0.0, load(b.flange_offset, base)};
   m.rails.any = false;
   Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th, c_th;
-  int stage = 0;  // the stepper calls sys at stages 2..7, in order (k1 is given)
   auto sys = [&](const WorkLaneState& z, WorkLaneState& dzdt, Lanes t) HWY_ATTR {
-    if (!all_lanes(t == t_last)) {
+    if (!all_lanes(t == t_last)) {  // stages 6 and 7 are both at t0 + h
       wheel_angle(c, b.cells, base, t, s_th, c_th);
+      const std::array<Lanes, 2> R = worn_centred_radii(c, b, base, t);
+      m.R[LEFT] = R[LEFT];
+      m.R[RIGHT] = R[RIGHT];
       t_last = t;
     }
-    for (int j = 0; j < 2; ++j) m.R[j] = load(b.radius[stage][j], base);
-    ++stage;
     ForcesOf<Lanes, LaneFlange> f;
     evaluate_forces_on<ContactPath::paper>(m, z, t, s_th, c_th, branch, f);
     rhs_from_forces_on<ContactPath::paper>(m, z, f, dzdt);

@@ -40,6 +40,10 @@ class WheelProfile {
   bool is_round() const noexcept { return round_; }
   int segments() const noexcept { return static_cast<int>(radii_.size()); }
   const std::vector<double>& segment_radii() const noexcept { return radii_; }
+  // radius_at's spline: its second derivative per segment^2 at each segment centre [m], and
+  // n / (2 pi) [1/rad] (the lanes evaluate it in their vectors, lanes/work_lanes.hpp)
+  const std::vector<double>& segment_curvatures() const noexcept { return curvature_; }
+  double inverse_segment_angle() const noexcept { return inv_alpha_; }
   // Mean radius over the circumference [m] (equals the mean of the segment radii,
   // which is also the mean of the periodic spline).
   double mean_radius() const noexcept { return mean_; }
