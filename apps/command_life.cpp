@@ -33,14 +33,17 @@ struct LifeCliOptions {
   bool quiet = false, no_progress = false, log_progress = false;
   bool plot = false;  // --plot (docs/figures.md)
   bool scalar = false;  // --scalar: no SIMD lanes (docs/performance.md)
+  bool exact = false;   // --exact: the scenario's [wear] loop, not the life map's (docs/wear.md §8)
 };
 
 int life_command(const LifeCliOptions& o) {
   Scenario s;
   wear::LifeMapOptions lo;
+  bool life_loop = false;
   try {
     s = input::load_scenario(o.scenario);
     validate_for_life(s);
+    life_loop = use_life_wear_loop(s, o.exact);
     lo.gpes = input::parse_gpe_count_range(o.gpe, s.parameters.m_w, "--gpe");
     for (double g : lo.gpes)
       if (!(g >= 0.0)) throw std::invalid_argument("--gpe: every value must be >= 0");
@@ -80,7 +83,7 @@ int life_command(const LifeCliOptions& o) {
     const bool stopped = points.size() < total;
     results::write_life_summary_json((dir / "summary.json").string(),
                                 {s.source, s.name, {stopped, "points", points.size(), total, ""}, s.speed, lo.gpes,
-                                 lo.betas, s.wear.limits, s.wear.distance, points, vehicle});
+                                 lo.betas, s.wear.limits, s.wear.distance, points, vehicle, s.wear, life_loop});
     if (stopped) {
       std::fprintf(stderr, "wheelset: interrupted after %zu of %zu points; wrote the finished ones to %s\n",
                    points.size(), total, o.out.c_str());
@@ -89,6 +92,9 @@ int life_command(const LifeCliOptions& o) {
     if (!o.quiet)
       std::printf("wheelset life: %zu points (%zu GPEs x %zu phases, v = %g m/s) on %d threads\n  wrote %s/life.csv\n",
                   points.size(), lo.gpes.size(), lo.betas.size(), s.speed, lo.threads, o.out.c_str());
+    if (!o.quiet && life_loop)
+      std::printf("  wear loop: the life map's, the Newton start with n_rev = 1 (docs/wear.md §8; --exact: "
+                  "the scenario's)\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wheelset: error: life: %s\n", e.what());
     return exit_computation_failed;
@@ -117,6 +123,9 @@ void register_life(CLI::App& app) {
   c->add_flag("--log-progress", o->log_progress, "One line per finished point on stderr");
   c->add_flag("--scalar", o->scalar,
               "Run the points one by one on the scalar path instead of their wear steps in SIMD lanes (the same life.csv)");
+  c->add_flag("--exact", o->exact,
+              "Run the scenario's [wear] loop as it is (resettle 10 + n_rev 5 by default) instead of the life map's "
+              "Newton start with n_rev = 1 (docs/wear.md §8 gives the difference)");
   add_plot_flag(c, o->plot);  // --plot (docs/figures.md)
   run_command_with_figures(c, o->plot, o->quiet, [o] { return life_command(*o); },
                            [o] { return std::string(o->out); });

@@ -198,4 +198,13 @@ void validate_for_life(const Scenario& s) {
   validate_for_vehicle_wear(t);
 }
 
+bool use_life_wear_loop(Scenario& s, bool exact) {
+  if (exact || s.parameters.vehicle.vehicle != Vehicle::wheelset) return false;
+  for (const char* key : {"wear.n_rev", "wear.newton_resettle", "wear.resettle_revolutions"})
+    if (s.keys_set.contains(key)) return false;
+  s.wear.newton_resettle = true;
+  s.wear.n_rev = 1;
+  return true;
+}
+
 }  // namespace wheelset

@@ -144,6 +144,15 @@ nlohmann::ordered_json life_summary_document(const LifeSummary& s) {
   j["grid"] = {{"gpe", s.gpes}, {"beta", s.betas}};
   j["limits"] = {{"limit_oor", s.limits.oor}, {"limit_harmonic", s.limits.harmonic},
                  {"limit_radius_loss", s.limits.radius_loss}, {"distance", s.distance}};
+  // which wear loop the points ran, and for the life map's own what it costs in accuracy
+  // (docs/wear.md §8)
+  j["wear_loop"] = {{"newton_resettle", s.wear.newton_resettle}, {"n_rev", s.wear.n_rev},
+                    {"resettle_revolutions", s.wear.resettle_revolutions},
+                    {"settle_revolutions", s.wear.settle_revolutions},
+                    {"chosen_by", s.life_wear_loop ? "the life map: the Newton start with n_rev = 1 "
+                                                         "(docs/wear.md §8: distances to the limits within 1.2e-6 relative of "
+                                                         "the [wear] defaults' on the 12 points measured)"
+                                                       : "the scenario (or --exact)"}};
   const wear::LifePoint* shortest = nullptr;  // of the points that reached a limit
   std::size_t reached = 0;
   for (const wear::LifePoint& q : s.points) {

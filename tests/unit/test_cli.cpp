@@ -270,7 +270,8 @@ TEST(Cli, ToleranceBadOptionsAreOneLineAndWriteNothing) {
 }
 
 // `wheelset life` (docs/model.md §19): the map is one wear run per point, the same as
-// `wheelset wear` of that point; it does not depend on the thread count; the distance to an
+// `wheelset wear` of that point on the life map's loop (docs/wear.md §8), and close to it on
+// the [wear] defaults' (--exact); it does not depend on the thread count; the distance to an
 // OOR limit goes with 1/e^2.
 TEST(Cli, LifeMapIsTheWearRunOfEachPointAndIndependentOfThreads) {
   const fs::path d = scratch("life");
@@ -303,9 +304,34 @@ TEST(Cli, LifeMapIsTheWearRunOfEachPointAndIndependentOfThreads) {
   EXPECT_NEAR(km[2 * 0 + 1] / km[2 * 1 + 1], 4.0, 0.2);
   EXPECT_NEAR(km[0] / km[2], 4.0, 0.2);
 
-  // the point (0.4 mm, 180 deg) is `wheelset wear` of the example with those GPEs
+  // the example sets no loop key, so the map runs the life map's own loop (docs/wear.md §8)
+  const std::string summary_j1 = read(d / "j1" / "summary.json");
+  EXPECT_NE(summary_j1.find("\"newton_resettle\": true"), std::string::npos) << summary_j1;
+  EXPECT_NE(summary_j1.find("\"n_rev\": 1,"), std::string::npos) << summary_j1;
+
+  // --exact runs the [wear] defaults (resettle 10 + n_rev 5): the same ends and wear steps,
+  // the distances measured within 1.2e-6 relative of the life map's (docs/wear.md §8); the
+  // bound 1e-5 is a thirtieth of the march's own error at a 1 um step (0.3 %, docs/wear.md §8)
+  r = run("life " + example + grid + " -j 2 --exact --out " + (d / "exact").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::istringstream exact_csv(read(d / "exact" / "life.csv"));
+  std::getline(exact_csv, line);
+  for (std::size_t i = 0; std::getline(exact_csv, line); ++i) {
+    std::vector<std::string> cell;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cell.push_back(c);
+    ASSERT_EQ(cell.size(), 9u) << line;
+    ASSERT_LT(i, km.size());
+    EXPECT_EQ(cell[3], "reprofiling_limit_oor") << line;
+    EXPECT_NE(std::stod(cell[6]), km[i]) << line;  // another loop: not the same run
+    EXPECT_NEAR(std::stod(cell[6]) / km[i], 1.0, 1e-5) << line;
+  }
+  EXPECT_NE(read(d / "exact" / "summary.json").find("\"n_rev\": 5,"), std::string::npos);
+
+  // the point (0.4 mm, 180 deg) is `wheelset wear` of the example with those GPEs and the
+  // life map's loop
   std::string text = read(example);
-  text += "\n";
+  text += "\nn_rev = 1\nnewton_resettle = true\n";  // [wear] is the example's last table
   text.insert(text.find("[run]"), "[parameters]\ne_L = \"0.4 mm\"\ne_R = \"0.4 mm\"\nbeta = \"180 deg\"\n\n");
   const fs::path wear_scenario = write(d, text);
   r = run("wear " + wear_scenario.string() + " --quiet --no-progress --out " + (d / "wear").string());

@@ -234,7 +234,8 @@ Result fleet_life(const fs::path& out, int threads, const std::string& extra = "
 }  // namespace
 
 // --life: a row's distance to its first reprofiling limit is the wear run of `wheelset life`
-// (e_L = e_R, its phase) and of `wheelset wear` (e_L != e_R, at the row's own speed) on the
+// --exact (e_L = e_R, its phase; the fleet runs the scenario's [wear] loop) and of `wheelset wear`
+// (e_L != e_R, at the row's own speed) on the
 // same scenario: the same number. A row of unknown phase takes the shortest of the five
 // phases of --life-beta-points, and the row that repeats another gets its run.
 TEST(FleetCli, LifeIsTheWearRunOfTheRow) {
@@ -242,7 +243,7 @@ TEST(FleetCli, LifeIsTheWearRunOfTheRow) {
   const Result r = fleet_life(out, 2);
   ASSERT_EQ(r.code, 0) << r.output;
   const wheelset::results::FleetCsv f = wheelset::results::read_fleet_csv((out / "fleet.csv").string());
-  ASSERT_EQ(run("life " + data + "life.toml --gpe \"0.3 mm:0.3 mm:1\" --beta \"0 deg:180 deg:5\" -q -j 2 --no-progress --out " +
+  ASSERT_EQ(run("life " + data + "life.toml --gpe \"0.3 mm:0.3 mm:1\" --beta \"0 deg:180 deg:5\" -q -j 2 --no-progress --exact --out " +
                 map.string()).code, 0);
   const wheelset::io::CsvTable life = wheelset::io::read_csv((map / "life.csv").string());
   const std::vector<std::size_t> k = life.column_indices({"distance_km", "beta", "end"});

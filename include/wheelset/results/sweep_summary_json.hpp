@@ -97,6 +97,8 @@ struct LifeSummary {
   double distance = 0.0;     // the requested distance of each point's run [m]
   std::vector<wear::LifePoint> points;  // the finished points
   Vehicle vehicle = Vehicle::wheelset;  // a bogie or a car: "vehicle" and the limiting wheelset (§29.15)
+  WearSettings wear;         // its loop settings ("wear_loop": n_rev, newton_resettle, resettle_revolutions)
+  bool life_wear_loop = false;  // they are the life map's own (config/vehicle_wear.hpp use_life_wear_loop)
 };
 void write_life_summary_json(const std::string& path, const LifeSummary& s);
 nlohmann::ordered_json life_summary_document(const LifeSummary& s);  // the file's JSON in memory
