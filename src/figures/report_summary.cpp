@@ -218,6 +218,48 @@ std::vector<Answer> track_tolerance_answers(const json& n) {
   return out;
 }
 
+// The note of a stage's tolerance over every phase: its unbalance, what binds it, and where
+// none is admissible or the search ended (docs/model.md §16.1).
+std::string stage_tolerance_note(const json& n, const std::string& key, const std::string& what) {
+  const json* any = at_path(n, key + ".any");
+  const std::string why = text_at(n, key + ".limited_by");
+  if (any != nullptr && any->is_boolean() && !any->get<bool>())
+    return "no GPE is admissible: " + why + " at e = 0; " + what;
+  if (why == "search_end") return "at least this: every GPE up to the search's end is admissible (" + why + "); " + what;
+  return "= " + number_at(n, key + ".unbalance_tol_g_m", 1.0, 4) + " g m of static unbalance per wheel; binding: " +
+         why + "; " + what;
+}
+
+// The stages beyond the paper's wheelset, as the study ran them (report_beyond.cpp has their
+// sections): the tolerance over every phase on an irregular track (docs/model.md §28), on
+// real profiles (§27) and under a car (§29), each at the stage's speeds.
+std::vector<Answer> stage_answers(const json& n) {
+  std::vector<Answer> out;
+  auto add = [&](const std::string& list, const std::string& where, const std::string& what, const std::string& anchor,
+                 const std::string& label, const std::vector<std::string>& data) {
+    const json* a = at_path(n, list);
+    if (a == nullptr || !a->is_array()) return;
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string key = list + "." + std::to_string(i);
+      out.push_back({"allowable GPE at " + number_at(n, key + ".speed", 1.0, 4) + " m/s " + where + ", any mounting phase",
+                     key + ".e_tol", millimetre, stage_tolerance_note(n, key, what), anchor, label, data});
+    }
+  };
+  const json* levels = at_path(n, "irregular_track.levels");
+  for (std::size_t lv = 0; levels != nullptr && levels->is_array() && lv < levels->size(); ++lv) {
+    const std::string key = "irregular_track.levels." + std::to_string(lv);
+    add(key + ".allowable", "on the track model over an irregular track (" + text_at(n, key + ".irregularity") + ")",
+        "ERRI B176, stability on the ideal track, safety on the study's realisations (docs/model.md §28, §16.1)", "#irregular_track", "irregular track",
+        {"irregular_track/figures/irregular_track_tolerance.csv"});
+  }
+  add("real_profiles.allowable", "on real profiles (S1002 on UIC60 1:40)",
+      "the profiles' contact table, each contact's Hertz patch, the paper's other parameters (docs/model.md §27, §16.1)", "#real_profiles", "real profiles", {});
+  add("car.allowable", "under a car (every wheelset at the GPE)",
+      "Cooperrider's car body and bogie frames on four of the paper's wheelsets, the rigid model and the cone, every "
+      "wheel's phase (docs/model.md §29.10, §16.1)", "#car", "the car", {});
+  return out;
+}
+
 std::vector<Answer> wear_answers(const json& n) {
   const json* o = at_path(n, "fig9.oor_growth_L");
   if (o == nullptr || !o->is_object()) return {};
@@ -252,7 +294,7 @@ std::string summary_html(const json& study, const std::function<bool(const std::
                   "<table>\n<tr><th>question</th><th>answer</th><th>what it is</th><th>figure and data</th></tr>\n";
   // the realistic model's answer first, then the paper's model
   for (const std::vector<Answer>& group :
-       {track_tolerance_answers(numbers), tolerance_answers(numbers), speed_answers(numbers),
+       {track_tolerance_answers(numbers), stage_answers(numbers), tolerance_answers(numbers), speed_answers(numbers),
         contact_law_answers(numbers), gpe_answers(numbers), wear_answers(numbers)})
     for (const Answer& a : group) h += answer_row(numbers, a, has_file, has_figure);
   h += "</table>\n</section>\n";

@@ -16,7 +16,9 @@
       cites the track model's smallest tolerance from study.json. The section beyond the paper's
       wheelset has a row for each quantity of the real profiles, the irregular track and the car
       (every value cell carrying study.json's number, the paper's model beside it) and a
-      sentence for each that cites study.json's numbers.
+      sentence for each that cites study.json's numbers. The summary answers the tolerance
+      over every phase of each of those stages at each of its speeds, between the track model's
+      answers and the paper's model's, with its criterion.
 """
 import argparse
 import json
@@ -228,6 +230,45 @@ def check_track_first(r, study):
     return failures
 
 
+def check_stage_answers(r, study):
+    """The summary answers the tolerance over every phase of each stage beyond the paper's
+    wheelset that study.json holds (irregular track, real profiles, the car), at each of its
+    speeds, after the track model's and before the paper's model's; a stage's speed where no
+    GPE is admissible says so with its criterion."""
+    n = study["numbers"]
+    want = []  # (key, entry, the words its question names)
+    for lv, level in enumerate(n.get("irregular_track", {}).get("levels", [])):
+        want += [(f"irregular_track.levels.{lv}.allowable.{i}.e_tol", e, ("irregular track", level["irregularity"]))
+                 for i, e in enumerate(level["allowable"])]
+    want += [(f"real_profiles.allowable.{i}.e_tol", e, ("S1002", "UIC60"))
+             for i, e in enumerate(n.get("real_profiles", {}).get("allowable", []))]
+    want += [(f"car.allowable.{i}.e_tol", e, ("car",)) for i, e in enumerate(n.get("car", {}).get("allowable", []))]
+    if not want:
+        return ["summary: study.json holds none of the stages irregular_track, real_profiles, car"]
+    failures = []
+    summary = {a["key"]: a for a in r.answers if r.rows[a["row"]]["id"] == "" and a["cell"] == 1}
+    order = list(summary)
+    for key, entry, words in want:
+        ans = summary.get(key)
+        if ans is None:
+            failures.append(f"summary: no answer for {key}")
+            continue
+        cells = r.rows[ans["row"]]["cells"]
+        speed = "%.4g m/s" % entry["speed"]
+        if not cells[0].startswith("allowable GPE at " + speed) or "any mounting phase" not in cells[0] or \
+                any(w not in cells[0] for w in words):
+            failures.append(f"summary: {key}'s question {cells[0]!r} does not name {speed}, every phase and {words}")
+        if entry["limited_by"] not in cells[2]:
+            failures.append(f"summary: {key} does not give its criterion {entry['limited_by']!r}: {cells[2]!r}")
+        if not entry["any"] and "no GPE is admissible" not in cells[2]:
+            failures.append(f"summary: {key} has no admissible GPE, its note {cells[2]!r} does not say so")
+        track = [k for k in order if k.startswith("track_model.tolerance.allowable.")]
+        rigid = [k for k in order if k.startswith("tolerance.allowable.")]
+        if track and order.index(key) < order.index(track[-1]) or rigid and order.index(key) > order.index(rigid[0]):
+            failures.append(f"summary: {key} is not between the track model's answers and the paper's model's")
+    return failures
+
+
 def check_track_claim(claim_rows, study):
     """The 0.3 mm row cites the track model's smallest tolerance, its speed and criterion from
     study.json, as the report's %g-formatted numbers."""
@@ -364,6 +405,7 @@ def main():
     failures += check_track_first(r, study)
     failures += check_track_claim(claim_rows, study)
     failures += check_beyond(r, study)
+    failures += check_stage_answers(r, study)
     failures += check_units(r)
     failures += check_citations(r.text, a.docs)
     # every image and link resolves
