@@ -309,9 +309,9 @@ TEST(Cli, LifeMapIsTheWearRunOfEachPointAndIndependentOfThreads) {
   EXPECT_NE(summary_j1.find("\"newton_resettle\": true"), std::string::npos) << summary_j1;
   EXPECT_NE(summary_j1.find("\"n_rev\": 1,"), std::string::npos) << summary_j1;
 
-  // --exact runs the [wear] defaults (resettle 10 + n_rev 5): the same ends and wear steps,
-  // the distances measured within 1.2e-6 relative of the life map's (docs/wear.md §8); the
-  // bound 1e-5 is a thirtieth of the march's own error at a 1 um step (0.3 %, docs/wear.md §8)
+  // --exact runs the [wear] defaults (resettle 10 + n_rev 5): the same ends, the distances
+  // measured within 1.2e-6 relative of the life map's (docs/wear.md §8); the bound 1e-5 is
+  // 1/300 of the march's own error at a 1 um step (0.3 %, docs/wear.md §8)
   r = run("life " + example + grid + " -j 2 --exact --out " + (d / "exact").string());
   ASSERT_EQ(r.code, 0) << r.output;
   std::istringstream exact_csv(read(d / "exact" / "life.csv"));
