@@ -81,6 +81,8 @@ wheelset_add_gtest(test_track_lanes unit/test_track_lanes.cpp)
 wheelset_add_gtest(test_work_lanes unit/test_work_lanes.cpp)
 # the profiles' contact table in the SIMD lanes against the scalar path (docs/model.md §27)
 wheelset_add_gtest(test_table_lanes unit/test_table_lanes.cpp)
+# the variational equations of shooting and continuation in the SIMD lanes (bitwise)
+wheelset_add_gtest(test_variational_lanes unit/test_variational_lanes.cpp)
 # a fleet's table through the tolerance (docs/model.md §30)
 wheelset_add_gtest(test_fleet unit/test_fleet_table.cpp unit/test_fleet.cpp unit/test_fleet_cli.cpp
                    unit/test_fleet_radii.cpp unit/test_fleet_realisations.cpp)

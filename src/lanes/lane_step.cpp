@@ -20,6 +20,7 @@
 #include <type_traits>
 
 #include "wheelset/lanes/lane_step.hpp"
+#include "wheelset/lanes/variational_lanes.hpp"
 #include "wheelset/lanes/work_lanes.hpp"
 #include "wheelset/integrate/adaptive.hpp"
 #include "wheelset/integrate/dormand_prince.hpp"
@@ -269,6 +270,7 @@ HWY_FLATTEN void TrySteps(const LaneConstants& c, LaneBatch& b) {
 }
 
 #include "src/lanes/work_step-inl.hpp"  // the wheelset with its frictional work, on worn wheels
+#include "src/lanes/variational_step-inl.hpp"  // the variational equations of shooting and continuation
 }  // namespace HWY_NAMESPACE
 }  // namespace wheelset::lanes
 HWY_AFTER_NAMESPACE();
@@ -343,6 +345,11 @@ const TargetCode& chosen() {
 }
 
 }  // namespace
+}  // namespace wheelset::lanes
+
+#include "src/lanes/variational_dispatch-inl.hpp"  // its own table of targets
+
+namespace wheelset::lanes {
 
 void try_steps(const LaneConstants& c, LaneBatch& b) { chosen().try_steps(c, b); }
 void try_track_steps(const LaneConstants& c, TrackLaneBatch& b) { chosen().try_track_steps(c, b); }

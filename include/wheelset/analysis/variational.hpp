@@ -11,6 +11,7 @@
 // keeps every stage on one smooth branch and the sensitivities accurate.
 
 #include <array>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -21,6 +22,58 @@ namespace wheelset {
 
 inline constexpr int variational_size = state_size + state_size * state_size + state_size;
 using VariationalState = Eigen::Matrix<double, variational_size, 1>;
+
+// The products of the variational equations: dPhi = J Phi and ds = J s + df/dv (s' = 0
+// without df_dv), Phi stored by columns after x in z and s after Phi, each sum over k in
+// ascending order (the order of Eigen's fixed-size product, which the scalar path had).
+// Generic over the number type, as the Jacobian (model/jacobian.hpp).
+template <class Matrix, class Z, class StateV>
+[[gnu::always_inline]] inline void variational_products(const Matrix& J, const Z& z, const StateV* df_dv,
+                                                        Z& dz) noexcept {
+  constexpr int n = state_size, phi = n, speed = n + n * n;
+  for (int c = 0; c < n; ++c)
+    for (int r = 0; r < n; ++r) {
+      auto acc = J(r, 0) * z[phi + n * c];
+      for (int k = 1; k < n; ++k) acc = acc + J(r, k) * z[phi + k + n * c];
+      dz[phi + r + n * c] = acc;
+    }
+  for (int r = 0; r < n; ++r) {
+    if (df_dv == nullptr) {
+      dz[speed + r] = 0.0;
+      continue;
+    }
+    auto acc = J(r, 0) * z[speed];
+    for (int k = 1; k < n; ++k) acc = acc + J(r, k) * z[speed + k];
+    dz[speed + r] = acc + (*df_dv)[r];
+  }
+}
+
+// The variational equations' right-hand side on the fixed patch (not the profiles' table)
+// at (x, t) on the flange branch `branch`, (s_th, c_th) the sine and cosine of the left mass
+// angle: the forces once, then f, J and df/dv from them (model/jacobian.hpp). Generic over
+// the model M and the number type, so that the scalar path (VariationalSystem) and the
+// lanes (lanes/variational_lanes.hpp) run this code.
+template <class M, class StateT, class Z, class Real, class Branch>
+[[gnu::always_inline]] inline void variational_rhs_on(const M& m, const StateT& x, const Z& z, Real t, Real s_th,
+                                                      Real c_th, Branch branch, bool with_speed, Z& dz) noexcept {
+  ForcesOf<Real, Branch> f;
+  StateT dxdt;
+  if constexpr (std::is_same_v<M, Model>) {
+    evaluate_forces(m, x, t, s_th, c_th, branch, f);
+    rhs_from_forces(m, x, f, dxdt);
+  } else {
+    evaluate_forces_on<ContactPath::paper>(m, x, t, s_th, c_th, branch, f);
+    rhs_from_forces_on<ContactPath::paper>(m, x, f, dxdt);
+  }
+  for (int r = 0; r < state_size; ++r) dz[r] = dxdt[r];
+  CreepDerivativeOf<Real> cd[2];
+  wheel_creep_derivatives(m, f, cd);
+  StateMatrixOf<Real> J;
+  jacobian_from_forces_on(m, x, f, cd, J);
+  StateT df_dv;
+  if (with_speed) speed_derivative_from_forces_on(m, x, t, s_th, c_th, cd, nullptr, df_dv);
+  variational_products(J, z, with_speed ? &df_dv : nullptr, dz);
+}
 
 class VariationalSystem {
  public:
@@ -33,24 +86,7 @@ class VariationalSystem {
   explicit VariationalSystem(const Model& model, bool with_speed = true) noexcept
       : sys_(model), with_speed_(with_speed) {}
 
-  void operator()(const VariationalState& z, VariationalState& dz, double t) const noexcept {
-    const State x = z.head<state_size>();
-    const FlangeBranch br = sys_.locked() ? sys_.branch() : flange_branch_at(sys_.model(), x[Y], t);
-    State f;
-    StateMatrix J;
-    rhs_and_jacobian(sys_.model(), x, t, br, f, J);
-    dz.head<state_size>() = f;
-    const Eigen::Map<const StateMatrix> Phi(z.data() + phi_offset);
-    Eigen::Map<StateMatrix> dPhi(dz.data() + phi_offset);
-    dPhi.noalias() = J * Phi;
-    if (with_speed_) {
-      dz.segment<state_size>(speed_offset).noalias() = J * z.segment<state_size>(speed_offset);
-      dz.segment<state_size>(speed_offset) += rhs_speed_derivative(sys_.model(), x, t, br);
-    } else {
-      dz.segment<state_size>(speed_offset).setZero();
-    }
-  }
-
+  void operator()(const VariationalState& z, VariationalState& dz, double t) const noexcept;
   std::array<double, n_switching> switching_functions(const VariationalState& z, double t) const noexcept {
     return sys_.switching_functions(z.head<state_size>(), t);
   }

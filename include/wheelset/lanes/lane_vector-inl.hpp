@@ -94,6 +94,9 @@ inline Lanes per_lane(Lanes x, F&& f) {
 inline Lanes sin(Lanes x) {
   return per_lane(x, [](double a) { return std::sin(a); });
 }
+inline Lanes cos(Lanes x) {
+  return per_lane(x, [](double a) { return std::cos(a); });
+}
 
 // A fixed-size vector of lanes with the arithmetic the Runge-Kutta stage sums use
 // (integrate/dormand_prince.hpp), element by element.
