@@ -4,8 +4,6 @@
 // every comparison is of the bits: no tolerance.
 #include <gtest/gtest.h>
 
-#include <bit>
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,21 +11,12 @@
 #include "wheelset/integrate/dormand_prince.hpp"
 #include "wheelset/lanes/variational_lanes.hpp"
 
+#include "lanes_test_support.hpp"
+
 namespace wheelset {
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
-
-std::vector<std::int64_t> targets() {
-  std::vector<std::int64_t> out;
-  for (std::int64_t t = lanes::supported_targets(); t != 0; t &= t - 1) out.push_back(t & ~(t - 1));
-  return out;
-}
-
-struct ForcedTarget {
-  explicit ForcedTarget(std::int64_t t) { lanes::force_target(t); }
-  ~ForcedTarget() { lanes::force_target(0); }
-};
+using lanes_test::bits, lanes_test::targets, lanes_test::ForcedTarget;
 
 // One trial step of 8 lanes, each on its own speed, GPE, phase and flange branch, against
 // DormandPrince54<VariationalState>::try_step on VariationalSystem locked to the same branch:
