@@ -184,8 +184,9 @@ HWY_INLINE void try_batch_chunk(M& m, const LaneConstants& c, LaneBatch& b, std:
   m.rails.on = load(b.rail_on, base) != 0.0;
   m.rails.any = !no_lane(m.rails.on);
   // WheelsetSystem::rhs_on; the last two stages are at one time (t0 + h), whose wheel angle
-  // is reused, as WheelAngle::sincos reuses it
-  Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th, c_th;
+  // is reused, as WheelAngle::sincos reuses it (t_last NaN: the first stage sets s_th, c_th;
+  // their initial values, never read, keep GCC's -Wmaybe-uninitialized quiet)
+  Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th(0.0), c_th(1.0);
   int stage = 0;  // the stepper calls sys at stages 2..7, in order (k1 is given)
   auto sys = [&](const LaneState& x, LaneState& dxdt, Lanes t) HWY_ATTR {
     if (!all_lanes(t == t_last)) {
