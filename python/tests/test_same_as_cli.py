@@ -134,6 +134,15 @@ def test_life(tmp_path):
     assert len(d) == 4 and d[2] < d[0]  # a larger GPE wears out of round sooner (docs/model.md §19)
     with pytest.raises(ValueError, match="beta"):
         wheelset.life(wheelset.Scenario(path), gpe="0.3 mm:0.4 mm:2", beta="0:3:2")
+    # exact=True is --exact: the scenario's [wear] loop (docs/wear.md §8), one point
+    run_cli("life", path, "--gpe", "0.3 mm:0.3 mm:1", "--beta", "90 deg:90 deg:1", "--exact", "--quiet",
+            "--no-progress", "--out", tmp_path / "cli_exact")
+    exact = wheelset.life(wheelset.Scenario(path), gpe="0.3 mm:0.3 mm:1", beta="90 deg:90 deg:1", exact=True)
+    exact.save(str(tmp_path / "py_exact"))
+    assert_same_files(tmp_path / "py_exact", tmp_path / "cli_exact", ["life.csv", "summary.json"])
+    # the other loop: not the same distance, but within the 1e-5 that test_cli's life test bounds (§8)
+    assert exact["life"]["distance_km"][0] != d[0]
+    assert abs(exact["life"]["distance_km"][0] - d[0]) <= 1e-5 * d[0]
 
 
 def test_tolerance_and_monte_carlo(scenario_file, tmp_path):

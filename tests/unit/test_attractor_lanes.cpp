@@ -23,10 +23,12 @@
 #include "wheelset/model/wheel_angle.hpp"
 #include "wheelset/results/map_csv.hpp"
 
+#include "lanes_test_support.hpp"
+
 namespace wheelset {
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+using wheelset::lanes_test::bits, wheelset::lanes_test::targets, wheelset::lanes_test::ForcedTarget;
 
 void expect_same_bits(const State& a, const State& b, const std::string& what) {
   for (int i = 0; i < state_size; ++i) EXPECT_EQ(bits(a[i]), bits(b[i])) << what << " component " << i;
@@ -53,19 +55,6 @@ void expect_same_result(const AttractorResult& a, const AttractorResult& b, cons
   ASSERT_EQ(a.plane.size(), b.plane.size()) << what;
   for (std::size_t k = 0; k < a.plane.size(); ++k) expect_same_bits(a.plane[k].x, b.plane[k].x, what + " section point");
 }
-
-// The Highway targets to check: every one this CPU supports (AVX3 = AVX-512, AVX2, SSE4, ...).
-std::vector<std::int64_t> targets() {
-  std::vector<std::int64_t> out;
-  for (std::int64_t t = lanes::supported_targets(); t != 0; t &= t - 1) out.push_back(t & ~(t - 1));
-  return out;
-}
-
-// Restores the dispatcher's own choice when a test ends.
-struct ForcedTarget {
-  explicit ForcedTarget(std::int64_t t) { lanes::force_target(t); }
-  ~ForcedTarget() { lanes::force_target(0); }
-};
 
 Parameters point(double gpe, double beta_deg) {
   Parameters p;

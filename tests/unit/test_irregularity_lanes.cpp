@@ -21,11 +21,13 @@
 #include "wheelset/sweeps/point_searches_in_lanes.hpp"
 #include "wheelset/sweeps/stability_map.hpp"
 
+#include "lanes_test_support.hpp"
+
 using namespace wheelset;
 
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+using wheelset::lanes_test::bits;
 
 void expect_same_run(const AttractorResult& a, const AttractorResult& b, const std::string& what) {
   for (int i = 0; i < 6; ++i) EXPECT_EQ(bits(a.end_state[i]), bits(b.end_state[i])) << what << " state " << i;

@@ -18,11 +18,13 @@
 #include "wheelset/lanes/simulation_lanes.hpp"
 #include "wheelset/sweeps/stability_map.hpp"
 
+#include "lanes_test_support.hpp"
+
 using namespace wheelset;
 
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+using wheelset::lanes_test::bits;
 
 struct Sample {
   double t;

@@ -17,10 +17,12 @@
 #include "wheelset/sweeps/monte_carlo.hpp"
 #include "wheelset/sweeps/point_searches_in_lanes.hpp"
 
+#include "lanes_test_support.hpp"
+
 namespace wheelset {
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+using wheelset::lanes_test::bits;
 
 void expect_same_point(const sweeps::MapPoint& a, const sweeps::MapPoint& b, const std::string& what) {
   EXPECT_EQ(a.map_class, b.map_class) << what;

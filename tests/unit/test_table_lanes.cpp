@@ -21,11 +21,13 @@
 #include "wheelset/model/contact_table_lookup.hpp"
 #include "wheelset/model/equations_of_motion.hpp"
 
+#include "lanes_test_support.hpp"
+
 using namespace wheelset;
 
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+using wheelset::lanes_test::bits, wheelset::lanes_test::targets;
 
 // S1002 on UIC60 1:40 at 1435 / 1360 mm (docs/model.md §26) on +-12 mm, with each contact's
 // patch (Poisson's ratio nu) or without it (§2's patch, §27.8).
@@ -37,12 +39,6 @@ std::shared_ptr<const ContactTableLookup> s1002_table(const Parameters& p, bool 
   const wg::ContactTable t = g.table({5e-5, 0.012});
   return std::make_shared<const ContactTableLookup>(
       patch ? ContactTableLookup::from_table(t, p.contact.poisson) : ContactTableLookup::from_table(t));
-}
-
-std::vector<std::int64_t> targets() {
-  std::vector<std::int64_t> out;
-  for (std::int64_t t = lanes::supported_targets(); t != 0; t &= t - 1) out.push_back(t & ~(t - 1));
-  return out;
 }
 
 void expect_same_run(const AttractorResult& a, const AttractorResult& b, const std::string& what) {

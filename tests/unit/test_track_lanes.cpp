@@ -30,26 +30,17 @@
 #include "wheelset/sweeps/monte_carlo.hpp"
 #include "wheelset/sweeps/stability_map.hpp"
 
+#include "lanes_test_support.hpp"
+
 namespace wheelset {
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+using wheelset::lanes_test::bits, wheelset::lanes_test::targets, wheelset::lanes_test::ForcedTarget;
 
 template <class Vec>
 void expect_same_bits(const Vec& a, const Vec& b, const std::string& what) {
   for (int i = 0; i < a.size(); ++i) EXPECT_EQ(bits(a[i]), bits(b[i])) << what << " component " << i;
 }
-
-std::vector<std::int64_t> targets() {
-  std::vector<std::int64_t> out;
-  for (std::int64_t t = lanes::supported_targets(); t != 0; t &= t - 1) out.push_back(t & ~(t - 1));
-  return out;
-}
-
-struct ForcedTarget {
-  explicit ForcedTarget(std::int64_t t) { lanes::force_target(t); }
-  ~ForcedTarget() { lanes::force_target(0); }
-};
 
 Parameters track_point(double gpe, double beta_deg) {
   Parameters p;

@@ -20,17 +20,13 @@
 #include "wheelset/model/vehicle/vehicle_model.hpp"
 #include "wheelset/sweeps/vehicle_points.hpp"
 
+#include "lanes_test_support.hpp"
+
 using namespace wheelset;
 
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
-
-std::vector<std::int64_t> targets() {
-  std::vector<std::int64_t> out;
-  for (std::int64_t t = lanes::supported_targets(); t != 0; t &= t - 1) out.push_back(t & ~(t - 1));
-  return out;
-}
+using wheelset::lanes_test::bits, wheelset::lanes_test::targets;
 
 // Vehicle v (§29.4's frames and body, §2's wheelsets) with a different GPE on every wheel.
 Parameters vehicle_with_gpe(Vehicle v, int lane) {

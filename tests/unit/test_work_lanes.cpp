@@ -23,21 +23,12 @@
 #include "wheelset/wear/life_lanes.hpp"
 #include "wheelset/wear/segment_work_run.hpp"
 
+#include "lanes_test_support.hpp"
+
 namespace wheelset {
 namespace {
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
-
-std::vector<std::int64_t> targets() {
-  std::vector<std::int64_t> out;
-  for (std::int64_t t = lanes::supported_targets(); t != 0; t &= t - 1) out.push_back(t & ~(t - 1));
-  return out;
-}
-
-struct ForcedTarget {
-  explicit ForcedTarget(std::int64_t t) { lanes::force_target(t); }
-  ~ForcedTarget() { lanes::force_target(0); }
-};
+using wheelset::lanes_test::bits, wheelset::lanes_test::targets, wheelset::lanes_test::ForcedTarget;
 
 // A worn wheel: r0 less a few um of wear per segment, its pattern set by `seed` (the
 // harmonics of an out-of-round wheel, docs/model.md §3), round for seed 0.
