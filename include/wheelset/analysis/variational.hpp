@@ -25,7 +25,8 @@ using VariationalState = Eigen::Matrix<double, variational_size, 1>;
 
 // The products of the variational equations: dPhi = J Phi and ds = J s + df/dv (s' = 0
 // without df_dv), Phi stored by columns after x in z and s after Phi, each sum over k in
-// ascending order (the order of Eigen's fixed-size product, which the scalar path had).
+// ascending order: the order of Eigen's fixed-size product, so that the lanes round as the
+// scalar path does.
 // Generic over the number type, as the Jacobian (model/jacobian.hpp).
 template <class Matrix, class Z, class StateV>
 [[gnu::always_inline]] inline void variational_products(const Matrix& J, const Z& z, const StateV* df_dv,
