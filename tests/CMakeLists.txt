@@ -293,6 +293,13 @@ if(TARGET wheelset_mpi)
              COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/mpi_resume_${sweep} resume ${sweep} --ranks 2)
     set_tests_properties(mpi.ranks.${sweep} mpi.resume.${sweep} PROPERTIES RUN_SERIAL ON TIMEOUT 300)
   endforeach()
+  # the car's map and Monte Carlo over ranks (docs/model.md §29.9, §29.11): the vehicle's
+  # points go through the same point runner as one wheelset's
+  foreach(sweep map_car monte_carlo_car)
+    add_test(NAME mpi.ranks.${sweep}
+             COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/ranks_${sweep} ranks ${sweep})
+    set_tests_properties(mpi.ranks.${sweep} PROPERTIES RUN_SERIAL ON TIMEOUT 300)
+  endforeach()
   add_test(NAME mpi.interrupt.map
            COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/mpi_interrupt interrupt --ranks 2)
   set_tests_properties(mpi.interrupt.map PROPERTIES RUN_SERIAL ON TIMEOUT 300)
