@@ -154,7 +154,7 @@ wheelset_layer(input
 wheelset_layer(results
   SOURCES src/results/parameters_json.cpp src/results/timeseries_csv.cpp src/results/irregularity_csv.cpp src/results/irregularity_psd_csv.cpp
           src/results/track_statistics_json.cpp src/results/track_realisations_json.cpp
-          src/results/summary_json.cpp src/results/vehicle_run.cpp src/results/vehicle_track_statistics.cpp src/results/vehicle_tolerance_csv.cpp src/results/vehicle_bifurcation_csv.cpp src/results/vehicle_wear_csv.cpp src/results/stability_summary_json.cpp src/results/wear_checkpoint.cpp src/results/vehicle_wear_checkpoint.cpp src/results/wear_csv.cpp
+          src/results/summary_json.cpp src/results/vehicle_run.cpp src/results/vehicle_track_statistics.cpp src/results/vehicle_tolerance_csv.cpp src/results/vehicle_tolerance_summary.cpp src/results/vehicle_bifurcation_csv.cpp src/results/vehicle_wear_csv.cpp src/results/stability_summary_json.cpp src/results/wear_checkpoint.cpp src/results/vehicle_wear_checkpoint.cpp src/results/wear_csv.cpp
           src/results/growth_csv.cpp src/results/reprofiling_csv.cpp src/results/life_csv.cpp
           src/results/map_csv.cpp src/results/vertical_response_csv.cpp src/results/branch_csv.cpp src/results/bifurcation_csv.cpp src/results/poincare_csv.cpp
           src/results/creep_curve_csv.cpp src/results/creep_json.cpp src/results/eigen_csv.cpp src/results/floquet_csv.cpp src/results/parameter_study_csv.cpp src/results/sweep_summary_json.cpp src/results/analysis_csv.cpp

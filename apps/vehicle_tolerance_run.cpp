@@ -9,9 +9,9 @@
 
 #include "commands.hpp"
 #include "wheelset/io/atomic_file.hpp"
-#include "wheelset/results/parameters_json.hpp"
 #include "wheelset/results/unbalance.hpp"
 #include "wheelset/results/vehicle_tolerance_csv.hpp"
+#include "wheelset/results/vehicle_tolerance_summary.hpp"
 #include "wheelset/sweeps/vehicle_tolerance.hpp"
 
 namespace wheelset::app {
@@ -28,22 +28,7 @@ int run_vehicle_tolerance(const Scenario& s, const sweeps::ToleranceOptions& t, 
   std::filesystem::create_directories(dir);
   results::write_vehicle_tolerance_csv((dir / "vehicle_tolerance.csv").string(), results, n, s.parameters.m_w);
   results::write_vehicle_tolerance_candidates_csv((dir / "vehicle_tolerance_candidates.csv").string(), results, n);
-  nlohmann::ordered_json j;
-  j["command"] = "tolerance";
-  j["scenario"] = s.source;
-  j["name"] = s.name;
-  j["vehicle"] = std::string(to_string(s.parameters.vehicle.vehicle));
-  j["status"] = "completed";
-  j["gpe_max"] = t.gpe_max;
-  j["gpe_resolution"] = t.gpe_resolution;
-  j["threads"] = t.point.threads;
-  nlohmann::ordered_json speeds = nlohmann::ordered_json::array();
-  for (const sweeps::VehicleToleranceResult& r : results)
-    speeds.push_back({{"speed", r.speed}, {"any_admissible", r.any}, {"e_tol", r.e_tol}, {"next_gpe", r.next_gpe},
-                      {"limited_by", std::string(to_string(r.limited_by))}, {"worst_output", r.worst.aligned_output},
-                      {"points", r.points}});
-  j["speeds"] = speeds;
-  j["input"] = results::parameters_json(s.parameters);
+  const nlohmann::ordered_json j = results::vehicle_tolerance_document(s, t, results);
   io::write_file_atomically((dir / "summary.json").string(), j.dump(2) + "\n");
   if (quiet) return exit_ok;
   std::printf("wheelset tolerance: %s, %zu speeds, every phase of %d wheels (%d aligned candidates), e up to %.4g mm, "

@@ -3,6 +3,7 @@
 // without --monte-carlo; docs/model.md §16, docs/stability.md §5a), on worker threads as in
 // the CLI, written by the same writers.
 #include "common.hpp"
+#include "vehicle.hpp"
 #include "wheelset/input/range_text.hpp"
 #include "wheelset/sweeps/gpe_tolerance.hpp"
 #include "wheelset/sweeps/monte_carlo.hpp"
@@ -37,6 +38,8 @@ std::shared_ptr<FileResult> tolerance_result(py::object scenario, py::object spe
   t.refine_levels = refine;
   t.reference_beta = reference_beta.is_none() ? s.parameters.beta : quantity(reference_beta, "angle", "reference_beta");
   t.point = point_runs(s, threads, settle, window, hunting_y0);
+  // a bogie or a car: every phase of every wheel (docs/model.md §29.10), the CLI's files
+  if (s.parameters.vehicle.vehicle != Vehicle::wheelset) return vehicle_tolerance(s, t);
   std::vector<sweeps::ToleranceResult> results;
   run_interruptible([&](const std::atomic<bool>& stop) {
     sweeps::ToleranceOptions o = t;
@@ -111,7 +114,10 @@ const char* tolerance_doc =
     "result['tolerance'] has the columns of tolerance.csv (speed [m/s], any_admissible, e_tol [m],\n"
     "worst_beta [rad], worst_case, next_gpe [m], limited_by, reference_beta [rad],\n"
     "e_limit_reference_beta [m], points), result['tolerance_phases'] every phase searched;\n"
-    "result.save(dir) writes the CLI's files. The GIL is released; Ctrl-C raises KeyboardInterrupt.";
+    "result.save(dir) writes the CLI's files. On a bogie or a car ([model] vehicle) the search runs over\n"
+    "every phase of every wheel (docs/model.md §29.10; beta_points as there, refine and reference_beta\n"
+    "unused) and the result holds vehicle_tolerance.csv, vehicle_tolerance_candidates.csv and\n"
+    "summary.json, as the CLI writes them. The GIL is released; Ctrl-C raises KeyboardInterrupt.";
 
 const char* monte_carlo_doc =
     "monte_carlo(scenario, speeds, samples, distribution='uniform', e_tol=None, sigma=None, seed=1,\n"

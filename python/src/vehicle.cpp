@@ -16,6 +16,8 @@
 #include "wheelset/results/vehicle_bifurcation_csv.hpp"
 #include "wheelset/results/irregularity_psd_csv.hpp"
 #include "wheelset/results/vehicle_run.hpp"
+#include "wheelset/results/vehicle_tolerance_csv.hpp"
+#include "wheelset/results/vehicle_tolerance_summary.hpp"
 #include "wheelset/results/vehicle_track_statistics.hpp"
 
 namespace wheelset::python {
@@ -111,6 +113,24 @@ std::shared_ptr<FileResult> vehicle_bifurcation(const Scenario& s, VehicleBifurc
                       [d](const std::string& path) { results::write_vehicle_bifurcation_csv(path, d->points); });
   result->add_summary("summary.json",
                       results::vehicle_bifurcation_document(s, *d, r.attractor.settle, r.attractor.window));
+  return result;
+}
+
+std::shared_ptr<FileResult> vehicle_tolerance(const Scenario& s, sweeps::ToleranceOptions t) {
+  auto found = std::make_shared<std::vector<sweeps::VehicleToleranceResult>>();
+  run_interruptible([&](const std::atomic<bool>& stop) {
+    sweeps::ToleranceOptions o = t;
+    o.point.attractor.stop = &stop;
+    *found = sweeps::vehicle_gpe_tolerance(s.parameters, o);
+  });
+  const int n = wheelset_count(s.parameters.vehicle.vehicle);
+  const double m_w = s.parameters.m_w;
+  auto result = std::make_shared<FileResult>("tolerance");
+  result->add_table("vehicle_tolerance.csv", results::vehicle_tolerance_table(*found, n, m_w),
+                    [found, n, m_w](const std::string& path) { results::write_vehicle_tolerance_csv(path, *found, n, m_w); });
+  result->add_table("vehicle_tolerance_candidates.csv", results::vehicle_tolerance_candidates_table(*found, n),
+                    [found, n](const std::string& path) { results::write_vehicle_tolerance_candidates_csv(path, *found, n); });
+  result->add_summary("summary.json", results::vehicle_tolerance_document(s, t, *found));
   return result;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// wheelset.run, wheelset.stability and wheelset.bifurcation on a bogie or a car (docs/model.md §29): the CLI's files
-// as a FileResult (file_result.hpp).
+// wheelset.run, wheelset.stability, wheelset.bifurcation and wheelset.tolerance on a bogie or a car (docs/model.md
+// §29): the CLI's files as a FileResult (file_result.hpp).
 
 #include <memory>
 #include <vector>
@@ -9,6 +9,7 @@
 #include "file_result.hpp"
 #include "wheelset/analysis/vehicle_bifurcation_diagram.hpp"
 #include "wheelset/config/scenario.hpp"
+#include "wheelset/sweeps/vehicle_tolerance.hpp"
 
 namespace wheelset::python {
 
@@ -21,5 +22,9 @@ std::shared_ptr<FileResult> vehicle_stability(const Scenario& s, const std::vect
 // `wheelset bifurcation` on s's vehicle (docs/model.md §29.13): vehicle_bifurcation.csv and
 // summary.json of the request (its stop flag is set here).
 std::shared_ptr<FileResult> vehicle_bifurcation(const Scenario& s, VehicleBifurcationRequest r);
+// `wheelset tolerance` on s's vehicle (docs/model.md §29.10): the search over every phase of
+// every wheel with t's settings (its stop flag is set here); vehicle_tolerance.csv,
+// vehicle_tolerance_candidates.csv and summary.json.
+std::shared_ptr<FileResult> vehicle_tolerance(const Scenario& s, sweeps::ToleranceOptions t);
 
 }  // namespace wheelset::python

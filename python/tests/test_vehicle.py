@@ -287,3 +287,25 @@ def test_life_on_a_bogie_is_the_clis(tmp_path):
     t = r.tables["life"]
     assert min(t["limit_wheelset"]) >= 1  # every point ended at a wheel's limit
     assert r.summary["vehicle"] == "bogie"
+
+
+def test_tolerance_on_a_bogie_is_the_clis(tmp_path):
+    # wheelset.tolerance on a bogie (docs/model.md §29.10): the search over every phase of every
+    # wheel, vehicle_tolerance.csv, its candidates and summary.json of `wheelset tolerance`, byte
+    # for byte; 60 m/s has a tolerance, 120 m/s (above the example's v_cr, 97 m/s) none
+    path = example("cooperrider_bogie.toml")
+    run_cli("tolerance", path, "--speeds", "60:120:2", "--beta-points", "3", "--gpe-max", "3 mm",
+            "--gpe-resolution", "0.1 mm", "--settle", "1 s", "--window", "1 s", "-j", "2", "--out", tmp_path / "cli",
+            "--quiet", "--no-progress")
+    r = wheelset.tolerance(wheelset.Scenario(path), speeds=[60, 120], gpe_max="3 mm", gpe_resolution="0.1 mm",
+                           beta_points=3, settle="1 s", window="1 s", threads=2)
+    r.save(str(tmp_path / "py"))
+    for name in ("vehicle_tolerance.csv", "vehicle_tolerance_candidates.csv", "summary.json"):
+        assert same(tmp_path / "py", tmp_path / "cli", name), name
+    t = r.tables["vehicle_tolerance"]
+    assert list(t["any_admissible"]) == [1.0, 0.0]
+    assert 0 < t["e_tol"][0] < 3e-3 and t["e_tol"][1] == 0.0
+    # the tolerance is the smallest candidate's limit at its speed (§29.10)
+    c = r.tables["vehicle_tolerance_candidates"]
+    assert t["e_tol"][0] == min(e for v, e in zip(c["speed"], c["e_lim"]) if v == 60)
+    assert r.summary["vehicle"] == "bogie" and r.summary["speeds"][0]["e_tol"] == t["e_tol"][0]

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelset/results/table.hpp"
 #include "wheelset/sweeps/vehicle_tolerance.hpp"
 
 namespace wheelset::results {
@@ -16,10 +17,13 @@ std::vector<std::string> wheel_phase_columns(int n_wheelsets);
 
 void write_vehicle_tolerance_csv(const std::string& path, const std::vector<sweeps::VehicleToleranceResult>& results,
                                  int n_wheelsets, double m_w);
+// The file's rows in memory (table.hpp).
+Table vehicle_tolerance_table(const std::vector<sweeps::VehicleToleranceResult>& results, int n_wheelsets, double m_w);
 // The rows of vehicle_tolerance.csv (their candidates empty; worst.amplitude_per_gpe not kept).
 std::vector<sweeps::VehicleToleranceResult> read_vehicle_tolerance_csv(const std::string& path, int n_wheelsets);
 
 void write_vehicle_tolerance_candidates_csv(const std::string& path,
                                             const std::vector<sweeps::VehicleToleranceResult>& results, int n_wheelsets);
+Table vehicle_tolerance_candidates_table(const std::vector<sweeps::VehicleToleranceResult>& results, int n_wheelsets);
 
 }  // namespace wheelset::results
