@@ -107,6 +107,13 @@ wheelset_add_gtest(test_timeseries_run unit/test_timeseries_run.cpp)
 wheelset_add_gtest(test_cli_interrupt unit/test_cli_interrupt.cpp)
 target_link_libraries(test_cli_interrupt PRIVATE nlohmann_json::nlohmann_json)
 
+# These executables compile in batches of up to four files (CMake's unity build): a batch
+# parses GoogleTest, Eigen and the library's headers once, about half the CPU of compiling
+# its files one by one. A file-scope name must then be unique within its executable.
+set_target_properties(test_geometry test_model test_profile_scenario test_vehicle test_integrate test_stability
+                      test_radius_difference test_io test_results test_sweep_run
+                      PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+
 # --- independent SciPy reference (tests/reference) ---
 # Its own self-test, then the C++ tool
 # against it on four scenarios (the last with the Hertz patch), to 1e-6 relative (see tests/reference/README.md).
