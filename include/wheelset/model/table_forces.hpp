@@ -32,7 +32,7 @@ inline bool table_forces_are_generic(const Model& m) noexcept {
 
 // The scalar path's hooks. The table at each wheel's displacement relative to its own rail
 // (§28.5); Vermeulen-Johnson's law reads no spin coefficients (§27.9).
-inline TableContact table_contact(const Model& m, const std::array<double, 2>& y_rail) noexcept {
+[[gnu::always_inline]] inline TableContact table_contact(const Model& m, const std::array<double, 2>& y_rail) noexcept {
   return m.p.contact_table->at(y_rail[LEFT], y_rail[RIGHT], false);
 }
 // The law's constants on a table's patch: G pi [N/m^2], mu [-], and whether the patch follows
