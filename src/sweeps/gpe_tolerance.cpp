@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "wheelset/sweeps/gpe_bisection.hpp"
 #include "wheelset/sweeps/guided_phase_limit.hpp"
 #include "wheelset/sweeps/lane_blocks.hpp"
 #include "wheelset/sweeps/point_searches_in_lanes.hpp"
@@ -44,49 +45,22 @@ MapPoint tolerance_point(const Parameters& p0, double speed, double e, double be
   return assess_point(tolerance_parameters(p0, e, beta, w), speed, o.point);
 }
 
-// The bisection of one phase limit as a sequence of points, so that the scalar path runs it
-// in a loop and the lanes interleave the bisections of several phases: e = gpe_max first
-// (admissible: the search ends there), then the midpoint of [lo, hi] until the bracket is
-// no wider than the resolution; e = 0 is admissible (checked before).
+// The bisection of one phase limit (sweeps/gpe_bisection.hpp) at the phase beta.
 class PhaseBisection {
  public:
-  PhaseBisection(double beta, WorstCase w, const ToleranceOptions& o) : hi_(o.gpe_max), resolution_(o.gpe_resolution) {
-    limit_.beta = beta;
-    limit_.worst_case = w;
+  PhaseBisection(double beta, WorstCase w, const ToleranceOptions& o)
+      : beta_(beta), worst_case_(w), bisection_(o.gpe_max, o.gpe_resolution) {}
+  std::optional<double> trial() const { return bisection_.trial(); }
+  void record(const MapPoint& q) { bisection_.record(q); }
+  PhaseLimit limit() const {
+    const BisectedLimit g = bisection_.limit();
+    return PhaseLimit{beta_, worst_case_, g.e_lim, g.next_gpe, g.limited_by, g.points};
   }
-  // The eccentricity of the next point [m]; std::nullopt once the limit is found.
-  std::optional<double> trial() const {
-    if (done_) return std::nullopt;
-    return limit_.points == 0 ? hi_ : 0.5 * (lo_ + hi_);
-  }
-  // The assessed point at trial().
-  void record(const MapPoint& q) {
-    const double e = *trial();
-    if (limit_.points++ == 0 && q.admissible) {
-      limit_.e_lim = e;
-      limit_.limited_by = LimitingCriterion::search_end;
-      done_ = true;
-      return;
-    }
-    if (q.admissible) {
-      lo_ = e;
-    } else {
-      hi_ = e;
-      at_hi_ = limiting_criterion(q);
-    }
-    if (hi_ - lo_ > resolution_) return;
-    limit_.e_lim = lo_;
-    limit_.next_gpe = hi_;
-    limit_.limited_by = at_hi_;
-    done_ = true;
-  }
-  const PhaseLimit& limit() const { return limit_; }
 
  private:
-  PhaseLimit limit_;
-  double lo_ = 0.0, hi_, resolution_;
-  LimitingCriterion at_hi_ = LimitingCriterion::none;
-  bool done_ = false;
+  double beta_;
+  WorstCase worst_case_;
+  GpeBisection bisection_;
 };
 
 // Whether the reference phase is a point of the first grid (else it is searched besides).

@@ -6,42 +6,72 @@
 
 #include "wheelset/lanes/attractor_lanes.hpp"
 #include "wheelset/lanes/lane_step.hpp"
+#include "wheelset/lanes/vehicle_attractor_lanes.hpp"
 #include "wheelset/model/wheelset_model.hpp"
 
 namespace wheelset::sweeps {
 
 namespace {
 
+// The runs of a point on one wheelset (lanes/attractor_lanes.hpp) ...
+struct WheelsetRuns {
+  using ModelType = Model;
+  using Job = lanes::AttractorJob;
+  using Result = AttractorResult;
+  using Queue = lanes::AttractorRunQueue;
+  static Model model(const PointTrial& t) { return make_model(t.p, t.speed); }
+  static const AttractorResult& worst(const AttractorResult& r) { return r; }
+  static void run(Queue& q, const AttractorOptions& o) { lanes::run_attractor_queue_in_lanes(q, o, lanes::max_lanes); }
+};
+
+// ... and on a bogie or a car (lanes/vehicle_attractor_lanes.hpp, docs/model.md §29.9): the
+// point is classified on the worst wheel of each run
+struct VehicleRuns {
+  using ModelType = VehicleModel;
+  using Job = lanes::VehicleAttractorJob;
+  using Result = VehicleAttractorResult;
+  using Queue = lanes::VehicleAttractorRunQueue;
+  static VehicleModel model(const PointTrial& t) { return make_vehicle_model(t.p, t.speed); }
+  static const AttractorResult& worst(const VehicleAttractorResult& r) { return r.worst; }
+  static void run(Queue& q, const AttractorOptions& o) {
+    lanes::run_vehicle_attractor_queue_in_lanes(q, o, lanes::max_lanes);
+  }
+};
+
 // The lanes' queue of the searches' runs: at most one point per search in flight, its two
 // runs queued one after the other (first in, first out, so run r of the lanes is runs_[r]).
-class SearchRuns final : public lanes::AttractorRunQueue {
+template <class Runs>
+class SearchRuns final : public Runs::Queue {
  public:
+  using Job = typename Runs::Job;
+  using Result = typename Runs::Result;
+
   SearchRuns(std::size_t searches, const NextPointTrial& next, const MapOptions& o)
       : next_(next), o_(o), current_(searches) {
     for (std::size_t k = 0; k < searches; ++k) start(k, nullptr);
   }
 
-  std::optional<lanes::AttractorJob> next() override {
+  std::optional<Job> next() override {
     if (ready_.empty()) return std::nullopt;
-    const lanes::AttractorJob job = ready_.front();
+    const Job job = ready_.front();
     ready_.pop_front();
     return job;
   }
 
-  void finished(std::size_t run, AttractorResult result) override {
+  void finished(std::size_t run, Result result) override {
     const auto [k, from_rest] = runs_[run];
     Current& c = current_[k];
     (from_rest ? c.rest : c.hunt) = std::move(result);
     if (!c.rest || !c.hunt) return;
-    const MapPoint q = map_point_from_runs(c.trial.p, c.trial.speed, *c.rest, *c.hunt);
+    const MapPoint q = map_point_from_runs(c.trial.p, c.trial.speed, Runs::worst(*c.rest), Runs::worst(*c.hunt));
     start(k, &q);
   }
 
  private:
   struct Current {
     PointTrial trial;
-    std::unique_ptr<Model> model;  // the runs' model, kept while they run
-    std::optional<AttractorResult> rest, hunt;
+    std::unique_ptr<typename Runs::ModelType> model;  // the runs' model, kept while they run
+    std::optional<Result> rest, hunt;
   };
 
   void start(std::size_t k, const MapPoint* last) {
@@ -54,7 +84,7 @@ class SearchRuns final : public lanes::AttractorRunQueue {
       return;
     }
     c.trial = std::move(*trial);
-    c.model = std::make_unique<Model>(make_model(c.trial.p, c.trial.speed));
+    c.model = std::make_unique<typename Runs::ModelType>(Runs::model(c.trial));
     ready_.push_back({c.model.get(), rest_state()});
     runs_.push_back({k, true});
     ready_.push_back({c.model.get(), hunting_state(c.trial.p, o_.hunting_y0)});
@@ -64,15 +94,24 @@ class SearchRuns final : public lanes::AttractorRunQueue {
   const NextPointTrial& next_;
   const MapOptions& o_;
   std::vector<Current> current_;
-  std::deque<lanes::AttractorJob> ready_;
+  std::deque<Job> ready_;
   std::vector<std::pair<std::size_t, bool>> runs_;  // run -> (search, from rest)
 };
+
+template <class Runs>
+void run_searches(std::size_t searches, const NextPointTrial& next, const MapOptions& o) {
+  SearchRuns<Runs> queue(searches, next, o);
+  Runs::run(queue, o.attractor);
+}
 
 }  // namespace
 
 void run_point_searches_in_lanes(std::size_t searches, const NextPointTrial& next, const MapOptions& o) {
-  SearchRuns queue(searches, next, o);
-  lanes::run_attractor_queue_in_lanes(queue, o.attractor, lanes::max_lanes);
+  run_searches<WheelsetRuns>(searches, next, o);
+}
+
+void run_vehicle_point_searches_in_lanes(std::size_t searches, const NextPointTrial& next, const MapOptions& o) {
+  run_searches<VehicleRuns>(searches, next, o);
 }
 
 std::vector<MapPoint> assess_points_in_lanes(const std::vector<PointTrial>& points, const MapOptions& o) {

@@ -2,11 +2,12 @@
 #include "wheelset/sweeps/vehicle_points.hpp"
 
 #include <cstddef>
+#include <optional>
 
 #include "wheelset/analysis/vehicle_attractor.hpp"
-#include "wheelset/lanes/lane_step.hpp"
 #include "wheelset/lanes/vehicle_attractor_lanes.hpp"
 #include "wheelset/model/vehicle/vehicle_model.hpp"
+#include "wheelset/sweeps/point_searches_in_lanes.hpp"
 
 namespace wheelset::sweeps {
 
@@ -54,19 +55,12 @@ bool vehicle_points_use_lanes(const Parameters& p, double speed, const MapOption
 
 std::vector<MapPoint> assess_vehicle_points_in_lanes(const std::vector<Parameters>& params,
                                                      const std::vector<double>& speeds, const MapOptions& o) {
-  std::vector<VehicleModel> models;
-  models.reserve(params.size());
-  for (std::size_t k = 0; k < params.size(); ++k) models.push_back(make_vehicle_model(params[k], speeds[k]));
-  std::vector<lanes::VehicleAttractorJob> jobs;
-  for (std::size_t k = 0; k < params.size(); ++k) {
-    jobs.push_back({&models[k], rest_state()});
-    jobs.push_back({&models[k], hunting_state(params[k], o.hunting_y0)});
-  }
-  const std::vector<VehicleAttractorResult> runs =
-      lanes::run_vehicle_attractors_in_lanes(jobs, o.attractor, lanes::max_lanes);
-  std::vector<MapPoint> out;
-  for (std::size_t k = 0; k < params.size(); ++k)
-    out.push_back(map_point_from_runs(params[k], speeds[k], runs[2 * k].worst, runs[2 * k + 1].worst));
+  std::vector<MapPoint> out(params.size());
+  run_vehicle_point_searches_in_lanes(params.size(), [&](std::size_t k, const MapPoint* last) -> std::optional<PointTrial> {
+    if (last == nullptr) return PointTrial{params[k], speeds[k]};
+    out[k] = *last;
+    return std::nullopt;
+  }, o);
   return out;
 }
 

@@ -8,7 +8,9 @@
 
 #include "wheelset/analysis/vehicle_simulation.hpp"
 #include "wheelset/model/vehicle/system.hpp"
+#include "wheelset/sweeps/gpe_bisection.hpp"
 #include "wheelset/sweeps/point_pool.hpp"
+#include "wheelset/sweeps/point_searches_in_lanes.hpp"
 #include "wheelset/sweeps/vehicle_points.hpp"
 
 namespace wheelset::sweeps {
@@ -39,6 +41,34 @@ std::optional<std::vector<std::complex<double>>> response_to_wheel(const Paramet
 }
 
 bool stopped(const MapOptions& o) { return o.attractor.stop != nullptr && o.attractor.stop->load(); }
+
+VehiclePhaseLimit phase_limit_of(const WheelPhases& w, const BisectedLimit& g) {
+  return VehiclePhaseLimit{w, g.e_lim, g.next_gpe, g.limited_by, g.points};
+}
+
+// The candidates' bisections (vehicle_phase_limit's, bit for bit) in the vehicle's SIMD lanes
+// (sweeps/point_searches_in_lanes.hpp): on `threads` threads, thread t searching the
+// candidates t, t + threads, ... side by side in its lanes; each writes its own slot.
+void candidate_limits_in_lanes(const Parameters& p, double speed, const std::vector<WheelPhases>& candidates,
+                               const ToleranceOptions& o, std::vector<VehiclePhaseLimit>& limits) {
+  const std::size_t blocks = std::min<std::size_t>(std::size_t(std::max(o.point.threads, 1)), candidates.size());
+  run_point_pool(blocks, int(blocks), o.point.attractor.stop, [&](std::size_t t) {
+    std::vector<std::size_t> index;
+    for (std::size_t c = t; c < candidates.size(); c += blocks) index.push_back(c);
+    std::vector<GpeBisection> searches(index.size(), GpeBisection(o.gpe_max, o.gpe_resolution));
+    run_vehicle_point_searches_in_lanes(index.size(), [&](std::size_t k, const MapPoint* last) -> std::optional<PointTrial> {
+      // a stopped point (its class not computed) ends the search: the caller returns nothing
+      if (last != nullptr && last->map_class == MapClass::not_computed) return std::nullopt;
+      if (last != nullptr) searches[k].record(*last);
+      const std::optional<double> e = searches[k].trial();
+      if (!e) return std::nullopt;
+      const WheelPhases& w = candidates[index[k]];
+      return PointTrial{with_wheel_phases(p, *e, w.phase, w.loaded), speed};
+    }, o.point);
+    for (std::size_t k = 0; k < index.size(); ++k) limits[index[k]] = phase_limit_of(candidates[index[k]], searches[k].limit());
+    return true;
+  });
+}
 
 }  // namespace
 
@@ -155,33 +185,10 @@ std::vector<WheelPhases> same_phase_candidates(int n_wheelsets, int beta_points)
 }
 
 VehiclePhaseLimit vehicle_phase_limit(const Parameters& p, double speed, const WheelPhases& w, const ToleranceOptions& o) {
-  VehiclePhaseLimit l;
-  l.phases = w;
-  auto admissible_at = [&](double e) {
-    ++l.points;
-    const MapPoint q = assess_point(with_wheel_phases(p, e, w.phase, w.loaded), speed, o.point);
-    if (!q.admissible) l.limited_by = limiting_criterion(q);
-    return q.admissible;
-  };
-  double lo = 0.0, hi = o.gpe_max;
-  if (admissible_at(hi)) {
-    l.e_lim = hi;
-    l.limited_by = LimitingCriterion::search_end;
-    return l;
-  }
-  LimitingCriterion at_hi = l.limited_by;
-  while (hi - lo > o.gpe_resolution && !stopped(o.point)) {
-    const double mid = 0.5 * (lo + hi);
-    if (admissible_at(mid)) lo = mid;
-    else {
-      hi = mid;
-      at_hi = l.limited_by;
-    }
-  }
-  l.e_lim = lo;
-  l.next_gpe = hi;
-  l.limited_by = at_hi;
-  return l;
+  GpeBisection b(o.gpe_max, o.gpe_resolution);
+  for (std::optional<double> e = b.trial(); e && (b.points() == 0 || !stopped(o.point)); e = b.trial())
+    b.record(assess_point(with_wheel_phases(p, *e, w.phase, w.loaded), speed, o.point));
+  return phase_limit_of(w, b.limit());
 }
 
 std::vector<VehicleToleranceResult> vehicle_gpe_tolerance(const Parameters& p, const ToleranceOptions& o, double probe_gpe,
@@ -193,7 +200,9 @@ std::vector<VehicleToleranceResult> vehicle_gpe_tolerance(const Parameters& p, c
     VehicleToleranceResult r;
     r.speed = v;
     const std::vector<double> zero_phase(std::size_t(2 * n), 0.0);
-    const MapPoint zero = assess_point(with_wheel_phases(p, 0.0, zero_phase), v, o.point);
+    const Parameters centred = with_wheel_phases(p, 0.0, zero_phase);
+    const bool lanes = vehicle_points_use_lanes(centred, v, o.point);
+    const MapPoint zero = lanes ? assess_vehicle_points_in_lanes({centred}, {v}, o.point)[0] : assess_point(centred, v, o.point);
     r.points = 1;
     if (stopped(o.point)) return {};
     r.any = zero.admissible;
@@ -219,10 +228,13 @@ std::vector<VehicleToleranceResult> vehicle_gpe_tolerance(const Parameters& p, c
     std::vector<WheelPhases> candidates = worst_phase_candidates(resp);
     for (WheelPhases& w : same_phase_candidates(n, o.beta_points)) candidates.push_back(std::move(w));
     r.candidates.resize(candidates.size());
-    run_point_pool(candidates.size(), o.point.threads, o.point.attractor.stop, [&](std::size_t c) {
-      r.candidates[c] = vehicle_phase_limit(p, v, candidates[c], o);
-      return true;
-    });
+    if (lanes)
+      candidate_limits_in_lanes(p, v, candidates, o, r.candidates);
+    else
+      run_point_pool(candidates.size(), o.point.threads, o.point.attractor.stop, [&](std::size_t c) {
+        r.candidates[c] = vehicle_phase_limit(p, v, candidates[c], o);
+        return true;
+      });
     if (stopped(o.point)) return {};
     const auto worst = std::min_element(r.candidates.begin(), r.candidates.end(),
                                         [](const VehiclePhaseLimit& a, const VehiclePhaseLimit& b) { return a.e_lim < b.e_lim; });

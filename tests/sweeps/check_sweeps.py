@@ -58,6 +58,12 @@ SWEEPS = {
     # the car (docs/model.md §29.9) below and above its v_cr (96.7 m/s): the vehicle's lanes
     "map_car": (["map", os.path.join(ROOT, "examples", "cooperrider_car.toml"), "--speeds", "60:120:3",
                  "--gpe", "0 mm:1 mm:3", "--beta", "45 deg"], ["map.csv", "gpe_limit.csv"]),
+    # the tolerance over every phase of every wheel of the car (docs/model.md §29.10) in the
+    # vehicle's lanes: at 60 m/s its candidates end hunting, bistable and at gpe_max; at
+    # 100 m/s (above v_cr) e = 0 is bistable
+    "tolerance_car": (["tolerance", os.path.join(ROOT, "examples", "cooperrider_car.toml"), "--speeds", "60:100:2",
+                       "--beta-points", "2", "--gpe-max", "3 mm", "--gpe-resolution", "0.5 mm"],
+                      ["vehicle_tolerance.csv", "vehicle_tolerance_candidates.csv"]),
     "map_refined": (["map", SCENARIO, "--speeds", "60:220:17", "--gpe", "0 mm:1 mm:5", "--beta", "45 deg",
                      "--refine", "2"], ["map.csv", "gpe_limit.csv"]),
     "tolerance": (["tolerance", SCENARIO, "--speeds", "120:150:2", "--beta-points", "3", "--refine", "1",

@@ -29,6 +29,11 @@ using NextPointTrial = std::function<std::optional<PointTrial>(std::size_t searc
 
 // Searches 0 .. searches-1 to their ends, with up to lanes::max_lanes runs in flight.
 void run_point_searches_in_lanes(std::size_t searches, const NextPointTrial& next, const MapOptions& o);
+// The same for the points of a bogie or a car (sweeps/vehicle_points.hpp, docs/model.md
+// §29.9) in the vehicle's lanes (lanes/vehicle_attractor_lanes.hpp), every point's MapPoint
+// assess_vehicle_point's bit for bit: for points vehicle_points_use_lanes takes, all bogies
+// or all cars.
+void run_vehicle_point_searches_in_lanes(std::size_t searches, const NextPointTrial& next, const MapOptions& o);
 
 // assess_point(points[i].p, points[i].speed, o) for every point, in lanes.
 std::vector<MapPoint> assess_points_in_lanes(const std::vector<PointTrial>& points, const MapOptions& o);

@@ -105,7 +105,10 @@ struct VehicleToleranceResult {
 VehiclePhaseLimit vehicle_phase_limit(const Parameters& p, double speed, const WheelPhases& w, const ToleranceOptions& o);
 
 // Every speed of o.speeds; the candidates' bisections run on o.point.threads threads (each
-// writes its own slot: the result does not depend on the thread count). probe_gpe [m]: the
+// writes its own slot: the result does not depend on the thread count), and where
+// vehicle_points_use_lanes takes the vehicle (o.point.simd_lanes) the point e = 0 and the
+// bisections run in the vehicle's SIMD lanes, bit for bit (docs/model.md §29.17); the
+// single-wheel responses' runs stay on the scalar path. probe_gpe [m]: the
 // single-wheel responses' GPE. The candidates: worst_phase_candidates, then
 // same_phase_candidates(N, o.beta_points). Empty if o.point.attractor.stop was set.
 std::vector<VehicleToleranceResult> vehicle_gpe_tolerance(const Parameters& p, const ToleranceOptions& o,
