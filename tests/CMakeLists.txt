@@ -276,8 +276,9 @@ foreach(sweep tolerance monte_carlo fleet_surface map_profiles tolerance_profile
   add_test(NAME sweeps.scalar.${sweep}
            COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_${sweep} scalar ${sweep})
 endforeach()
-# the car's map and tolerance in the vehicle's lanes against --scalar (docs/model.md §29.9, §29.10)
-foreach(sweep map_car monte_carlo_car tolerance_car)
+# the car's map, tolerance and map on the profiles' table in the vehicle's lanes against
+# --scalar (docs/model.md §29.9, §29.10, §29.17)
+foreach(sweep map_car monte_carlo_car tolerance_car map_car_profiles)
   add_test(NAME sweeps.scalar.${sweep}
            COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_${sweep} scalar ${sweep})
 endforeach()

@@ -6,7 +6,8 @@
 // the scalar path bit for bit (-ffp-contract=off, CMakeLists.txt).
 //
 // Included by src/lanes/lane_step.cpp once per Highway target, after the paper's kernel, whose
-// LaneModel, hooks, wheel angle and trial (batch_trial) it reuses; and once more in its
+// LaneModel, hooks, wheel angle and trial (batch_trial) it reuses, and after the table's
+// (table_lane_step-inl.hpp: TableLaneModel, load_table, the lookup's hooks); and once more in its
 // HWY_ONCE part with WHEELSET_VEHICLE_LANES_DISPATCH defined, for the dispatch below.
 
 #ifndef WHEELSET_VEHICLE_LANES_DISPATCH
@@ -63,12 +64,22 @@ HWY_INLINE LaneVehicle<N> load_vehicle(const VehicleLaneConstants<N>& c, std::si
 }
 
 // DormandPrince54::try_step with VehicleSystem<N>'s right-hand side (locked: VehicleSystem::rhs
-// with each wheelset's branch_) for the lanes [base, base + Lanes).
-template <int N>
+// with each wheelset's branch_) for the lanes [base, base + Lanes). Table: every wheelset on
+// its profiles' contact table under Vermeulen-Johnson's law (model/table_forces.hpp, the
+// scalar path's evaluate_forces on such a model, docs/model.md §27.3, §29.17), each lane's
+// wheelset looking its own y up in its own table (table_lane_step-inl.hpp's lookup); the
+// table's flange has no dead band, so the branches are not read there.
+template <int N, bool Table>
 HWY_INLINE void try_vehicle_step_chunk(const VehicleLaneConstants<N>& c, VehicleLaneBatch<N>& b, std::size_t base) {
   using L = VehicleLayout<N>;
   using State = LaneVector<L::size>;
   const LaneVehicle<N> m = load_vehicle(c, base);
+  std::array<TableLaneModel, Table ? N : 0> table;
+  if constexpr (Table)
+    for (int i = 0; i < N; ++i) {
+      static_cast<LaneModel&>(table[std::size_t(i)]) = m.wheelset[std::size_t(i)];
+      load_table(table[std::size_t(i)], c.wheelset[i], base);
+    }
   LaneFlange branch[N];
   for (int i = 0; i < N; ++i) branch[i] = {load(b.flange_on[i], base) != 0.0, load(b.flange_offset[i], base)};
   // each wheelset's wheel angle at the stage's time, reused at the last two stages (one time)
@@ -84,7 +95,14 @@ HWY_INLINE void try_vehicle_step_chunk(const VehicleLaneConstants<N>& c, Vehicle
       LaneState xi;
       for (int q = 0; q < n_state; ++q) xi[q] = x[L::wheelset_offset(i) + q];
       ForcesOf<Lanes, LaneFlange> f;
-      evaluate_forces_on<ContactPath::paper>(mi, xi, t, s_th[i], c_th[i], branch[i], f);
+      if constexpr (Table) {
+        const TableLaneModel& ti = table[std::size_t(i)];
+        // the ideal track (vehicle_lanes_apply): both wheels at y, the rigid contact's load
+        evaluate_table_forces_on(ti, xi, t, s_th[i], c_th[i], std::array<Lanes, 2>{xi[Y], xi[Y]}, f,
+                                 [&ti](int, const UnbalanceForceOf<Lanes>& ub) HWY_ATTR { return normal_load(ti, ub); });
+      } else {
+        evaluate_forces_on<ContactPath::paper>(mi, xi, t, s_th[i], c_th[i], branch[i], f);
+      }
       wheelset_slopes<L>(m, x, s, i, accelerations_on<ContactPath::paper>(mi, xi, f), dxdt);
     }
     frames_and_body_rhs<L>(m, x, s, dxdt);
@@ -96,7 +114,10 @@ HWY_INLINE void try_vehicle_step_chunk(const VehicleLaneConstants<N>& c, Vehicle
 template <int N>
 HWY_FLATTEN void TryVehicleSteps(const VehicleLaneConstants<N>& c, VehicleLaneBatch<N>& b) {
   const std::size_t n = hn::Lanes(LaneTag());
-  for (std::size_t base = 0; base < static_cast<std::size_t>(b.lanes); base += n) try_vehicle_step_chunk(c, b, base);
+  for (std::size_t base = 0; base < static_cast<std::size_t>(b.lanes); base += n) {
+    if (b.table) try_vehicle_step_chunk<N, true>(c, b, base);
+    else try_vehicle_step_chunk<N, false>(c, b, base);
+  }
 }
 void TryBogieSteps(const VehicleLaneConstants<2>& c, VehicleLaneBatch<2>& b) { TryVehicleSteps(c, b); }
 void TryCarSteps(const VehicleLaneConstants<4>& c, VehicleLaneBatch<4>& b) { TryVehicleSteps(c, b); }

@@ -68,8 +68,11 @@ template void set_vehicle_lane_step<4>(VehicleLaneBatch<4>&, int, const VehicleS
 
 bool vehicle_lanes_apply(const VehicleModel& vm, const AttractorOptions& o) {
   if (vm.vehicle != Vehicle::bogie && vm.vehicle != Vehicle::car) return false;
-  return std::all_of(vm.wheelset.begin(), vm.wheelset.end(), [&o](const Model& m) {
-    return lanes_apply(m, o) && !m.p.contact_table && m.p.vertical.model == VerticalModel::Rigid && !m.irregularity;
+  // every wheelset on a table (Vermeulen-Johnson's, lanes_apply) or every one on the cone
+  const bool table = vm.wheelset.front().p.contact_table != nullptr;
+  return std::all_of(vm.wheelset.begin(), vm.wheelset.end(), [&o, table](const Model& m) {
+    return lanes_apply(m, o) && (m.p.contact_table != nullptr) == table &&
+           m.p.vertical.model == VerticalModel::Rigid && !m.irregularity;
   });
 }
 
@@ -85,7 +88,7 @@ struct BatchOf<VehicleSystem<N>> {
   VehicleLaneBatch<N> b{};
   typename VehicleSystem<N>::state_type err;
   void tolerances(const integrate::AdaptiveOptions&) {}  // the norm is the scalar path's
-  void on_table(bool) {}                                  // vehicle_lanes_apply: no table
+  void on_table(bool t) { b.table = t; }
   template <class L>
   void set(int i, L& l) {
     set_vehicle_lane_step(b, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys);

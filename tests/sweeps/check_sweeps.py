@@ -64,6 +64,10 @@ SWEEPS = {
     "tolerance_car": (["tolerance", os.path.join(ROOT, "examples", "cooperrider_car.toml"), "--speeds", "60:100:2",
                        "--beta-points", "2", "--gpe-max", "3 mm", "--gpe-resolution", "0.5 mm"],
                       ["vehicle_tolerance.csv", "vehicle_tolerance_candidates.csv"]),
+    # the car on S1002 / UIC60's table (docs/model.md §29.17): every wheelset's table forces in
+    # the vehicle's lanes; the scenario is the car's example with `geometry = "profiles"` (DERIVED)
+    "map_car_profiles": (["map", "@car_profiles.toml", "--speeds", "60:120:3", "--gpe", "0 mm:1 mm:3", "--beta",
+                          "45 deg"], ["map.csv", "gpe_limit.csv"]),
     "map_refined": (["map", SCENARIO, "--speeds", "60:220:17", "--gpe", "0 mm:1 mm:5", "--beta", "45 deg",
                      "--refine", "2"], ["map.csv", "gpe_limit.csv"]),
     "tolerance": (["tolerance", SCENARIO, "--speeds", "120:150:2", "--beta-points", "3", "--refine", "1",
@@ -87,6 +91,28 @@ SWEEPS = {
     "parameter_study": (["stability", SCENARIO, "--speeds", "50:250:3", "--nonlinear", "--param", "s_y=1e5:4e6:4"],
                         ["param_study.csv", "eigen.csv", "branch.csv", "summary.json"]),
 }
+# Scenarios written into the work directory from an example, named "@NAME" in SWEEPS: the
+# example and one text replacement in it.
+DERIVED = {"car_profiles.toml": (os.path.join(ROOT, "examples", "cooperrider_car.toml"),
+                                 ('vehicle = "car"\n', 'vehicle = "car"\ngeometry = "profiles"\n'))}
+
+
+def sweep_args(a, sweep):
+    """SWEEPS[sweep]'s arguments, each derived scenario written into the work directory."""
+    args = []
+    for x in SWEEPS[sweep][0]:
+        if x.startswith("@"):
+            source, (old, new) = DERIVED[x[1:]]
+            with open(source) as f:
+                text = f.read()
+            assert old in text, f"{source} no longer holds {old!r}"
+            x = os.path.join(a.workdir, x[1:])
+            with open(x, "w") as f:
+                f.write(text.replace(old, new, 1))
+        args.append(x)
+    return args
+
+
 # stability has no point-run windows (its analyses set their own); its summary.json names no
 # thread or rank count, so it is compared too
 RUN_OPTIONS = {"parameter_study": ["-j", "1", "--quiet", "--no-progress"]}
@@ -131,7 +157,7 @@ def ranks(a, sweep):
 
 
 def scalar(a, sweep):
-    args, files = SWEEPS[sweep]
+    args, files = sweep_args(a, sweep), SWEEPS[sweep][1]
     runs = [r for r in runs_of(sweep) if r not in ("-j", "1")]
     reference = os.path.join(a.workdir, "scalar")
     run([a.wheelset] + args + runs + ["-j", "1", "--scalar", "--out", reference])

@@ -7,6 +7,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,7 @@ using namespace wheelset;
 
 namespace {
 
-using wheelset::lanes_test::bits, wheelset::lanes_test::targets;
+using wheelset::lanes_test::bits, wheelset::lanes_test::s1002_table, wheelset::lanes_test::targets;
 
 // Vehicle v (§29.4's frames and body, §2's wheelsets) with a different GPE on every wheel.
 Parameters vehicle_with_gpe(Vehicle v, int lane) {
@@ -47,16 +48,26 @@ Parameters vehicle_with_gpe(Vehicle v, int lane) {
 
 // One trial step in 8 lanes against DormandPrince54::try_step on VehicleSystem<N>: each lane
 // its own vehicle (speed, every wheel's GPE), a state with every body moving, and the
-// wheelsets on the free branch, the left and the right flange branch (y beyond delta).
+// wheelsets on the free branch, the left and the right flange branch (y beyond delta). With
+// `table`, every wheelset of every lane on S1002 / UIC60's table (docs/model.md §27, §29.17):
+// with each contact's patch, fixed and (lane 4) Hertz, and without it (lanes 2, 5), side by
+// side; lanes 2 and 3 then run on the flange (1.2 delta is past the table's two-point contact).
 template <int N>
-void expect_trial_step_equals_scalar(Vehicle v) {
+void expect_trial_step_equals_scalar(Vehicle v, bool table = false) {
   using Sys = VehicleSystem<N>;
   using Vec = typename Sys::state_type;
   constexpr int n = Sys::layout::size;
   std::vector<VehicleModel> models;
   std::vector<Vec> x0;
+  const std::shared_ptr<const ContactTableLookup> with_patch = table ? s1002_table(Parameters{}, true) : nullptr;
+  const std::shared_ptr<const ContactTableLookup> without_patch = table ? s1002_table(Parameters{}, false) : nullptr;
   for (int i = 0; i < lanes::max_lanes; ++i) {
-    models.push_back(make_vehicle_model(vehicle_with_gpe(v, i), 40.0 + 20.0 * i));
+    Parameters p = vehicle_with_gpe(v, i);
+    if (table) {
+      p.contact_table = i % 3 != 2 ? with_patch : without_patch;
+      if (i == 4) p.contact.patch = PatchModel::hertz;
+    }
+    models.push_back(make_vehicle_model(p, 40.0 + 20.0 * i));
     ASSERT_TRUE(lanes::vehicle_lanes_apply(models.back(), AttractorOptions{})) << i;
     Vec x;
     for (int r = 0; r < n; ++r) x[r] = 1e-4 * std::sin(1.3 * r + 0.7 * i) * (r % 6 < 3 ? 1.0 : 30.0);
@@ -80,13 +91,16 @@ void expect_trial_step_equals_scalar(Vehicle v) {
     dp.try_step(sys, x0[i], t0, h, x1[i], err[i]);
     k7[i] = dp.derivative_end();
   }
-  EXPECT_NE(systems[2].branch(0), FlangeBranch::Free);
-  EXPECT_NE(systems[3].branch(0), systems[2].branch(0));
+  if (!table) {  // the table's flange is its contact, without events (§27.4)
+    EXPECT_NE(systems[2].branch(0), FlangeBranch::Free);
+    EXPECT_NE(systems[3].branch(0), systems[2].branch(0));
+  }
   for (std::int64_t target : targets()) {
     lanes::force_target(target);
     lanes::VehicleLaneConstants<N> consts{};
     lanes::VehicleLaneBatch<N> batch{};
     batch.lanes = lanes::max_lanes;
+    batch.table = table;
     for (int i = 0; i < lanes::max_lanes; ++i) {
       lanes::set_lane_model(consts, i, models[std::size_t(i)]);
       lanes::set_vehicle_lane_step(batch, i, x0[i], k1[i], t0, h, systems[std::size_t(i)]);
@@ -124,6 +138,12 @@ void expect_same_run(const VehicleAttractorResult& a, const VehicleAttractorResu
 
 TEST(VehicleLanes, CarTrialStepEqualsTheScalarPathOnEveryTarget) { expect_trial_step_equals_scalar<4>(Vehicle::car); }
 TEST(VehicleLanes, BogieTrialStepEqualsTheScalarPathOnEveryTarget) { expect_trial_step_equals_scalar<2>(Vehicle::bogie); }
+TEST(VehicleLanes, CarTrialStepOnTheTableEqualsTheScalarPathOnEveryTarget) {
+  expect_trial_step_equals_scalar<4>(Vehicle::car, true);
+}
+TEST(VehicleLanes, BogieTrialStepOnTheTableEqualsTheScalarPathOnEveryTarget) {
+  expect_trial_step_equals_scalar<2>(Vehicle::bogie, true);
+}
 
 // Whole runs of the car from rest and from the hunting state, below and above its v_cr
 // (docs/model.md §29.8), with and without GPE: in 3 lanes of each target (fewer slots than
@@ -164,7 +184,9 @@ TEST(VehicleLanes, CarRunsInLanesEqualTheScalarPathOnEveryTarget) {
   }
 }
 
-// What stays on the scalar path (vehicle_lanes_apply): the track model and an irregular track.
+// What stays on the scalar path (vehicle_lanes_apply): the track model, an irregular track, a
+// table under another creep law than Vermeulen-Johnson's, and wheelsets some on a table and some
+// on the cone; the car on the table under Vermeulen-Johnson's law takes the lanes.
 TEST(VehicleLanes, LanesApplyToTheRigidModelOnTheIdealTrackOnly) {
   Parameters p;
   p.vehicle.vehicle = Vehicle::car;
@@ -176,4 +198,13 @@ TEST(VehicleLanes, LanesApplyToTheRigidModelOnTheIdealTrackOnly) {
   r.irregularity.spectrum = IrregularitySpectrum::erri_low;
   r.irregularity.length = 240.0;
   EXPECT_FALSE(lanes::vehicle_lanes_apply(make_vehicle_model(r, 80.0), AttractorOptions{}));
+  Parameters on_table = p;
+  on_table.contact_table = s1002_table(p, true);
+  VehicleModel vm = make_vehicle_model(on_table, 80.0);
+  EXPECT_TRUE(lanes::vehicle_lanes_apply(vm, AttractorOptions{}));
+  vm.wheelset[2] = make_model(p, 80.0);  // wheelset 3 on the cone
+  EXPECT_FALSE(lanes::vehicle_lanes_apply(vm, AttractorOptions{}));
+  Parameters polach = on_table;
+  polach.contact.law = CreepLaw::polach;
+  EXPECT_FALSE(lanes::vehicle_lanes_apply(make_vehicle_model(polach, 80.0), AttractorOptions{}));
 }

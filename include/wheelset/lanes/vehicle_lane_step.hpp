@@ -39,6 +39,7 @@ template <int N>
 struct VehicleLaneBatch {
   static constexpr int n = VehicleLayout<N>::size;
   int lanes = 0;  // lanes in use, 1..max_lanes
+  bool table = false;  // every wheelset on its profiles' contact table (c.wheelset[i].table)
   alignas(64) double t0[max_lanes];
   alignas(64) double h[max_lanes];
   alignas(64) double x0[n][max_lanes];
