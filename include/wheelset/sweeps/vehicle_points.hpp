@@ -31,8 +31,8 @@ Parameters with_wheelset_gpe(const Parameters& p, int i, const WheelsetGpe& g);
 MapPoint assess_vehicle_point(const Parameters& p, double speed, const MapOptions& o);
 
 // True if the vehicle's points like (p, speed) run in SIMD lanes (o.simd_lanes, the ideal
-// track, lanes::vehicle_lanes_apply: the cone and the rigid vertical model; the contact table,
-// the track model and irregular tracks stay scalar).
+// track, lanes::vehicle_lanes_apply: the rigid vertical model on the cone or on a contact
+// table under Vermeulen-Johnson's law; the track model and irregular tracks stay scalar).
 bool vehicle_points_use_lanes(const Parameters& p, double speed, const MapOptions& o);
 // assess_vehicle_point(params[k], speeds[k], o) for every k, bit for bit, the points' runs
 // in lanes: for points vehicle_points_use_lanes takes, all bogies or all cars.
