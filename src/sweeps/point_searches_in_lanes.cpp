@@ -2,6 +2,7 @@
 
 #include <deque>
 #include <memory>
+#include <type_traits>
 #include <utility>
 
 #include "wheelset/lanes/attractor_lanes.hpp"
@@ -13,38 +14,27 @@ namespace wheelset::sweeps {
 
 namespace {
 
-// The runs of a point on one wheelset (lanes/attractor_lanes.hpp) ...
-struct WheelsetRuns {
-  using ModelType = Model;
-  using Job = lanes::AttractorJob;
-  using Result = AttractorResult;
-  using Queue = lanes::AttractorRunQueue;
-  static Model model(const PointTrial& t) { return make_model(t.p, t.speed); }
-  static const AttractorResult& worst(const AttractorResult& r) { return r; }
-  static void run(Queue& q, const AttractorOptions& o) { lanes::run_attractor_queue_in_lanes(q, o, lanes::max_lanes); }
-};
-
-// ... and on a bogie or a car (lanes/vehicle_attractor_lanes.hpp, docs/model.md §29.9): the
-// point is classified on the worst wheel of each run
-struct VehicleRuns {
-  using ModelType = VehicleModel;
-  using Job = lanes::VehicleAttractorJob;
-  using Result = VehicleAttractorResult;
-  using Queue = lanes::VehicleAttractorRunQueue;
-  static VehicleModel model(const PointTrial& t) { return make_vehicle_model(t.p, t.speed); }
-  static const AttractorResult& worst(const VehicleAttractorResult& r) { return r.worst; }
-  static void run(Queue& q, const AttractorOptions& o) {
-    lanes::run_vehicle_attractor_queue_in_lanes(q, o, lanes::max_lanes);
-  }
-};
+// A point's runs on one wheelset (lanes/attractor_lanes.hpp) or on a bogie or a car
+// (lanes/vehicle_attractor_lanes.hpp, docs/model.md §29.9, classified on the worst wheel of
+// each run): the model of the point (chosen by the pointer type), the run's result a map
+// point reads, the lanes' loop.
+Model runs_model(const PointTrial& t, const Model*) { return make_model(t.p, t.speed); }
+VehicleModel runs_model(const PointTrial& t, const VehicleModel*) { return make_vehicle_model(t.p, t.speed); }
+const AttractorResult& worst(const AttractorResult& r) { return r; }
+const AttractorResult& worst(const VehicleAttractorResult& r) { return r.worst; }
+void run_in_lanes(lanes::AttractorRunQueue& q, const AttractorOptions& o) {
+  lanes::run_attractor_queue_in_lanes(q, o, lanes::max_lanes);
+}
+void run_in_lanes(lanes::VehicleAttractorRunQueue& q, const AttractorOptions& o) {
+  lanes::run_vehicle_attractor_queue_in_lanes(q, o, lanes::max_lanes);
+}
 
 // The lanes' queue of the searches' runs: at most one point per search in flight, its two
 // runs queued one after the other (first in, first out, so run r of the lanes is runs_[r]).
-template <class Runs>
-class SearchRuns final : public Runs::Queue {
+template <class Job, class Result>
+class SearchRuns final : public lanes::RunQueue<Job, Result> {
  public:
-  using Job = typename Runs::Job;
-  using Result = typename Runs::Result;
+  using ModelType = std::remove_cvref_t<decltype(*Job{}.model)>;
 
   SearchRuns(std::size_t searches, const NextPointTrial& next, const MapOptions& o)
       : next_(next), o_(o), current_(searches) {
@@ -63,14 +53,14 @@ class SearchRuns final : public Runs::Queue {
     Current& c = current_[k];
     (from_rest ? c.rest : c.hunt) = std::move(result);
     if (!c.rest || !c.hunt) return;
-    const MapPoint q = map_point_from_runs(c.trial.p, c.trial.speed, Runs::worst(*c.rest), Runs::worst(*c.hunt));
+    const MapPoint q = map_point_from_runs(c.trial.p, c.trial.speed, worst(*c.rest), worst(*c.hunt));
     start(k, &q);
   }
 
  private:
   struct Current {
     PointTrial trial;
-    std::unique_ptr<typename Runs::ModelType> model;  // the runs' model, kept while they run
+    std::unique_ptr<ModelType> model;  // the runs' model, kept while they run
     std::optional<Result> rest, hunt;
   };
 
@@ -84,7 +74,7 @@ class SearchRuns final : public Runs::Queue {
       return;
     }
     c.trial = std::move(*trial);
-    c.model = std::make_unique<typename Runs::ModelType>(Runs::model(c.trial));
+    c.model = std::make_unique<ModelType>(runs_model(c.trial, static_cast<const ModelType*>(nullptr)));
     ready_.push_back({c.model.get(), rest_state()});
     runs_.push_back({k, true});
     ready_.push_back({c.model.get(), hunting_state(c.trial.p, o_.hunting_y0)});
@@ -98,20 +88,20 @@ class SearchRuns final : public Runs::Queue {
   std::vector<std::pair<std::size_t, bool>> runs_;  // run -> (search, from rest)
 };
 
-template <class Runs>
+template <class Job, class Result>
 void run_searches(std::size_t searches, const NextPointTrial& next, const MapOptions& o) {
-  SearchRuns<Runs> queue(searches, next, o);
-  Runs::run(queue, o.attractor);
+  SearchRuns<Job, Result> queue(searches, next, o);
+  run_in_lanes(queue, o.attractor);
 }
 
 }  // namespace
 
 void run_point_searches_in_lanes(std::size_t searches, const NextPointTrial& next, const MapOptions& o) {
-  run_searches<WheelsetRuns>(searches, next, o);
+  run_searches<lanes::AttractorJob, AttractorResult>(searches, next, o);
 }
 
 void run_vehicle_point_searches_in_lanes(std::size_t searches, const NextPointTrial& next, const MapOptions& o) {
-  run_searches<VehicleRuns>(searches, next, o);
+  run_searches<lanes::VehicleAttractorJob, VehicleAttractorResult>(searches, next, o);
 }
 
 std::vector<MapPoint> assess_points_in_lanes(const std::vector<PointTrial>& points, const MapOptions& o) {
