@@ -108,6 +108,7 @@ wheelset_layer(analysis
 # the ensemble engine: attractor and time-domain runs in SIMD lanes, one run per lane
 wheelset_layer(lanes
   SOURCES src/lanes/lane_step.cpp src/lanes/attractor_lanes.cpp src/lanes/simulation_lanes.cpp src/lanes/work_lanes.cpp src/lanes/vehicle_lanes.cpp
+          src/lanes/variational_batcher.cpp
   PUBLIC wheelset_analysis)
 # The SIMD lanes (docs/performance.md): Highway re-includes lane_step.cpp once per target
 # (from the source root), and no multiply-add may be contracted into an FMA there, so that

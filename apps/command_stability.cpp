@@ -51,6 +51,7 @@ struct StabilityOptions {
   bool nonlinear = false;
   std::string param;                        // NAME=A:B:n
   int threads = 0;                          // of the parameter study; 0: all cores
+  bool scalar = false;                      // --scalar: the study's flow maps not in SIMD lanes
   bool quiet = false, no_progress = false, log_progress = false;
   bool plot = false;  // --plot (docs/figures.md)
 };
@@ -117,9 +118,12 @@ std::vector<results::ParameterStudyRow> parameter_study(const StabilityOptions& 
   po.vcr_min = in.vcr_min, po.vcr_max = in.vcr_max, po.tol = in.tol, po.nonlinear = o.nonlinear;
   po.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   po.stop = &interrupt_flag();
+  study::PointDistributor& where = point_distributor();
+  po.simd_lanes = !o.scalar && where.processes() == 1;
   ProgressBar bar("stability --param", !o.no_progress && stderr_is_terminal());
   std::mutex mtx;
-  study::SweepRunner<sweeps::ParameterStudyPoint> runner(point_distributor(), po.threads, po.stop, nullptr, false);
+  study::SweepRunner<sweeps::ParameterStudyPoint> runner(where, sweeps::parameter_study_threads(ps, po), po.stop,
+                                                         nullptr, false);
   const auto records = wheelset::sweeps::parameter_study(ps, in.param_values, po, [&](std::size_t done, std::size_t total) {
     std::lock_guard<std::mutex> lock(mtx);
     bar.update(double(done) / double(total), std::to_string(done) + "/" + std::to_string(total) + " values");
@@ -316,6 +320,9 @@ void register_stability(CLI::App& app) {
                 "Parameter study NAME=A:B:n, e.g. s_y=1e5:4e6:20 or \"beta=0 deg:180 deg:7\" (an angle needs its unit)");
   c->add_option("--threads,-j", o->threads,
                 "Worker threads of the parameter study (0: all cores; under mpirun, per rank)")->capture_default_str();
+  c->add_flag("--scalar", o->scalar,
+              "Run the parameter study's flow maps on the scalar path instead of in SIMD lanes (the same "
+              "param_study.csv)");
   c->add_flag("--quiet,-q", o->quiet, "Do not print the summary");
   c->add_flag("--no-progress", o->no_progress, "Never show the progress bar");
   add_plot_flag(c, o->plot);  // --plot (docs/figures.md)

@@ -276,6 +276,9 @@ foreach(sweep tolerance monte_carlo fleet_surface map_profiles tolerance_profile
   add_test(NAME sweeps.scalar.${sweep}
            COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_${sweep} scalar ${sweep})
 endforeach()
+# the parameter study's flow maps in the variational lanes against --scalar (docs/stability.md)
+add_test(NAME sweeps.scalar.parameter_study
+         COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_parameter_study scalar parameter_study)
 # the car's map in the vehicle's lanes against --scalar (docs/model.md §29.9)
 foreach(sweep map_car monte_carlo_car)
   add_test(NAME sweeps.scalar.${sweep}

@@ -53,7 +53,8 @@ Corrected correct(const Parameters& p0, const Scaling& sc, Vec8 u, const Vec8& r
     if (!(v > 0.0) || !(T > 0.0) || !u.allFinite()) return out;
     const Model m = make_model(p0, v);
     const State x0 = sc.x(u);
-    const FlowSensitivity fs = flow_with_sensitivity(m, x0, 0.0, T, o.flow, true);
+    const FlowSensitivity fs = o.flows != nullptr ? o.flows->flow(m, x0, 0.0, T, o.flow, true)
+                                                  : flow_with_sensitivity(m, x0, 0.0, T, o.flow, true);
     if (!fs.ok) return out;
     State fT;
     WheelsetSystem sys(m);

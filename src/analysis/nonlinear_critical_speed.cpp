@@ -3,11 +3,12 @@
 namespace wheelset {
 
 NonlinearCriticalSpeed nonlinear_critical_speed(const Parameters& p, const LinearCriticalSpeed& lin, double v_top,
-                                                const std::atomic<bool>* stop) {
+                                                const std::atomic<bool>* stop, FlowSource* flows) {
   NonlinearCriticalSpeed n;
   ContinuationOptions co;
   co.v_max = v_top;
   co.stop = stop;
+  co.flows = flows;
   n.continuation = continue_hunting_cycle(p, lin, co);
   RampOptions ro;
   ro.tol = 0.02;

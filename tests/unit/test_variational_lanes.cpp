@@ -1,14 +1,17 @@
 // The variational equations (analysis/variational.hpp: x, Phi = dx/dx0, s = dx/dv) in the SIMD
 // lanes (lanes/variational_lanes.hpp) against their scalar path (VariationalSystem,
-// DormandPrince54). The claim is bitwise equality (docs/performance.md, "SIMD lanes"), so
+// DormandPrince54), and whole flow maps through the lanes' batcher against
+// flow_with_sensitivity. The claim is bitwise equality (docs/performance.md, "SIMD lanes"), so
 // every comparison is of the bits: no tolerance.
 #include <gtest/gtest.h>
 
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "wheelset/analysis/variational.hpp"
 #include "wheelset/integrate/dormand_prince.hpp"
+#include "wheelset/lanes/variational_batcher.hpp"
 #include "wheelset/lanes/variational_lanes.hpp"
 
 #include "lanes_test_support.hpp"
@@ -92,6 +95,65 @@ TEST(VariationalLanes, TrialStepEqualsScalarOnEveryTarget) {
       }
     }
   }
+}
+
+// The continuation's flow maps through the batcher (lanes/variational_batcher.hpp) from 12
+// threads at once against flow_with_sensitivity on this thread: x, Phi, dx/dv and the step
+// counts, bit for bit, on every target where the lanes apply (variational_lanes_apply; on the
+// others the batcher is the scalar path itself). The runs differ in speed, start and length, so
+// they end at different steps and the drivers refill their lanes; the largest starts reach the
+// flange (delta = 9.1 mm), so event location inside a lane's run is covered.
+TEST(VariationalLanes, BatcherGivesFlowWithSensitivityBitForBit) {
+  constexpr int runs = 12;
+  std::vector<Model> models;
+  std::vector<State> starts;
+  for (int i = 0; i < runs; ++i) {
+    models.push_back(make_model(Parameters{}, 40.0 + 10.0 * i));
+    State x;
+    x << 0.0, 1e-3 * (i + 1), -2e-4 * i, 0.0, 0.02 * (i - 5), 0.0;
+    starts.push_back(x);
+  }
+  auto duration = [](int i) { return 0.1 + 0.03 * i; };  // [s]
+  std::vector<FlowSensitivity> scalar;
+  long events = 0;
+  for (int i = 0; i < runs; ++i) {
+    scalar.push_back(flow_with_sensitivity(models[i], starts[i], 0.0, duration(i), flow_settings, true));
+    events += scalar.back().stats.events;
+  }
+  EXPECT_GT(events, 0) << "no run reached the flange";
+  int checked = 0;
+  for (std::int64_t target : targets()) {
+    ForcedTarget forced(target);
+    if (!lanes::variational_lanes_apply(models[0], flow_settings, true)) continue;
+    ++checked;
+    for (int drivers : {1, 2}) {
+      const std::string where = std::string(lanes::target_name(target)) + ", " + std::to_string(drivers) + " driver(s)";
+      std::vector<FlowSensitivity> in_lanes(runs);
+      {
+        lanes::VariationalBatcher batcher(drivers);
+        std::vector<std::thread> clients;
+        for (int i = 0; i < runs; ++i)
+          clients.emplace_back([&, i] {
+            in_lanes[i] = batcher.flow(models[i], starts[i], 0.0, duration(i), flow_settings, true);
+          });
+        for (std::thread& c : clients) c.join();
+      }
+      for (int i = 0; i < runs; ++i) {
+        const FlowSensitivity &a = in_lanes[i], &b = scalar[i];
+        const std::string run = where + ", run " + std::to_string(i);
+        ASSERT_TRUE(a.ok && b.ok) << run;
+        EXPECT_EQ(a.stats.accepted, b.stats.accepted) << run;
+        EXPECT_EQ(a.stats.rejected, b.stats.rejected) << run;
+        EXPECT_EQ(a.stats.events, b.stats.events) << run;
+        for (int r = 0; r < state_size; ++r) {
+          ASSERT_EQ(bits(a.x[r]), bits(b.x[r])) << run << " x " << r;
+          ASSERT_EQ(bits(a.dx_dv[r]), bits(b.dx_dv[r])) << run << " dx/dv " << r;
+          for (int c = 0; c < state_size; ++c) ASSERT_EQ(bits(a.Phi(r, c)), bits(b.Phi(r, c))) << run << " Phi " << r;
+        }
+      }
+    }
+  }
+  if (checked == 0) GTEST_SKIP() << "no target of lanes::variational_lanes_min_width doubles on this CPU";
 }
 
 }  // namespace

@@ -37,6 +37,9 @@ struct ContinuationOptions {
   double newton_tol = 1e-10;    // scaled residual (|.|_inf)
   // When *stop becomes true the branch ends before its next point (message "stopped").
   const std::atomic<bool>* stop = nullptr;
+  // The Newton iterations' flow maps (null: flow_with_sensitivity on this thread); the branch
+  // is the same from any source (analysis/variational.hpp).
+  FlowSource* flows = nullptr;
   double v_scale = 10.0;        // speed scale of the arclength [m/s]
   double max_turn = 0.1;        // largest angle between consecutive secants [rad]; else ds is halved
 };

@@ -18,8 +18,9 @@ struct NonlinearCriticalSpeed {
 
 // Continuation up to v_top [m/s] and a ramp-down from v_cr + 5 m/s (tolerance 0.02 m/s) of
 // p without eccentricity. Both end early once *stop is set; the caller then discards the
-// result.
+// result. The continuation's flow maps come from `flows` (null: this thread; the same result
+// from any source, analysis/variational.hpp).
 NonlinearCriticalSpeed nonlinear_critical_speed(const Parameters& p, const LinearCriticalSpeed& lin, double v_top,
-                                                const std::atomic<bool>* stop);
+                                                const std::atomic<bool>* stop, FlowSource* flows = nullptr);
 
 }  // namespace wheelset

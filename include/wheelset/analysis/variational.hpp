@@ -93,6 +93,8 @@ class VariationalSystem {
   }
   void set_region(const std::array<int, n_switching>& signs) noexcept { sys_.set_region(signs); }
   const Model& model() const noexcept { return sys_.model(); }
+  // the flange branch the event locator locked (what the lanes' trial step takes)
+  FlangeBranch branch() const noexcept { return sys_.branch(); }
 
   // Packs x with Phi = I and s = 0.
   static VariationalState initial(const State& x) {
@@ -126,6 +128,17 @@ inline constexpr IntegratorSettings flow_settings = dopri5_settings(1e-10, 1e-13
 // Motion and sensitivities from (x0, t0) over `duration` [s].
 FlowSensitivity flow_with_sensitivity(const Model& m, const State& x0, double t0, double duration,
                                       const IntegratorSettings& o, bool with_speed = true);
+// Where the continuation's flow maps come from (analysis/continuation.hpp): flow_with_sensitivity
+// on the calling thread, or an implementation that runs them elsewhere (the SIMD lanes'
+// batcher, lanes/variational_batcher.hpp) and returns flow_with_sensitivity's result bit for
+// bit, so that a caller's results do not depend on the source. Called from several threads.
+class FlowSource {
+ public:
+  virtual ~FlowSource() = default;
+  virtual FlowSensitivity flow(const Model& m, const State& x0, double t0, double duration,
+                               const IntegratorSettings& o, bool with_speed) = 0;
+};
+
 // Motion only; returns false on a blow-up (x then holds the last state).
 bool flow(const Model& m, State& x, double t0, double duration, const IntegratorSettings& o);
 
