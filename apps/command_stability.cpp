@@ -319,7 +319,8 @@ void register_stability(CLI::App& app) {
   c->add_option("--param", o->param,
                 "Parameter study NAME=A:B:n, e.g. s_y=1e5:4e6:20 or \"beta=0 deg:180 deg:7\" (an angle needs its unit)");
   c->add_option("--threads,-j", o->threads,
-                "Worker threads of the parameter study (0: all cores; under mpirun, per rank)")->capture_default_str();
+                "Cores of the parameter study: its worker threads, or in SIMD lanes the drivers of its flow maps "
+                "(0: all cores; under mpirun, per rank)")->capture_default_str();
   c->add_flag("--scalar", o->scalar,
               "Run the parameter study's flow maps on the scalar path instead of in SIMD lanes (the same "
               "param_study.csv)");
