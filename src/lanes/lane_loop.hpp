@@ -200,7 +200,7 @@ void run_queue_on(RunQueue<Job, Result>& queue, Job first, const Options& o, con
   };
   for (;;) {
     // a lane left empty waits for the runs that other lanes' ends add to the queue
-    bool any = false;
+    int running = 0;
     for (int i = 0; i < slots; ++i) {
       if (!lane[i]) refill(i);
       if (!lane[i]) {
@@ -208,9 +208,23 @@ void run_queue_on(RunQueue<Job, Result>& queue, Job first, const Options& o, con
         continue;
       }
       batch.set(i, *lane[i]);
-      any = true;
+      ++running;
     }
-    if (!any) return;
+    if (running == 0) return;
+    // a batch that costs more than its runs' scalar trials (BatchOf<Sys>::scalar_trials):
+    // each run's own trial step this time, the same bits as its lane's
+    if constexpr (requires { batch.scalar_trials(running); }) {
+      if (batch.scalar_trials(running)) {
+        for (int i = 0; i < slots; ++i) {
+          if (!lane[i]) continue;
+          L& l = *lane[i];
+          auto obs = [&l](const auto& step) { return l.observer.on_step(step); };
+          l.run.trial();
+          if (!(l.run.after_trial(obs) && l.run.next_trial())) finish(i);
+        }
+        continue;
+      }
+    }
     batch.run(consts);
     for (int i = 0; i < slots; ++i) {
       if (!lane[i]) continue;

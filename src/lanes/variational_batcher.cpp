@@ -37,6 +37,11 @@ struct BatchOf<VariationalSystem> {
     lanes::set_variational_lane_step(b, i, l.x.data(), l.dp.derivative_begin().data(), l.run.t(), l.run.h(),
                                      l.sys.branch(), l.sys.model().p.delta);
   }
+  // fewer than half the lanes running: their trial steps on the scalar path. Every lane of a
+  // batch computes, running or not, and a batch of max_lanes costs more than half as many
+  // scalar trial steps on the targets where the lanes apply (docs/performance.md, the
+  // variational lanes' row).
+  bool scalar_trials(int running) const noexcept { return 2 * running < max_lanes; }
   void run(const lanes::LaneConstants& c) { lanes::try_variational_steps(c, b); }
   template <class L>
   double error_mean_square(int i, L& l) {
