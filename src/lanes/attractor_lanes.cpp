@@ -15,12 +15,11 @@ namespace wheelset::lanes {
 bool lanes_apply(const Model& m, const IntegratorSettings& s) {
   if (!(s.method == Method::DormandPrince && s.adaptive && s.locate_events && m.round_wheels && !m.contact.spin))
     return false;
-  // on the profiles' table: Vermeulen-Johnson's law (model/table_forces.hpp) on the rigid
-  // contact; every other contact model and law runs on the scalar path
-  if (m.p.contact_table) return table_forces_are_generic(m) && m.p.vertical.model != VerticalModel::Track;
-  if (m.contact.general) return false;
+  // on the profiles' table: Vermeulen-Johnson's law (model/table_forces.hpp); every other
+  // contact model and law runs on the scalar path
+  if (m.p.contact_table ? !table_forces_are_generic(m) : m.contact.general) return false;
   // the track model's lanes pay only on vectors of track_lanes_min_width doubles or more;
-  // either vertical model runs on the ideal or an irregular track
+  // either vertical model runs on the ideal or an irregular track, on the cone or the table
   return m.p.vertical.model != VerticalModel::Track || vector_lanes() >= track_lanes_min_width;
 }
 

@@ -115,15 +115,19 @@ template <>
 struct BatchOf<TrackWheelsetSystem> {
   lanes::TrackLaneBatch b{};
   TrackState err;
+  bool table = false;  // the runs are on the profiles' contact table
   void tolerances(const integrate::AdaptiveOptions&) {}  // the norm is the scalar path's
-  void on_table(bool) {}                                  // lanes_apply: no table here
+  void on_table(bool t) { table = t; }
   template <class L>
   void set(int i, L& l) {
     lanes::set_track_lane_step(b, i, l.x, l.dp.derivative_begin(), l.run.t(), l.run.h(), l.sys.branch(),
                                l.sys.model().p.delta, l.sys.in_contact(LEFT), l.sys.in_contact(RIGHT));
     lanes::set_track_lane_rails(b, i, l.sys.model(), l.run.t(), l.run.h());
   }
-  void run(const lanes::LaneConstants& c) { lanes::try_track_steps(c, b); }
+  void run(const lanes::LaneConstants& c) {
+    if (table) lanes::try_table_track_steps(c, b);
+    else lanes::try_track_steps(c, b);
+  }
   // the scalar path's norm on the lane's columns
   template <class L>
   double error_mean_square(int i, L& l) {

@@ -280,6 +280,7 @@ HWY_FLATTEN void TrySteps(const LaneConstants& c, LaneBatch& b) {
 HWY_AFTER_NAMESPACE();
 
 #include "src/lanes/table_lane_step-inl.hpp"  // once per target: the contact table's trial
+#include "src/lanes/table_track_lane_step-inl.hpp"  // once per target: the track model on the table
 #include "src/lanes/vehicle_lane_step-inl.hpp"  // once per target: the bogie's and the car's trial
 
 HWY_BEFORE_NAMESPACE();
@@ -308,6 +309,7 @@ struct TargetCode {
   void (*try_track_steps)(const LaneConstants&, TrackLaneBatch&);
   void (*try_work_steps)(const LaneConstants&, WorkLaneBatch&);
   void (*try_table_steps)(const LaneConstants&, LaneBatch&);
+  void (*try_table_track_steps)(const LaneConstants&, TrackLaneBatch&);
   int (*vector_lanes)();
 };
 
@@ -315,22 +317,28 @@ using cpu::always, cpu::has_avx2, cpu::has_avx3, cpu::has_sse4, cpu::has_ssse3; 
 
 constexpr TargetCode target_code[] = {
 #if HWY_TARGETS & HWY_AVX3
-    {HWY_AVX3, has_avx3, N_AVX3::TrySteps, N_AVX3::TryTrackSteps, N_AVX3::TryWorkSteps, N_AVX3::TryTableSteps, N_AVX3::VectorLanes},
+    {HWY_AVX3, has_avx3, N_AVX3::TrySteps, N_AVX3::TryTrackSteps, N_AVX3::TryWorkSteps, N_AVX3::TryTableSteps, N_AVX3::TryTableTrackSteps,
+     N_AVX3::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_AVX2
-    {HWY_AVX2, has_avx2, N_AVX2::TrySteps, N_AVX2::TryTrackSteps, N_AVX2::TryWorkSteps, N_AVX2::TryTableSteps, N_AVX2::VectorLanes},
+    {HWY_AVX2, has_avx2, N_AVX2::TrySteps, N_AVX2::TryTrackSteps, N_AVX2::TryWorkSteps, N_AVX2::TryTableSteps, N_AVX2::TryTableTrackSteps,
+     N_AVX2::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_SSE4
-    {HWY_SSE4, has_sse4, N_SSE4::TrySteps, N_SSE4::TryTrackSteps, N_SSE4::TryWorkSteps, N_SSE4::TryTableSteps, N_SSE4::VectorLanes},
+    {HWY_SSE4, has_sse4, N_SSE4::TrySteps, N_SSE4::TryTrackSteps, N_SSE4::TryWorkSteps, N_SSE4::TryTableSteps, N_SSE4::TryTableTrackSteps,
+     N_SSE4::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_SSSE3
-    {HWY_SSSE3, has_ssse3, N_SSSE3::TrySteps, N_SSSE3::TryTrackSteps, N_SSSE3::TryWorkSteps, N_SSSE3::TryTableSteps, N_SSSE3::VectorLanes},
+    {HWY_SSSE3, has_ssse3, N_SSSE3::TrySteps, N_SSSE3::TryTrackSteps, N_SSSE3::TryWorkSteps, N_SSSE3::TryTableSteps, N_SSSE3::TryTableTrackSteps,
+     N_SSSE3::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_EMU128
-    {HWY_EMU128, always, N_EMU128::TrySteps, N_EMU128::TryTrackSteps, N_EMU128::TryWorkSteps, N_EMU128::TryTableSteps, N_EMU128::VectorLanes},
+    {HWY_EMU128, always, N_EMU128::TrySteps, N_EMU128::TryTrackSteps, N_EMU128::TryWorkSteps, N_EMU128::TryTableSteps, N_EMU128::TryTableTrackSteps,
+     N_EMU128::VectorLanes},
 #endif
 #if HWY_TARGETS & HWY_SCALAR
-    {HWY_SCALAR, always, N_SCALAR::TrySteps, N_SCALAR::TryTrackSteps, N_SCALAR::TryWorkSteps, N_SCALAR::TryTableSteps, N_SCALAR::VectorLanes},
+    {HWY_SCALAR, always, N_SCALAR::TrySteps, N_SCALAR::TryTrackSteps, N_SCALAR::TryWorkSteps, N_SCALAR::TryTableSteps, N_SCALAR::TryTableTrackSteps,
+     N_SCALAR::VectorLanes},
 #endif
 };
 
@@ -360,6 +368,7 @@ void try_steps(const LaneConstants& c, LaneBatch& b) { chosen().try_steps(c, b);
 void try_track_steps(const LaneConstants& c, TrackLaneBatch& b) { chosen().try_track_steps(c, b); }
 void try_work_steps(const LaneConstants& c, WorkLaneBatch& b) { chosen().try_work_steps(c, b); }
 void try_table_steps(const LaneConstants& c, LaneBatch& b) { chosen().try_table_steps(c, b); }
+void try_table_track_steps(const LaneConstants& c, TrackLaneBatch& b) { chosen().try_table_track_steps(c, b); }
 int vector_lanes() { return chosen().vector_lanes(); }
 
 std::int64_t supported_targets() {

@@ -171,9 +171,10 @@ TEST(TableLanes, RunsInLanesEqualTheScalarPathOnEveryTarget) {
   }
 }
 
-// The table's runs the lanes do not take: other laws, spin, and the track model (their right-
-// hand sides are the dispatcher's, docs/model.md §14, §17).
-TEST(TableLanes, LanesApplyToVermeulenJohnsonOnTheRigidContactOnly) {
+// The table's runs the lanes do not take: other laws and spin (their right-hand sides are the
+// dispatcher's, docs/model.md §14); the track model only on the wide targets, as on the cone
+// (tests/unit/test_table_track_lanes.cpp).
+TEST(TableLanes, LanesApplyToVermeulenJohnsonOnly) {
   Parameters p;
   p.contact_table = s1002_table(p, true);
   EXPECT_TRUE(lanes::lanes_apply(make_model(p, 100.0), AttractorOptions{}));
@@ -182,7 +183,8 @@ TEST(TableLanes, LanesApplyToVermeulenJohnsonOnTheRigidContactOnly) {
   EXPECT_FALSE(lanes::lanes_apply(make_model(polach, 100.0), AttractorOptions{}));
   Parameters track = p;
   track.vertical.model = VerticalModel::Track;
-  EXPECT_FALSE(lanes::lanes_apply(make_model(track, 100.0), AttractorOptions{}));
+  EXPECT_EQ(lanes::lanes_apply(make_model(track, 100.0), AttractorOptions{}),
+            lanes::vector_lanes() >= lanes::track_lanes_min_width);
   Parameters hertz_without_patch = p;
   hertz_without_patch.contact_table = s1002_table(p, false);
   hertz_without_patch.contact.patch = PatchModel::hertz;

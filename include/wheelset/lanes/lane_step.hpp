@@ -141,6 +141,9 @@ struct TrackLaneBatch {
 };
 
 void try_track_steps(const LaneConstants& c, TrackLaneBatch& b);
+// try_track_steps on each lane's contact table (LaneConstants::table): Vermeulen-Johnson's law
+// without spin (model/table_forces.hpp) on the track model's Hertz loads.
+void try_table_track_steps(const LaneConstants& c, TrackLaneBatch& b);
 
 // The inputs of lane `lane` of a track-model batch: the trial step (x0, t0 [s], h [s]) with
 // first stage k1, on the flange branch `branch` (clearance delta [m]) and the contact

@@ -106,16 +106,24 @@ inline std::array<Real, 2> vertical_unbalance(const M& m, Real s_th, Real c_th) 
 // the vertical accelerations on the Hertz loads N [N], which go out too, and the lateral
 // model of docs/model.md §7 on those loads (f: its forces). StateT: TrackState, or the
 // lanes' vector of 22 components. Always inlined, as the rigid model's evaluate_forces_on.
-template <ContactPath path, class M, class StateT, class Real, class Branch, class Mask>
-[[gnu::always_inline]] inline void track_rhs_on(const M& m, const StateT& x, Real t, Real s_th, Real c_th, Branch br,
-                                                const Mask contact[2], const std::array<Real, 2>& y_rail,
-                                                const Real* rail_height, ForcesOf<Real, Branch>& f, Real N[2],
-                                                StateT& dxdt) noexcept {
+// track_vertical_rhs_on is its vertical half (shared with the lanes' table kernel,
+// src/lanes/table_track_lane_step-inl.hpp): the Hertz loads N and dxdt's vertical components.
+template <class M, class StateT, class Real, class Mask>
+[[gnu::always_inline]] inline void track_vertical_rhs_on(const M& m, const StateT& x, Real s_th, Real c_th,
+                                                         const Mask contact[2], const Real* rail_height, Real N[2],
+                                                         StateT& dxdt) noexcept {
   const Real* q = &x[vertical_position_offset];
   const Real* qd = &x[vertical_velocity_offset];
   const std::array<Real, 2> Fu = vertical_unbalance(m, s_th, c_th);
   vertical_accelerations(m.track, q, qd, Fu.data(), contact, N, &dxdt[vertical_velocity_offset], rail_height);
   for (int i = 0; i < vertical_dofs; ++i) dxdt[vertical_position_offset + i] = qd[i];
+}
+template <ContactPath path, class M, class StateT, class Real, class Branch, class Mask>
+[[gnu::always_inline]] inline void track_rhs_on(const M& m, const StateT& x, Real t, Real s_th, Real c_th, Branch br,
+                                                const Mask contact[2], const std::array<Real, 2>& y_rail,
+                                                const Real* rail_height, ForcesOf<Real, Branch>& f, Real N[2],
+                                                StateT& dxdt) noexcept {
+  track_vertical_rhs_on(m, x, s_th, c_th, contact, rail_height, N, dxdt);
   // the lateral model reads and writes the first state_size components of x and dxdt
   evaluate_forces_on<path>(m, x, t, s_th, c_th, br, y_rail, f,
                            [N](int j, const UnbalanceForceOf<Real>&) noexcept { return N[j]; });
