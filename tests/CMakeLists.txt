@@ -281,7 +281,8 @@ foreach(sweep map map_refined tolerance monte_carlo fleet fleet_life)
   set_tests_properties(sweeps.resume.${sweep} PROPERTIES TIMEOUT 300)
 endforeach()
 # the SIMD lanes of the tolerance search and of Monte Carlo against --scalar (docs/performance.md)
-foreach(sweep tolerance monte_carlo fleet_surface map_profiles tolerance_profiles monte_carlo_profiles)
+foreach(sweep tolerance monte_carlo fleet_surface map_profiles tolerance_profiles monte_carlo_profiles
+              map_profiles_track)
   add_test(NAME sweeps.scalar.${sweep}
            COMMAND ${check_sweeps} --workdir ${CMAKE_CURRENT_BINARY_DIR}/sweeps/scalar_${sweep} scalar ${sweep})
 endforeach()

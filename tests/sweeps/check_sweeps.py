@@ -44,6 +44,9 @@ SWEEPS = {
     # on S1002 / UIC60's contact table (docs/model.md §27): the table's lanes against --scalar
     "map_profiles": (["map", os.path.join(ROOT, "tests", "sweeps", "profiles_map.toml"), "--speeds", "60:200:6",
                       "--gpe", "0 mm:1 mm:3", "--beta", "45 deg"], ["map.csv", "gpe_limit.csv"]),
+    # the track model on the table (docs/model.md §27.10): its lanes against --scalar
+    "map_profiles_track": (["map", os.path.join(ROOT, "tests", "sweeps", "profiles_track_map.toml"), "--speeds",
+                            "60:200:6", "--gpe", "0 mm:1 mm:3", "--beta", "45 deg"], ["map.csv", "gpe_limit.csv"]),
     # Monte Carlo on the car (docs/model.md §29.11): every wheel's GPE and phase drawn, in the lanes
     "monte_carlo_car": (["tolerance", os.path.join(ROOT, "examples", "cooperrider_car.toml"), "--speeds", "60:120:2",
                          "--monte-carlo", "6", "--e-tol", "1 mm"],
