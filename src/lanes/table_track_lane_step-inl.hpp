@@ -7,7 +7,8 @@
 // so rhs_from_forces_on<paper> gives the scalar path's bits.
 //
 // Included by src/lanes/lane_step.cpp once per Highway target, after the table's kernel, whose
-// TableLaneModel and hooks it reuses, and the track model's, whose batch it fills.
+// TableLaneModel and hooks it reuses, and the track model's, whose trial (try_track_batch_chunk)
+// it runs.
 
 HWY_BEFORE_NAMESPACE();
 namespace wheelset::lanes {
@@ -19,37 +20,18 @@ namespace HWY_NAMESPACE {
 HWY_INLINE void try_table_track_step_chunk(const LaneConstants& c, TrackLaneBatch& b, std::size_t base) {
   TableLaneModel m;
   static_cast<LaneModel&>(m) = load_model(c, base);
-  m.track = load_track(c, base);
   load_table(m, c, base);
-  m.rails.on = load(b.rail_on, base) != 0.0;
-  m.rails.any = !no_lane(m.rails.on);
-  const LaneMask contact[2] = {load(b.in_contact[LEFT], base) != 0.0, load(b.in_contact[RIGHT], base) != 0.0};
-  Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th(0.0), c_th(0.0);
-  Lanes rail_z[2];  // as try_track_step_chunk's: 0 in a lane on the ideal track beside irregular ones
-  int stage = 0;    // the stepper calls sys at stages 2..7, in order (k1 is given)
-  auto sys = [&](const TrackLaneState& x, TrackLaneState& dxdt, Lanes t) HWY_ATTR {
-    if (!all_lanes(t == t_last)) {
-      wheel_angle(c, b.cells, base, t, s_th, c_th);
-      t_last = t;
-    }
-    if (m.rails.any) {
-      for (int j = 0; j < 2; ++j) {
-        m.rails.y[j] = load(b.rail_y[stage][j], base);
-        rail_z[j] = load(b.rail_z[stage][j], base);
-      }
-    }
-    ++stage;
-    Lanes N[2];
-    track_vertical_rhs_on(m, x, s_th, c_th, contact, m.rails.any ? static_cast<const Lanes*>(rail_z) : nullptr, N,
-                          dxdt);
-    // the table's vertical load Q_j is the Hertz load (track_rhs_on's normal_load_of)
-    ForcesOf<Lanes, LaneFlange> f;
-    evaluate_table_forces_on(m, x, t, s_th, c_th, lateral_relative_to_rails(m, x[Y], t), f,
-                             [&N](int j, const UnbalanceForceOf<Lanes>&) HWY_ATTR { return N[j]; });
-    rhs_from_forces_on<ContactPath::paper>(m, x, f, dxdt);
-  };
-  TrackLaneState x0;
-  batch_trial(sys, b, base, x0);
+  try_track_batch_chunk(m, c, b, base,
+                        [&](const TrackLaneState& x, Lanes t, Lanes s_th, Lanes c_th, const LaneMask* contact,
+                            const Lanes* rail_z, TrackLaneState& dxdt) HWY_ATTR {
+                          Lanes N[2];
+                          track_vertical_rhs_on(m, x, s_th, c_th, contact, rail_z, N, dxdt);
+                          // the table's vertical load Q_j is the Hertz load (track_rhs_on's normal_load_of)
+                          ForcesOf<Lanes, LaneFlange> f;
+                          evaluate_table_forces_on(m, x, t, s_th, c_th, lateral_relative_to_rails(m, x[Y], t), f,
+                                                   [&N](int j, const UnbalanceForceOf<Lanes>&) HWY_ATTR { return N[j]; });
+                          rhs_from_forces_on<ContactPath::paper>(m, x, f, dxdt);
+                        });
 }
 
 HWY_FLATTEN void TryTableTrackSteps(const LaneConstants& c, TrackLaneBatch& b) {

@@ -22,24 +22,13 @@
 #include "wheelset/model/equations_of_motion.hpp"
 
 #include "lanes_test_support.hpp"
+#include "table_lanes_test_support.hpp"
 
 using namespace wheelset;
 
 namespace {
 
-using wheelset::lanes_test::bits, wheelset::lanes_test::targets;
-
-// S1002 on UIC60 1:40 at 1435 / 1360 mm (docs/model.md §26) on +-12 mm, with each contact's
-// patch (Poisson's ratio nu) or without it (§2's patch, §27.8).
-std::shared_ptr<const ContactTableLookup> s1002_table(const Parameters& p, bool patch) {
-  namespace wg = wheelset::geometry;
-  wg::TrackLayout layout;
-  layout.nominal_radius = p.r0;
-  const wg::ContactGeometry g({wg::s1002(), wg::s1002(), wg::uic60()}, layout);
-  const wg::ContactTable t = g.table({5e-5, 0.012});
-  return std::make_shared<const ContactTableLookup>(
-      patch ? ContactTableLookup::from_table(t, p.contact.poisson) : ContactTableLookup::from_table(t));
-}
+using wheelset::lanes_test::bits, wheelset::lanes_test::targets, wheelset::lanes_test::s1002_table;
 
 void expect_same_run(const AttractorResult& a, const AttractorResult& b, const std::string& what) {
   for (int i = 0; i < 6; ++i) EXPECT_EQ(bits(a.end_state[i]), bits(b.end_state[i])) << what << " state " << i;

@@ -11,8 +11,6 @@
 #include <vector>
 
 #include "wheelset/analysis/attractor.hpp"
-#include "wheelset/geometry/builtin_profiles.hpp"
-#include "wheelset/geometry/contact_table.hpp"
 #include "wheelset/integrate/dispatch.hpp"
 #include "wheelset/integrate/dormand_prince.hpp"
 #include "wheelset/lanes/attractor_lanes.hpp"
@@ -21,22 +19,13 @@
 #include "wheelset/model/track/system.hpp"
 
 #include "lanes_test_support.hpp"
+#include "table_lanes_test_support.hpp"
 
 namespace wheelset {
 namespace {
 
-using wheelset::lanes_test::bits, wheelset::lanes_test::targets, wheelset::lanes_test::ForcedTarget;
-
-// S1002 on UIC60 1:40 (docs/model.md §26) on +-12 mm, with each contact's patch or without it.
-std::shared_ptr<const ContactTableLookup> s1002_table(const Parameters& p, bool patch) {
-  namespace wg = wheelset::geometry;
-  wg::TrackLayout layout;
-  layout.nominal_radius = p.r0;
-  const wg::ContactGeometry g({wg::s1002(), wg::s1002(), wg::uic60()}, layout);
-  const wg::ContactTable t = g.table({5e-5, 0.012});
-  return std::make_shared<const ContactTableLookup>(
-      patch ? ContactTableLookup::from_table(t, p.contact.poisson) : ContactTableLookup::from_table(t));
-}
+using wheelset::lanes_test::bits, wheelset::lanes_test::targets, wheelset::lanes_test::ForcedTarget,
+    wheelset::lanes_test::s1002_table;
 
 Parameters track_on_table(const std::shared_ptr<const ContactTableLookup>& table, double gpe, double beta_deg) {
   Parameters p;
