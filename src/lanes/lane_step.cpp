@@ -224,20 +224,16 @@ HWY_INLINE void try_step_chunk(const LaneConstants& c, LaneBatch& b, std::size_t
 
 using TrackLaneState = LaneVector<n_track_state>;
 
-// DormandPrince54::try_step on a TrackLaneBatch for the lanes [base, base + Lanes) with the
-// track model's right-hand side rhs(x, t, s_th, c_th, contact, rail_z, dxdt) on the model's
-// constants m (LaneModel, or the table's model of table_track_lane_step-inl.hpp), each lane
-// locked to its contact branches, on the ideal track or an irregular one; rail_z: the rails'
-// heights at the stage, nullptr where no lane of the chunk has a track.
-template <class M, class TrackRhs>
-HWY_INLINE void try_track_batch_chunk(M& m, const LaneConstants& c, TrackLaneBatch& b, std::size_t base,
-                                      TrackRhs&& rhs) {
+// DormandPrince54::try_step with TrackWheelsetSystem's right-hand side (locked, the paper's
+// contact path) for the lanes [base, base + Lanes), on the ideal track or an irregular one.
+HWY_INLINE void try_track_step_chunk(const LaneConstants& c, TrackLaneBatch& b, std::size_t base) {
+  LaneModel m = load_model(c, base);
   m.track = load_track(c, base);
+  const LaneFlange branch{load(b.flange_on, base) != 0.0, load(b.flange_offset, base)};
   m.rails.on = load(b.rail_on, base) != 0.0;
   m.rails.any = !no_lane(m.rails.on);
   const LaneMask contact[2] = {load(b.in_contact[LEFT], base) != 0.0, load(b.in_contact[RIGHT], base) != 0.0};
-  // s_th, c_th set at the first stage; zeroed only for GCC's -Wmaybe-uninitialized (try_batch_chunk)
-  Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th(0.0), c_th(0.0);
+  Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th, c_th;
   // the rails' heights at the stage (docs/model.md §28.5): a lane on the ideal track beside
   // irregular ones holds 0, and its Hertz compression + 0 is the compression itself (never
   // -0: delta0 > 0), the scalar path's without heights
@@ -255,25 +251,13 @@ HWY_INLINE void try_track_batch_chunk(M& m, const LaneConstants& c, TrackLaneBat
       }
     }
     ++stage;
-    rhs(x, t, s_th, c_th, contact, m.rails.any ? static_cast<const Lanes*>(rail_z) : nullptr, dxdt);
+    ForcesOf<Lanes, LaneFlange> f;
+    Lanes N[2];
+    track_rhs_on<ContactPath::paper>(m, x, t, s_th, c_th, branch, contact, lateral_relative_to_rails(m, x[Y], t),
+                                     m.rails.any ? static_cast<const Lanes*>(rail_z) : nullptr, f, N, dxdt);
   };
   TrackLaneState x0;
   batch_trial(sys, b, base, x0);
-}
-
-// DormandPrince54::try_step with TrackWheelsetSystem's right-hand side (locked, the paper's
-// contact path) for the lanes [base, base + Lanes), on the ideal track or an irregular one.
-HWY_INLINE void try_track_step_chunk(const LaneConstants& c, TrackLaneBatch& b, std::size_t base) {
-  LaneModel m = load_model(c, base);
-  const LaneFlange branch{load(b.flange_on, base) != 0.0, load(b.flange_offset, base)};
-  try_track_batch_chunk(m, c, b, base,
-                        [&](const TrackLaneState& x, Lanes t, Lanes s_th, Lanes c_th, const LaneMask* contact,
-                            const Lanes* rail_z, TrackLaneState& dxdt) HWY_ATTR {
-                          ForcesOf<Lanes, LaneFlange> f;
-                          Lanes N[2];
-                          track_rhs_on<ContactPath::paper>(m, x, t, s_th, c_th, branch, contact,
-                                                           lateral_relative_to_rails(m, x[Y], t), rail_z, f, N, dxdt);
-                        });
 }
 
 HWY_FLATTEN void TryTrackSteps(const LaneConstants& c, TrackLaneBatch& b) {
