@@ -410,26 +410,26 @@ namespace {
 // right-hand side's own reading at t (model/irregularity/rail_hook.hpp), the lateral positions
 // into rail_y and the vertical quantity the right-hand side adds into `vertical`. Without an
 // irregularity the lane is on the ideal track.
-template <class Batch, class Read>
-void set_stage_rails(Batch& b, double (&vertical)[6][2][max_lanes], int lane, bool irregular, double t0, double h,
-                     Read&& read) {
+template <class Read>
+void set_stage_rails(double (&rail_y)[6][2][max_lanes], double (&vertical)[6][2][max_lanes],
+                     double (&rail_on)[max_lanes], int lane, bool irregular, double t0, double h, Read&& read) {
   if (!irregular) {
     // a lane on the ideal track beside irregular ones reads y - 0 (= y): clear what a run on
     // a track left in this column
-    if (b.rail_on[lane] != 0.0)
+    if (rail_on[lane] != 0.0)
       for (int k = 0; k < 6; ++k)
-        for (int j = 0; j < 2; ++j) b.rail_y[k][j][lane] = vertical[k][j][lane] = 0.0;
-    b.rail_on[lane] = 0.0;
+        for (int j = 0; j < 2; ++j) rail_y[k][j][lane] = vertical[k][j][lane] = 0.0;
+    rail_on[lane] = 0.0;
     return;
   }
-  b.rail_on[lane] = 1.0;
+  rail_on[lane] = 1.0;
   // the stage times of integrate::dormand_prince_trial, computed as it computes them
   constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
   const double t[6] = {t0 + c2 * h, t0 + c3 * h, t0 + c4 * h, t0 + c5 * h, t0 + h, t0 + h};
   for (int k = 0; k < 6; ++k) {
     const RailReading r = read(t[k]);
     for (int j = 0; j < 2; ++j) {
-      b.rail_y[k][j][lane] = r.lateral[j];
+      rail_y[k][j][lane] = r.lateral[j];
       vertical[k][j][lane] = r.vertical[j];
     }
   }
@@ -438,8 +438,13 @@ void set_stage_rails(Batch& b, double (&vertical)[6][2][max_lanes], int lane, bo
 }  // namespace
 
 void set_lane_rails(LaneBatch& b, int lane, const Model& m, double t0, double h) {
+  set_rigid_lane_rails(b.rail_y, b.rail_dN, b.rail_on, lane, m, t0, h);
+}
+
+void set_rigid_lane_rails(double (&rail_y)[6][2][max_lanes], double (&rail_dN)[6][2][max_lanes],
+                          double (&rail_on)[max_lanes], int lane, const Model& m, double t0, double h) {
   // the rigid contact's loads from the rails' curvatures
-  set_stage_rails(b, b.rail_dN, lane, m.irregularity != nullptr, t0, h, [&m](double t) {
+  set_stage_rails(rail_y, rail_dN, rail_on, lane, m.irregularity != nullptr, t0, h, [&m](double t) {
     const RailReading r = rigid_model_rails(m, t);
     return RailReading{r.lateral, rail_curvature_loads(m, r.vertical)};
   });
@@ -447,7 +452,7 @@ void set_lane_rails(LaneBatch& b, int lane, const Model& m, double t0, double h)
 
 void set_track_lane_rails(TrackLaneBatch& b, int lane, const Model& m, double t0, double h) {
   // the rails' heights under the Hertz contacts
-  set_stage_rails(b, b.rail_z, lane, m.irregularity != nullptr, t0, h,
+  set_stage_rails(b.rail_y, b.rail_z, b.rail_on, lane, m.irregularity != nullptr, t0, h,
                   [&m](double t) { return track_model_rails(m, t); });
 }
 

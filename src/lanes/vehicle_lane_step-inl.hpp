@@ -48,10 +48,7 @@ template <int N>
 HWY_INLINE LaneVehicle<N> load_vehicle(const VehicleLaneConstants<N>& c, std::size_t base) {
   auto l = [base](const double* row) HWY_ATTR { return load(row, base); };
   LaneVehicle<N> m;
-  for (int i = 0; i < N; ++i) {
-    m.wheelset[std::size_t(i)] = load_model(c.wheelset[i], base);
-    m.wheelset[std::size_t(i)].rails.any = false;  // the ideal track only (vehicle_lanes_apply)
-  }
+  for (int i = 0; i < N; ++i) m.wheelset[std::size_t(i)] = load_model(c.wheelset[i], base);
   m.bogie = {l(c.a_b), l(c.h_p), l(c.h_fs), l(c.k_spsi), l(c.c_spsi)};
   m.car = {l(c.h_cs), l(c.l_c)};
   m.inv_m_f = l(c.inv_m_f), m.inv_I_fz = l(c.inv_I_fz), m.inv_I_fx = l(c.inv_I_fx);
@@ -68,12 +65,21 @@ HWY_INLINE LaneVehicle<N> load_vehicle(const VehicleLaneConstants<N>& c, std::si
 // its profiles' contact table under Vermeulen-Johnson's law (model/table_forces.hpp, the
 // scalar path's evaluate_forces on such a model, docs/model.md §27.3, §29.17), each lane's
 // wheelset looking its own y up in its own table (table_lane_step-inl.hpp's lookup); the
-// table's flange has no dead band, so the branches are not read there.
+// table's flange has no dead band, so the branches are not read there. On an irregular track
+// each wheelset reads its rails at its own distance along it (docs/model.md §29.12), taken at
+// the stage times by set_vehicle_lane_step as the single wheelset's (§28.5, try_batch_chunk).
 template <int N, bool Table>
 HWY_INLINE void try_vehicle_step_chunk(const VehicleLaneConstants<N>& c, VehicleLaneBatch<N>& b, std::size_t base) {
   using L = VehicleLayout<N>;
   using State = LaneVector<L::size>;
-  const LaneVehicle<N> m = load_vehicle(c, base);
+  LaneVehicle<N> m = load_vehicle(c, base);
+  bool any_rails = false;
+  for (int i = 0; i < N; ++i) {
+    auto& rails = m.wheelset[std::size_t(i)].rails;
+    rails.on = load(b.rail_on[i], base) != 0.0;
+    rails.any = !no_lane(rails.on);
+    any_rails = any_rails || rails.any;
+  }
   std::array<TableLaneModel, Table ? N : 0> table;
   if constexpr (Table)
     for (int i = 0; i < N; ++i) {
@@ -84,11 +90,27 @@ HWY_INLINE void try_vehicle_step_chunk(const VehicleLaneConstants<N>& c, Vehicle
   for (int i = 0; i < N; ++i) branch[i] = {load(b.flange_on[i], base) != 0.0, load(b.flange_offset[i], base)};
   // each wheelset's wheel angle at the stage's time, reused at the last two stages (one time)
   Lanes t_last(std::numeric_limits<double>::quiet_NaN()), s_th[N], c_th[N];
+  int stage = 0;  // the stepper calls sys at stages 2..7, in order (k1 is given)
   auto sys = [&](const State& x, State& dxdt, Lanes t) HWY_ATTR {
     if (!all_lanes(t == t_last)) {
       for (int i = 0; i < N; ++i) wheel_angle(c.wheelset[i], b.cells[i], base, t, s_th[i], c_th[i]);
       t_last = t;
     }
+    if (any_rails) {
+      for (int i = 0; i < N; ++i) {
+        // the model the forces read: the table's copy of the wheelset's, or the wheelset's
+        auto& rails = [&]() -> auto& {
+          if constexpr (Table) return table[std::size_t(i)].rails;
+          else return m.wheelset[std::size_t(i)].rails;
+        }();
+        if (!rails.any) continue;
+        for (int j = 0; j < 2; ++j) {
+          rails.y[j] = load(b.rail_y[i][stage][j], base);
+          rails.dN[j] = load(b.rail_dN[i][stage][j], base);
+        }
+      }
+    }
+    ++stage;
     const auto s = vehicle_suspension<L>(m, x);
     for (int i = 0; i < N; ++i) {
       const LaneModel& mi = m.wheelset[std::size_t(i)];
@@ -97,9 +119,12 @@ HWY_INLINE void try_vehicle_step_chunk(const VehicleLaneConstants<N>& c, Vehicle
       ForcesOf<Lanes, LaneFlange> f;
       if constexpr (Table) {
         const TableLaneModel& ti = table[std::size_t(i)];
-        // the ideal track (vehicle_lanes_apply): both wheels at y, the rigid contact's load
-        evaluate_table_forces_on(ti, xi, t, s_th[i], c_th[i], std::array<Lanes, 2>{xi[Y], xi[Y]}, f,
-                                 [&ti](int, const UnbalanceForceOf<Lanes>& ub) HWY_ATTR { return normal_load(ti, ub); });
+        // the rigid contact's load: N0 + dN, plus m_w v^2 z_rail'' on a track (§28.5), as the
+        // single wheelset's table lanes (try_table_step_chunk)
+        evaluate_table_forces_on(ti, xi, t, s_th[i], c_th[i], lateral_relative_to_rails(ti, xi[Y], t), f,
+                                 [&ti](int j, const UnbalanceForceOf<Lanes>& ub) HWY_ATTR {
+                                   return ti.rails.any ? rail_loaded(ti, j, normal_load(ti, ub)) : normal_load(ti, ub);
+                                 });
       } else {
         evaluate_forces_on<ContactPath::paper>(mi, xi, t, s_th[i], c_th[i], branch[i], f);
       }

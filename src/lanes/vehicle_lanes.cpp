@@ -56,6 +56,8 @@ void set_vehicle_lane_step(VehicleLaneBatch<N>& b, int lane, const typename Vehi
     const double delta = sys.model().wheelset[std::size_t(i)].p.delta;
     b.flange_on[i][lane] = branch == FlangeBranch::Free ? 0.0 : 1.0;
     b.flange_offset[i][lane] = branch == FlangeBranch::Left ? delta : (branch == FlangeBranch::Right ? -delta : 0.0);
+    // wheelset i's rails at the stage times, at its own distance along the track (§29.12)
+    set_rigid_lane_rails(b.rail_y[i], b.rail_dN[i], b.rail_on[i], lane, sys.model().wheelset[std::size_t(i)], t0, h);
   }
 }
 
@@ -68,11 +70,12 @@ template void set_vehicle_lane_step<4>(VehicleLaneBatch<4>&, int, const VehicleS
 
 bool vehicle_lanes_apply(const VehicleModel& vm, const AttractorOptions& o) {
   if (vm.vehicle != Vehicle::bogie && vm.vehicle != Vehicle::car) return false;
-  // every wheelset on a table (Vermeulen-Johnson's, lanes_apply) or every one on the cone
+  // every wheelset on a table (Vermeulen-Johnson's, lanes_apply) or every one on the cone, on
+  // the ideal or an irregular track (docs/model.md §29.17)
   const bool table = vm.wheelset.front().p.contact_table != nullptr;
   return std::all_of(vm.wheelset.begin(), vm.wheelset.end(), [&o, table](const Model& m) {
     return lanes_apply(m, o) && (m.p.contact_table != nullptr) == table &&
-           m.p.vertical.model == VerticalModel::Rigid && !m.irregularity;
+           m.p.vertical.model == VerticalModel::Rigid;
   });
 }
 

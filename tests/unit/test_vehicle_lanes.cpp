@@ -17,6 +17,7 @@
 #include "wheelset/lanes/lane_step.hpp"
 #include "wheelset/lanes/vehicle_attractor_lanes.hpp"
 #include "wheelset/lanes/vehicle_lane_step.hpp"
+#include "wheelset/model/irregularity/rail_hook.hpp"
 #include "wheelset/model/vehicle/system.hpp"
 #include "wheelset/model/vehicle/vehicle_model.hpp"
 #include "wheelset/sweeps/vehicle_points.hpp"
@@ -52,8 +53,11 @@ Parameters vehicle_with_gpe(Vehicle v, int lane) {
 // `table`, every wheelset of every lane on S1002 / UIC60's table (docs/model.md §27, §29.17):
 // with each contact's patch, fixed and (lane 4) Hertz, and without it (lanes 2, 5), side by
 // side; lanes 2 and 3 then run on the flange (1.2 delta is past the table's two-point contact).
+// With `irregular`, every lane but 1 and 6 (on the ideal track beside them) on an ERRI-low
+// realisation (docs/model.md §28, §29.12), each wheelset reading its rails at its own place;
+// lanes 2 and 3 at 1.6 delta, so that the rails' few mm leave them on the flange branch.
 template <int N>
-void expect_trial_step_equals_scalar(Vehicle v, bool table = false) {
+void expect_trial_step_equals_scalar(Vehicle v, bool table = false, bool irregular = false) {
   using Sys = VehicleSystem<N>;
   using Vec = typename Sys::state_type;
   constexpr int n = Sys::layout::size;
@@ -67,12 +71,17 @@ void expect_trial_step_equals_scalar(Vehicle v, bool table = false) {
       p.contact_table = i % 3 != 2 ? with_patch : without_patch;
       if (i == 4) p.contact.patch = PatchModel::hertz;
     }
+    if (irregular && i != 1 && i != 6) {
+      p.irregularity.spectrum = IrregularitySpectrum::erri_low;
+      p.irregularity.length = 240.0;
+    }
     models.push_back(make_vehicle_model(p, 40.0 + 20.0 * i));
     ASSERT_TRUE(lanes::vehicle_lanes_apply(models.back(), AttractorOptions{})) << i;
     Vec x;
     for (int r = 0; r < n; ++r) x[r] = 1e-4 * std::sin(1.3 * r + 0.7 * i) * (r % 6 < 3 ? 1.0 : 30.0);
     // wheelset 1 of lanes 2 and 3 beyond the flange clearance (left, right), others free
-    if (i == 2 || i == 3) x[Sys::layout::wheelset_offset(0) + Y] = (i == 2 ? 1.0 : -1.0) * 1.2 * models[i].wheelset[0].p.delta;
+    if (i == 2 || i == 3)
+      x[Sys::layout::wheelset_offset(0) + Y] = (i == 2 ? 1.0 : -1.0) * (irregular ? 1.6 : 1.2) * models[i].wheelset[0].p.delta;
     x0.push_back(x);
   }
   const double t0 = 0.37, h = 3e-4;
@@ -94,6 +103,12 @@ void expect_trial_step_equals_scalar(Vehicle v, bool table = false) {
   if (!table) {  // the table's flange is its contact, without events (§27.4)
     EXPECT_NE(systems[2].branch(0), FlangeBranch::Free);
     EXPECT_NE(systems[3].branch(0), systems[2].branch(0));
+  }
+  if (irregular) {  // the rails are read: the lane's wheelsets see different rails (§29.12)
+    const Model& lead = models[0].wheelset.front();
+    const Model& last = models[0].wheelset.back();
+    ASSERT_NE(lead.irregularity, nullptr);
+    EXPECT_NE(rigid_model_rails(lead, t0).lateral[LEFT], rigid_model_rails(last, t0).lateral[LEFT]);
   }
   for (std::int64_t target : targets()) {
     lanes::force_target(target);
@@ -134,6 +149,31 @@ void expect_same_run(const VehicleAttractorResult& a, const VehicleAttractorResu
   for (std::size_t k = 0; k < a.bodies.size(); ++k) EXPECT_EQ(bits(a.bodies[k].max_y), bits(b.bodies[k].max_y)) << what;
 }
 
+// Runs the vehicles of `models` (params: their parameters) from rest and from the hunting
+// state with run_vehicle_attractor, then in `slots` lanes of every target, and compares each
+// run's bits; returns the scalar runs.
+std::vector<VehicleAttractorResult> expect_runs_in_lanes_equal_scalar(const std::vector<VehicleModel>& models,
+                                                                      const std::vector<Parameters>& params,
+                                                                      const AttractorOptions& o, int slots) {
+  std::vector<lanes::VehicleAttractorJob> jobs;
+  for (std::size_t k = 0; k < models.size(); ++k) {
+    EXPECT_TRUE(lanes::vehicle_lanes_apply(models[k], o)) << k;
+    jobs.push_back({&models[k], rest_state()});
+    jobs.push_back({&models[k], hunting_state(params[k])});
+  }
+  std::vector<VehicleAttractorResult> scalar;
+  for (const lanes::VehicleAttractorJob& j : jobs) scalar.push_back(run_vehicle_attractor(*j.model, j.x0, o));
+  for (std::int64_t target : targets()) {
+    lanes::force_target(target);
+    const std::vector<VehicleAttractorResult> in_lanes = lanes::run_vehicle_attractors_in_lanes(jobs, o, slots);
+    lanes::force_target(0);
+    EXPECT_EQ(in_lanes.size(), jobs.size());
+    for (std::size_t k = 0; k < jobs.size() && k < in_lanes.size(); ++k)
+      expect_same_run(scalar[k], in_lanes[k], std::string(lanes::target_name(target)) + " run " + std::to_string(k));
+  }
+  return scalar;
+}
+
 }  // namespace
 
 TEST(VehicleLanes, CarTrialStepEqualsTheScalarPathOnEveryTarget) { expect_trial_step_equals_scalar<4>(Vehicle::car); }
@@ -143,6 +183,12 @@ TEST(VehicleLanes, CarTrialStepOnTheTableEqualsTheScalarPathOnEveryTarget) {
 }
 TEST(VehicleLanes, BogieTrialStepOnTheTableEqualsTheScalarPathOnEveryTarget) {
   expect_trial_step_equals_scalar<2>(Vehicle::bogie, true);
+}
+TEST(VehicleLanes, CarTrialStepOnAnIrregularTrackEqualsTheScalarPathOnEveryTarget) {
+  expect_trial_step_equals_scalar<4>(Vehicle::car, false, true);
+}
+TEST(VehicleLanes, BogieTrialStepOnTheTableOnAnIrregularTrackEqualsTheScalarPathOnEveryTarget) {
+  expect_trial_step_equals_scalar<2>(Vehicle::bogie, true, true);
 }
 
 // Whole runs of the car from rest and from the hunting state, below and above its v_cr
@@ -161,33 +207,39 @@ TEST(VehicleLanes, CarRunsInLanesEqualTheScalarPathOnEveryTarget) {
       params.push_back(sweeps::with_gpe_on_every_wheelset(p, e, e, 0.8));
       models.push_back(make_vehicle_model(params.back(), v));
     }
-  std::vector<lanes::VehicleAttractorJob> jobs;
-  for (std::size_t k = 0; k < models.size(); ++k) {
-    ASSERT_TRUE(lanes::vehicle_lanes_apply(models[k], o));
-    jobs.push_back({&models[k], rest_state()});
-    jobs.push_back({&models[k], hunting_state(params[k])});
-  }
-  std::vector<VehicleAttractorResult> scalar;
   bool hunting = false;
-  for (const lanes::VehicleAttractorJob& j : jobs) {
-    scalar.push_back(run_vehicle_attractor(*j.model, j.x0, o));
-    hunting = hunting || scalar.back().worst.hunting;
-  }
+  for (const VehicleAttractorResult& r : expect_runs_in_lanes_equal_scalar(models, params, o, 3))
+    hunting = hunting || r.worst.hunting;
   EXPECT_TRUE(hunting);  // the runs above v_cr hunt: the flange events are in the comparison
-  for (std::int64_t target : targets()) {
-    lanes::force_target(target);
-    const std::vector<VehicleAttractorResult> in_lanes = lanes::run_vehicle_attractors_in_lanes(jobs, o, 3);
-    lanes::force_target(0);
-    ASSERT_EQ(in_lanes.size(), jobs.size());
-    for (std::size_t k = 0; k < jobs.size(); ++k)
-      expect_same_run(scalar[k], in_lanes[k], std::string(lanes::target_name(target)) + " run " + std::to_string(k));
-  }
 }
 
-// What stays on the scalar path (vehicle_lanes_apply): the track model, an irregular track, a
-// table under another creep law than Vermeulen-Johnson's, and wheelsets some on a table and some
-// on the cone; the car on the table under Vermeulen-Johnson's law takes the lanes.
-TEST(VehicleLanes, LanesApplyToTheRigidModelOnTheIdealTrackOnly) {
+// Whole runs of the bogie on an ERRI-low realisation (docs/model.md §29.12), below and above
+// its v_cr, with GPE, beside one on the ideal track: in 2 lanes of each target (refilled as
+// runs end) against run_vehicle_attractor one by one, so the rails read at every step's stage
+// times, and on the flange events, are the scalar path's.
+TEST(VehicleLanes, BogieRunsOnAnIrregularTrackInLanesEqualTheScalarPathOnEveryTarget) {
+  AttractorOptions o;
+  o.settle = 0.2;
+  o.window = 0.2;
+  std::vector<VehicleModel> models;
+  std::vector<Parameters> params;
+  for (int k = 0; k < 3; ++k) {
+    Parameters p;
+    p.vehicle.vehicle = Vehicle::bogie;
+    if (k < 2) {
+      p.irregularity.spectrum = IrregularitySpectrum::erri_low;
+      p.irregularity.length = 240.0;
+    }
+    params.push_back(sweeps::with_gpe_on_every_wheelset(p, 1e-3, 5e-4, 0.8));
+    models.push_back(make_vehicle_model(params.back(), k == 1 ? 160.0 : 60.0));
+  }
+  expect_runs_in_lanes_equal_scalar(models, params, o, 2);
+}
+
+// What stays on the scalar path (vehicle_lanes_apply): the track model, a table under another
+// creep law than Vermeulen-Johnson's, and wheelsets some on a table and some on the cone; the
+// car on an irregular track and on the table under Vermeulen-Johnson's law take the lanes.
+TEST(VehicleLanes, LanesApplyToTheRigidModelOnly) {
   Parameters p;
   p.vehicle.vehicle = Vehicle::car;
   EXPECT_TRUE(lanes::vehicle_lanes_apply(make_vehicle_model(p, 80.0), AttractorOptions{}));
@@ -197,7 +249,7 @@ TEST(VehicleLanes, LanesApplyToTheRigidModelOnTheIdealTrackOnly) {
   Parameters r = p;
   r.irregularity.spectrum = IrregularitySpectrum::erri_low;
   r.irregularity.length = 240.0;
-  EXPECT_FALSE(lanes::vehicle_lanes_apply(make_vehicle_model(r, 80.0), AttractorOptions{}));
+  EXPECT_TRUE(lanes::vehicle_lanes_apply(make_vehicle_model(r, 80.0), AttractorOptions{}));
   Parameters on_table = p;
   on_table.contact_table = s1002_table(p, true);
   VehicleModel vm = make_vehicle_model(on_table, 80.0);

@@ -105,6 +105,10 @@ void set_lane_step(LaneBatch& b, int lane, const State& x0, const State& k1, dou
 // The rails under lane `lane` at the stage times of its trial step (t0, h as set_lane_step
 // got them), from m's irregularity; without one the lane is on the ideal track.
 void set_lane_rails(LaneBatch& b, int lane, const Model& m, double t0, double h);
+// The same into the columns of any batch of the rigid model: rail_y, rail_dN, rail_on as
+// LaneBatch's (a vehicle's batch holds them per wheelset, lanes/vehicle_lane_step.hpp).
+void set_rigid_lane_rails(double (&rail_y)[6][2][max_lanes], double (&rail_dN)[6][2][max_lanes],
+                          double (&rail_on)[max_lanes], int lane, const Model& m, double t0, double h);
 
 // Lane `lane` holds no run: its column keeps its last state and takes steps of size 0, so
 // its stage times stay in one grid cell of the wheel angle (a column left with a step that

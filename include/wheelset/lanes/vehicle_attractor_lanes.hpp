@@ -19,10 +19,10 @@ struct VehicleAttractorJob {
 };
 
 // True if run_vehicle_attractor(vm, x0, o) can run in lanes: every wheelset's model is one
-// lanes_apply takes (lanes/attractor_lanes.hpp) on the rigid vertical model and the ideal
-// track, every wheelset on the cone or every one on a contact table (Vermeulen-Johnson's law,
-// docs/model.md §29.17). The track model (§29.16) and irregular tracks (§29.12) keep the
-// vehicle on the scalar path.
+// lanes_apply takes (lanes/attractor_lanes.hpp) on the rigid vertical model, on the ideal or
+// an irregular track (§29.12), every wheelset on the cone or every one on a contact table
+// (Vermeulen-Johnson's law, docs/model.md §29.17). The track model (§29.16) keeps the vehicle
+// on the scalar path.
 bool vehicle_lanes_apply(const VehicleModel& vm, const AttractorOptions& o);
 
 // results[i] = run_vehicle_attractor(*jobs[i].model, jobs[i].x0, o) for jobs that

@@ -1,7 +1,8 @@
 #pragma once
 // One Dormand-Prince trial step of up to max_lanes independent runs of a bogie or a car
-// (docs/model.md §29: each wheelset the paper's model on the cone, rigid vertical, round
-// wheels, ideal track; the frames and the body on their suspensions) at once, in the SIMD
+// (docs/model.md §29: each wheelset the paper's model on the cone or its contact table, rigid
+// vertical, round wheels, the ideal or an irregular track, §29.12; the frames and the body on
+// their suspensions) at once, in the SIMD
 // vectors of lanes/lane_step.hpp: VehicleSystem's right-hand side (model/vehicle/system.hpp)
 // and DormandPrince54::try_step instantiated with the lanes' number type, each lane locked to
 // its wheelsets' flange branches, bit for bit with the scalar path. Structures of arrays,
@@ -47,6 +48,11 @@ struct VehicleLaneBatch {
   LaneAngleCells cells[N];                // each wheelset's wheel angle
   alignas(64) double flange_offset[N][max_lanes];  // delta on the left branch, -delta on the right [m]
   alignas(64) double flange_on[N][max_lanes];      // 1: a flange branch, 0: free
+  // each wheelset's rails on an irregular track at the trial's stages 2..7, read at its own
+  // distance along the track (docs/model.md §28.5, §29.12), as LaneBatch's rail_y, rail_dN, rail_on
+  alignas(64) double rail_y[N][6][2][max_lanes];
+  alignas(64) double rail_dN[N][6][2][max_lanes];
+  alignas(64) double rail_on[N][max_lanes];
   alignas(64) double x1[n][max_lanes];
   alignas(64) double err[n][max_lanes];
 };
@@ -55,7 +61,8 @@ void try_vehicle_steps(const VehicleLaneConstants<2>& c, VehicleLaneBatch<2>& b)
 void try_vehicle_steps(const VehicleLaneConstants<4>& c, VehicleLaneBatch<4>& b);
 
 // The inputs of lane `lane`: the trial step (x0, t0 [s], h [s]) with first stage k1, on the
-// flange branches of sys (locked, VehicleSystem::set_region).
+// flange branches of sys (locked, VehicleSystem::set_region), and each wheelset's rails at the
+// stage times from its model's irregularity (lanes::set_rigid_lane_rails).
 template <int N>
 void set_vehicle_lane_step(VehicleLaneBatch<N>& b, int lane, const typename VehicleSystem<N>::state_type& x0,
                            const typename VehicleSystem<N>::state_type& k1, double t0, double h,
