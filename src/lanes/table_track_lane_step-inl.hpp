@@ -17,8 +17,9 @@ namespace HWY_NAMESPACE {
 // track model's right-hand side rhs(x, t, s_th, c_th, contact, rail_z, dxdt) on the model's
 // constants m, each lane locked to its contact branches, on the ideal track or an irregular
 // one; rail_z: the rails' heights at the stage, nullptr where no lane of the chunk has a track.
-// try_track_step_chunk's trial (lane_step.cpp); the cone's kernel keeps its own text: through
-// this template its trial took 2.2 % more instructions (callgrind, AVX2), cause not found.
+// try_track_step_chunk's trial (lane_step.cpp); the cone's kernel keeps its own text, because
+// through this template it cost more, for a reason not yet found (bench/results/performance-log.md,
+// 2026-12-25 (session 22), h-tabletrack-22).
 template <class M, class TrackRhs>
 HWY_INLINE void try_track_batch_chunk(M& m, const LaneConstants& c, TrackLaneBatch& b, std::size_t base,
                                       TrackRhs&& rhs) {
