@@ -65,6 +65,10 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # - VehicleTrackRealisations.SweepsWithoutRealisationsAreSweepsOnOne (71 s, 73f22f3): the CLI's
 #   map, tolerance and Monte Carlo of a bogie with and without realisations; the vehicle's point
 #   on realisations runs instrumented in the other VehicleTrackRealisations tests.
+# - sweeps.scalar.tolerance_car (43.6 s, 68e9b18): the car's whole tolerance search in the lanes
+#   and with --scalar, byte for byte: the paths' equality, which the sanitizers do not check; the
+#   vehicle's lane kernels run instrumented in test_vehicle_lanes, the search's queue in
+#   sweeps.scalar.map_car and sweeps.scalar.monte_carlo_car.
 # Every one of them runs in the test stage without the sanitizers.
 skip='install\.|reference\.selftest$|report\.(html|chromium|contact_table)$|architecture\.'
 skip+='|sweeps\.interrupt\.map$|ProfileEquations\.KlingelWavelengthOnS1002UIC60$'
@@ -76,4 +80,5 @@ skip+='|FleetRadii\.VerdictsEqualExactRunsWithSpreadRadii$|WearGrowth\.EggCaseOo
 skip+='|Fleet\.VerdictsDoNotDependOnThreads$|FleetCli\.OneAndTwoThreadsGiveTheSameFile$'
 skip+='|FleetRealisations\.VerdictsEqualExactRunsNearTheMargin$'
 skip+='|TablePatch\.KlingelWavelengthOnEachContactsPatch$|VehicleTrackRealisations\.SweepsWithoutRealisationsAreSweepsOnOne$'
+skip+='|sweeps\.scalar\.tolerance_car$'
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" -E "^($skip)" "$@"
