@@ -73,15 +73,7 @@ struct VariationalLane : detail::LaneIntegration<VariationalSystem> {
     run.start(j.request->t0, j.request->t0 + j.request->duration);
   }
   // flow_with_sensitivity's result from the run's end
-  FlowSensitivity result() const {
-    FlowSensitivity r;
-    r.stats = run.statistics();
-    r.x = VariationalSystem::state(x);
-    r.Phi = VariationalSystem::phi(x);
-    r.dx_dv = VariationalSystem::speed_sensitivity(x);
-    r.ok = r.stats.stop == integrate::Stop::Completed && x.allFinite();
-    return r;
-  }
+  FlowSensitivity result() const { return flow_sensitivity_at_end(x, run.statistics()); }
   Observer observer;
   std::size_t job;
 };

@@ -121,6 +121,17 @@ struct FlowSensitivity {
   bool ok = false;                      // completed with finite values
 };
 
+// The result of an integration of the variational system that ended at z with `stats`.
+inline FlowSensitivity flow_sensitivity_at_end(const VariationalState& z, const integrate::Statistics& stats) {
+  FlowSensitivity r;
+  r.stats = stats;
+  r.x = VariationalSystem::state(z);
+  r.Phi = VariationalSystem::phi(z);
+  r.dx_dv = VariationalSystem::speed_sensitivity(z);
+  r.ok = stats.stop == integrate::Stop::Completed && z.allFinite();
+  return r;
+}
+
 // Integration settings of the stability analyses: dopri5, tighter than a plain run
 // (Newton and Floquet analysis need the flow map to near machine accuracy).
 inline constexpr IntegratorSettings flow_settings = dopri5_settings(1e-10, 1e-13, 2e-3);
